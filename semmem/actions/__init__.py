@@ -1,0 +1,1 @@
+"""Skills: the registry (entry-point group ``semmem.skills``) and the skills themselves."""

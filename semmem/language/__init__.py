@@ -1,0 +1,1 @@
+"""Instruction text to frames (roles); the lexicon is read from the ontology."""

@@ -1,0 +1,97 @@
+"""The lexicon: the words a person may use for the ontology's terms.
+
+Domain words (type nouns, colours, sizes, shapes, action verbs, robot names) come from the
+ontology's ``rdfs:label`` and ``skos:altLabel``; function words and grammar live in the
+parser. A lexicon is plain data, built by the memory (``KnowledgeStore.lexicon()``), so that a
+type learned in dialogue or added in Protégé is understood at once.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    """Lowercased words and phrases (possibly several words) to ontology terms.
+
+    Attributes:
+        types: noun (singular, as labelled) to class local name: ``"hex nut"`` -> ``"Nut"``.
+        robots: robot name to robot class: ``"yumi"`` -> ``"YuMi"``.
+        colors: colour word to colour term: ``"grey"`` -> ``"gray"``.
+        sizes: size word to size term: ``"large"`` -> ``"big"``.
+        shapes: shape word to shape term: ``"hex"`` -> ``"hexagonal"``.
+        actions: verb or phrasal verb to action term: ``"pick up"`` -> ``"pick"``.
+        plurals: irregular plural nouns to their singular, if the ontology gives them.
+    """
+
+    types: Mapping[str, str] = field(default_factory=dict)
+    robots: Mapping[str, str] = field(default_factory=dict)
+    colors: Mapping[str, str] = field(default_factory=dict)
+    sizes: Mapping[str, str] = field(default_factory=dict)
+    shapes: Mapping[str, str] = field(default_factory=dict)
+    actions: Mapping[str, str] = field(default_factory=dict)
+    plurals: Mapping[str, str] = field(default_factory=dict)
+
+    def all_words(self) -> set[str]:
+        """Every single word that occurs in a lexicon entry (for spelling correction)."""
+        words: set[str] = set()
+        for table in (self.types, self.robots, self.colors, self.sizes, self.shapes,
+                      self.actions, self.plurals):
+            for phrase in table:
+                words.update(phrase.split())
+        return words
+
+    @classmethod
+    def from_rows(cls, rows: Iterable[tuple[str, str, str]]) -> Lexicon:
+        """Build a lexicon from the rows of ``reasoner/queries/lexicon.rq``.
+
+        Args:
+            rows: ``(kind, term local name, word)`` with kind one of ``type``, ``robot``,
+                ``color``, ``size``, ``shape``, ``action``.
+
+        Returns:
+            The lexicon; words are lowercased and whitespace-normalised; action terms and
+            property values are lowercased local names, types keep their local name.
+        """
+        tables: dict[str, dict[str, str]] = {
+            "type": {}, "robot": {}, "color": {}, "size": {}, "shape": {}, "action": {},
+        }
+        for kind, term, word in rows:
+            table = tables.get(kind)
+            if table is None:
+                continue
+            key = " ".join(str(word).lower().split())
+            if not key:
+                continue
+            value = term if kind in ("type", "robot") else term.lower()
+            table.setdefault(key, value)
+        return cls(
+            types=tables["type"], robots=tables["robot"], colors=tables["color"],
+            sizes=tables["size"], shapes=tables["shape"], actions=tables["action"],
+        )
+
+
+def lexicon_from_ontology_file(path: str | Path) -> Lexicon:
+    """Read the lexicon straight from an ontology file (RDF/XML or Turtle) with rdflib.
+
+    For tools and tests that have an ontology file but no memory; the memory builds its
+    lexicon with the same query through its store.
+    """
+    import rdflib
+
+    from semmem.reasoner.queries import load_query
+
+    graph = rdflib.Graph()
+    graph.parse(str(path))
+    rows = []
+    for kind, term, word in graph.query(load_query("lexicon")):  # type: ignore[misc]
+        rows.append((str(kind), local_name(str(term)), str(word)))
+    return Lexicon.from_rows(rows)
+
+
+def local_name(iri: str) -> str:
+    """The part of an IRI after its last ``#`` or ``/``."""
+    return iri.rsplit("#", 1)[-1].rsplit("/", 1)[-1]

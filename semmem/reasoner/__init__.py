@@ -1,0 +1,1 @@
+"""OWL reasoning, consistency checks, and the SPARQL query files (``queries/*.rq``)."""

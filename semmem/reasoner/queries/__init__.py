@@ -1,0 +1,20 @@
+"""The SPARQL queries of semmem, one ``.rq`` file each, with ``??1``, ``??2`` … parameters.
+
+Parameters are bound by the store (owlready2 binds them natively; the remote store writes
+each value as an escaped RDF term), never formatted in from user text.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from importlib.resources import files
+
+
+@cache
+def load_query(name: str) -> str:
+    """Return the text of ``queries/<name>.rq``.
+
+    Raises:
+        FileNotFoundError: there is no such query file.
+    """
+    return files(__package__).joinpath(f"{name}.rq").read_text(encoding="utf-8")
