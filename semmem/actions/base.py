@@ -30,7 +30,11 @@ class SkillRequest:
         target: the scene object acted on, with the pose memory holds for it.
         destination: the container or object it goes in, on or next to, or None.
         relation: ``in``, ``on``, ``next_to``, ``left_of``, …, ``to``, or None.
-        parameters: the action individual's parameters (``graspWidth``, ``approachHeight``…).
+        parameters: the action individual's parameters (``openWidth``, ``approachHeight``…;
+            a taught skill's ``demonstration`` as a JSON string).
+        keep_holding: for a pick followed by a place of the same object ("pick the nut and
+            put it in the box"): keep the object in the gripper instead of taking it to the
+            output bin.
     """
 
     action: str
@@ -40,6 +44,7 @@ class SkillRequest:
     destination: SceneObject | None = None
     relation: str | None = None
     parameters: Mapping[str, ParameterValue] = field(default_factory=dict)
+    keep_holding: bool = False
 
 
 @dataclass(frozen=True)
