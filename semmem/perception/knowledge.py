@@ -1,0 +1,123 @@
+"""What perception takes from the ontology: reference colours, size bounds, known types.
+
+Read once with rdflib from an ontology file (RDF/XML or Turtle) or from an rdflib graph the
+memory already holds. Perception never writes to the ontology.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from semmem.errors import OntologyError
+
+SEMMEM = "https://w3id.org/semmem/base#"
+_SKIP_TYPES = frozenset({"Part", "Container", "NewObject", "PhysicalObject"})
+
+
+@dataclass(frozen=True)
+class SizeBound:
+    """One size term and the largest-extent range it covers, ``[min_extent, max_extent)``."""
+
+    term: str
+    min_extent: float
+    max_extent: float
+
+
+@dataclass(frozen=True)
+class PerceptionKnowledge:
+    """The prior knowledge perception needs.
+
+    Attributes:
+        colors: colour term (lowercase local name) to reference sRGB ``(r, g, b)`` in 0..255.
+        sizes: size bounds, ordered by ``min_extent``.
+        part_types: class local names of the leaf types below ``Part`` and ``Container``.
+    """
+
+    colors: Mapping[str, tuple[int, int, int]]
+    sizes: tuple[SizeBound, ...]
+    part_types: tuple[str, ...]
+    extra: Mapping[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def from_ontology_file(cls, path: str | Path) -> PerceptionKnowledge:
+        """Read the knowledge from an ontology file.
+
+        Args:
+            path: an RDF/XML (``.owl``, ``.rdf``) or Turtle (``.ttl``) file.
+
+        Returns:
+            The knowledge.
+
+        Raises:
+            OntologyError: the file does not parse or defines no colours.
+        """
+        import rdflib
+
+        graph = rdflib.Graph()
+        fmt = "turtle" if str(path).endswith(".ttl") else "xml"
+        try:
+            graph.parse(str(path), format=fmt)
+        except Exception as exc:
+            raise OntologyError(
+                f"expected an ontology file in {fmt} that parses, got {path}: {exc}") from exc
+        return cls.from_graph(graph)
+
+    @classmethod
+    def from_graph(cls, graph: Any) -> PerceptionKnowledge:
+        """Read the knowledge from an rdflib graph holding the prior knowledge.
+
+        Raises:
+            OntologyError: no colour individual with a valid ``semmem:srgb`` is defined.
+        """
+        prefix = f"PREFIX : <{SEMMEM}>\nPREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#>\n"
+        colors: dict[str, tuple[int, int, int]] = {}
+        for row in graph.query(prefix + "SELECT ?c ?hex WHERE { ?c a :Color ; :srgb ?hex }"):
+            term = _local(row[0]).lower()
+            colors[term] = parse_hex(str(row[1]))
+        if not colors:
+            raise OntologyError(
+                "expected colour individuals with semmem:srgb \"#RRGGBB\" in the ontology, "
+                "found none")
+        sizes = []
+        for row in graph.query(prefix + "SELECT ?s ?lo ?hi WHERE { ?s a :Size ; "
+                                        ":minExtent ?lo ; :maxExtent ?hi }"):
+            sizes.append(SizeBound(_local(row[0]).lower(), float(row[1]), float(row[2])))
+        sizes.sort(key=lambda b: b.min_extent)
+        types = set()
+        query = ("SELECT ?c WHERE { ?c rdfs:subClassOf+ ?top . VALUES ?top { :Part :Container } "
+                 "FILTER NOT EXISTS { ?sub rdfs:subClassOf ?c } }")
+        for row in graph.query(prefix + query):
+            name = _local(row[0])
+            if name and name not in _SKIP_TYPES:
+                types.add(name)
+        return cls(colors=colors, sizes=tuple(sizes), part_types=tuple(sorted(types)))
+
+    def size_term(self, largest_extent: float) -> str | None:
+        """The size term whose bounds hold ``largest_extent`` (metres), or None."""
+        for bound in self.sizes:
+            if bound.min_extent <= largest_extent < bound.max_extent:
+                return bound.term
+        return None
+
+
+def parse_hex(text: str) -> tuple[int, int, int]:
+    """``"#RRGGBB"`` to ``(r, g, b)``.
+
+    Raises:
+        OntologyError: the text is not of that form.
+    """
+    value = text.strip()
+    if len(value) != 7 or not value.startswith("#"):
+        raise OntologyError(f"expected a colour as \"#RRGGBB\", got {text!r}")
+    try:
+        return int(value[1:3], 16), int(value[3:5], 16), int(value[5:7], 16)
+    except ValueError as exc:
+        raise OntologyError(f"expected a colour as \"#RRGGBB\", got {text!r}") from exc
+
+
+def _local(term: Any) -> str:
+    text = str(term)
+    return text.rsplit("#", 1)[-1] if "#" in text else text.rsplit("/", 1)[-1]
