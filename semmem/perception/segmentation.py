@@ -122,7 +122,7 @@ def fit_table(frame: RGBDFrame, config: SegmentationConfig,
     model, inliers = cloud.segment_plane(config.plane_threshold, 3, 300)
     normal = np.asarray(model[:3], dtype=np.float64)
     offset = float(model[3])
-    scale = np.linalg.norm(normal)
+    scale = float(np.linalg.norm(normal))
     normal, offset = normal / scale, offset / scale
     if normal @ (frame.camera_position) + offset < 0:
         normal, offset = -normal, -offset
