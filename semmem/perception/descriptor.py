@@ -185,3 +185,45 @@ def subsample(points: FloatArray, limit: int) -> NDArray[np.intp]:
     if n <= limit:
         return np.arange(n)
     return np.linspace(0, n - 1, limit).astype(np.intp)
+
+
+@dataclass(frozen=True)
+class Description:
+    """Everything recognition and pose estimation use of one cluster.
+
+    Attributes:
+        points: the (subsampled) points, base frame.
+        normals: their normals.
+        heights: their heights above the table.
+        histogram: the VFH-style histogram.
+        footprint: the metric footprint and height.
+        crh: the camera-roll histogram about the table normal.
+    """
+
+    points: FloatArray
+    normals: FloatArray
+    heights: FloatArray
+    histogram: FloatArray
+    footprint: Footprint
+    crh: FloatArray
+
+
+def describe(points: FloatArray, heights: FloatArray, viewpoint: FloatArray,
+             limit: int = 1200) -> Description:
+    """Describe a cluster: normals, VFH-style histogram, footprint and CRH.
+
+    Args:
+        points: ``(N, 3)`` base-frame points of the cluster.
+        heights: their heights above the table.
+        viewpoint: the camera centre, base frame.
+        limit: most points used (larger clusters are strided down).
+
+    Returns:
+        The description.
+    """
+    idx = subsample(points, limit)
+    pts, hts = points[idx], heights[idx]
+    normals = estimate_normals(pts, viewpoint)
+    return Description(points=pts, normals=normals, heights=hts,
+                       histogram=vfh(pts, normals, viewpoint), footprint=footprint(pts, hts),
+                       crh=crh(normals))

@@ -166,7 +166,7 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
     delta = cv2.medianBlur(delta.astype(np.float32), 3)
     fg = valid & (height < config.max_height) & (
         (height > min_h) | ((delta > config.colour_delta_e) & (height > -3.0 * min_h)))
-    fg_u8 = cv2.morphologyEx(fg.astype(np.uint8), cv2.MORPH_OPEN, np.ones((2, 2), np.uint8))
+    fg_u8 = fg.astype(np.uint8)
     count, labels, stats, _ = cv2.connectedComponentsWithStats(fg_u8, connectivity=8)
     h_img, w_img = valid.shape
     clusters: list[Cluster] = []

@@ -1,0 +1,171 @@
+"""Recognition and pose by the paper's pipeline: nearest template, roll from CRH, ICP.
+
+A cluster's description is compared with every template: the L1 distance of the VFH-style
+histograms (scaled to 0..1) weighted by ``hist_weight``, plus the mean relative difference of
+the metric footprint and height. The nearest template names the type and the viewpoint (its
+yaw); candidate rolls come from correlating the CRHs and are refined by planar ICP of the
+template's points onto the cluster. A cluster whose nearest template is farther than
+``unknown_distance`` is not any known part.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from semmem.perception.descriptor import Description, roll_candidates
+from semmem.perception.pose import PlanarFit, icp_planar, wrap_angle
+from semmem.perception.templates import TemplateDB
+
+
+@dataclass(frozen=True)
+class MatchConfig:
+    """Weights and thresholds of template matching.
+
+    Attributes:
+        hist_weight: weight of the histogram distance against the footprint distance.
+        shape_abs_tol: absolute tolerance of footprint and height, metres.
+        shape_rel_tol: relative tolerance of footprint and height.
+        unknown_distance: a nearest distance above this is an unrecognised object.
+        pose_templates: templates of the winning type tried for the pose.
+        roll_peaks: CRH peaks tried per template (each also turned by half a turn).
+        icp_points: template points used by ICP.
+        coarse_iterations: ICP iterations of every start (template, roll).
+        fine_iterations: ICP iterations of the best start.
+    """
+
+    hist_weight: float = 0.5
+    shape_abs_tol: float = 0.0015
+    shape_rel_tol: float = 0.08
+    unknown_distance: float = 0.6
+    pose_templates: int = 2
+    roll_peaks: int = 2
+    icp_points: int = 160
+    coarse_iterations: int = 4
+    fine_iterations: int = 15
+
+
+@dataclass(frozen=True)
+class TemplateMatch:
+    """The outcome of matching one description.
+
+    Attributes:
+        index: the nearest template.
+        type: its type.
+        distance: its distance.
+        type_distances: the nearest distance of every type.
+        known: whether the distance is within ``unknown_distance``.
+    """
+
+    index: int
+    type: str
+    distance: float
+    type_distances: dict[str, float]
+    known: bool
+
+
+@dataclass(frozen=True)
+class PoseEstimate:
+    """A part's pose on the table from ICP.
+
+    Attributes:
+        x: body-frame centre x, base frame.
+        y: body-frame centre y.
+        yaw: rotation about z, radians.
+        template: the template whose points were fitted.
+        fit: the ICP fit.
+    """
+
+    x: float
+    y: float
+    yaw: float
+    template: int
+    fit: PlanarFit
+
+
+class TemplateMatcher:
+    """Nearest-neighbour matching and pose estimation against a template database.
+
+    Args:
+        db: the template database.
+        config: weights and thresholds.
+    """
+
+    def __init__(self, db: TemplateDB, config: MatchConfig | None = None) -> None:
+        self.db = db
+        self.config = config or MatchConfig()
+        self._hist = db.histograms.astype(np.float64)
+        self._feat = db.features.astype(np.float64)
+        self._tol = self.config.shape_abs_tol + self.config.shape_rel_tol * self._feat
+        self._types = np.array(db.types)
+        self.type_names = tuple(sorted(set(db.types)))
+
+    def distances(self, desc: Description) -> np.ndarray:
+        """Distance of a description to every template."""
+        dh = np.abs(self._hist - desc.histogram).sum(axis=1) / 10.0
+        ds = (np.abs(self._feat - desc.footprint.as_features()) / self._tol).mean(axis=1)
+        return np.asarray(self.config.hist_weight * dh + ds)
+
+    def match(self, desc: Description) -> TemplateMatch:
+        """The nearest template and the nearest distance of every type."""
+        d = self.distances(desc)
+        best = int(np.argmin(d))
+        per_type = {t: float(d[self._types == t].min()) for t in self.type_names}
+        dist = float(d[best])
+        return TemplateMatch(index=best, type=self.db.types[best], distance=dist,
+                             type_distances=per_type,
+                             known=dist <= self.config.unknown_distance)
+
+    def estimate_pose(self, desc: Description, type_name: str,
+                      distances: np.ndarray | None = None) -> PoseEstimate:
+        """The pose of a part of ``type_name`` seen as ``desc``.
+
+        Args:
+            desc: the cluster's description.
+            type_name: the type decided for it.
+            distances: the template distances, when already computed.
+
+        Returns:
+            The best ICP fit over the nearest templates of the type and their CRH rolls.
+        """
+        from scipy.spatial import cKDTree
+
+        cfg = self.config
+        d = self.distances(desc) if distances is None else distances
+        of_type = np.flatnonzero(self._types == type_name)
+        nearest = of_type[np.argsort(d[of_type])[: cfg.pose_templates]]
+        target = desc.points
+        tree = cKDTree(target)
+        centroid = target[:, :2].mean(axis=0)
+        starts: list[tuple[float, int, float, tuple[float, float]]] = []
+        sources: dict[int, np.ndarray] = {}
+        for index in nearest:
+            src_all = self.db.template_points(int(index))
+            src = src_all[np.linspace(0, len(src_all) - 1,
+                                      min(len(src_all), cfg.icp_points)).astype(np.intp)]
+            sources[int(index)] = src
+            src_centroid = src[:, :2].mean(axis=0)
+            rolls = roll_candidates(desc.crh, self.db.crhs[index].astype(np.float64),
+                                    cfg.roll_peaks)
+            tried: list[float] = []
+            for roll in rolls:
+                for angle in (roll, roll + math.pi):
+                    if any(abs(wrap_angle(angle - a)) < 0.05 for a in tried):
+                        continue
+                    tried.append(angle)
+                    c, s = math.cos(angle), math.sin(angle)
+                    rotated = np.array([c * src_centroid[0] - s * src_centroid[1],
+                                        s * src_centroid[0] + c * src_centroid[1]])
+                    t0 = centroid - rotated
+                    coarse = icp_planar(src, target, angle, (float(t0[0]), float(t0[1])),
+                                        iterations=cfg.coarse_iterations, target_tree=tree)
+                    starts.append((coarse.score, int(index), coarse.angle, coarse.translation))
+        _, index, angle, trans = min(starts)
+        fit = icp_planar(sources[index], target, angle, trans, iterations=cfg.fine_iterations,
+                         target_tree=tree)
+        best = PoseEstimate(x=fit.translation[0], y=fit.translation[1],
+                            yaw=wrap_angle(float(self.db.yaws[index]) + fit.angle),
+                            template=index, fit=fit)
+        return best
