@@ -14,13 +14,27 @@ Quantity = int | Literal["all"]
 
 @dataclass
 class Relation:
-    """A spatial relation to an anchor: ``{"relation": "left_of", "object": NP}``."""
+    """A spatial relation to an anchor: ``{"relation": "left_of", "object": NP}``.
+
+    Attributes:
+        relation: ``in``, ``on``, ``next_to``, ``left_of``, ``right_of``, ``behind``,
+            ``in_front_of``, or ``to`` for a bare destination.
+        object: the anchor noun phrase.
+        frame: whose point of view the relation is seen from: None for the robot's (the
+            default of INTERFACES.md), ``"operator"`` for the operator's, who faces the robot
+            ("on my left", "left of the box from my point of view"). Written to JSON only
+            when set.
+    """
 
     relation: str
     object: NounPhrase
+    frame: str | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return {"relation": self.relation, "object": self.object.to_json()}
+        out: dict[str, Any] = {"relation": self.relation, "object": self.object.to_json()}
+        if self.frame is not None:
+            out["frame"] = self.frame
+        return out
 
 
 @dataclass
@@ -79,9 +93,16 @@ class NounPhrase:
 
 @dataclass
 class Step:
-    """One action of an instruction."""
+    """One action of an instruction.
 
-    action: str
+    Attributes:
+        action: the action term (``pick``, ``place``); None only in a correction ("not that
+            one, the red one"), whose action is the one of the instruction it corrects.
+        object: what is acted on.
+        destination: where it goes, for placing.
+    """
+
+    action: str | None
     object: NounPhrase | None
     destination: Relation | None = None
 
@@ -104,6 +125,8 @@ class Frame:
         steps: the actions, in order.
         unknown: content words the memory does not know, lowercased.
         error: why ``ok`` is False, in words, or None.
+        correction: True when the instruction corrects the previous one ("no, the red one",
+            "not that one, the red one"); written to JSON only when True.
     """
 
     instruction: str
@@ -112,6 +135,7 @@ class Frame:
     steps: list[Step] = field(default_factory=list)
     unknown: list[str] = field(default_factory=list)
     error: str | None = None
+    correction: bool = False
 
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -121,6 +145,8 @@ class Frame:
             "steps": [s.to_json() for s in self.steps],
             "unknown": list(self.unknown),
         }
+        if self.correction:
+            out["correction"] = True
         if self.error is not None:
             out["error"] = self.error
         return out

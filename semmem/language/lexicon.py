@@ -12,6 +12,12 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
+#: The action term of INTERFACES.md that takes a destination, used when the ontology's rows
+#: do not say which actions place (rows of kind ``placing``).
+DEFAULT_PLACING = frozenset({"place"})
+
+_KINDS = ("type", "robot", "color", "size", "shape", "action")
+
 
 @dataclass(frozen=True)
 class Lexicon:
@@ -25,6 +31,9 @@ class Lexicon:
         shapes: shape word to shape term: ``"hex"`` -> ``"hexagonal"``.
         actions: verb or phrasal verb to action term: ``"pick up"`` -> ``"pick"``.
         plurals: irregular plural nouns to their singular, if the ontology gives them.
+        placing: action terms whose verbs take a destination ("put it in the box"); from the
+            ontology's actions with a ``destinationType`` (rows of kind ``placing``), else
+            ``DEFAULT_PLACING``.
     """
 
     types: Mapping[str, str] = field(default_factory=dict)
@@ -34,6 +43,7 @@ class Lexicon:
     shapes: Mapping[str, str] = field(default_factory=dict)
     actions: Mapping[str, str] = field(default_factory=dict)
     plurals: Mapping[str, str] = field(default_factory=dict)
+    placing: frozenset[str] = DEFAULT_PLACING
 
     def all_words(self) -> set[str]:
         """Every single word that occurs in a lexicon entry (for spelling correction)."""
@@ -50,27 +60,49 @@ class Lexicon:
 
         Args:
             rows: ``(kind, term local name, word)`` with kind one of ``type``, ``robot``,
-                ``color``, ``size``, ``shape``, ``action``.
+                ``color``, ``size``, ``shape``, ``action``; also ``plural`` (word: an
+                irregular plural of the type noun ``term``) and ``placing`` (an action term
+                that takes a destination; word ignored).
 
         Returns:
             The lexicon; words are lowercased and whitespace-normalised; action terms and
             property values are lowercased local names, types keep their local name.
         """
+        return cls().extended(rows)
+
+    def extended(self, rows: Iterable[tuple[str, str, str]]) -> Lexicon:
+        """A new lexicon with the words of ``rows`` added (same row form as ``from_rows``).
+
+        Words already present keep their term; this lexicon is not changed. This is how a
+        type or synonym learned in dialogue is understood at once.
+        """
         tables: dict[str, dict[str, str]] = {
-            "type": {}, "robot": {}, "color": {}, "size": {}, "shape": {}, "action": {},
+            "type": dict(self.types), "robot": dict(self.robots), "color": dict(self.colors),
+            "size": dict(self.sizes), "shape": dict(self.shapes), "action": dict(self.actions),
         }
+        plurals = dict(self.plurals)
+        placing: set[str] = set()
         for kind, term, word in rows:
-            table = tables.get(kind)
-            if table is None:
+            if kind == "placing":
+                placing.add(str(term).lower())
                 continue
             key = " ".join(str(word).lower().split())
             if not key:
                 continue
+            if kind == "plural":
+                plurals.setdefault(key, " ".join(str(term).lower().split()))
+                continue
+            table = tables.get(kind)
+            if table is None:
+                continue
             value = term if kind in ("type", "robot") else term.lower()
             table.setdefault(key, value)
-        return cls(
+        if placing and self.placing is not DEFAULT_PLACING:
+            placing |= self.placing
+        return Lexicon(
             types=tables["type"], robots=tables["robot"], colors=tables["color"],
             sizes=tables["size"], shapes=tables["shape"], actions=tables["action"],
+            plurals=plurals, placing=frozenset(placing) if placing else self.placing,
         )
 
 

@@ -1,0 +1,170 @@
+"""The function words and phrases of instructions: grammar, never domain words.
+
+Every entry maps a lowercase phrase (a tuple of words) to a ``(kind, value)`` pair; the
+tagger matches them, longest first, beside the lexicon's domain phrases. Kinds:
+
+``det``       articles: ``the`` (value ``"def"``), ``a``/``an``/``any`` (``"indef"``)
+``quant``     ``all``, ``every``, ``each`` (value ``"all"``)
+``num``       number words and ``both``, ``a couple of`` (an int)
+``one``       "one", either a number or a head noun ("the red one")
+``ones``      "ones" (a plural head noun)
+``pron``      ``it``, ``them``, ``that one`` (value: the normalised pronoun)
+``dem``       ``that``/``this`` (value ``"sg"``), ``those``/``these`` (``"pl"``)
+``me``        the operator as an object: ``me``, ``us``
+``you``       the robot as an anchor ("in front of you"); a filler elsewhere
+``rel``       spatial prepositions; value ``(relation, mode)`` with mode ``at`` (where an
+              object is), ``dest`` (where it goes: "into", "onto", "to") or ``src`` (where it
+              comes from: "from" and "out of" read as ``in``, "off" as ``on``)
+``side``      a side without an anchor: value ``(relation, anchor pronoun, frame)``:
+              "on the left" is left of the robot ("you"); "on my left" is left of the
+              operator ("me") in the operator's frame
+``opframe``   "from my point of view" and the like: left/right relations of the phrase are
+              in the operator's frame
+``cop``       ``is``, ``are``; ``relpron`` ``which``, ``who`` (``that`` is a ``dem``)
+``neg``       ``not``; ``except`` "except (for)", "but not", "other than", "apart from"
+``corr``      correction markers: "no", "nope", "I meant", "instead", "sorry", …
+``conj``      ``and`` (value ``"and"``) and step sequencers ``then``, "and then", "after
+              that", "afterwards", "next", "finally" (value ``"then"``)
+``of``        ``of``
+``particle``  verb particles left behind ("pick it up", "put the nut down")
+``filler``    politeness, greetings, adverbs and auxiliaries that carry no role ("could you",
+              "please", "I'd like you to", "hey", "carefully", "for me")
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+Entry = tuple[str, Any]
+
+_NUMBERS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+            "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen",
+            "eighteen", "nineteen", "twenty")
+
+_FILLERS = """
+please|kindly|pls|plz|could you|can you|would you|will you|could you please|can you please|
+would you please|will you please|would you kindly|could you kindly|i need you to|
+i would like you to|i want you to|i would love you to|i would like for you to|
+i need you to please|we need you to|i would appreciate it if you could|go ahead and|
+go and|now|right now|just|hey|hi|hello|ok|okay|alright|all right|yo|so|well|um|uh|
+first|first of all|also|too|again|carefully|gently|quickly|slowly|for me|thanks|thank you|
+thank|please do|do|try to|you|dear|buddy|mate|let us|lets|you should|you can|you could|
+you need to|you must|be so kind as to|be a dear and|would you mind|do you mind|mind|
+immediately|here|there|over there|over here|now then|then please|as well|the robot|
+if you can|if possible|if you could|when you can|asap|with care|would|could|can|will|
+need|want|like|i|we|to|yes|sure|great|good|fine|very|really|only|exactly|some|other|
+another|same|side|hand side|left|right|top|front|back|view|point|perspective|mine|my|your|
+our|its|their|a bit|little bit|oh|hmm|er|okay then|and please|please and|
+""".replace("\n", "")
+
+_RELATIONS: dict[str, tuple[str, str]] = {}
+
+
+def _rel(relation: str, mode: str, phrases: str) -> None:
+    for phrase in phrases.split("|"):
+        _RELATIONS[phrase.strip()] = (relation, mode)
+
+
+for _side, _rname in (("left", "left_of"), ("right", "right_of")):
+    _rel(_rname, "at", "|".join(
+        p.format(s=_side) for p in (
+            "{s} of", "to the {s} of", "on the {s} of", "on the {s} side of",
+            "to the {s} side of", "on the {s} hand side of", "to the {s} hand side of",
+            "at the {s} of", "{s} side of", "to the {s}-hand side of",
+            "on the {s}-hand side of")))
+_rel("next_to", "at", "next to|beside|by|near|near to|close to|nearby|alongside|"
+     "by the side of|adjacent to|right next to|close by|at the side of|neighbouring|"
+     "neighboring")
+_rel("behind", "at", "behind|in back of|at the back of|back of|right behind")
+_rel("in_front_of", "at", "in front of|right in front of|ahead of")
+_rel("in", "at", "in|inside|inside of|within|in the inside of")
+_rel("on", "at", "on|on top of|upon|atop|on the top of")
+_rel("in", "dest", "into|in to|inside to")
+_rel("on", "dest", "onto|on to|onto the top of")
+_rel("to", "dest", "to|towards|toward|over to|over into|across to|back to|back into")
+_rel("in", "src", "from|out of|from inside|from within|from inside of|out from")
+_rel("on", "src", "off|off of|from on top of|from the top of")
+
+_SIDES: dict[str, tuple[str, str, str | None]] = {}
+for _side, _rname in (("left", "left_of"), ("right", "right_of")):
+    for _tmpl in ("on the {s}", "to the {s}", "at the {s}", "on the {s} side",
+                  "on the {s} hand side", "on the {s}-hand side", "to the {s} side",
+                  "on your {s}", "to your {s}", "on your {s} side", "at your {s}"):
+        _SIDES[_tmpl.format(s=_side)] = (_rname, "you", None)
+    for _tmpl in ("on my {s}", "to my {s}", "at my {s}", "on my {s} side",
+                  "on my {s} hand side", "on my {s}-hand side", "to my {s} side",
+                  "by my {s}", "on my {s}-hand side"):
+        _SIDES[_tmpl.format(s=_side)] = (_rname, "me", "operator")
+
+_OPFRAME = ("from my point of view|from my perspective|from my side|from where i stand|"
+            "from where i am standing|as i see it|from my view|as seen from me|"
+            "seen from me|from me|as i look at it|from my position|from my viewpoint")
+
+_CORRECTIONS = ("no|nope|nah|i meant|i mean|i said|meant|instead|rather|sorry|wrong one|"
+                "wrong|no no|oops|i meant to say|not quite|actually")
+
+_CONJ = {"and": "and", "plus": "and", "as well as": "and", "and also": "and",
+         "then": "then", "and then": "then", "after that": "then", "and after that": "then",
+         "afterwards": "then", "afterward": "then", "and afterwards": "then",
+         "next": "then", "and next": "then", "finally": "then", "and finally": "then",
+         "after which": "then", "once done": "then", "when done": "then",
+         "when you are done": "then", "once that is done": "then", "and when done": "then",
+         "subsequently": "then", "followed by": "then", "later": "then"}
+
+
+def function_phrases() -> dict[tuple[str, ...], Entry]:
+    """All function phrases, as word tuples, with their ``(kind, value)``."""
+    table: dict[str, Entry] = {}
+    for phrase in _FILLERS.split("|"):
+        if phrase.strip():
+            table[phrase.strip()] = ("filler", None)
+    for word in ("up", "down", "away", "back", "out", "aside", "over"):
+        table[word] = ("particle", None)
+    for i, word in enumerate(_NUMBERS, start=1):
+        table[word] = ("num", i)
+    table["one"] = ("one", 1)
+    table["ones"] = ("ones", None)
+    for phrase, n in (("both", 2), ("a couple of", 2), ("a pair of", 2), ("couple of", 2),
+                      ("a dozen", 12), ("dozen", 12)):
+        table[phrase] = ("num", n)
+    for phrase in ("the",):
+        table[phrase] = ("det", "def")
+    for phrase in ("a", "an", "any", "any one", "a single", "single", "just one"):
+        table[phrase] = ("det", "indef")
+    for phrase in ("all", "every", "each", "every single", "each and every", "all of"):
+        table[phrase] = ("quant", "all")
+    for phrase, value in (("it", "it"), ("them", "them"), ("that one", "that one"),
+                          ("this one", "that one"), ("the same one", "it"),
+                          ("those ones", "them"), ("these ones", "them"),
+                          ("all of them", "them"), ("both of them", "them"),
+                          ("they", "them"), ("the same", "it")):
+        table[phrase] = ("pron", value)
+    for phrase, value in (("that", "sg"), ("this", "sg"), ("those", "pl"), ("these", "pl")):
+        table[phrase] = ("dem", value)
+    table["me"] = ("me", "me")
+    table["us"] = ("me", "me")
+    table["you"] = ("you", "you")
+    table["yourself"] = ("you", "you")
+    for phrase, rel in _RELATIONS.items():
+        table[phrase] = ("rel", rel)
+    for phrase, side in _SIDES.items():
+        table[phrase] = ("side", side)
+    for phrase in _OPFRAME.split("|"):
+        table[phrase] = ("opframe", None)
+    for phrase in ("is", "are", "is colored", "is coloured", "are colored", "are coloured",
+                   "looks", "look", "is a", "is an"):
+        table[phrase] = ("cop", None)
+    for phrase in ("which", "who", "which is", "that is", "that are", "which are"):
+        table[phrase] = ("relpron", None)
+    for phrase in ("not", "but not", "and not", "never", "non"):
+        table[phrase] = ("neg", None)
+    for phrase in ("except", "except for", "other than", "apart from", "but", "excluding",
+                   "save for", "with the exception of", "leave out", "but leave"):
+        table[phrase] = ("except", None)
+    for phrase in _CORRECTIONS.split("|"):
+        table[phrase] = ("corr", None)
+    for phrase, value in _CONJ.items():
+        table[phrase] = ("conj", value)
+    table["of"] = ("of", None)
+    table["with"] = ("with", None)
+    return {tuple(phrase.split()): entry for phrase, entry in table.items()}

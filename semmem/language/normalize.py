@@ -1,0 +1,64 @@
+"""Instruction text to lowercase word and punctuation tokens.
+
+Owns what is done to the raw characters before any word is looked up: Unicode
+normalisation (NFKC), case folding, typographic apostrophes, English contractions
+("I'd" -> "i would", "isn't" -> "is not"), and splitting into words and the punctuation
+marks the grammar uses as boundaries (``,`` and ``;`` inside a sentence, ``.``, ``!`` and
+``?`` at its end). Every other character separates words and is otherwise ignored.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+
+#: Longest instruction, in characters, that is parsed; longer text gives ``ok: false``.
+MAX_CHARS = 2000
+
+#: Punctuation tokens: clause-inner and sentence-final marks.
+INNER_MARKS = frozenset({",", ";", ":"})
+FINAL_MARKS = frozenset({".", "!", "?"})
+
+_TOKEN = re.compile(r"[^\W_]+(?:['\-][^\W_]+)*|[,;:.!?]")
+_APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "\u02bc": "'", "`": "'",
+                              "\u2010": "-", "\u2011": "-", "\u2013": "-"})
+
+_CONTRACTIONS: dict[str, tuple[str, ...]] = {
+    "i'd": ("i", "would"), "i'm": ("i", "am"), "i'll": ("i", "will"), "i've": ("i", "have"),
+    "you'd": ("you", "would"), "you'll": ("you", "will"), "we'd": ("we", "would"),
+    "let's": ("let", "us"), "that's": ("that", "is"), "it's": ("it", "is"),
+    "what's": ("what", "is"), "there's": ("there", "is"), "here's": ("here", "is"),
+    "isn't": ("is", "not"), "aren't": ("are", "not"), "don't": ("do", "not"),
+    "doesn't": ("does", "not"), "can't": ("can", "not"), "won't": ("will", "not"),
+    "wouldn't": ("would", "not"), "couldn't": ("could", "not"), "shouldn't": ("should", "not"),
+    "wasn't": ("was", "not"), "weren't": ("were", "not"), "didn't": ("did", "not"),
+}
+
+
+def tokenize(text: str) -> list[str]:
+    """Split an instruction into lowercase word tokens and punctuation tokens.
+
+    Args:
+        text: the instruction as typed; any string.
+
+    Returns:
+        Tokens in order: words (letters and digits, with inner hyphens kept, e.g.
+        ``ring-shaped``) and the marks ``, ; : . ! ?``. A word with a possessive ``'s`` loses
+        it; other apostrophes are expanded as contractions or dropped.
+    """
+    folded = unicodedata.normalize("NFKC", text).translate(_APOSTROPHES).lower()
+    tokens: list[str] = []
+    for match in _TOKEN.finditer(folded):
+        token = match.group(0)
+        if "'" in token:
+            expansion = _CONTRACTIONS.get(token)
+            if expansion is not None:
+                tokens.extend(expansion)
+                continue
+            if token.endswith("'s"):
+                token = token[:-2]
+            token = token.replace("'", "")
+            if not token:
+                continue
+        tokens.append(token)
+    return tokens

@@ -1,0 +1,122 @@
+"""Spelling correction of single words against a vocabulary.
+
+Owns the edit distance (optimal string alignment: insertions, deletions, substitutions and
+transpositions of neighbours) and the policy of what counts as a safe correction:
+
+- words shorter than 3 letters, and words with digits, are never corrected;
+- a 3-letter word is corrected only by a transposition ("teh" -> "the");
+- 4 to 7 letters: one edit; 8 letters and more: up to two edits;
+- a function word (grammar, not domain) is reached only by a transposition, or by one edit
+  from a word of 5 letters or more, so that an unknown noun such as "gear" is not turned
+  into "near";
+- among candidates at the same distance the one with the same first letter wins, then the
+  more common kind (domain words before function words), then alphabetical order, so the
+  result never depends on set iteration order.
+
+Candidates are found with a symmetric-deletion index (every vocabulary word with one and
+two letters deleted), so a look-up costs a few dictionary probes, not a scan.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+
+def edit_distance(a: str, b: str) -> int:
+    """Optimal-string-alignment distance between ``a`` and ``b``."""
+    if a == b:
+        return 0
+    la, lb = len(a), len(b)
+    prev2: list[int] = []
+    prev = list(range(lb + 1))
+    for i in range(1, la + 1):
+        cur = [i] + [0] * lb
+        for j in range(1, lb + 1):
+            cost = 0 if a[i - 1] == b[j - 1] else 1
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+            if (i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]):
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        prev2, prev = prev, cur
+    return prev[lb]
+
+
+def _is_transposition(a: str, b: str) -> bool:
+    if len(a) != len(b):
+        return False
+    diff = [i for i in range(len(a)) if a[i] != b[i]]
+    return (len(diff) == 2 and diff[1] == diff[0] + 1
+            and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]])
+
+
+def _deletions(word: str, depth: int) -> set[str]:
+    out = {word}
+    frontier = {word}
+    for _ in range(depth):
+        nxt: set[str] = set()
+        for w in frontier:
+            for i in range(len(w)):
+                nxt.add(w[:i] + w[i + 1:])
+        out |= nxt
+        frontier = nxt
+    return out
+
+
+class SpellingCorrector:
+    """Corrects words against the domain words and the function words.
+
+    Args:
+        domain_words: words of the lexicon (and their inflected forms).
+        function_words: the grammar's words.
+    """
+
+    def __init__(self, domain_words: Iterable[str], function_words: Iterable[str]) -> None:
+        self._domain = frozenset(domain_words)
+        self._function = frozenset(function_words) - self._domain
+        self._known = self._domain | self._function
+        self._index: dict[str, set[str]] = {}
+        for word in self._known:
+            if len(word) < 2 or not word.isalpha():
+                continue
+            for key in _deletions(word, 2):
+                self._index.setdefault(key, set()).add(word)
+
+    def is_known(self, word: str) -> bool:
+        """True when ``word`` is in the vocabulary as it stands."""
+        return word in self._known
+
+    def correct(self, word: str) -> str | None:
+        """The vocabulary word ``word`` is a misspelling of, or None.
+
+        Args:
+            word: a lowercase word that is not in the vocabulary.
+
+        Returns:
+            The correction, or None when no candidate is close enough by the policy of this
+            module.
+        """
+        n = len(word)
+        if n < 3 or not word.isalpha():
+            return None
+        limit = 1 if n < 8 else 2
+        candidates: set[str] = set()
+        for key in _deletions(word, limit):
+            found = self._index.get(key)
+            if found:
+                candidates |= found
+        best: tuple[int, int, int, str] | None = None
+        for cand in candidates:
+            if abs(len(cand) - n) > limit:
+                continue
+            transposed = _is_transposition(word, cand)
+            dist = 1 if transposed else edit_distance(word, cand)
+            if dist > limit:
+                continue
+            if n == 3 and not transposed:
+                continue
+            is_function = cand in self._function
+            if is_function and not (transposed or (n >= 5 and dist == 1)):
+                continue
+            rank = (dist, 0 if cand[0] == word[0] else 1, 1 if is_function else 0, cand)
+            if best is None or rank < best:
+                best = rank
+        return best[3] if best is not None else None

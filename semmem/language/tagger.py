@@ -1,0 +1,158 @@
+"""Word tokens to tagged phrases, with spelling correction, against one lexicon.
+
+A ``Vocabulary`` is compiled once from a ``Lexicon``: the domain phrases (types with their
+regular and irregular plurals, robots, colours, sizes with their comparatives, superlatives
+built from the size terms, shapes, action verbs with their -ing forms), the function
+phrases of ``grammar``, and a ``SpellingCorrector`` over all their words. ``Vocabulary.tag``
+then turns tokens into ``Tag`` records by longest match; on equal length a domain phrase
+wins over a function phrase, so that what the ontology says comes first.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from semmem.language import morphology
+from semmem.language.grammar import function_phrases
+from semmem.language.lexicon import Lexicon
+from semmem.language.normalize import FINAL_MARKS, INNER_MARKS
+from semmem.language.spelling import SpellingCorrector
+
+#: Largest number written in digits that is read as a quantity.
+MAX_QUANTITY = 999
+
+
+@dataclass(frozen=True)
+class Tag:
+    """One tagged phrase of an instruction.
+
+    Attributes:
+        kind: ``type``, ``robot``, ``color``, ``size``, ``shape``, ``super``, ``action``,
+            ``unknown``, ``comma``, ``end``, or a function kind of ``grammar``.
+        value: the term or grammatical value: a class name, a colour term, ``(class,
+            plural)`` for types, a relation tuple, an int for numbers.
+        words: the words matched, after spelling correction.
+    """
+
+    kind: str
+    value: Any
+    words: tuple[str, ...]
+
+    @property
+    def text(self) -> str:
+        """The words matched, joined by spaces."""
+        return " ".join(self.words)
+
+
+class Vocabulary:
+    """Every phrase the parser knows, compiled from one lexicon.
+
+    Args:
+        lexicon: the domain words, from the ontology.
+    """
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lexicon = lexicon
+        domain: dict[tuple[str, ...], tuple[str, Any]] = {}
+
+        def add(phrase: str, kind: str, value: Any) -> None:
+            key = tuple(phrase.split())
+            if key:
+                domain.setdefault(key, (kind, value))
+
+        for noun, cls in lexicon.types.items():
+            add(noun, "type", (cls, False))
+        for noun, cls in lexicon.types.items():
+            add(morphology.plural(noun), "type", (cls, True))
+        for plural_word, singular_word in lexicon.plurals.items():
+            plural_cls = lexicon.types.get(singular_word)
+            if plural_cls is not None:
+                add(plural_word, "type", (plural_cls, True))
+        for name, robot in lexicon.robots.items():
+            add(name, "robot", robot)
+        for word, color in lexicon.colors.items():
+            add(word, "color", color)
+        for word, size in lexicon.sizes.items():
+            add(word, "size", size)
+        for word, size in lexicon.sizes.items():
+            if " " not in word and not word.endswith("er"):
+                add(morphology.comparative(word), "size", size)
+                add(morphology.superlative(word), "super", morphology.superlative(size))
+        for word, shape in lexicon.shapes.items():
+            add(word, "shape", shape)
+        for verb, action in lexicon.actions.items():
+            add(verb, "action", action)
+        for verb, action in lexicon.actions.items():
+            add(morphology.gerund(verb), "action", action)
+        self.domain = domain
+        self.function = function_phrases()
+        self.max_len = max(len(k) for k in (*domain, *self.function))
+        domain_words = {w for key in domain for w in key}
+        function_words = {w for key in self.function for w in key}
+        self.speller = SpellingCorrector(domain_words, function_words)
+
+    def normalise_words(self, tokens: list[str]) -> list[str]:
+        """Split unknown hyphenated words and correct misspelt ones.
+
+        Args:
+            tokens: output of ``normalize.tokenize``.
+
+        Returns:
+            The tokens, each known word kept, each misspelt word replaced by its correction,
+            each unknown word kept as it is.
+        """
+        out: list[str] = []
+        for token in tokens:
+            if "-" in token and not self.speller.is_known(token):
+                parts = [p for p in token.split("-") if p]
+            else:
+                parts = [token]
+            for part in parts:
+                if self.speller.is_known(part) or not part.isalpha():
+                    out.append(part)
+                else:
+                    out.append(self.speller.correct(part) or part)
+        return out
+
+    def tag(self, words: list[str]) -> list[Tag]:
+        """Tag words by longest match over the domain and function phrases.
+
+        Args:
+            words: corrected tokens (``normalise_words``).
+
+        Returns:
+            Tags in order; a word that no phrase covers is a ``num`` (digits), ``comma``,
+            ``end`` or ``unknown`` tag.
+        """
+        tags: list[Tag] = []
+        i, n = 0, len(words)
+        while i < n:
+            word = words[i]
+            if word in INNER_MARKS:
+                tags.append(Tag("comma", None, (word,)))
+                i += 1
+                continue
+            if word in FINAL_MARKS:
+                tags.append(Tag("end", None, (word,)))
+                i += 1
+                continue
+            found: Tag | None = None
+            for length in range(min(self.max_len, n - i), 0, -1):
+                key = tuple(words[i:i + length])
+                entry = self.domain.get(key) or self.function.get(key)
+                if entry is not None:
+                    found = Tag(entry[0], entry[1], key)
+                    break
+            if found is None:
+                if word.isdigit():
+                    number = int(word) if len(word) <= 3 else 0
+                    if 0 < number <= MAX_QUANTITY:
+                        found = Tag("num", number, (word,))
+                    else:
+                        found = Tag("filler", None, (word,))
+                else:
+                    found = Tag("unknown", word, (word,))
+            tags.append(found)
+            i += len(found.words)
+        return tags
