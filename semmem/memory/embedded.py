@@ -1,0 +1,401 @@
+"""The embedded store: an owlready2 World on one SQLite file.
+
+The prior knowledge is an ontology of the World, loaded from the memory's ontology file (an
+RDF/XML file that Protégé opens; created from the packaged ``ontology/base.owl`` at first use)
+and reloaded whenever that file changes. Each cell's scene graph is another ontology of the
+same World (``https://w3id.org/semmem/scene/<cell>``). Queries run on owlready2's native SPARQL
+engine with bound parameters; writes go through owlready2's API inside one SQLite
+transaction, serialised between processes by a lock file, and are rolled back whole on error.
+Learned knowledge is also written to the ontology file, atomically (write, fsync, rename).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import fcntl
+import hashlib
+import io
+import os
+import sqlite3
+import types
+from collections.abc import Collection, Iterator, Sequence
+from pathlib import Path
+from typing import Any
+
+import owlready2
+
+from semmem.errors import MemoryFileError, OntologyError, SemmemError
+from semmem.memory.changes import Learning, SceneChange
+from semmem.memory.files import atomic_write_bytes, packaged_ontology
+from semmem.memory.prior_check import check_prior_graph
+from semmem.memory.store import KnowledgeStore, Param, Row
+from semmem.memory.terms import BASE, IRI, SKOS_ALT, scene_graph, scene_iri
+from semmem.reasoner.queries import load_query
+from semmem.records import SceneObject
+
+FORMAT_VERSION = "1"
+_META_DDL = "CREATE TABLE IF NOT EXISTS semmem_meta (key TEXT PRIMARY KEY, value TEXT)"
+_SQLITE_MAGIC = b"SQLite format 3\x00"
+
+
+class EmbeddedStore(KnowledgeStore):
+    """Prior knowledge and scene graphs in one SQLite file (owlready2 quadstore).
+
+    Args:
+        memory_path: the memory file (created if missing).
+        ontology_path: the ontology file holding the prior knowledge; default: the memory
+            file with the suffix ``.owl``. Created from the packaged base ontology if missing.
+        cell: the cell whose scene graph this store reads and writes.
+        skill_names: the registered skills; an ontology naming any other skill is refused.
+    """
+
+    def __init__(
+        self,
+        memory_path: str | Path,
+        ontology_path: str | Path | None = None,
+        *,
+        cell: str = "default",
+        skill_names: Collection[str] | None = None,
+    ) -> None:
+        super().__init__(cell)
+        scene_graph(cell)  # validates the cell name
+        self.memory_path = Path(memory_path).expanduser().resolve()
+        self.ontology_path = (
+            Path(ontology_path).expanduser().resolve() if ontology_path is not None
+            else self.memory_path.with_suffix(".owl")
+        )
+        self.skill_names = skill_names
+        self._prepared: dict[str, Any] = {}
+        self._lock_file: io.TextIOWrapper | None = None
+        self.memory_path.parent.mkdir(parents=True, exist_ok=True)
+        _check_memory_file(self.memory_path)
+        with self._process_lock():
+            if not self.ontology_path.exists():
+                atomic_write_bytes(self.ontology_path, packaged_ontology().read_bytes())
+            self._open_world()
+            self._sync_prior()
+
+    # ------------------------------------------------------------------ opening
+    def _open_world(self) -> None:
+        try:
+            self.world = owlready2.World(filename=str(self.memory_path), exclusive=False)
+            db = self.world.graph.db
+            db.execute(_META_DDL)
+            version = self._meta("format_version")
+            if version is None:
+                self._set_meta("format_version", FORMAT_VERSION)
+                db.commit()
+            elif version != FORMAT_VERSION:
+                raise MemoryFileError(
+                    f"memory file {str(self.memory_path)!r} has format {version}; "
+                    f"this semmem reads format {FORMAT_VERSION}"
+                )
+        except sqlite3.DatabaseError as exc:
+            raise MemoryFileError(
+                f"memory file {str(self.memory_path)!r} is corrupt or not a semmem memory: {exc}",
+                hint="move it away (semmem creates a new one) or give another --memory PATH",
+            ) from None
+        self._prepared.clear()
+        self.scene_onto = self.world.get_ontology(scene_graph(self.cell) + "#")
+
+    def _sync_prior(self) -> None:
+        """Load the ontology file into the World if it changed since it was last loaded."""
+        try:
+            data = self.ontology_path.read_bytes()
+        except OSError as exc:
+            raise OntologyError(f"cannot read ontology file {str(self.ontology_path)!r}: {exc}")
+        digest = hashlib.sha256(data).hexdigest()
+        if self._meta("ontology_sha256") == digest and self._prior() is not None:
+            self._version = digest
+            return
+        check_prior_graph(data, str(self.ontology_path), self.skill_names)
+        try:
+            old = self._prior()
+            if old is not None:
+                old.destroy()
+            onto = self.world.get_ontology(self.ontology_path.as_uri())
+            onto.load(fileobj=io.BytesIO(data), reload=True)
+            self._set_meta("ontology_sha256", digest)
+            self.world.save()
+        except SemmemError:
+            self._rollback()
+            raise
+        except Exception as exc:  # owlready2 raises many kinds on a bad file
+            self._rollback()
+            raise OntologyError(
+                f"ontology file {str(self.ontology_path)!r} could not be loaded: {exc}"
+            ) from None
+        # Python-side caches of owlready2 may hold the old classes: start afresh.
+        self.world.close()
+        self._open_world()
+        self._version = digest
+
+    def _prior(self) -> Any:
+        return self.world.ontologies.get(BASE)
+
+    def _meta(self, key: str) -> str | None:
+        row = self.world.graph.db.execute(
+            "SELECT value FROM semmem_meta WHERE key = ?", (key,)).fetchone()
+        return None if row is None else str(row[0])
+
+    def _set_meta(self, key: str, value: str) -> None:
+        self.world.graph.db.execute(
+            "INSERT OR REPLACE INTO semmem_meta (key, value) VALUES (?, ?)", (key, value))
+
+    # ------------------------------------------------------------------ reads
+    def prior_version(self) -> str:
+        return self._version
+
+    def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
+        prepared = self._prepared.get(query)
+        if prepared is None:
+            prepared = self.world.prepare_sparql(load_query(query))
+            self._prepared[query] = prepared
+        bound = []
+        for p in params:
+            if isinstance(p, IRI):
+                entity = self.world[str(p)]
+                if entity is None:
+                    return []  # a resource the store does not hold matches nothing
+                bound.append(entity)
+            else:
+                bound.append(p)
+        return [tuple(_value(v) for v in row) for row in prepared.execute(bound)]
+
+    # ------------------------------------------------------------------ writes
+    @contextlib.contextmanager
+    def _process_lock(self) -> Iterator[None]:
+        lock_path = self.memory_path.with_name(self.memory_path.name + ".lock")
+        with open(lock_path, "a+") as handle:
+            fcntl.flock(handle, fcntl.LOCK_EX)
+            try:
+                yield
+            finally:
+                fcntl.flock(handle, fcntl.LOCK_UN)
+
+    @contextlib.contextmanager
+    def _transaction(self) -> Iterator[None]:
+        with self._process_lock():
+            try:
+                yield
+                self.world.save()
+            except BaseException:
+                self._rollback()
+                raise
+
+    def _rollback(self) -> None:
+        with contextlib.suppress(Exception):
+            self.world.graph.db.rollback()
+        with contextlib.suppress(Exception):
+            self.world.close()
+        self._open_world()
+
+    def apply_scene_change(self, change: SceneChange) -> None:
+        if change.is_empty():
+            return
+        with self._transaction():
+            if change.clear:
+                self._clear_scene()
+            scene = self._scene_node()
+            for name in change.remove:
+                self._destroy(name)
+            for obj in change.add:
+                self._write_object(obj, scene, new=True)
+            for obj in change.update:
+                self._write_object(obj, scene, new=False)
+            for name, robot_class in change.robots.items():
+                if self.world[scene_iri(self.cell, name)] is None:
+                    robot = self._entity(robot_class)(name, namespace=self.scene_onto)
+                    robot.inScene = scene
+                    robot.hasPose = self._pose(name, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+            for type_name, number in change.counters.items():
+                counter = self.world[scene_iri(self.cell, f"Counter_{type_name}")]
+                if counter is None:
+                    counter = self._entity("NameCounter")(
+                        f"Counter_{type_name}", namespace=self.scene_onto)
+                    counter.inScene = scene
+                    counter.countsType = self._entity(type_name)
+                counter.lastNumber = int(number)
+            if change.last_referents is not None:
+                scene.lastReferent = [
+                    e for e in (self.world[scene_iri(self.cell, n)] for n in change.last_referents)
+                    if e is not None
+                ]
+
+    def _scene_node(self) -> Any:
+        node = self.world[self.scene_node]
+        if node is None:
+            node = self._entity("Scene")("Scene", namespace=self.scene_onto)
+        return node
+
+    def _clear_scene(self) -> None:
+        self.scene_onto.destroy()
+        self.scene_onto = self.world.get_ontology(scene_graph(self.cell) + "#")
+
+    def _entity(self, local: str) -> Any:
+        entity = self.world[BASE + local]
+        if entity is None:
+            raise OntologyError(f"the ontology has no term {local!r}")
+        return entity
+
+    def _destroy(self, name: str) -> None:
+        for suffix in ("", "_pose", "_dims"):
+            entity = self.world[scene_iri(self.cell, name + suffix)]
+            if entity is not None:
+                owlready2.destroy_entity(entity)
+
+    def _pose(self, name: str, position: Sequence[float], orientation: Sequence[float]) -> Any:
+        pose = self.world[scene_iri(self.cell, name + "_pose")]
+        if pose is None:
+            pose = self._entity("Pose")(name + "_pose", namespace=self.scene_onto)
+        pose.x, pose.y, pose.z = (float(v) for v in position)
+        pose.roll, pose.pitch, pose.yaw = (float(v) for v in orientation)
+        return pose
+
+    def _write_object(self, obj: SceneObject, scene: Any, *, new: bool) -> None:
+        iri = scene_iri(self.cell, obj.name)
+        ind = self.world[iri]
+        cls = self._entity(obj.type)
+        if new or ind is None:
+            if ind is not None:
+                raise MemoryFileError(f"scene individual {obj.name!r} exists already")
+            ind = cls(obj.name, namespace=self.scene_onto)
+        elif cls not in ind.is_a:
+            ind.is_a = [cls]
+        ind.inScene = scene
+        ind.hasPose = self._pose(obj.name, obj.position, obj.orientation)
+        ind.hasColor = self._entity(obj.color) if obj.color else None
+        ind.hasSize = self._entity(obj.size) if obj.size else None
+        ind.hasShape = self._entity(obj.shape) if obj.shape else None
+        if obj.dimensions is not None:
+            dims = self.world[scene_iri(self.cell, obj.name + "_dims")]
+            if dims is None:
+                dims = self._entity("Dimensions")(obj.name + "_dims", namespace=self.scene_onto)
+            dims.extentX, dims.extentY, dims.extentZ = (float(v) for v in obj.dimensions)
+            ind.hasDimensions = dims
+        else:
+            old = self.world[scene_iri(self.cell, obj.name + "_dims")]
+            if old is not None:
+                owlready2.destroy_entity(old)
+        ind.confidence = float(obj.confidence) if obj.confidence is not None else None
+        ind.detectorLabel = obj.label
+
+    def apply_learning(self, learning: Learning) -> None:
+        with self._transaction():
+            prior = self._prior()
+            learned = self._entity("learned")
+            alt = self.world[SKOS_ALT]
+            with prior:
+                for c in learning.classes:
+                    if self.world[BASE + c.name] is not None:
+                        raise OntologyError(f"the ontology already has a term {c.name!r}")
+                    new = types.new_class(c.name, (self._entity(c.parent),))
+                    new.label = [owlready2.locstr(c.label, "en")]
+                    for word in c.synonyms:
+                        alt[new].append(owlready2.locstr(word, "en"))
+                    if c.note:
+                        learned[new] = [c.note]
+                for cls_name, word in learning.synonyms:
+                    alt[self._entity(cls_name)].append(owlready2.locstr(word, "en"))
+                for a in learning.actions:
+                    if self.world[BASE + a.name] is not None:
+                        raise OntologyError(f"the ontology already has a term {a.name!r}")
+                    act = self._entity(a.action_class)(a.name, namespace=prior)
+                    act.label = [owlready2.locstr(a.name.replace("_", " "), "en")]
+                    act.actorType = [self._entity(a.actor_type)]
+                    act.objectType = [self._entity(a.object_type)]
+                    if a.destination_type:
+                        act.destinationType = [self._entity(a.destination_type)]
+                    act.skillName = a.skill
+                    for key, value in a.parameters.items():
+                        setattr(act, key, value if isinstance(value, str) else float(value))
+                    if a.note:
+                        learned[act] = [a.note]
+            for relink in learning.relinks:
+                ind = self.world[scene_iri(self.cell, relink.individual)]
+                if ind is None:
+                    raise MemoryFileError(f"no scene individual {relink.individual!r}")
+                ind.is_a = [self._entity(relink.new_type)]
+            if learning.touches_prior():
+                self._save_prior_file(prior)
+
+    def _save_prior_file(self, prior: Any) -> None:
+        buffer = io.BytesIO()
+        prior.save(file=buffer, format="rdfxml")
+        data = _tidy_rdfxml(buffer.getvalue())
+        atomic_write_bytes(self.ontology_path, data)
+        digest = hashlib.sha256(data).hexdigest()
+        self._set_meta("ontology_sha256", digest)
+        self._version = digest
+
+    # ------------------------------------------------------------------ export
+    def export(self, graph: str) -> Any:
+        import rdflib
+
+        out = rdflib.Graph()
+        out.bind("semmem", BASE)
+        out.bind("skos", "http://www.w3.org/2004/02/skos/core#")
+        sources = {"prior": [self._prior()], "scene": [self.scene_onto],
+                   "all": [self._prior(), self.scene_onto]}[graph]
+        for onto in sources:
+            buffer = io.BytesIO()
+            onto.save(file=buffer, format="ntriples")
+            out.parse(data=buffer.getvalue().decode("utf-8"), format="nt")
+        return out
+
+    def close(self) -> None:
+        with contextlib.suppress(Exception):
+            self.world.close()
+
+
+def _value(v: Any) -> Any:
+    if v is None or isinstance(v, bool | int | float):
+        return v
+    iri = getattr(v, "iri", None)
+    if iri is not None:
+        return IRI(iri)
+    return str(v)
+
+
+def _tidy_rdfxml(data: bytes) -> bytes:
+    """owlready2 names the SKOS namespace ``core``; Protégé users expect ``skos``."""
+    text = data.decode("utf-8")
+    text = text.replace("xmlns:core=", "xmlns:skos=").replace("<core:", "<skos:")
+    return text.replace("</core:", "</skos:").encode("utf-8")
+
+
+def _check_memory_file(path: Path) -> None:
+    """Refuse a file that exists but is not a semmem memory, before owlready2 touches it."""
+    if not path.exists() or path.stat().st_size == 0:
+        return
+    with open(path, "rb") as handle:
+        magic = handle.read(len(_SQLITE_MAGIC))
+    if magic != _SQLITE_MAGIC:
+        raise MemoryFileError(
+            f"memory file {str(path)!r} is not a semmem memory (not an SQLite database)",
+            hint="give another --memory PATH, or move the file away to start a new memory",
+        )
+    try:
+        con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+        try:
+            tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master")}
+        finally:
+            con.close()
+    except sqlite3.DatabaseError as exc:
+        raise MemoryFileError(f"memory file {str(path)!r} is corrupt: {exc}") from None
+    if "semmem_meta" not in tables:
+        raise MemoryFileError(
+            f"memory file {str(path)!r} is an SQLite database of another program "
+            "(it has no semmem_meta table)",
+            hint="give another --memory PATH",
+        )
+
+
+def default_memory_path() -> Path:
+    """``$SEMMEM_HOME/memory.sqlite3``; ``SEMMEM_HOME`` defaults to ``$XDG_DATA_HOME/semmem``
+    (``~/.local/share/semmem``)."""
+    home = os.environ.get("SEMMEM_HOME")
+    if home:
+        return Path(home).expanduser() / "memory.sqlite3"
+    data = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
+    return Path(data) / "semmem" / "memory.sqlite3"

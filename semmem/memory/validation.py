@@ -1,0 +1,296 @@
+"""SHACL validation (pyshacl) of what enters memory, with violations in plain words.
+
+Perceived records are turned into small RDF graphs of ``rec:PerceivedRecord`` nodes and checked
+against ``shapes:PerceivedRecordShape``; learned types and action individuals against
+``shapes:LearnedClassShape`` and ``shapes:ActionShape``. Only the nodes being added are
+validated (focus nodes), never the whole memory. Each problem names the record, the field and
+what was expected.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import rdflib
+from rdflib import RDF, RDFS, XSD, Literal, Namespace, URIRef
+from rdflib.collection import Collection
+
+from semmem.errors import UnknownTermError
+from semmem.memory.changes import Learning
+from semmem.memory.terms import BASE
+from semmem.memory.vocabulary import Vocabulary
+from semmem.records import PerceivedObject
+
+SH = Namespace("http://www.w3.org/ns/shacl#")
+REC = Namespace("https://w3id.org/semmem/record#")
+SHAPES = Namespace("https://w3id.org/semmem/shapes#")
+SEMMEM = Namespace(BASE)
+OWL_CLASS = URIRef("http://www.w3.org/2002/07/owl#Class")
+SKOS_ALT = URIRef("http://www.w3.org/2004/02/skos/core#altLabel")
+
+_FIELD_PATHS = {
+    "positionX": ("position", 0), "positionY": ("position", 1), "positionZ": ("position", 2),
+    "orientationRoll": ("orientation", 0), "orientationPitch": ("orientation", 1),
+    "orientationYaw": ("orientation", 2),
+    "dimensionX": ("dimensions", 0), "dimensionY": ("dimensions", 1),
+    "dimensionZ": ("dimensions", 2),
+}
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One violation: where (record/term), which field, what was wrong and expected."""
+
+    where: str
+    field: str
+    message: str
+    value: str | None = None
+
+    def __str__(self) -> str:
+        got = f" (got {self.value})" if self.value is not None else ""
+        return f"{self.where}, field '{self.field}': {self.message}{got}"
+
+
+class Validator:
+    """Validates records, learned knowledge and action individuals against the shapes file.
+
+    Args:
+        shapes_path: the SHACL shapes (``ontology/shapes.ttl``).
+    """
+
+    def __init__(self, shapes_path: str | Path) -> None:
+        self.shapes_path = Path(shapes_path)
+        graph = rdflib.Graph()
+        try:
+            graph.parse(str(self.shapes_path), format="turtle")
+        except Exception as exc:
+            from semmem.errors import OntologyError
+
+            raise OntologyError(f"shapes file {str(shapes_path)!r} does not parse: {exc}") from None
+        self._shapes = graph
+        self._subsets: dict[tuple[str, ...], rdflib.Graph] = {}
+        self._vocab_graphs: dict[str, rdflib.Graph] = {}
+
+    # ------------------------------------------------------------------ records
+    def check_records(self, records: Sequence[PerceivedObject], vocab: Vocabulary,
+                      origin: str = "scene") -> list[Problem]:
+        """Validate perceived records; returns the problems (empty when all conform)."""
+        data = _copy(self._vocabulary_graph(vocab))
+        hints: dict[tuple[str, str], str] = {}
+        nodes: dict[URIRef, int] = {}
+        for index, record in enumerate(records):
+            node = REC[f"record{index + 1}"]
+            nodes[node] = index
+            for field, hint in self._record_triples(data, node, record, vocab).items():
+                hints[(_record_label(index, origin), field)] = hint
+        if not records:
+            return []
+        problems = self._run(data, ("PerceivedRecordShape",),
+                             lambda n: _record_where(nodes, n, origin), only=set(nodes))
+        out = []
+        for p in _unique(problems):
+            hint = hints.get((p.where, p.field))
+            out.append(Problem(p.where, p.field, f"{p.message}; {hint}", p.value) if hint else p)
+        return out
+
+    def _record_triples(self, g: rdflib.Graph, node: URIRef, r: PerceivedObject,
+                        vocab: Vocabulary) -> dict[str, str]:
+        """Add the record's triples; returns near-miss hints per field for unresolved words."""
+        hints: dict[str, str] = {}
+        g.add((node, RDF.type, REC.PerceivedRecord))
+        vectors = (
+            (("positionX", "positionY", "positionZ"), r.position),
+            (("orientationRoll", "orientationPitch", "orientationYaw"), r.orientation),
+            (("dimensionX", "dimensionY", "dimensionZ"), r.dimensions),
+        )
+        for names, values in vectors:
+            if values is not None:
+                for name, value in zip(names, values, strict=True):
+                    g.add((node, REC[name], _double(value)))
+        if r.confidence is not None:
+            g.add((node, REC.confidence, _double(r.confidence)))
+        if r.label is not None:
+            g.add((node, REC.label, Literal(r.label, datatype=XSD.string)))
+        if r.type is not None:
+            try:
+                g.add((node, REC.type, SEMMEM[vocab.resolve_type(r.type)]))
+            except UnknownTermError as exc:
+                g.add((node, REC.type, Literal(r.type)))
+                if exc.hint:
+                    hints["type"] = exc.hint
+        for kind in ("color", "size", "shape"):
+            word = getattr(r, kind)
+            if word is None:
+                continue
+            try:
+                g.add((node, REC[kind], SEMMEM[vocab.resolve_quality(kind, word)]))
+            except UnknownTermError as exc:
+                g.add((node, REC[kind], Literal(word)))
+                if exc.hint:
+                    hints[kind] = exc.hint
+        return hints
+
+    # ------------------------------------------------------------------ learning
+    def check_learning(self, learning: Learning, vocab: Vocabulary) -> list[Problem]:
+        """Validate the new classes and action individuals of a learning step."""
+        data = _copy(self._vocabulary_graph(vocab))
+        for c in learning.classes:
+            node = SEMMEM[c.name]
+            data.add((node, RDF.type, OWL_CLASS))
+            data.add((node, RDFS.label, Literal(c.label)))
+            data.add((node, RDFS.subClassOf, SEMMEM[c.parent]))
+        for a in learning.actions:
+            node = SEMMEM[a.name]
+            data.add((node, RDF.type, SEMMEM[a.action_class]))
+            data.add((node, SEMMEM.skillName, Literal(a.skill, datatype=XSD.string)))
+            data.add((node, SEMMEM.actorType, SEMMEM[a.actor_type]))
+            data.add((node, SEMMEM.objectType, SEMMEM[a.object_type]))
+            for key, value in a.parameters.items():
+                literal = (Literal(value, datatype=XSD.string) if isinstance(value, str)
+                           else _double(value))
+                data.add((node, SEMMEM[key], literal))
+        problems = self._run(data, ("LearnedClassShape", "ActionShape"),
+                             lambda n: f"learned term {str(n).rsplit('#', 1)[-1]!r}",
+                             only={SEMMEM[c.name] for c in learning.classes}
+                             | {SEMMEM[a.name] for a in learning.actions})
+        return _unique(problems)
+
+    def check_action_graph(self, graph: rdflib.Graph) -> list[Problem]:
+        """Validate every action individual of an ontology graph (at load)."""
+        return _unique(self._run(graph, ("ActionShape",),
+                                 lambda n: f"action {str(n).rsplit('#', 1)[-1]!r}"))
+
+    # ------------------------------------------------------------------ machinery
+    def _vocabulary_graph(self, vocab: Vocabulary) -> rdflib.Graph:
+        cached = self._vocab_graphs.get(vocab.version)
+        if cached is not None:
+            return cached
+        g = rdflib.Graph()
+        for cls, parents in vocab.parents.items():
+            for p in parents:
+                g.add((SEMMEM[cls], RDFS.subClassOf, SEMMEM[p]))
+        for cls in vocab.physical_types():
+            g.add((SEMMEM[cls], RDF.type, REC.PhysicalType))
+        for term in vocab.colors:
+            g.add((SEMMEM[term], RDF.type, SEMMEM.Color))
+        for term in vocab.sizes:
+            g.add((SEMMEM[term], RDF.type, SEMMEM.Size))
+        for term in vocab.shapes:
+            g.add((SEMMEM[term], RDF.type, SEMMEM.Shape))
+        for action_class in {a.action_class for a in vocab.actions} | {"Pick", "Place"}:
+            g.add((SEMMEM[action_class], RDFS.subClassOf, SEMMEM.Action))
+        self._vocab_graphs = {vocab.version: g}
+        return g
+
+    def _subset(self, names: tuple[str, ...]) -> rdflib.Graph:
+        """The shapes graph restricted to the named shapes and what they refer to."""
+        cached = self._subsets.get(names)
+        if cached is not None:
+            return cached
+        out = rdflib.Graph()
+        todo = [SHAPES[n] for n in names]
+        seen: set[object] = set()
+        while todo:
+            node = todo.pop()
+            if node in seen:
+                continue
+            seen.add(node)
+            for p, o in self._shapes.predicate_objects(node):
+                out.add((node, p, o))
+                if isinstance(o, rdflib.BNode) or (
+                    isinstance(o, URIRef) and str(o).startswith(str(SHAPES))
+                    and (o, RDF.type, None) in self._shapes
+                ):
+                    todo.append(o)
+        self._subsets[names] = out
+        return out
+
+    def _run(self, data: rdflib.Graph, shape_names: tuple[str, ...], where, only=None
+             ) -> list[Problem]:  # type: ignore[no-untyped-def]
+        import pyshacl
+
+        conforms, report, _ = pyshacl.validate(
+            data, shacl_graph=self._subset(shape_names), inference="none",
+            advanced=False, allow_warnings=False, abort_on_first=False, meta_shacl=False,
+        )
+        if conforms:
+            return []
+        problems = []
+        for result in report.subjects(RDF.type, SH.ValidationResult):
+            focus = report.value(result, SH.focusNode)
+            if only is not None and focus not in only:
+                continue
+            path = report.value(result, SH.resultPath)
+            message = report.value(result, SH.resultMessage)
+            value = report.value(result, SH.value)
+            problems.append(Problem(
+                where=str(where(focus)),
+                field=_field_name(path, report),
+                message=str(message) if message is not None else "does not conform",
+                value=_show(value),
+            ))
+        return sorted(problems, key=lambda p: (p.where, p.field))
+
+
+def _copy(graph: rdflib.Graph) -> rdflib.Graph:
+    out = rdflib.Graph()
+    for triple in graph:
+        out.add(triple)
+    return out
+
+
+def _double(value: float) -> Literal:
+    """A finite number as xsd:double; NaN and infinities as text, which the shapes refuse
+    (pyshacl cannot compare NaN with a bound)."""
+    if not math.isfinite(value):
+        return Literal(str(value))
+    return Literal(float(value), datatype=XSD.double)
+
+
+def _record_label(index: int, origin: str) -> str:
+    return f"{origin}: record {index + 1} (objects[{index}])"
+
+
+def _record_where(nodes: dict[URIRef, int], node: object, origin: str) -> str:
+    index = nodes.get(node)  # type: ignore[call-overload]
+    return _record_label(index, origin) if index is not None else str(node)
+
+
+def _field_name(path: object, report: rdflib.Graph) -> str:
+    if isinstance(path, URIRef):
+        local = str(path).rsplit("#", 1)[-1]
+        if local in _FIELD_PATHS:
+            field, axis = _FIELD_PATHS[local]
+            return f"{field}[{axis}]"
+        return local
+    if isinstance(path, rdflib.BNode):
+        # a sequence path (objectType / subClassOf*): name it by its first element
+        try:
+            first = next(iter(Collection(report, path)))
+            return _field_name(first, report)
+        except Exception:
+            return "value"
+    return "value"
+
+
+def _show(value: object) -> str | None:
+    if value is None:
+        return None
+    if isinstance(value, Literal):
+        return repr(str(value))
+    return str(value).rsplit("#", 1)[-1]
+
+
+def _unique(problems: Iterable[Problem]) -> list[Problem]:
+    seen: set[tuple[str, str]] = set()
+    out = []
+    for p in problems:
+        key = (p.where, p.field)
+        if key in seen:
+            continue
+        seen.add(key)
+        out.append(p)
+    return out

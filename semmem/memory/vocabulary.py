@@ -1,0 +1,270 @@
+"""The vocabulary: a snapshot of the prior knowledge that memory, grounding and perception use.
+
+Built once per version of the prior knowledge from the store's query results (class tree,
+colour/size/shape individuals, has-structure on the types, action individuals), so that the
+hot path never re-reads the ontology.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+
+from semmem.errors import UnknownTermError, did_you_mean
+from semmem.language.lexicon import Lexicon
+from semmem.memory.terms import local_name, name_prefix
+
+QUALITY_PROPERTIES = {"hasColor": "color", "hasSize": "size", "hasShape": "shape"}
+
+
+@dataclass(frozen=True)
+class ActionInfo:
+    """One action individual of the ontology."""
+
+    name: str
+    action_class: str
+    actor_types: tuple[str, ...]
+    object_type: str
+    destination_types: tuple[str, ...]
+    skill: str
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """What memory knows about types and terms, by local name.
+
+    Attributes:
+        parents: class -> its direct named superclasses.
+        labels: class -> its label.
+        prefixes: class -> the prefix of its scene individuals' names.
+        colors: colour term -> reference sRGB ``#RRGGBB``.
+        sizes: size term -> (min, max) bounds on the largest extent, metres.
+        shapes: the shape terms.
+        fixed_values: class -> {"shape": "hexagonal", …} from hasValue restrictions (inherited).
+        actions: the action individuals.
+        lexicon: the words for all of it.
+    """
+
+    parents: Mapping[str, tuple[str, ...]]
+    labels: Mapping[str, str]
+    prefixes: Mapping[str, str]
+    colors: Mapping[str, str]
+    sizes: Mapping[str, tuple[float, float]]
+    shapes: frozenset[str]
+    fixed_values: Mapping[str, Mapping[str, str]]
+    actions: tuple[ActionInfo, ...]
+    lexicon: Lexicon
+    version: str = ""
+    _ancestors: dict[str, tuple[str, ...]] = field(default_factory=dict, compare=False, repr=False)
+
+    # ------------------------------------------------------------------ the class tree
+    def ancestors(self, cls: str) -> tuple[str, ...]:
+        """``cls`` and all its named superclasses, nearest first (breadth-first)."""
+        cached = self._ancestors.get(cls)
+        if cached is not None:
+            return cached
+        order: list[str] = []
+        frontier = [cls]
+        seen = set()
+        while frontier:
+            nxt: list[str] = []
+            for c in frontier:
+                if c in seen:
+                    continue
+                seen.add(c)
+                order.append(c)
+                nxt.extend(self.parents.get(c, ()))
+            frontier = nxt
+        result = tuple(order)
+        self._ancestors[cls] = result
+        return result
+
+    def is_a(self, cls: str, ancestor: str) -> bool:
+        """True if ``cls`` is ``ancestor`` or one of its subclasses."""
+        return ancestor in self.ancestors(cls)
+
+    def distance(self, cls: str, ancestor: str) -> int | None:
+        """Number of 'is' steps from ``cls`` up to ``ancestor``, or None if not an ancestor."""
+        depth = {cls: 0}
+        frontier = [cls]
+        while frontier:
+            nxt = []
+            for c in frontier:
+                if c == ancestor:
+                    return depth[c]
+                for p in self.parents.get(c, ()):
+                    if p not in depth:
+                        depth[p] = depth[c] + 1
+                        nxt.append(p)
+            frontier = nxt
+        return None
+
+    def tree_distance(self, a: str, b: str) -> int:
+        """Steps between two classes through their nearest common ancestor."""
+        ups_a = {c: i for i, c in enumerate(self.ancestors(a))}
+        best = 99
+        for c in self.ancestors(b):
+            if c in ups_a:
+                db = self.distance(b, c) or 0
+                da = self.distance(a, c) or 0
+                best = min(best, da + db)
+        return best
+
+    def is_physical_type(self, cls: str) -> bool:
+        return cls in self.parents and self.is_a(cls, "PhysicalObject")
+
+    def physical_types(self) -> list[str]:
+        """Every class under PhysicalObject, sorted."""
+        return sorted(c for c in self.parents if self.is_a(c, "PhysicalObject"))
+
+    def children(self, cls: str) -> list[str]:
+        return sorted(c for c, ps in self.parents.items() if cls in ps)
+
+    def prefix(self, cls: str) -> str:
+        """Prefix of the names of ``cls``'s scene individuals (``nut``, ``new_obj``)."""
+        if cls in self.prefixes:
+            return self.prefixes[cls]
+        return name_prefix(self.labels.get(cls, cls))
+
+    # ------------------------------------------------------------------ resolving words
+    def resolve_type(self, word: str) -> str:
+        """A class local name for a type name or label as a person or a file gives it.
+
+        Raises:
+            UnknownTermError: the ontology has no such type of physical object.
+        """
+        key = " ".join(word.split())
+        for cls in self.parents:
+            if cls.lower() == key.lower() and self.is_physical_type(cls):
+                return cls
+        found = self.lexicon.types.get(key.lower())
+        if found is not None and self.is_physical_type(found):
+            return found
+        choices = [*self.physical_types(), *self.lexicon.types]
+        raise UnknownTermError(
+            f"unknown type {word!r}: expected a type of the ontology "
+            f"({', '.join(self.physical_types())}) or one of their labels",
+            hint=did_you_mean(key, choices),
+        )
+
+    def resolve_robot(self, word: str) -> str:
+        """A robot class for a robot name (``YuMi``, ``yumi``)."""
+        key = " ".join(word.split()).lower()
+        for cls in self.parents:
+            if cls.lower() == key and self.is_a(cls, "Robot"):
+                return cls
+        found = self.lexicon.robots.get(key)
+        if found is not None:
+            return found
+        robots = sorted(c for c in self.parents if self.is_a(c, "Robot"))
+        raise UnknownTermError(
+            f"unknown robot {word!r}: expected one of {', '.join(robots)}",
+            hint=did_you_mean(key, [r.lower() for r in robots]),
+        )
+
+    def resolve_quality(self, kind: str, word: str) -> str:
+        """A colour, size or shape term for a word (``grey`` -> ``gray``).
+
+        Args:
+            kind: ``color``, ``size`` or ``shape``.
+            word: the word as given.
+
+        Raises:
+            UnknownTermError: the word is not a term of that kind.
+        """
+        table = {"color": self.lexicon.colors, "size": self.lexicon.sizes,
+                 "shape": self.lexicon.shapes}[kind]
+        terms = {"color": set(self.colors), "size": set(self.sizes), "shape": set(self.shapes)}[kind]
+        key = " ".join(word.split()).lower()
+        if key in terms:
+            return key
+        if key in table:
+            return table[key]
+        raise UnknownTermError(
+            f"unknown {kind} {word!r}: expected one of {', '.join(sorted(terms))}",
+            hint=did_you_mean(key, [*terms, *table]),
+        )
+
+    def size_for_extent(self, extent: float) -> str | None:
+        """The size term whose bounds hold the largest extent ``extent`` (metres)."""
+        for term, (low, high) in sorted(self.sizes.items(), key=lambda kv: kv[1]):
+            if low <= extent < high:
+                return term
+        return None
+
+    def fixed(self, cls: str) -> dict[str, str]:
+        """The attribute values fixed by the type (inherited hasValue restrictions)."""
+        out: dict[str, str] = {}
+        for c in reversed(self.ancestors(cls)):
+            out.update(self.fixed_values.get(c, {}))
+        return out
+
+    # ------------------------------------------------------------------ building
+    @classmethod
+    def from_rows(
+        cls,
+        *,
+        class_rows: Iterable[tuple[str, str | None, str | None, str | None]],
+        quality_rows: Iterable[tuple[str, str, str | None, float | None, float | None]],
+        restriction_rows: Iterable[tuple[str, str, str, str]],
+        action_rows: Iterable[tuple[str, str, str, str, str | None, str]],
+        lexicon: Lexicon,
+        version: str = "",
+    ) -> Vocabulary:
+        """Build the vocabulary from the rows of the store's vocabulary queries (IRIs)."""
+        parents: dict[str, list[str]] = {}
+        labels: dict[str, str] = {}
+        prefixes: dict[str, str] = {}
+        for c_iri, p_iri, label, prefix in class_rows:
+            c = local_name(c_iri)
+            parents.setdefault(c, [])
+            if p_iri is not None:
+                p = local_name(p_iri)
+                if p != "Thing" and p != c and p not in parents[c]:
+                    parents[c].append(p)
+            if label is not None and c not in labels:
+                labels[c] = str(label)
+            if prefix is not None:
+                prefixes[c] = str(prefix)
+        colors: dict[str, str] = {}
+        sizes: dict[str, tuple[float, float]] = {}
+        shapes: set[str] = set()
+        for t_iri, kind_iri, srgb, low, high in quality_rows:
+            term, kind = local_name(t_iri).lower(), local_name(kind_iri)
+            if kind == "Color":
+                colors[term] = str(srgb) if srgb is not None else ""
+            elif kind == "Size":
+                sizes[term] = (float(low if low is not None else 0.0),
+                               float(high if high is not None else float("inf")))
+            else:
+                shapes.add(term)
+        fixed: dict[str, dict[str, str]] = {}
+        for c_iri, p_iri, kind, value in restriction_rows:
+            attr = QUALITY_PROPERTIES.get(local_name(p_iri))
+            if kind == "value" and attr is not None:
+                fixed.setdefault(local_name(c_iri), {})[attr] = local_name(value).lower()
+        grouped: dict[str, dict[str, set[str] | str]] = {}
+        for a_iri, k_iri, actor, obj, dest, skill in action_rows:
+            entry = grouped.setdefault(local_name(a_iri), {
+                "class": local_name(k_iri), "actors": set(), "object": local_name(obj),
+                "dests": set(), "skill": str(skill)})
+            actors = entry["actors"]
+            dests = entry["dests"]
+            assert isinstance(actors, set) and isinstance(dests, set)
+            actors.add(local_name(actor))
+            if dest is not None:
+                dests.add(local_name(dest))
+        actions = tuple(
+            ActionInfo(name=name, action_class=str(e["class"]),
+                       actor_types=tuple(sorted(e["actors"])),  # type: ignore[arg-type]
+                       object_type=str(e["object"]),
+                       destination_types=tuple(sorted(e["dests"])),  # type: ignore[arg-type]
+                       skill=str(e["skill"]))
+            for name, e in sorted(grouped.items())
+        )
+        return cls(
+            parents={c: tuple(ps) for c, ps in parents.items()},
+            labels=labels, prefixes=prefixes, colors=colors, sizes=sizes,
+            shapes=frozenset(shapes), fixed_values=fixed, actions=actions,
+            lexicon=lexicon, version=version,
+        )
