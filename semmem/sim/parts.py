@@ -320,7 +320,8 @@ def _clip(length: float) -> PartModel:
     )
 
 
-def _open_container(type_name: str, extents: tuple[float, float, float], wall: float) -> PartModel:
+def open_container(type_name: str, extents: tuple[float, float, float], wall: float) -> PartModel:
+    """An open box of outer ``extents`` with walls and floor ``wall`` thick."""
     ex, ey, ez = extents
     floor = Primitive("box", (ex, ey, wall), (0.0, 0.0, -ez / 2 + wall / 2))
     wall_h = ez - wall
@@ -397,9 +398,9 @@ _VARIANTS: dict[str, dict[str | None, Any]] = {
         "small": lambda: _clip(0.025),
         "big": lambda: _clip(0.045),
     },
-    "Box": {None: lambda: _open_container("Box", (0.12, 0.09, 0.05), 0.003)},
-    "Tray": {None: lambda: _open_container("Tray", (0.16, 0.11, 0.02), 0.003)},
-    "Bin": {None: lambda: _open_container("Bin", (0.11, 0.11, 0.07), 0.003)},
+    "Box": {None: lambda: open_container("Box", (0.12, 0.09, 0.05), 0.003)},
+    "Tray": {None: lambda: open_container("Tray", (0.16, 0.11, 0.02), 0.003)},
+    "Bin": {None: lambda: open_container("Bin", (0.11, 0.11, 0.07), 0.003)},
 }
 
 PART_TYPES: tuple[str, ...] = ("Nut", "Screw", "Washer", "Bolt", "Clip")

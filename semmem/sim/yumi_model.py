@@ -117,6 +117,7 @@ BODY_RGBA = "0.85 0.85 0.85 1"
 ARM_RGBA = "0.92 0.92 0.92 1"
 GRIPPER_RGBA = "0.35 0.35 0.4 1"
 FINGER_RGBA = "0.2 0.3 0.7 1"
+_MATERIALS = {BODY_RGBA: "body", ARM_RGBA: "arm", GRIPPER_RGBA: "gripper", FINGER_RGBA: "finger"}
 
 
 def arm_joints(arm: str) -> tuple[JointSpec, ...]:
@@ -190,7 +191,7 @@ def _geometry(
     origin = f'<origin xyz="{_fmt(xyz)}" rpy="{_fmt(rpy)}"/>'
     return (
         f"    <visual>{origin}<geometry>{geom}</geometry>"
-        f'<material name="m"><color rgba="{rgba}"/></material></visual>\n'
+        f'<material name="{_MATERIALS[rgba]}"><color rgba="{rgba}"/></material></visual>\n'
         f"    <collision>{origin}<geometry>{geom}</geometry></collision>\n"
     )
 
