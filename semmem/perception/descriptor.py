@@ -198,6 +198,7 @@ class Description:
         histogram: the VFH-style histogram.
         footprint: the metric footprint and height.
         crh: the camera-roll histogram about the table normal.
+        index: which of the cluster's points were used.
     """
 
     points: FloatArray
@@ -206,6 +207,7 @@ class Description:
     histogram: FloatArray
     footprint: Footprint
     crh: FloatArray
+    index: NDArray[np.intp]
 
 
 def describe(points: FloatArray, heights: FloatArray, viewpoint: FloatArray,
@@ -226,4 +228,4 @@ def describe(points: FloatArray, heights: FloatArray, viewpoint: FloatArray,
     normals = estimate_normals(pts, viewpoint)
     return Description(points=pts, normals=normals, heights=hts,
                        histogram=vfh(pts, normals, viewpoint), footprint=footprint(pts, hts),
-                       crh=crh(normals))
+                       crh=crh(normals), index=idx)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -47,7 +48,7 @@ def apply_planar(points: FloatArray, angle: float, translation: tuple[float, flo
 
 def icp_planar(source: FloatArray, target: FloatArray, angle: float,
                translation: tuple[float, float], *, iterations: int = 20,
-               max_distance: float = 0.004, target_tree: object | None = None) -> PlanarFit:
+               max_distance: float = 0.004, target_tree: Any = None) -> PlanarFit:
     """Refine a planar transform that maps ``source`` onto ``target``.
 
     Args:
@@ -68,7 +69,7 @@ def icp_planar(source: FloatArray, target: FloatArray, angle: float,
     a, t = angle, np.asarray(translation, dtype=np.float64)
     for _ in range(iterations):
         moved = apply_planar(source, a, (float(t[0]), float(t[1])))
-        dist, idx = tree.query(moved, distance_upper_bound=max_distance)  # type: ignore[attr-defined]
+        dist, idx = tree.query(moved, distance_upper_bound=max_distance)
         ok = np.isfinite(dist)
         if ok.sum() < 3:
             break
@@ -82,7 +83,7 @@ def icp_planar(source: FloatArray, target: FloatArray, angle: float,
         if abs(da) < 1e-5 and np.linalg.norm(md - ms) < 1e-6:
             break
     moved = apply_planar(source, a, (float(t[0]), float(t[1])))
-    d_src, _ = tree.query(moved)  # type: ignore[attr-defined]
+    d_src, _ = tree.query(moved)
     d_dst, _ = cKDTree(moved).query(target)
     rmse = float(np.sqrt(np.mean(np.minimum(d_src, max_distance) ** 2)))
     score = 0.5 * (float(np.mean(d_src)) + float(np.mean(d_dst)))
@@ -110,3 +111,4 @@ def yaw_error(estimated: float, truth: float, symmetry: int) -> float:
     period = 2 * math.pi / symmetry
     d = (estimated - truth) % period
     return float(min(d, period - d))
+

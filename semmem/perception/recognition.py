@@ -150,18 +150,18 @@ class TemplateMatcher:
             rolls = roll_candidates(desc.crh, self.db.crhs[index].astype(np.float64),
                                     cfg.roll_peaks)
             tried: list[float] = []
-            for roll in rolls:
-                for angle in (roll, roll + math.pi):
-                    if any(abs(wrap_angle(angle - a)) < 0.05 for a in tried):
-                        continue
-                    tried.append(angle)
-                    c, s = math.cos(angle), math.sin(angle)
-                    rotated = np.array([c * src_centroid[0] - s * src_centroid[1],
-                                        s * src_centroid[0] + c * src_centroid[1]])
-                    t0 = centroid - rotated
-                    coarse = icp_planar(src, target, angle, (float(t0[0]), float(t0[1])),
-                                        iterations=cfg.coarse_iterations, target_tree=tree)
-                    starts.append((coarse.score, int(index), coarse.angle, coarse.translation))
+            angles = [a for roll in rolls for a in (roll, roll + math.pi)]
+            for angle in angles:
+                if any(abs(wrap_angle(angle - a)) < 0.05 for a in tried):
+                    continue
+                tried.append(angle)
+                c, s = math.cos(angle), math.sin(angle)
+                rotated = np.array([c * src_centroid[0] - s * src_centroid[1],
+                                    s * src_centroid[0] + c * src_centroid[1]])
+                t0 = centroid - rotated
+                coarse = icp_planar(src, target, angle, (float(t0[0]), float(t0[1])),
+                                    iterations=cfg.coarse_iterations, target_tree=tree)
+                starts.append((coarse.score, int(index), coarse.angle, coarse.translation))
         _, index, angle, trans = min(starts)
         fit = icp_planar(sources[index], target, angle, trans, iterations=cfg.fine_iterations,
                          target_tree=tree)

@@ -9,7 +9,7 @@ the image, which is fast and keeps neighbouring parts apart as long as they do n
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -80,6 +80,8 @@ class SegmentationConfig:
         min_points: fewest points of a candidate.
         min_extent: smallest largest-extent of a candidate, metres (from the part models).
         ransac_samples: points given to RANSAC.
+        smooth_residual: when the table's residual exceeds this (a noisy sensor), the depth
+            image is median-filtered (5 x 5) before segmentation, metres.
     """
 
     plane_threshold: float = 0.0015
@@ -89,6 +91,7 @@ class SegmentationConfig:
     min_points: int = 12
     min_extent: float = 0.004
     ransac_samples: int = 6000
+    smooth_residual: float = 0.0003
 
 
 def fit_table(frame: RGBDFrame, config: SegmentationConfig,
@@ -138,8 +141,18 @@ def fit_table(frame: RGBDFrame, config: SegmentationConfig,
     return TablePlane(normal=normal, offset=offset, residual=residual, lab=lab)
 
 
+def smooth_depth(frame: RGBDFrame) -> RGBDFrame:
+    """The frame with its depth median-filtered (5 x 5); pixels without depth stay so."""
+    import cv2
+
+    depth = np.where(frame.valid_mask(), frame.depth, 0.0).astype(np.float32)
+    filtered = np.asarray(cv2.medianBlur(depth, 5), dtype=np.float32)
+    filtered[depth <= 0] = 0.0
+    return replace(frame, depth=filtered)
+
+
 def segment(frame: RGBDFrame, config: SegmentationConfig,
-            rng: np.random.Generator) -> tuple[TablePlane, list[Cluster]]:
+            rng: np.random.Generator) -> tuple[TablePlane, list[Cluster], RGBDFrame]:
     """Remove the table and group what stands on it into object candidates.
 
     Args:
@@ -148,11 +161,15 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
         rng: random generator (plane-fit subsample).
 
     Returns:
-        The table plane and the candidates that pass the size thresholds, largest first.
+        The table plane, the candidates that pass the size thresholds (largest first) and
+        the frame they were cut from (depth-smoothed when the sensor is noisy).
     """
     import cv2
 
     plane = fit_table(frame, config, rng)
+    if plane.residual > config.smooth_residual:
+        frame = smooth_depth(frame)
+        plane = fit_table(frame, config, rng)
     valid = frame.valid_mask()
     pose = np.asarray(frame.camera_to_base, dtype=np.float64)
     n_cam = (pose[:3, :3].T @ plane.normal).astype(np.float32)
@@ -188,4 +205,4 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
                                 colors=frame.rgb[rr, cc].astype(np.float64),
                                 heights=np.maximum(hts, 0.0), touches_border=border))
     clusters.sort(key=lambda c: -len(c.rows))
-    return plane, clusters
+    return plane, clusters, frame

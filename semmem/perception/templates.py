@@ -18,18 +18,20 @@ import os
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from semmem.errors import BadInputError
 from semmem.perception.descriptor import DESCRIPTOR_VERSION, Description, describe
-from semmem.perception.frame import FloatArray
+from semmem.perception.frame import FloatArray, RGBDFrame
+from semmem.perception.noise import CameraNoise
 from semmem.perception.segmentation import Cluster, SegmentationConfig, segment
 
 if TYPE_CHECKING:
     from semmem.sim.camera import CellCamera
+    from semmem.sim.parts import PartModel
 
 Progress = Callable[[int, int], None]
 
@@ -113,9 +115,10 @@ class TemplateDB:
                 f"got: {exc}") from exc
 
 
-def model_symmetry(model: object) -> int:
+def model_symmetry(model: PartModel) -> int:
     """The n-fold symmetry about z of a part model (0 for full rotational symmetry)."""
-    pieces = getattr(model, "primitives", ())
+    pieces = model.primitives
+    ex, ey, _ = model.extents
     if len(pieces) == 1:
         kind = pieces[0].kind
         if kind == "hexprism":
@@ -123,20 +126,18 @@ def model_symmetry(model: object) -> int:
         if kind in ("cylinder", "sphere"):
             return 0
         if kind == "box":
-            ex, ey, _ = model.extents  # type: ignore[attr-defined]
             return 4 if abs(ex - ey) < 1e-6 else 2
-    if getattr(model, "container", None) is not None:
-        ex, ey, _ = model.extents  # type: ignore[attr-defined]
+    if model.container is not None:
         return 4 if abs(ex - ey) < 1e-6 else 2
     return 1
 
 
-def template_models(types: tuple[str, ...] | None = None) -> list[object]:
+def template_models(types: tuple[str, ...] | None = None) -> list[PartModel]:
     """The distinct part models (every size variant) of the given types, from the simulator."""
     from semmem.sim import parts
 
     names = types if types is not None else parts.PART_TYPES + parts.CONTAINER_TYPES
-    models: list[object] = []
+    models: list[PartModel] = []
     seen: set[str] = set()
     for name in names:
         for size in (None, "small", "big"):
@@ -153,6 +154,7 @@ def template_key(camera: CellCamera, renders_per_model: int) -> str:
 
     text = json.dumps({"parts": inspect.getsource(parts), "camera": asdict(camera),
                        "descriptor": DESCRIPTOR_VERSION, "renders": renders_per_model,
+                       "noise": asdict(CameraNoise()), "noisy_copies": 1,
                        "grid": [SMALL_GRID_X, SMALL_GRID_Y, LARGE_GRID]}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
@@ -168,9 +170,34 @@ def _match_cluster(clusters: list[Cluster], xy: tuple[float, float],
     return best
 
 
+def _add_views(rows: dict[str, list[Any]], model: PartModel, sym: int,
+               placed: list[tuple[tuple[float, float], float]], frame: RGBDFrame,
+               cfg: SegmentationConfig, rng: np.random.Generator, radius: float) -> None:
+    """Describe every placed part of one rendered frame and append its template rows."""
+    _, clusters, used = segment(frame, cfg, rng)
+    for xy, yaw in placed:
+        cluster = _match_cluster(clusters, xy, radius)
+        if cluster is None:
+            continue
+        desc: Description = describe(cluster.points, cluster.heights, used.camera_position)
+        local = desc.points - np.array([xy[0], xy[1], 0.0])
+        keep = np.linspace(0, len(local) - 1, min(len(local), MAX_TEMPLATE_POINTS))
+        rows["types"].append(model.type_name)
+        rows["variants"].append(model.variant)
+        rows["yaws"].append(yaw)
+        rows["positions"].append(xy)
+        rows["extents"].append(model.extents)
+        rows["symmetry"].append(sym)
+        rows["hist"].append(desc.histogram)
+        rows["feat"].append(desc.footprint.as_features())
+        rows["crh"].append(desc.crh)
+        rows["points"].append(local[keep.astype(np.intp)])
+
+
 def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int = 0,
                     progress: Progress | None = None,
-                    config: SegmentationConfig | None = None) -> TemplateDB:
+                    config: SegmentationConfig | None = None,
+                    noisy_copies: int = 1) -> TemplateDB:
     """Render every part model on a grid of positions and yaws and describe each view.
 
     Args:
@@ -180,6 +207,9 @@ def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int
         seed: seed of the yaw offsets and the segmentation's subsample.
         progress: called with ``(done, total)`` after each render.
         config: segmentation thresholds.
+        noisy_copies: views of every render that are also taken through the default
+            ``CameraNoise`` (depth noise, colour jitter), so that a noisy sensor's views have
+            templates of their own.
 
     Returns:
         The database.
@@ -190,15 +220,17 @@ def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int
 
     rng = np.random.default_rng(seed)
     cfg = config or SegmentationConfig()
+    noise = CameraNoise()
     models = template_models()
-    jobs: list[tuple[object, list[tuple[float, float]], int]] = []
+    jobs: list[tuple[PartModel, list[tuple[float, float]], int]] = []
     for model in models:
-        large = getattr(model, "container", None) is not None
+        large = model.container is not None
         grid = list(LARGE_GRID) if large else [(x, y) for x in SMALL_GRID_X for y in SMALL_GRID_Y]
         for _ in range(4 if large else renders_per_model):
             jobs.append((model, grid, model_symmetry(model)))
-    rows: dict[str, list] = {k: [] for k in ("types", "variants", "yaws", "positions", "extents",
-                                            "symmetry", "hist", "feat", "crh", "points")}
+    names = ("types", "variants", "yaws", "positions", "extents", "symmetry", "hist", "feat",
+             "crh", "points")
+    rows: dict[str, list[Any]] = {k: [] for k in names}
     golden = math.pi * (3.0 - math.sqrt(5.0))
     counter = 0
     client = p.connect(p.DIRECT)
@@ -210,29 +242,14 @@ def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int
             for xy in grid:
                 yaw = float((counter * golden + rng.uniform(0, 0.05)) % (2 * math.pi))
                 counter += 1
-                pos = (xy[0], xy[1], model.extents[2] / 2)  # type: ignore[attr-defined]
-                parts.spawn_model(client, model, TEMPLATE_RGBA, pos, (0.0, 0.0, yaw))  # type: ignore[arg-type]
+                pos = (xy[0], xy[1], model.extents[2] / 2)
+                parts.spawn_model(client, model, TEMPLATE_RGBA, pos, (0.0, 0.0, yaw))
                 placed.append((xy, yaw))
-            frame = camera.render(client)
-            _, clusters = segment(frame, cfg, rng)
-            for xy, yaw in placed:
-                cluster = _match_cluster(clusters, xy, 0.03 if len(grid) > 4 else 0.06)
-                if cluster is None:
-                    continue
-                desc: Description = describe(cluster.points, cluster.heights,
-                                             frame.camera_position)
-                local = desc.points - np.array([xy[0], xy[1], 0.0])
-                keep = np.linspace(0, len(local) - 1, min(len(local), MAX_TEMPLATE_POINTS))
-                rows["types"].append(model.type_name)  # type: ignore[attr-defined]
-                rows["variants"].append(model.variant)  # type: ignore[attr-defined]
-                rows["yaws"].append(yaw)
-                rows["positions"].append(xy)
-                rows["extents"].append(model.extents)  # type: ignore[attr-defined]
-                rows["symmetry"].append(sym)
-                rows["hist"].append(desc.histogram)
-                rows["feat"].append(desc.footprint.as_features())
-                rows["crh"].append(desc.crh)
-                rows["points"].append(local[keep.astype(np.intp)])
+            clean = camera.render(client)
+            views = [clean] + [noise.apply(clean, rng) for _ in range(noisy_copies)]
+            for frame in views:
+                _add_views(rows, model, sym, placed, frame, cfg, rng,
+                           0.03 if len(grid) > 4 else 0.06)
             if progress is not None:
                 progress(done, len(jobs))
     finally:
