@@ -21,7 +21,9 @@ tagger matches them, longest first, beside the lexicon's domain phrases. Kinds:
 ``opframe``   "from my point of view" and the like: left/right relations of the phrase are
               in the operator's frame
 ``cop``       ``is``, ``are``; ``relpron`` ``which``, ``who`` (``that`` is a ``dem``)
-``neg``       ``not``; ``except`` "except (for)", "but not", "other than", "apart from"
+``neg``       ``not``; ``except`` "except (for)", "other than", "apart from"; ``but``: a
+              negation after a clause ("all the nuts but the blue ones"), a turn back to
+              what is meant after a negation in a correction ("not the small one but …")
 ``corr``      correction markers: "no", "nope", "I meant", "instead", "sorry", …
 ``conj``      ``and`` (value ``"and"``) and step sequencers ``then``, "and then", "after
               that", "afterwards", "next", "finally" (value ``"then"``)
@@ -54,7 +56,9 @@ immediately|here|there|over there|over here|now then|then please|as well|the rob
 if you can|if possible|if you could|when you can|asap|with care|would|could|can|will|
 need|want|like|i|we|to|yes|sure|great|good|fine|very|really|only|exactly|some|other|
 another|same|side|hand side|left|right|top|front|back|view|point|perspective|mine|my|your|
-our|its|their|a bit|little bit|oh|hmm|er|okay then|and please|please and|
+our|its|their|a bit|little bit|oh|hmm|er|okay then|and please|please and|what|where|when|
+how|why|whatever|of course|at once|straight away|
+
 """.replace("\n", "")
 
 _RELATIONS: dict[str, tuple[str, str]] = {}
@@ -158,7 +162,8 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
         table[phrase] = ("relpron", None)
     for phrase in ("not", "but not", "and not", "never", "non"):
         table[phrase] = ("neg", None)
-    for phrase in ("except", "except for", "other than", "apart from", "but", "excluding",
+    table["but"] = ("but", None)
+    for phrase in ("except", "except for", "other than", "apart from", "excluding",
                    "save for", "with the exception of", "leave out", "but leave"):
         table[phrase] = ("except", None)
     for phrase in _CORRECTIONS.split("|"):

@@ -161,7 +161,7 @@ class Parser:
                 else:
                     cur.i += 1
             correction = starts_corrected
-        elif markers & {"corr", "neg", "except"}:
+        elif markers & {"corr", "neg", "except", "but"}:
             step = self._correction(cur)
             if step is not None:
                 steps.append(step)
@@ -206,7 +206,7 @@ class Parser:
 
     def _clause(self, cur: _Cursor) -> list[Step]:
         action = cur.take().value
-        cur.skip(frozenset({"particle"}))
+        cur.skip(frozenset({"particle", "comma", "filler"}))
         recipient = False
         if cur.kind() == "me":
             cur.i += 1
@@ -254,14 +254,14 @@ class Parser:
                 if anchor is None:
                     break
                 destination = self._relation(tag.value[0], anchor)
-            elif kind in ("neg", "except") and objects:
+            elif kind in ("neg", "except", "but") and objects:
                 cur.i += 1
                 cur.skip(frozenset({"comma", "filler"}))
                 other = self._np(cur)
                 if other is None:
                     break
                 _negate(objects[-1], other)
-            elif kind == "comma" and cur.kind(1) in ("neg", "except") and objects:
+            elif kind == "comma" and cur.kind(1) in ("neg", "except", "but", "opframe"):
                 cur.i += 1
             elif kind == "opframe":
                 cur.i += 1
@@ -292,6 +292,9 @@ class Parser:
             kind = cur.kind()
             if kind in ("neg", "except"):
                 negate_next = True
+                cur.i += 1
+            elif kind == "but":
+                negate_next = False
                 cur.i += 1
             elif kind in _NP_START:
                 np = self._np(cur)
@@ -445,9 +448,6 @@ class Parser:
             elif tag.kind == "side" and np.relation is None:
                 cur.i += 1
                 np.relation = self._side(tag)
-            elif tag.kind == "opframe":
-                cur.i += 1
-                _operator_frame(np.relation)
             elif tag.kind in ("relpron", "dem") and (
                     tag.kind == "relpron" or cur.kind(1) == "cop"):
                 save = cur.i

@@ -91,6 +91,7 @@ class Vocabulary:
         domain_words = {w for key in domain for w in key}
         function_words = {w for key in self.function for w in key}
         self.speller = SpellingCorrector(domain_words, function_words)
+        self._function_words = frozenset(function_words - domain_words)
 
     def normalise_words(self, tokens: list[str]) -> list[str]:
         """Split unknown hyphenated words and correct misspelt ones.
@@ -123,7 +124,8 @@ class Vocabulary:
 
         Returns:
             Tags in order; a word that no phrase covers is a ``num`` (digits), ``comma``,
-            ``end`` or ``unknown`` tag.
+            ``end`` or ``unknown`` tag; a word of a function phrase met outside it, and a
+            single letter, is a ``filler``.
         """
         tags: list[Tag] = []
         i, n = 0, len(words)
@@ -151,6 +153,8 @@ class Vocabulary:
                         found = Tag("num", number, (word,))
                     else:
                         found = Tag("filler", None, (word,))
+                elif word in self._function_words or len(word) < 2:
+                    found = Tag("filler", None, (word,))
                 else:
                     found = Tag("unknown", word, (word,))
             tags.append(found)

@@ -1,0 +1,101 @@
+"""The evaluation corpus of the parser: reading it and scoring frames against it.
+
+The corpus (``tests/data/corpus/*.yaml``, described in its README) holds instructions with
+the frame each must give. ``load_corpus`` reads it into ``CorpusCase`` records with the full
+expected JSON object; ``compare`` says whether a frame is exactly right. The parametrised
+test and ``bench/bench_parse.py`` share these, so both score the same way.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from semmem.errors import BadInputError
+from semmem.language.frames import Frame
+
+_CASE_KEYS = frozenset({"text", "steps", "actor", "unknown", "ok", "correction"})
+
+
+@dataclass(frozen=True)
+class CorpusCase:
+    """One instruction of the corpus.
+
+    Attributes:
+        category: the file's category (``paper``, ``negation``, …).
+        text: the instruction.
+        expected: the whole JSON object ``Frame.to_json()`` must give, without ``error``.
+        source: ``file:index`` of the case, for messages.
+    """
+
+    category: str
+    text: str
+    expected: dict[str, Any]
+    source: str
+
+
+def _expected(case: Mapping[str, Any], source: str) -> dict[str, Any]:
+    extra = set(case) - _CASE_KEYS
+    if "text" not in case or extra:
+        raise BadInputError(
+            f"corpus case {source}: expected the keys {sorted(_CASE_KEYS)} with 'text' "
+            f"required, got {sorted(case)}")
+    steps = []
+    for step in case.get("steps") or []:
+        steps.append({"action": step.get("action"), "object": step.get("object"),
+                      "destination": step.get("destination")})
+    out: dict[str, Any] = {
+        "instruction": case["text"],
+        "ok": case.get("ok", True),
+        "actor": case.get("actor"),
+        "steps": steps,
+        "unknown": list(case.get("unknown") or []),
+    }
+    if case.get("correction"):
+        out["correction"] = True
+    return out
+
+
+def load_corpus(directory: str | Path) -> list[CorpusCase]:
+    """Read every ``*.yaml`` file of the corpus directory, in file-name order.
+
+    Args:
+        directory: the corpus folder.
+
+    Returns:
+        The cases, in file order and in order inside each file.
+
+    Raises:
+        BadInputError: a file is not a mapping with ``category`` and ``cases``, or a case
+            has keys the corpus format does not define.
+    """
+    import yaml
+
+    cases: list[CorpusCase] = []
+    for path in sorted(Path(directory).glob("*.yaml")):
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        if not isinstance(data, dict) or "category" not in data or "cases" not in data:
+            raise BadInputError(
+                f"corpus file {path.name}: expected a mapping with 'category' and 'cases', "
+                f"got {type(data).__name__}")
+        for index, case in enumerate(data["cases"]):
+            source = f"{path.name}:{index}"
+            cases.append(CorpusCase(category=str(data["category"]), text=str(case["text"]),
+                                    expected=_expected(case, source), source=source))
+    return cases
+
+
+def frame_json(frame: Frame) -> dict[str, Any]:
+    """A frame's JSON as the corpus compares it: without the ``error`` text."""
+    out = frame.to_json()
+    out.pop("error", None)
+    return out
+
+
+def compare(case: CorpusCase, frame: Frame) -> bool:
+    """True when ``frame`` is exactly the expected frame (and says why when not ok)."""
+    if not frame.ok and not frame.error:
+        return False
+    return frame_json(frame) == case.expected

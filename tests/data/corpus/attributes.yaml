@@ -1,0 +1,32 @@
+category: attributes
+cases:
+  - {text: "pick the small grey washer", steps: [{action: pick, object: {type: Washer, color: gray, size: small, quantity: 1}}]}
+  - {text: "pick the grey small washer", steps: [{action: pick, object: {type: Washer, color: gray, size: small, quantity: 1}}]}
+  - {text: "pick the big red clip", steps: [{action: pick, object: {type: Clip, color: red, size: big, quantity: 1}}]}
+  - {text: "pick the red big clip", steps: [{action: pick, object: {type: Clip, color: red, size: big, quantity: 1}}]}
+  - {text: "pick the small hexagonal nut", steps: [{action: pick, object: {type: Nut, size: small, shape: hexagonal, quantity: 1}}]}
+  - {text: "pick the hex nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick the large blue cylindrical screw", steps: [{action: pick, object: {type: Screw, color: blue, size: big, shape: cylindrical, quantity: 1}}]}
+  - {text: "pick the silver washer", steps: [{action: pick, object: {type: Washer, color: gray, quantity: 1}}]}
+  - {text: "pick the tiny black screw", steps: [{action: pick, object: {type: Screw, color: black, size: small, quantity: 1}}]}
+  - {text: "grab the long bolt", steps: [{action: pick, object: {type: Bolt, size: big, quantity: 1}}]}
+  - {text: "pick the short screw", steps: [{action: pick, object: {type: Screw, size: small, quantity: 1}}]}
+  - {text: "pick the crimson clip", steps: [{action: pick, object: {type: Clip, color: red, quantity: 1}}]}
+  - {text: "pick the navy screw", steps: [{action: pick, object: {type: Screw, color: blue, quantity: 1}}]}
+  - {text: "pick the round washer", steps: [{action: pick, object: {type: Washer, shape: cylindrical, quantity: 1}}]}
+  - {text: "pick the ring-shaped washer", steps: [{action: pick, object: {type: Washer, shape: ring, quantity: 1}}]}
+  - {text: "pick the washer that is small and grey", steps: [{action: pick, object: {type: Washer, color: gray, size: small, quantity: 1}}]}
+  - {text: "pick the nut which is green", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the small, red clip", steps: [{action: pick, object: {type: Clip, color: red, size: small, quantity: 1}}]}
+  - {text: "pick the yellow square box", steps: [{action: pick, object: {type: Box, color: yellow, shape: rectangular, quantity: 1}}]}
+  - {text: "pick the white piece", steps: [{action: pick, object: {type: Part, color: white, quantity: 1}}]}
+  - {text: "pick the purple object", steps: [{action: pick, object: {type: PhysicalObject, color: purple, quantity: 1}}]}
+  - {text: "pick the orange thing", steps: [{action: pick, object: {type: PhysicalObject, color: orange, quantity: 1}}]}
+  - {text: "grab the brown item", steps: [{action: pick, object: {type: PhysicalObject, color: brown, quantity: 1}}]}
+  - {text: "pick the green part", steps: [{action: pick, object: {type: Part, color: green, quantity: 1}}]}
+  - {text: "pick the big bolt that is gray", steps: [{action: pick, object: {type: Bolt, color: gray, size: big, quantity: 1}}]}
+  - {text: "pick the spring clip", steps: [{action: pick, object: {type: Clip, quantity: 1}}]}
+  - {text: "pick the machine screw", steps: [{action: pick, object: {type: Screw, quantity: 1}}]}
+  - {text: "pick the little violet clip", steps: [{action: pick, object: {type: Clip, color: purple, size: small, quantity: 1}}]}
+  - {text: "pick the red and small clip", steps: [{action: pick, object: {type: Clip, color: red, size: small, quantity: 1}}]}
+  - {text: "take the huge golden box", steps: [{action: pick, object: {type: Box, color: yellow, size: big, quantity: 1}}]}

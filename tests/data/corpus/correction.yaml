@@ -1,0 +1,21 @@
+category: correction
+cases:
+  - {text: "not that one, the red one", correction: true, steps: [{action: null, object: {type: null, color: red, quantity: 1, negated: {pronoun: that one}}}]}
+  - {text: "no, the red one", correction: true, steps: [{action: null, object: {type: null, color: red, quantity: 1}}]}
+  - {text: "not the blue one, the red one", correction: true, steps: [{action: null, object: {type: null, color: red, quantity: 1, negated: {color: blue}}}]}
+  - {text: "the red one, not the blue one", correction: true, steps: [{action: null, object: {type: null, color: red, quantity: 1, negated: {color: blue}}}]}
+  - {text: "no, I meant the green nut", correction: true, steps: [{action: null, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "not that one", correction: true, steps: [{action: null, object: {type: null, quantity: 1, negated: {pronoun: that one}}}]}
+  - {text: "I meant the big one", correction: true, steps: [{action: null, object: {type: null, size: big, quantity: 1}}]}
+  - {text: "the small one instead", correction: true, steps: [{action: null, object: {type: null, size: small, quantity: 1}}]}
+  - {text: "sorry, the screw", correction: true, steps: [{action: null, object: {type: Screw, quantity: 1}}]}
+  - {text: "no, not the nut, the screw", correction: true, steps: [{action: null, object: {type: Screw, quantity: 1, negated: {type: Nut}}}]}
+  - {text: "nope, the blue screw", correction: true, steps: [{action: null, object: {type: Screw, color: blue, quantity: 1}}]}
+  - {text: "not the small one but the big one", correction: true, steps: [{action: null, object: {type: null, size: big, quantity: 1, negated: {size: small}}}]}
+  - {text: "no, pick the red one", correction: true, steps: [{action: pick, object: {type: null, color: red, quantity: 1}}]}
+  - {text: "No. I meant the green one.", correction: true, steps: [{action: null, object: {type: null, color: green, quantity: 1}}]}
+  - {text: "rather the yellow clip", correction: true, steps: [{action: null, object: {type: Clip, color: yellow, quantity: 1}}]}
+  - {text: "not the blue screw, the red screw", correction: true, steps: [{action: null, object: {type: Screw, color: red, quantity: 1, negated: {color: blue}}}]}
+  - {text: "not that one, the one on the left", correction: true, steps: [{action: null, object: {type: null, quantity: 1, relation: {relation: left_of, object: {pronoun: you}}, negated: {pronoun: that one}}}]}
+  - {text: "YuMi, not that one, the small one", actor: YuMi, correction: true, steps: [{action: null, object: {type: null, size: small, quantity: 1, negated: {pronoun: that one}}}]}
+  - {text: "no, put it in the bin instead", correction: true, steps: [{action: place, object: {pronoun: it}, destination: {relation: in, object: {type: Bin, quantity: 1}}}]}

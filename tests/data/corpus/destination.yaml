@@ -1,0 +1,26 @@
+category: destination
+cases:
+  - {text: "put the nut into the box", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "place the screw onto the tray", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "move the nut to the bin", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: to, object: {type: Bin, quantity: 1}}}]}
+  - {text: "drop the clip in the tray", steps: [{action: place, object: {type: Clip, quantity: 1}, destination: {relation: in, object: {type: Tray, quantity: 1}}}]}
+  - {text: "put the nut next to the box", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: next_to, object: {type: Box, quantity: 1}}}]}
+  - {text: "place the washer left of the tray", steps: [{action: place, object: {type: Washer, quantity: 1}, destination: {relation: left_of, object: {type: Tray, quantity: 1}}}]}
+  - {text: "put the screw behind the box", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: behind, object: {type: Box, quantity: 1}}}]}
+  - {text: "put the clip in front of the box", steps: [{action: place, object: {type: Clip, quantity: 1}, destination: {relation: in_front_of, object: {type: Box, quantity: 1}}}]}
+  - {text: "move the nut in the box to the tray", steps: [{action: place, object: {type: Nut, quantity: 1, relation: {relation: in, object: {type: Box, quantity: 1}}}, destination: {relation: to, object: {type: Tray, quantity: 1}}}]}
+  - {text: "put the screw next to the nut in the box", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: next_to, object: {type: Nut, quantity: 1, relation: {relation: in, object: {type: Box, quantity: 1}}}}}]}
+  - {text: "bring the screw to the bin", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: to, object: {type: Bin, quantity: 1}}}]}
+  - {text: "move the blue screw towards the tray", steps: [{action: place, object: {type: Screw, color: blue, quantity: 1}, destination: {relation: to, object: {type: Tray, quantity: 1}}}]}
+  - {text: "put it in the box", steps: [{action: place, object: {pronoun: it}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "put them on the tray", steps: [{action: place, object: {pronoun: them}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "place the nut to the left of the box", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: left_of, object: {type: Box, quantity: 1}}}]}
+  - {text: "put the nut on the green washer", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: "on", object: {type: Washer, color: green, quantity: 1}}}]}
+  - {text: "move the red clip into the bin", steps: [{action: place, object: {type: Clip, color: red, quantity: 1}, destination: {relation: in, object: {type: Bin, quantity: 1}}}]}
+  - {text: "put the nut and the screw in the box", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}, {action: place, object: {type: Screw, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "transfer all the washers to the tray", steps: [{action: place, object: {type: Washer, quantity: all}, destination: {relation: to, object: {type: Tray, quantity: 1}}}]}
+  - {text: "place the bolt right of the nut", steps: [{action: place, object: {type: Bolt, quantity: 1}, destination: {relation: right_of, object: {type: Nut, quantity: 1}}}]}
+  - {text: "put the screw from the tray into the box", steps: [{action: place, object: {type: Screw, quantity: 1, relation: {relation: in, object: {type: Tray, quantity: 1}}}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "set the washer beside the bolt", steps: [{action: place, object: {type: Washer, quantity: 1}, destination: {relation: next_to, object: {type: Bolt, quantity: 1}}}]}
+  - {text: "put the nut in the big box", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: Box, size: big, quantity: 1}}}]}
+  - {text: "drop the clip into the bin on the left", steps: [{action: place, object: {type: Clip, quantity: 1}, destination: {relation: in, object: {type: Bin, quantity: 1, relation: {relation: left_of, object: {pronoun: you}}}}}]}

@@ -1,0 +1,25 @@
+category: formatting
+cases:
+  - {text: "PICK THE GREEN NUT", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick   the    green   nut", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "Pick the green nut!!!", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the green nut...", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "  YuMi ,  pick the nut  ", actor: YuMi, steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "YUMI, PICK THE BLUE SCREW!", actor: YuMi, steps: [{action: pick, object: {type: Screw, color: blue, quantity: 1}}]}
+  - {text: "pick the green nut?!", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick, the green nut", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "Pick The Green Nut.", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the green nut\n", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the green-nut", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the (green) nut", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the \"green\" nut", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the green nut :)", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the green nut, please.", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "YuMi,pick the nut", actor: YuMi, steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick the nut . ", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "Pick the NUT", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick\tthe\tnut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick the green nut 😀", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "PUT THE NUT IN THE BOX!!", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "pick the green nut — now", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the ｇｒｅｅｎ nut", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}

@@ -1,0 +1,24 @@
+category: garbage
+cases:
+  - {text: "", ok: false}
+  - {text: "   ", ok: false}
+  - {text: "asdf qwer", ok: false, unknown: [asdf, qwer]}
+  - {text: "SELECT ?x WHERE { ?x a :Nut }", ok: false, unknown: [select]}
+  - {text: "rm -rf /", ok: false, unknown: [rm, rf]}
+  - {text: "$(rm -rf ~)", ok: false, unknown: [rm, rf]}
+  - {text: "12345", ok: false}
+  - {text: "!!!???", ok: false}
+  - {text: "the green nut", ok: false}
+  - {text: "nut", ok: false}
+  - {text: "🤖🔩", ok: false}
+  - {text: "lorem ipsum dolor sit amet", ok: false, unknown: [lorem, ipsum, dolor, sit, amet]}
+  - {text: "<script>alert(1)</script>", ok: false, unknown: [script, alert]}
+  - {text: "SELECT * WHERE { ?s ?p ?o }", ok: false, unknown: [select]}
+  - {text: "hello", ok: false}
+  - {text: "'; DROP TABLE nuts; --", unknown: [table], steps: [{action: place, object: {type: Nut, quantity: all}}]}
+  - {text: "yumi", ok: false, actor: YuMi}
+  - {text: "please", ok: false}
+  - {text: "{\"ok\": true}", ok: false, unknown: ["true"]}
+  - {text: "the the the the", ok: false}
+  - {text: "1 2 3", ok: false}
+  - {text: "DELETE WHERE { ?s ?p ?o }", ok: false, unknown: [delete]}

@@ -1,0 +1,22 @@
+category: negation
+cases:
+  - {text: "pick the nut that is not blue", steps: [{action: pick, object: {type: Nut, quantity: 1, negated: {color: blue}}}]}
+  - {text: "pick the nut that isn't blue", steps: [{action: pick, object: {type: Nut, quantity: 1, negated: {color: blue}}}]}
+  - {text: "pick the nuts that are not green", steps: [{action: pick, object: {type: Nut, quantity: all, negated: {color: green}}}]}
+  - {text: "pick a nut, not the blue one", steps: [{action: pick, object: {type: Nut, quantity: 1, negated: {color: blue}}}]}
+  - {text: "pick the screw but not the red one", steps: [{action: pick, object: {type: Screw, quantity: 1, negated: {color: red}}}]}
+  - {text: "pick all the clips except the red ones", steps: [{action: pick, object: {type: Clip, quantity: all, negated: {color: red}}}]}
+  - {text: "pick all nuts except the small ones", steps: [{action: pick, object: {type: Nut, quantity: all, negated: {size: small}}}]}
+  - {text: "pick the washer which is not small", steps: [{action: pick, object: {type: Washer, quantity: 1, negated: {size: small}}}]}
+  - {text: "pick any part except the nuts", steps: [{action: pick, object: {type: Part, quantity: 1, negated: {type: Nut}}}]}
+  - {text: "pick the clip that is not red and not big", steps: [{action: pick, object: {type: Clip, quantity: 1, negated: {color: red, size: big}}}]}
+  - {text: "grab every screw apart from the blue ones", steps: [{action: pick, object: {type: Screw, quantity: all, negated: {color: blue}}}]}
+  - {text: "pick the nut that's not green", steps: [{action: pick, object: {type: Nut, quantity: 1, negated: {color: green}}}]}
+  - {text: "pick a clip other than the yellow one", steps: [{action: pick, object: {type: Clip, quantity: 1, negated: {color: yellow}}}]}
+  - {text: "pick the bolt, not the big one", steps: [{action: pick, object: {type: Bolt, quantity: 1, negated: {size: big}}}]}
+  - {text: "pick all objects except the boxes", steps: [{action: pick, object: {type: PhysicalObject, quantity: all, negated: {type: Box}}}]}
+  - {text: "pick the nut which isn't small", steps: [{action: pick, object: {type: Nut, quantity: 1, negated: {size: small}}}]}
+  - {text: "pick all the parts except for the washers", steps: [{action: pick, object: {type: Part, quantity: all, negated: {type: Washer}}}]}
+  - {text: "pick the screw that is blue but not small", steps: [{action: pick, object: {type: Screw, color: blue, quantity: 1, negated: {size: small}}}]}
+  - {text: "pick all the nuts but the blue ones", steps: [{action: pick, object: {type: Nut, quantity: all, negated: {color: blue}}}]}
+  - {text: "put every clip that is not red in the box", steps: [{action: place, object: {type: Clip, quantity: all, negated: {color: red}}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}

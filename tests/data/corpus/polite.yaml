@@ -1,0 +1,22 @@
+category: polite
+cases:
+  - {text: "could you grab the nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "can you please pick the blue screw?", steps: [{action: pick, object: {type: Screw, color: blue, quantity: 1}}]}
+  - {text: "I need you to pick the washer", steps: [{action: pick, object: {type: Washer, quantity: 1}}]}
+  - {text: "I'd like you to take the clip", steps: [{action: pick, object: {type: Clip, quantity: 1}}]}
+  - {text: "Please pick the nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "would you pick up the bolt for me", steps: [{action: pick, object: {type: Bolt, quantity: 1}}]}
+  - {text: "would you mind picking up the green nut", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "Could you please place the screw in the box?", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "I want you to move the nut to the tray", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: to, object: {type: Tray, quantity: 1}}}]}
+  - {text: "kindly grab the red clip", steps: [{action: pick, object: {type: Clip, color: red, quantity: 1}}]}
+  - {text: "go ahead and pick the nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "YuMi, would you kindly put the washer on the tray?", actor: YuMi, steps: [{action: place, object: {type: Washer, quantity: 1}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "Can you get me the screw?", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: to, object: {pronoun: me}}}]}
+  - {text: "I would like you to pick the small screw", steps: [{action: pick, object: {type: Screw, size: small, quantity: 1}}]}
+  - {text: "please, YuMi, pick the nut", actor: YuMi, steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "could you be so kind as to pick the bolt", steps: [{action: pick, object: {type: Bolt, quantity: 1}}]}
+  - {text: "Just grab the nut, thanks", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "Now please fetch the blue clip", steps: [{action: pick, object: {type: Clip, color: blue, quantity: 1}}]}
+  - {text: "can you pick the nut carefully please", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "I'd like you to pick up the washer and put it in the bin, please", steps: [{action: pick, object: {type: Washer, quantity: 1}}, {action: place, object: {pronoun: it}, destination: {relation: in, object: {type: Bin, quantity: 1}}}]}

@@ -1,0 +1,26 @@
+category: pronoun
+cases:
+  - {text: "pick it", steps: [{action: pick, object: {pronoun: it}}]}
+  - {text: "pick them", steps: [{action: pick, object: {pronoun: them}}]}
+  - {text: "pick that one", steps: [{action: pick, object: {pronoun: that one}}]}
+  - {text: "put that one on the tray", steps: [{action: place, object: {pronoun: that one}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "pick this one", steps: [{action: pick, object: {pronoun: that one}}]}
+  - {text: "grab those", steps: [{action: pick, object: {pronoun: them}}]}
+  - {text: "pick that", steps: [{action: pick, object: {pronoun: that one}}]}
+  - {text: "put them in the bin", steps: [{action: place, object: {pronoun: them}, destination: {relation: in, object: {type: Bin, quantity: 1}}}]}
+  - {text: "pick it up", steps: [{action: pick, object: {pronoun: it}}]}
+  - {text: "place it on the tray", steps: [{action: place, object: {pronoun: it}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "pick that red one", steps: [{action: pick, object: {pronoun: that one, color: red}}]}
+  - {text: "pick those screws", steps: [{action: pick, object: {pronoun: them, type: Screw}}]}
+  - {text: "pick all of them", steps: [{action: pick, object: {pronoun: them}}]}
+  - {text: "move it to the tray", steps: [{action: place, object: {pronoun: it}, destination: {relation: to, object: {type: Tray, quantity: 1}}}]}
+  - {text: "drop it", steps: [{action: place, object: {pronoun: it}}]}
+  - {text: "put this one next to the box", steps: [{action: place, object: {pronoun: that one}, destination: {relation: next_to, object: {type: Box, quantity: 1}}}]}
+  - {text: "grab the red one", steps: [{action: pick, object: {type: null, color: red, quantity: 1}}]}
+  - {text: "pick the blue ones", steps: [{action: pick, object: {type: null, color: blue, quantity: all}}]}
+  - {text: "pick the big one", steps: [{action: pick, object: {type: null, size: big, quantity: 1}}]}
+  - {text: "pick that nut", steps: [{action: pick, object: {pronoun: that one, type: Nut}}]}
+  - {text: "take these", steps: [{action: pick, object: {pronoun: them}}]}
+  - {text: "put it next to the screw", steps: [{action: place, object: {pronoun: it}, destination: {relation: next_to, object: {type: Screw, quantity: 1}}}]}
+  - {text: "give it to me", steps: [{action: place, object: {pronoun: it}, destination: {relation: to, object: {pronoun: me}}}]}
+  - {text: "pick the same one", steps: [{action: pick, object: {pronoun: it}}]}

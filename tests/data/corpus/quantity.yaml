@@ -1,0 +1,31 @@
+category: quantity
+cases:
+  - {text: "pick two screws", steps: [{action: pick, object: {type: Screw, quantity: 2}}]}
+  - {text: "pick all the nuts", steps: [{action: pick, object: {type: Nut, quantity: all}}]}
+  - {text: "pick every clip", steps: [{action: pick, object: {type: Clip, quantity: all}}]}
+  - {text: "pick the nuts", steps: [{action: pick, object: {type: Nut, quantity: all}}]}
+  - {text: "pick nuts", steps: [{action: pick, object: {type: Nut, quantity: all}}]}
+  - {text: "pick a nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick an object", steps: [{action: pick, object: {type: PhysicalObject, quantity: 1}}]}
+  - {text: "pick three red clips", steps: [{action: pick, object: {type: Clip, color: red, quantity: 3}}]}
+  - {text: "pick 2 washers", steps: [{action: pick, object: {type: Washer, quantity: 2}}]}
+  - {text: "pick all of the blue screws", steps: [{action: pick, object: {type: Screw, color: blue, quantity: all}}]}
+  - {text: "pick each bolt", steps: [{action: pick, object: {type: Bolt, quantity: all}}]}
+  - {text: "pick both boxes", steps: [{action: pick, object: {type: Box, quantity: 2}}]}
+  - {text: "grab one nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick all nuts", steps: [{action: pick, object: {type: Nut, quantity: all}}]}
+  - {text: "take four small washers", steps: [{action: pick, object: {type: Washer, size: small, quantity: 4}}]}
+  - {text: "pick the two green nuts", steps: [{action: pick, object: {type: Nut, color: green, quantity: 2}}]}
+  - {text: "pick any screw", steps: [{action: pick, object: {type: Screw, quantity: 1}}]}
+  - {text: "pick a couple of clips", steps: [{action: pick, object: {type: Clip, quantity: 2}}]}
+  - {text: "pick one of the nuts", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick two of the red screws", steps: [{action: pick, object: {type: Screw, color: red, quantity: 2}}]}
+  - {text: "put all the screws in the box", steps: [{action: place, object: {type: Screw, quantity: all}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "pick ten washers", steps: [{action: pick, object: {type: Washer, quantity: 10}}]}
+  - {text: "pick all the parts", steps: [{action: pick, object: {type: Part, quantity: all}}]}
+  - {text: "pick all the objects", steps: [{action: pick, object: {type: PhysicalObject, quantity: all}}]}
+  - {text: "grab all of the pieces", steps: [{action: pick, object: {type: Part, quantity: all}}]}
+  - {text: "pick every single nut", steps: [{action: pick, object: {type: Nut, quantity: all}}]}
+  - {text: "pick 3 bolts", steps: [{action: pick, object: {type: Bolt, quantity: 3}}]}
+  - {text: "move five clips to the tray", steps: [{action: place, object: {type: Clip, quantity: 5}, destination: {relation: to, object: {type: Tray, quantity: 1}}}]}
+  - {text: "pick the blue screws", steps: [{action: pick, object: {type: Screw, color: blue, quantity: all}}]}

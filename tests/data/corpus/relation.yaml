@@ -1,0 +1,30 @@
+category: relation
+cases:
+  - {text: "pick the nut left of the box", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: left_of, object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the nut to the left of the box", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: left_of, object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the nut right of the tray", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: right_of, object: {type: Tray, quantity: 1}}}}]}
+  - {text: "pick the screw on the right of the box", steps: [{action: pick, object: {type: Screw, quantity: 1, relation: {relation: right_of, object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the screw next to the green nut in the tray", steps: [{action: pick, object: {type: Screw, quantity: 1, relation: {relation: next_to, object: {type: Nut, color: green, quantity: 1, relation: {relation: in, object: {type: Tray, quantity: 1}}}}}}]}
+  - {text: "pick the nut beside the box", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: next_to, object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the nut near the screw", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: next_to, object: {type: Screw, quantity: 1}}}}]}
+  - {text: "pick the washer behind the box", steps: [{action: pick, object: {type: Washer, quantity: 1, relation: {relation: behind, object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the clip in front of the tray", steps: [{action: pick, object: {type: Clip, quantity: 1, relation: {relation: in_front_of, object: {type: Tray, quantity: 1}}}}]}
+  - {text: "pick the nut in the box", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: in, object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the screw on the tray", steps: [{action: pick, object: {type: Screw, quantity: 1, relation: {relation: "on", object: {type: Tray, quantity: 1}}}}]}
+  - {text: "pick the nut inside the bin", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: in, object: {type: Bin, quantity: 1}}}}]}
+  - {text: "pick the nut on top of the box", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: "on", object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the red clip close to the blue screw", steps: [{action: pick, object: {type: Clip, color: red, quantity: 1, relation: {relation: next_to, object: {type: Screw, color: blue, quantity: 1}}}}]}
+  - {text: "pick the screw from the box", steps: [{action: pick, object: {type: Screw, quantity: 1, relation: {relation: in, object: {type: Box, quantity: 1}}}}]}
+  - {text: "take the nut out of the bin", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: in, object: {type: Bin, quantity: 1}}}}]}
+  - {text: "pick the washer off the tray", steps: [{action: pick, object: {type: Washer, quantity: 1, relation: {relation: "on", object: {type: Tray, quantity: 1}}}}]}
+  - {text: "pick the nut that is next to the box", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: next_to, object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the clip on the left side of the box", steps: [{action: pick, object: {type: Clip, quantity: 1, relation: {relation: left_of, object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the nut next to the screw left of the box", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: next_to, object: {type: Screw, quantity: 1, relation: {relation: left_of, object: {type: Box, quantity: 1}}}}}}]}
+  - {text: "pick the small nut behind the big box", steps: [{action: pick, object: {type: Nut, size: small, quantity: 1, relation: {relation: behind, object: {type: Box, size: big, quantity: 1}}}}]}
+  - {text: "pick the nut on the left", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: left_of, object: {pronoun: you}}}}]}
+  - {text: "pick the screw to the right", steps: [{action: pick, object: {type: Screw, quantity: 1, relation: {relation: right_of, object: {pronoun: you}}}}]}
+  - {text: "pick the screw which is in the tray", steps: [{action: pick, object: {type: Screw, quantity: 1, relation: {relation: in, object: {type: Tray, quantity: 1}}}}]}
+  - {text: "pick all nuts in the box", steps: [{action: pick, object: {type: Nut, quantity: all, relation: {relation: in, object: {type: Box, quantity: 1}}}}]}
+  - {text: "grab the nut by the tray", steps: [{action: pick, object: {type: Nut, quantity: 1, relation: {relation: next_to, object: {type: Tray, quantity: 1}}}}]}
+  - {text: "pick the blue screw behind the nut next to the box", steps: [{action: pick, object: {type: Screw, color: blue, quantity: 1, relation: {relation: behind, object: {type: Nut, quantity: 1, relation: {relation: next_to, object: {type: Box, quantity: 1}}}}}}]}
+  - {text: "pick the washer in front of the green box", steps: [{action: pick, object: {type: Washer, quantity: 1, relation: {relation: in_front_of, object: {type: Box, color: green, quantity: 1}}}}]}

@@ -1,0 +1,29 @@
+category: spelling
+cases:
+  - {text: "pick teh gren nut", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pick the bule screw", steps: [{action: pick, object: {type: Screw, color: blue, quantity: 1}}]}
+  - {text: "pikc the nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "grab the scerw", steps: [{action: pick, object: {type: Screw, quantity: 1}}]}
+  - {text: "pick the wahser", steps: [{action: pick, object: {type: Washer, quantity: 1}}]}
+  - {text: "pick the yelow clip", steps: [{action: pick, object: {type: Clip, color: yellow, quantity: 1}}]}
+  - {text: "pick the nutt", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "put the screw in the bxo", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "pick the gren nut adn put it in the box", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}, {action: place, object: {pronoun: it}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "pick the smal washer", steps: [{action: pick, object: {type: Washer, size: small, quantity: 1}}]}
+  - {text: "plcae the nut on the tray", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "pick the blak screw", steps: [{action: pick, object: {type: Screw, color: black, quantity: 1}}]}
+  - {text: "grab the purpel clip", steps: [{action: pick, object: {type: Clip, color: purple, quantity: 1}}]}
+  - {text: "pick the scre", steps: [{action: pick, object: {type: Screw, quantity: 1}}]}
+  - {text: "pick the grean nut", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "could yuo pick the nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick the clpi", steps: [{action: pick, object: {type: Clip, quantity: 1}}]}
+  - {text: "pick the washer nxet to the box", steps: [{action: pick, object: {type: Washer, quantity: 1, relation: {relation: next_to, object: {type: Box, quantity: 1}}}}]}
+  - {text: "pick the nuts taht are green", steps: [{action: pick, object: {type: Nut, color: green, quantity: all}}]}
+  - {text: "YuMi, pick the gren nut!", actor: YuMi, steps: [{action: pick, object: {type: Nut, color: green, quantity: 1}}]}
+  - {text: "pikc up the bolt", steps: [{action: pick, object: {type: Bolt, quantity: 1}}]}
+  - {text: "pick the biggets clip", steps: [{action: pick, object: {type: Clip, quantity: 1, superlative: biggest}}]}
+  - {text: "pick the rde clip", steps: [{action: pick, object: {type: Clip, color: red, quantity: 1}}]}
+  - {text: "ptu the nut in the box", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "Yumi, grabb the wsher", actor: YuMi, steps: [{action: pick, object: {type: Washer, quantity: 1}}]}
+  - {text: "pick all the scerws", steps: [{action: pick, object: {type: Screw, quantity: all}}]}
+  - {text: "pick the samll nut", steps: [{action: pick, object: {type: Nut, size: small, quantity: 1}}]}

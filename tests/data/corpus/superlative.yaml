@@ -1,0 +1,24 @@
+category: superlative
+cases:
+  - {text: "pick the biggest clip", steps: [{action: pick, object: {type: Clip, quantity: 1, superlative: biggest}}]}
+  - {text: "pick the smallest nut", steps: [{action: pick, object: {type: Nut, quantity: 1, superlative: smallest}}]}
+  - {text: "pick the largest screw", steps: [{action: pick, object: {type: Screw, quantity: 1, superlative: biggest}}]}
+  - {text: "pick the tiniest washer", steps: [{action: pick, object: {type: Washer, quantity: 1, superlative: smallest}}]}
+  - {text: "pick the littlest clip", steps: [{action: pick, object: {type: Clip, quantity: 1, superlative: smallest}}]}
+  - {text: "pick the biggest red clip", steps: [{action: pick, object: {type: Clip, color: red, quantity: 1, superlative: biggest}}]}
+  - {text: "pick the smallest one", steps: [{action: pick, object: {type: null, quantity: 1, superlative: smallest}}]}
+  - {text: "pick the biggest", steps: [{action: pick, object: {type: null, quantity: 1, superlative: biggest}}]}
+  - {text: "grab the largest box", steps: [{action: pick, object: {type: Box, quantity: 1, superlative: biggest}}]}
+  - {text: "pick the longest bolt", steps: [{action: pick, object: {type: Bolt, quantity: 1, superlative: biggest}}]}
+  - {text: "pick the shortest screw", steps: [{action: pick, object: {type: Screw, quantity: 1, superlative: smallest}}]}
+  - {text: "pick the biggest of the clips", steps: [{action: pick, object: {type: Clip, quantity: 1, superlative: biggest}}]}
+  - {text: "take the smallest blue screw and put it in the bin", steps: [{action: pick, object: {type: Screw, color: blue, quantity: 1, superlative: smallest}}, {action: place, object: {pronoun: it}, destination: {relation: in, object: {type: Bin, quantity: 1}}}]}
+  - {text: "pick the largest object", steps: [{action: pick, object: {type: PhysicalObject, quantity: 1, superlative: biggest}}]}
+  - {text: "pick the hugest box", steps: [{action: pick, object: {type: Box, quantity: 1, superlative: biggest}}]}
+  - {text: "pick the smallest of the green nuts", steps: [{action: pick, object: {type: Nut, color: green, quantity: 1, superlative: smallest}}]}
+  - {text: "pick the bigger clip", steps: [{action: pick, object: {type: Clip, size: big, quantity: 1}}]}
+  - {text: "pick the larger nut", steps: [{action: pick, object: {type: Nut, size: big, quantity: 1}}]}
+  - {text: "pick the smaller screw", steps: [{action: pick, object: {type: Screw, size: small, quantity: 1}}]}
+  - {text: "YuMi, grab the biggest yellow washer", actor: YuMi, steps: [{action: pick, object: {type: Washer, color: yellow, quantity: 1, superlative: biggest}}]}
+  - {text: "put the smallest nut on the biggest tray", steps: [{action: place, object: {type: Nut, quantity: 1, superlative: smallest}, destination: {relation: "on", object: {type: Tray, quantity: 1, superlative: biggest}}}]}
+  - {text: "pick the largest one", steps: [{action: pick, object: {type: null, quantity: 1, superlative: biggest}}]}

@@ -1,0 +1,24 @@
+category: unknown
+cases:
+  - {text: "pick the sprocket", unknown: [sprocket], steps: [{action: pick, object: {type: null, quantity: 1}}]}
+  - {text: "pick the green sprocket", unknown: [sprocket], steps: [{action: pick, object: {type: null, color: green, quantity: 1}}]}
+  - {text: "pick all the sprockets", unknown: [sprocket], steps: [{action: pick, object: {type: null, quantity: all}}]}
+  - {text: "pick the gear", unknown: [gear], steps: [{action: pick, object: {type: null, quantity: 1}}]}
+  - {text: "pick the shiny nut", unknown: [shiny], steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick the widget next to the box", unknown: [widget], steps: [{action: pick, object: {type: null, quantity: 1, relation: {relation: next_to, object: {type: Box, quantity: 1}}}}]}
+  - {text: "polish the nut", ok: false, unknown: [polish]}
+  - {text: "weld the screw", ok: false, unknown: [weld]}
+  - {text: "pick the flange and put it in the box", unknown: [flange], steps: [{action: pick, object: {type: null, quantity: 1}}, {action: place, object: {pronoun: it}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "pick the magenta nut", unknown: [magenta], steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick the bearing", unknown: [bearing], steps: [{action: pick, object: {type: null, quantity: 1}}]}
+  - {text: "pick two gaskets", unknown: [gasket], steps: [{action: pick, object: {type: null, quantity: 2}}]}
+  - {text: "pick the rivet on the tray", unknown: [rivet], steps: [{action: pick, object: {type: null, quantity: 1, relation: {relation: "on", object: {type: Tray, quantity: 1}}}}]}
+  - {text: "YuMi, pick the Sprocket!", actor: YuMi, unknown: [sprocket], steps: [{action: pick, object: {type: null, quantity: 1}}]}
+  - {text: "pick the pulley", unknown: [pulley], steps: [{action: pick, object: {type: null, quantity: 1}}]}
+  - {text: "pick the transparent washer", unknown: [transparent], steps: [{action: pick, object: {type: Washer, quantity: 1}}]}
+  - {text: "pick the spring", unknown: [spring], steps: [{action: pick, object: {type: null, quantity: 1}}]}
+  - {text: "pick the sprocket and the nut", unknown: [sprocket], steps: [{action: pick, object: {type: null, quantity: 1}}, {action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "squeeze the clip", ok: false, unknown: [squeeze]}
+  - {text: "pick the sprocket gear", unknown: [sprocket, gear], steps: [{action: pick, object: {type: null, quantity: 1}}]}
+  - {text: "put the nut in the drawer", unknown: [drawer], steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: null, quantity: 1}}}]}
+  - {text: "pick the hinge near the big gizmo", unknown: [hinge, gizmo], steps: [{action: pick, object: {type: null, quantity: 1, relation: {relation: next_to, object: {type: null, size: big, quantity: 1}}}}]}

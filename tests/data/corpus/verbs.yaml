@@ -1,0 +1,32 @@
+category: verbs
+cases:
+  - {text: "grab the nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "take the nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "grasp the screw", steps: [{action: pick, object: {type: Screw, quantity: 1}}]}
+  - {text: "lift the washer", steps: [{action: pick, object: {type: Washer, quantity: 1}}]}
+  - {text: "get the clip", steps: [{action: pick, object: {type: Clip, quantity: 1}}]}
+  - {text: "fetch the bolt", steps: [{action: pick, object: {type: Bolt, quantity: 1}}]}
+  - {text: "pick up the nut", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "pick the nut up", steps: [{action: pick, object: {type: Nut, quantity: 1}}]}
+  - {text: "collect the screw", steps: [{action: pick, object: {type: Screw, quantity: 1}}]}
+  - {text: "pick out the red clip", steps: [{action: pick, object: {type: Clip, color: red, quantity: 1}}]}
+  - {text: "put the nut in the box", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "place the nut on the tray", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "drop the nut in the bin", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: Bin, quantity: 1}}}]}
+  - {text: "set the screw on the tray", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "put down the nut on the tray", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "put the nut down on the tray", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "insert the screw into the box", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "move the washer to the bin", steps: [{action: place, object: {type: Washer, quantity: 1}, destination: {relation: to, object: {type: Bin, quantity: 1}}}]}
+  - {text: "bring the clip to the tray", steps: [{action: place, object: {type: Clip, quantity: 1}, destination: {relation: to, object: {type: Tray, quantity: 1}}}]}
+  - {text: "hand me the nut", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: to, object: {pronoun: me}}}]}
+  - {text: "give the screw to me", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: to, object: {pronoun: me}}}]}
+  - {text: "lay the washer on the tray", steps: [{action: place, object: {type: Washer, quantity: 1}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "deposit the nut in the bin", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: Bin, quantity: 1}}}]}
+  - {text: "transfer the screw into the tray", steps: [{action: place, object: {type: Screw, quantity: 1}, destination: {relation: in, object: {type: Tray, quantity: 1}}}]}
+  - {text: "place down the clip in the box", steps: [{action: place, object: {type: Clip, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "take the nut to the tray", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: to, object: {type: Tray, quantity: 1}}}]}
+  - {text: "lift the washer onto the tray", steps: [{action: place, object: {type: Washer, quantity: 1}, destination: {relation: "on", object: {type: Tray, quantity: 1}}}]}
+  - {text: "put the nut in the crate", steps: [{action: place, object: {type: Nut, quantity: 1}, destination: {relation: in, object: {type: Box, quantity: 1}}}]}
+  - {text: "bring me the blue screw", steps: [{action: place, object: {type: Screw, color: blue, quantity: 1}, destination: {relation: to, object: {pronoun: me}}}]}
+  - {text: "drop it into the bucket", steps: [{action: place, object: {pronoun: it}, destination: {relation: in, object: {type: Bin, quantity: 1}}}]}
