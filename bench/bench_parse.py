@@ -1,0 +1,84 @@
+"""Benchmark of the instruction parser on the evaluation corpus.
+
+Prints, per corpus category, how many frames are exactly right, and the parse time
+(median and 95th percentile over every instruction, each parsed ``--repeat`` times with a
+compiled lexicon; the first, compiling call is timed apart).
+
+    .venv/bin/python bench/bench_parse.py [--corpus tests/data/corpus] [--repeat 20]
+        [--ontology ontology/base.owl] [--show-failures]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+from collections import defaultdict
+from pathlib import Path
+
+from semmem.language.corpus import compare, frame_json, load_corpus
+from semmem.language.lexicon import lexicon_from_ontology_file
+from semmem.language.parser import Parser, parse
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    k = max(0, min(len(ordered) - 1, round(q * (len(ordered) - 1))))
+    return ordered[k]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--corpus", default=str(ROOT / "tests" / "data" / "corpus"))
+    ap.add_argument("--ontology", default=str(ROOT / "ontology" / "base.owl"))
+    ap.add_argument("--repeat", type=int, default=20)
+    ap.add_argument("--show-failures", action="store_true")
+    args = ap.parse_args()
+
+    lexicon = lexicon_from_ontology_file(args.ontology)
+    t0 = time.perf_counter()
+    Parser(lexicon)
+    compile_ms = (time.perf_counter() - t0) * 1e3
+    cases = load_corpus(args.corpus)
+
+    right: dict[str, int] = defaultdict(int)
+    total: dict[str, int] = defaultdict(int)
+    failures = []
+    for case in cases:
+        frame = parse(case.text, lexicon)
+        total[case.category] += 1
+        if compare(case, frame):
+            right[case.category] += 1
+        else:
+            failures.append((case, frame))
+
+    times: list[float] = []
+    for _ in range(args.repeat):
+        for case in cases:
+            t = time.perf_counter()
+            parse(case.text, lexicon)
+            times.append((time.perf_counter() - t) * 1e6)
+
+    print(f"{'category':<14} {'right':>6} {'total':>6} {'accuracy':>9}")
+    for category in sorted(total):
+        acc = 100.0 * right[category] / total[category]
+        print(f"{category:<14} {right[category]:>6} {total[category]:>6} {acc:>8.1f}%")
+    n_right, n_total = sum(right.values()), sum(total.values())
+    print(f"{'ALL':<14} {n_right:>6} {n_total:>6} {100.0 * n_right / n_total:>8.1f}%")
+    print()
+    print(f"{'parse time (µs)':<22} {'median':>8} {'p95':>8} {'max':>8}   n")
+    print(f"{'per instruction':<22} {statistics.median(times):>8.1f} "
+          f"{_percentile(times, 0.95):>8.1f} {max(times):>8.1f}   {len(times)}")
+    print(f"compiling the lexicon (once per lexicon): {compile_ms:.1f} ms")
+    if args.show_failures:
+        for case, frame in failures:
+            print(f"\n{case.source} [{case.category}] {case.text!r}")
+            print(f"  got:      {json.dumps(frame_json(frame))}")
+            print(f"  expected: {json.dumps(case.expected)}")
+
+
+if __name__ == "__main__":
+    main()
