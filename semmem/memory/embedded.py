@@ -66,7 +66,7 @@ class EmbeddedStore(KnowledgeStore):
         )
         self.skill_names = skill_names
         self._prepared: dict[str, Any] = {}
-        self._lock_file: io.TextIOWrapper | None = None
+        self._writes = 0
         self.memory_path.parent.mkdir(parents=True, exist_ok=True)
         _check_memory_file(self.memory_path)
         with self._process_lock():
@@ -146,6 +146,11 @@ class EmbeddedStore(KnowledgeStore):
     def prior_version(self) -> str:
         return self._version
 
+    def scene_version(self) -> object:
+        # data_version changes when another connection commits; _writes counts our own
+        row = self.world.graph.db.execute("PRAGMA data_version").fetchone()
+        return (row[0], self._writes)
+
     def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
         prepared = self._prepared.get(query)
         if prepared is None:
@@ -179,11 +184,13 @@ class EmbeddedStore(KnowledgeStore):
             try:
                 yield
                 self.world.save()
+                self._writes += 1
             except BaseException:
                 self._rollback()
                 raise
 
     def _rollback(self) -> None:
+        self._writes += 1
         with contextlib.suppress(Exception):
             self.world.graph.db.rollback()
         with contextlib.suppress(Exception):

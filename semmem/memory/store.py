@@ -38,6 +38,8 @@ class KnowledgeStore(ABC):
     def __init__(self, cell: str) -> None:
         self.cell = cell
         self._vocabulary: Vocabulary | None = None
+        self._snapshot: dict[str, SceneObject] | None = None
+        self._snapshot_version: object = None
 
     # ------------------------------------------------------------------ to implement
     @abstractmethod
@@ -65,6 +67,10 @@ class KnowledgeStore(ABC):
     @abstractmethod
     def export(self, graph: str) -> rdflib.Graph:
         """The knowledge as an rdflib graph: ``prior``, ``scene`` or ``all``."""
+
+    def scene_version(self) -> object:
+        """A token that changes whenever this cell's scene graph changes (None: unknown)."""
+        return None
 
     def close(self) -> None:  # noqa: B027 - optional hook
         """Release files and connections."""
@@ -139,6 +145,14 @@ class KnowledgeStore(ABC):
                 types=tuple(sorted(types)),
             ))
         return sorted(objects, key=_natural_key)
+
+    def scene_snapshot(self) -> dict[str, SceneObject]:
+        """The scene's objects by name, cached until the scene graph changes."""
+        version = self.scene_version()
+        if self._snapshot is None or version is None or version != self._snapshot_version:
+            self._snapshot = {o.name: o for o in self.scene_objects()}
+            self._snapshot_version = version
+        return self._snapshot
 
     def robots(self) -> dict[str, str]:
         """Robot individuals of this cell: name -> most specific robot class."""

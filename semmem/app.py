@@ -1,0 +1,83 @@
+"""Wiring for front ends: opening a memory, choosing a dialogue channel, building the cell.
+
+The command line (``cli.py``) and ``semmem shell`` use these; a library user may too.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from dataclasses import dataclass
+from pathlib import Path
+
+from semmem.actions.registry import SkillRegistry
+from semmem.dialogue.channels import AcceptFirst, Dialogue, NoInput, Scripted
+from semmem.errors import BadInputError
+from semmem.memory.embedded import EmbeddedStore, default_memory_path
+from semmem.memory.files import packaged_shapes
+from semmem.memory.store import KnowledgeStore
+from semmem.memory.validation import Validator
+
+
+@dataclass(frozen=True)
+class MemoryOptions:
+    """Where the memory is: ``--memory``/``--ontology`` (embedded) or ``--store`` (remote)."""
+
+    memory: Path | None = None
+    ontology: Path | None = None
+    store_url: str | None = None
+    update_url: str | None = None
+    cell: str = "default"
+
+    @property
+    def memory_path(self) -> Path:
+        return (self.memory or default_memory_path()).expanduser().resolve()
+
+    def sim_state_path(self) -> Path:
+        """Where the simulated cell's state is kept, beside the memory."""
+        if self.store_url is not None:
+            from semmem.memory.embedded import default_memory_path as home
+
+            return home().parent / f"sim-{self.cell}.state"
+        path = self.memory_path
+        return path.with_name(f"{path.name}.{self.cell}.simstate")
+
+
+def open_store(options: MemoryOptions, registry: SkillRegistry | None = None) -> KnowledgeStore:
+    """Open the memory the options name."""
+    registry = registry or SkillRegistry.from_entry_points()
+    if options.store_url is not None:
+        try:
+            from semmem.memory.remote import RemoteStore
+        except ImportError:
+            raise BadInputError("this semmem has no remote store yet (--store)") from None
+        return RemoteStore(options.store_url, update_url=options.update_url,
+                           cell=options.cell, skill_names=set(registry.names()))
+    return EmbeddedStore(options.memory_path, options.ontology, cell=options.cell,
+                         skill_names=set(registry.names()))
+
+
+def make_dialogue(*, yes: bool, no_input: bool, answers: Path | None,
+                  terminal: Dialogue | None) -> Dialogue:
+    """The dialogue channel for ``--yes`` / ``--no-input`` / ``--answers FILE`` / a terminal."""
+    chosen = [name for name, on in (("--yes", yes), ("--no-input", no_input),
+                                    ("--answers", answers is not None)) if on]
+    if len(chosen) > 1:
+        raise BadInputError(f"{' and '.join(chosen)} exclude each other; give at most one")
+    if yes:
+        return AcceptFirst()
+    if no_input:
+        return NoInput()
+    if answers is not None:
+        return Scripted.from_file(answers)
+    return terminal or NoInput()
+
+
+def validator() -> Validator:
+    """The SHACL validator of the packaged shapes."""
+    return Validator(packaged_shapes())
+
+
+def reset_sim_state(options: MemoryOptions) -> None:
+    """Forget the simulated cell (a new scene was loaded or the scene was cleared)."""
+    with contextlib.suppress(FileNotFoundError):
+        options.sim_state_path().unlink()

@@ -1,0 +1,71 @@
+"""Where answers come from. A channel only transports text; what an answer means is decided
+by ``answers.py`` and the learner, never here."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import Protocol
+
+from semmem.errors import BadInputError
+from semmem.grounding.model import Question
+
+
+class Dialogue(Protocol):
+    """Asks the operator a question; returns the answer text, or None when none can be had."""
+
+    def ask(self, question: Question) -> str | None: ...
+
+
+class NoInput:
+    """``--no-input``: asks nothing; every run that needs an answer stops."""
+
+    def ask(self, question: Question) -> str | None:
+        return None
+
+
+class AcceptFirst:
+    """``--yes``: accepts the first proposal of every question (none: no answer)."""
+
+    def ask(self, question: Question) -> str | None:
+        return question.proposals[0].answer if question.proposals else None
+
+
+class Scripted:
+    """``--answers FILE``: the answers in order, one per line (blank lines and ``#`` comments
+    are skipped). When they run out, questions stay unanswered."""
+
+    def __init__(self, answers: Iterable[str]) -> None:
+        self.answers = [a.strip() for a in answers
+                        if a.strip() and not a.lstrip().startswith("#")]
+        self.asked: list[Question] = []
+
+    @classmethod
+    def from_file(cls, path: str | Path) -> Scripted:
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise BadInputError(f"cannot read answers file {str(path)!r}: {exc}") from None
+        return cls(text.splitlines())
+
+    def ask(self, question: Question) -> str | None:
+        self.asked.append(question)
+        return self.answers.pop(0) if self.answers else None
+
+
+class Terminal:
+    """Asks on the terminal: the question, the numbered proposals, and a prompt."""
+
+    def __init__(self, prompt: Callable[[str], str], echo: Callable[[str], None]) -> None:
+        self.prompt = prompt
+        self.echo = echo
+
+    def ask(self, question: Question) -> str | None:
+        self.echo(question.text)
+        for i, p in enumerate(question.proposals, 1):
+            self.echo(f"  {i}. {p.answer}" + (f" — {p.reason}" if p.reason else ""))
+        try:
+            answer = self.prompt("answer (number, name, yes/no)")
+        except (EOFError, KeyboardInterrupt):
+            return None
+        return answer.strip() or None

@@ -1,0 +1,89 @@
+"""Executing plans in the simulated cell, and observing it afterwards.
+
+``SimExecutor`` owns one ``SimCell``: built from a scene, or continued from the state saved
+beside the memory by the previous run. Skills come from the registry by the name the ontology
+gives; they act on the pose the scene graph holds. Observation goes through perception when
+it is available (``perceiver``), else through the simulator's object states, named as such.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+from semmem.actions.base import SkillOutcome, SkillRequest
+from semmem.actions.registry import SkillRegistry
+from semmem.errors import MissingDependencyError, SemmemError
+from semmem.grounding.model import PlannedStep
+from semmem.records import SceneSpec
+
+
+class SimExecutor:
+    """Runs planned steps in a simulated YuMi cell.
+
+    Args:
+        state_path: where the cell's state is kept between runs.
+        scene: build a new cell from this scene (None: continue the saved cell, or build one
+            from ``fallback_scene``).
+        fallback_scene: the scene to build from when there is no saved state.
+        registry: the skills.
+        seed: the simulator's random seed.
+        gui: open a PyBullet window (needs a display).
+        snapshot_dir: write before/after PNG images of the cell there.
+        perceiver: perception to observe with (None: the simulator's object states).
+    """
+
+    def __init__(self, state_path: Path, *, scene: SceneSpec | None, fallback_scene: SceneSpec,
+                 registry: SkillRegistry, seed: int = 0, gui: bool = False,
+                 snapshot_dir: Path | None = None, perceiver: Any = None) -> None:
+        try:
+            from semmem.sim.cell import SimCell
+        except ImportError as exc:
+            raise MissingDependencyError("pybullet", "sim") from exc
+        self.state_path = state_path
+        self.registry = registry
+        self.snapshot_dir = snapshot_dir
+        self.perceiver = perceiver
+        self.description = "perception" if perceiver is not None else (
+            "simulator object states, standing in for perception")
+        if scene is None and state_path.exists():
+            self.cell = SimCell.load_state(state_path, gui=gui)
+        else:
+            self.cell = SimCell.from_scene(scene or fallback_scene, seed=seed, gui=gui)
+        self._shots = 0
+        self.snapshot("before")
+
+    def execute(self, step: PlannedStep) -> SkillOutcome:
+        request = SkillRequest(
+            action=step.action, action_individual=step.action_individual, actor=step.actor,
+            target=step.target, destination=step.destination, relation=step.relation,
+            parameters=dict(step.parameters), keep_holding=step.keep_holding,
+        )
+        started = time.perf_counter()
+        try:
+            skill = self.registry.get(step.skill)
+            return skill.run(self.cell, request)
+        except SemmemError as exc:
+            return SkillOutcome(success=False, message=str(exc), cause="error",
+                                wall_time=time.perf_counter() - started)
+
+    def observe(self) -> SceneSpec:
+        if self.perceiver is not None:
+            records = self.perceiver.perceive_cell(self.cell)
+        else:
+            records = self.cell.observe_ground_truth()
+        return SceneSpec(objects=tuple(records), robot="YuMi", origin=self.description)
+
+    def snapshot(self, label: str) -> None:
+        if self.snapshot_dir is None:
+            return
+        self.snapshot_dir.mkdir(parents=True, exist_ok=True)
+        self._shots += 1
+        self.cell.snapshot(self.snapshot_dir / f"{self._shots:02d}-{label}.png")
+
+    def save(self) -> None:
+        self.cell.save_state(self.state_path)
+
+    def close(self) -> None:
+        self.cell.close()

@@ -1,0 +1,25 @@
+"""Exporting knowledge as standard RDF: Turtle, RDF/XML, JSON-LD or N-Triples.
+
+``--graph prior --format xml`` is the memory's OWL ontology, which Protégé opens.
+"""
+
+from __future__ import annotations
+
+from semmem.errors import BadInputError
+from semmem.memory.store import KnowledgeStore
+
+FORMATS = {"turtle": "turtle", "xml": "xml", "json-ld": "json-ld", "nt": "nt"}
+
+
+def export_text(store: KnowledgeStore, *, graph: str = "all", fmt: str = "turtle") -> bytes:
+    """The knowledge of ``graph`` (prior, scene, all) serialised in ``fmt``."""
+    if fmt not in FORMATS:
+        raise BadInputError(f"unknown format {fmt!r}; expected one of {', '.join(FORMATS)}")
+    if graph not in ("prior", "scene", "all"):
+        raise BadInputError(f"unknown graph {graph!r}; expected prior, scene or all")
+    data = store.export(graph)
+    if fmt == "xml" and graph == "prior" and hasattr(store, "ontology_path"):
+        # the memory's own ontology file: RDF/XML as Protégé writes and reads it
+        return store.ontology_path.read_bytes()  # type: ignore[no-any-return]
+    out = data.serialize(format=FORMATS[fmt], encoding="utf-8")
+    return out if isinstance(out, bytes) else out.encode("utf-8")

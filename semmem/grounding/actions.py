@@ -1,0 +1,95 @@
+"""Choosing the action individual for a step: the most specific one that links the robot's
+type to the object's (and destination's) type, found by SPARQL over the 'is' closure; when
+none does, the closest actions of that kind, with reasons."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from semmem.grounding.model import MISSING_ACTION, Proposal, Question
+from semmem.memory.store import KnowledgeStore
+from semmem.memory.terms import base, local_name
+from semmem.memory.vocabulary import ActionInfo, Vocabulary
+
+
+@dataclass(frozen=True)
+class ActionChoice:
+    """The chosen action individual, or the question why there is none."""
+
+    action: ActionInfo | None
+    explanation: str
+    question: Question | None = None
+
+
+def action_class_for(term: str, vocab: Vocabulary) -> str:
+    """The action class of an action term: ``pick`` -> ``Pick``."""
+    for cls in vocab.parents:
+        if cls.lower() == term and vocab.is_a(cls, "Action"):
+            return cls
+    return term.capitalize()
+
+
+def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_type: str,
+                  object_type: str, destination_type: str | None = None, step: int = 0,
+                  subject: str = "") -> ActionChoice:
+    """The most specific action individual of kind ``term`` for robot, object and destination.
+
+    Specificity: fewest 'is' steps from the object's type to the action's object type, then
+    from the destination's type to the action's destination type, then from the robot's type
+    to the action's actor type; ties broken by name.
+    """
+    action_class = action_class_for(term, vocab)
+    rows = store.select("applicable_actions",
+                        [base(action_class), base(robot_type), base(object_type)])
+    by_name = {a.name: a for a in vocab.actions}
+    ranked = []
+    for action_iri, actor, obj, dest, _skill in rows:
+        info = by_name.get(local_name(action_iri))
+        if info is None:
+            continue
+        dest_cost = 0
+        if destination_type is not None and info.destination_types:
+            costs = [vocab.distance(destination_type, d) for d in info.destination_types]
+            fitting = [c for c in costs if c is not None]
+            if not fitting:
+                continue
+            dest_cost = min(fitting)
+        ranked.append(((vocab.distance(object_type, local_name(obj)) or 0, dest_cost,
+                        vocab.distance(robot_type, local_name(actor)) or 0, info.name), info))
+    if ranked:
+        ranked.sort(key=lambda r: r[0])
+        best = ranked[0][1]
+        others = [r[1].name for r in ranked[1:]]
+        more = f" (more specific than {', '.join(others)})" if others else ""
+        return ActionChoice(best, f"{robot_type} {term} {object_type} -> {best.name}, "
+                                  f"skill {best.skill}{more}")
+    proposals = closest_actions(vocab, action_class, object_type, robot_type)
+    label = vocab.labels.get(object_type, object_type)
+    text = (f"No action lets {robot_type} {term} a {label}. "
+            + (f"The closest is {proposals[0].answer} ({proposals[0].reason}). "
+               f"Should {term}ing a {label} use it? Answer with an action's name, or 'none'."
+               if proposals else "I know no action of that kind."))
+    return ActionChoice(None, f"no {action_class} action links {robot_type} to {object_type}",
+                        Question(kind=MISSING_ACTION, text=text, proposals=tuple(proposals),
+                                 step=step, subject=subject or object_type, status="refused",
+                                 context={"object_type": object_type,
+                                          "action_class": action_class,
+                                          "robot_type": robot_type}))
+
+
+def closest_actions(vocab: Vocabulary, action_class: str, object_type: str, robot_type: str,
+                    limit: int = 5) -> list[Proposal]:
+    """Actions of ``action_class`` for other object types, nearest in the type tree first."""
+    out = []
+    for info in vocab.actions:
+        if not vocab.is_a(info.action_class, action_class):
+            continue
+        if not any(vocab.is_a(robot_type, a) for a in info.actor_types):
+            continue
+        distance = vocab.tree_distance(object_type, info.object_type)
+        out.append(Proposal(
+            answer=info.name, score=float(distance),
+            reason=f"skill {info.skill} for {info.object_type}, {distance} steps from "
+                   f"{object_type} in the type tree"))
+    out.sort(key=lambda p: (p.score, p.answer))
+    return out[:limit]

@@ -1,0 +1,103 @@
+"""Spatial relations, sizes and positions in words, from poses and dimensions.
+
+All in the robot base frame (x forward, y left, z up). "left"/"right" are the robot's unless
+the relation's frame is ``operator``: the operator faces the robot, so the operator's left is
+the robot's right and the operator's "behind" is closer to the robot.
+"""
+
+from __future__ import annotations
+
+import math
+
+from semmem.records import SceneObject
+
+DEFAULT_EXTENT = 0.02  # metres, for objects whose dimensions are not known
+NEXT_TO_GAP = 0.06     # metres between the footprints that still counts as "next to"
+MARGIN = 0.005         # metres: "left of" needs at least this much offset
+
+
+def half_extents(obj: SceneObject) -> tuple[float, float, float]:
+    """Half the bounding box along the base frame's axes (yaw taken into account)."""
+    ex, ey, ez = obj.dimensions or (DEFAULT_EXTENT, DEFAULT_EXTENT, DEFAULT_EXTENT)
+    yaw = obj.orientation[2]
+    c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
+    return ((c * ex + s * ey) / 2, (s * ex + c * ey) / 2, ez / 2)
+
+
+def largest_extent(obj: SceneObject) -> float | None:
+    """The object's largest extent, or None when its dimensions are not known."""
+    return max(obj.dimensions) if obj.dimensions else None
+
+
+def volume(obj: SceneObject) -> float | None:
+    if not obj.dimensions:
+        return None
+    x, y, z = obj.dimensions
+    return x * y * z
+
+
+def holds(relation: str, a: SceneObject, b: SceneObject, frame: str | None = None) -> bool:
+    """Whether ``a`` stands in ``relation`` to ``b``.
+
+    Args:
+        relation: ``in``, ``on``, ``next_to``, ``left_of``, ``right_of``, ``behind``,
+            ``in_front_of``, ``to``.
+        a: the object described.
+        b: the anchor.
+        frame: None for the robot's point of view, ``operator`` for the operator's.
+    """
+    if a.name == b.name:
+        return False
+    if frame == "operator":
+        relation = {"left_of": "right_of", "right_of": "left_of",
+                    "behind": "in_front_of", "in_front_of": "behind"}.get(relation, relation)
+    ax, ay, az = a.position
+    bx, by, bz = b.position
+    hax, hay, haz = half_extents(a)
+    hbx, hby, hbz = half_extents(b)
+    inside_xy = abs(ax - bx) <= hbx and abs(ay - by) <= hby
+    if relation == "in":
+        return inside_xy and (bz - hbz - 0.005) <= az <= (bz + hbz + 0.005)
+    if relation == "on":
+        top = bz + hbz
+        return inside_xy and abs((az - haz) - top) <= 0.01
+    if relation in ("next_to", "to"):
+        gap_x = abs(ax - bx) - hax - hbx
+        gap_y = abs(ay - by) - hay - hby
+        return max(gap_x, gap_y) <= NEXT_TO_GAP and not inside_xy
+    dx, dy = ax - bx, ay - by
+    # directions: a cone of about 127 degrees around the axis, clear of a small margin
+    if relation == "left_of":
+        return dy > MARGIN and dy >= 0.5 * abs(dx)
+    if relation == "right_of":
+        return -dy > MARGIN and -dy >= 0.5 * abs(dx)
+    if relation == "behind":
+        return dx > MARGIN and dx >= 0.5 * abs(dy)
+    if relation == "in_front_of":
+        return -dx > MARGIN and -dx >= 0.5 * abs(dy)
+    raise ValueError(f"unknown relation {relation!r}")
+
+
+def place_words(obj: SceneObject) -> str:
+    """Where an object lies, in words a person at the cell understands."""
+    x, y, _ = obj.position
+    side = "left" if y > 0.03 else "right" if y < -0.03 else "middle"
+    depth = "far" if x > 0.45 else "near" if x < 0.3 else "centre"
+    return f"{depth} {side}, at ({x:.2f}, {y:.2f})"
+
+
+def side_of_table(relation: str, obj: SceneObject, who: str) -> bool:
+    """"on my left" (who = ``me``: the operator, facing the robot) or "on your left" (who =
+    ``you``: the robot): which half of the table the object lies in."""
+    _, y, _ = obj.position
+    robot_left = y > MARGIN
+    robot_right = y < -MARGIN
+    if who == "me":
+        robot_left, robot_right = robot_right, robot_left
+    if relation == "left_of":
+        return robot_left
+    if relation == "right_of":
+        return robot_right
+    if relation in ("next_to", "in_front_of"):
+        return True
+    return False

@@ -1,0 +1,234 @@
+"""From a frame to a plan: every step's objects and destination resolved, every step's action
+individual chosen, later steps seeing the expected effects of earlier ones.
+
+A reference the operator already resolved (an answer to a question) is passed in ``chosen``;
+grounding never chooses by itself between objects that fit equally.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+
+from semmem.grounding.actions import choose_action
+from semmem.grounding.model import (
+    UNKNOWN_OBJECT,
+    Grounding,
+    PlannedStep,
+    Proposal,
+    Question,
+)
+from semmem.grounding.references import (
+    ReferenceResolver,
+    Resolved,
+    SceneView,
+    describe_object,
+)
+from semmem.language.frames import Frame, NounPhrase, Step
+from semmem.memory.store import KnowledgeStore
+from semmem.memory.vocabulary import Vocabulary
+from semmem.records import SceneObject
+
+UNKNOWN_TYPE = "NewObject"
+
+
+@dataclass
+class PlanContext:
+    """What the plan may refer back to, and what the operator already answered.
+
+    Attributes:
+        last_referents: the objects the previous instruction acted on ("it", "them").
+        last_action: the previous instruction's action (for a correction).
+        chosen_objects: step index -> the objects the operator chose for its object.
+        chosen_destinations: step index -> the destination the operator chose.
+    """
+
+    last_referents: list[str] = field(default_factory=list)
+    last_action: str | None = None
+    chosen_objects: dict[int, list[str]] = field(default_factory=dict)
+    chosen_destinations: dict[int, str] = field(default_factory=dict)
+
+
+def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = None) -> Grounding:
+    """Ground a parsed instruction on the store's scene graph.
+
+    Args:
+        frame: the parsed instruction (``frame.ok`` must be True).
+        store: the knowledge store.
+        context: referents and answers so far.
+
+    Returns:
+        A complete plan, or the first question that stands in its way.
+    """
+    context = context or PlanContext()
+    vocab = store.vocabulary()
+    view = SceneView(objects=store.scene_snapshot())
+    resolver = ReferenceResolver(store, vocab, view)
+    out = Grounding()
+    robot = _robot(frame, store, vocab)
+    if isinstance(robot, Question):
+        out.question = robot
+        return out
+    robot_name, robot_type = robot
+    out.explanation.append(f"actor: {robot_name} ({robot_type})")
+    previous: list[str] = list(context.last_referents)
+    for index, step in enumerate(frame.steps):
+        term = step.action or context.last_action or "pick"
+        targets = _targets(step, index, frame, resolver, context, previous, out)
+        if targets is None:
+            return out
+        destination = None
+        relation = None
+        if step.destination is not None:
+            relation = step.destination.relation
+            dest = _destination(step, index, resolver, context, previous, out)
+            if dest is None:
+                return out
+            destination = dest
+        for target in targets:
+            if target.type == UNKNOWN_TYPE:
+                out.question = unknown_object_question(target, vocab, index)
+                return out
+            if destination is not None and destination.name == target.name:
+                out.question = Question(
+                    kind="ambiguous", step=index, subject=target.name, status="refused",
+                    text=f"I cannot put {target.name} {relation} itself.")
+                return out
+            choice = choose_action(store, vocab, term=term, robot_type=robot_type,
+                                   object_type=target.type,
+                                   destination_type=destination.type if destination else None,
+                                   step=index, subject=target.name)
+            out.explanation.append(choice.explanation)
+            if choice.action is None:
+                out.question = choice.question
+                return out
+            out.steps.append(PlannedStep(
+                action=term, actor=robot_name, target=target,
+                action_individual=choice.action.name, skill=choice.action.skill,
+                parameters=store.action_parameters(choice.action.name),
+                destination=destination, relation=relation,
+            ))
+            _apply_effect(view, term, target, destination)
+        previous = [t.name for t in targets]
+    _mark_holding(out.steps)
+    return out
+
+
+def _robot(frame: Frame, store: KnowledgeStore, vocab: Vocabulary
+           ) -> tuple[str, str] | Question:
+    robots = store.robots()
+    if frame.actor is not None:
+        fitting = {n: c for n, c in robots.items() if vocab.is_a(c, frame.actor)}
+    else:
+        fitting = robots
+    if not fitting:
+        who = frame.actor or "robot"
+        return Question(kind="no_robot", status="refused",
+                        text=f"There is no {who} in this cell"
+                             + (f" (robots here: {', '.join(sorted(robots))})." if robots else "."))
+    if len(fitting) > 1:
+        return Question(kind="ambiguous", text="Which robot do you mean? "
+                        + ", ".join(sorted(fitting)),
+                        proposals=tuple(Proposal(answer=n, reason=c)
+                                        for n, c in sorted(fitting.items())))
+    name = sorted(fitting)[0]
+    return name, fitting[name]
+
+
+def _targets(step: Step, index: int, frame: Frame, resolver: ReferenceResolver,
+             context: PlanContext, previous: Sequence[str], out: Grounding
+             ) -> list[SceneObject] | None:
+    chosen = context.chosen_objects.get(index)
+    if chosen is not None:
+        objects = resolver.view.known(chosen)
+        out.explanation.append(f"step {index + 1}: {', '.join(chosen)} (chosen by the operator)")
+        return objects
+    np = step.object or NounPhrase(pronoun="it")
+    if frame.correction:
+        resolved = resolver.resolve_correction(np, previous, step=index)
+    else:
+        resolved = resolver.resolve(np, referents=previous, step=index)
+    return _take(resolved, out)
+
+
+def _destination(step: Step, index: int, resolver: ReferenceResolver, context: PlanContext,
+                 previous: Sequence[str], out: Grounding) -> SceneObject | None:
+    assert step.destination is not None
+    chosen = context.chosen_destinations.get(index)
+    if chosen is not None:
+        found = resolver.view.visible([chosen])
+        out.explanation.append(f"destination: {chosen} (chosen by the operator)")
+        return found[0] if found else None
+    np = replace(step.destination.object, quantity=1)
+    resolved = resolver.resolve(np, referents=previous, step=index)
+    if resolved.question is not None:
+        resolved.question = replace(resolved.question, context={"role": "destination"})
+    objects = _take(resolved, out)
+    return objects[0] if objects else None
+
+
+def _take(resolved: Resolved, out: Grounding) -> list[SceneObject] | None:
+    out.explanation.extend(resolved.explanation)
+    if resolved.question is not None:
+        out.question = resolved.question
+        return None
+    return resolved.objects
+
+
+def _apply_effect(view: SceneView, term: str, target: SceneObject,
+                  destination: SceneObject | None) -> None:
+    """What the plan expects a step to change, for the steps after it."""
+    if term == "pick":
+        view.removed.add(target.name)
+    elif destination is not None:
+        dx, dy, dz = destination.position
+        height = (destination.dimensions or (0, 0, 0.0))[2]
+        own = (target.dimensions or (0, 0, 0.0))[2]
+        view.removed.discard(target.name)
+        view.moved[target.name] = replace(target, position=(dx, dy, dz + height / 2 + own / 2))
+
+
+def _mark_holding(steps: list[PlannedStep]) -> None:
+    """A pick whose object the next step places keeps it in the gripper."""
+    for i, step in enumerate(steps[:-1]):
+        nxt = steps[i + 1]
+        if step.action == "pick" and nxt.action != "pick" and nxt.target.name == step.target.name:
+            steps[i] = replace(step, keep_holding=True)
+
+
+def unknown_object_question(obj: SceneObject, vocab: Vocabulary, step: int = 0) -> Question:
+    """The paper's question about a new object: what was observed, and which types come close."""
+    observed = [w for w in (obj.color, obj.size, obj.shape) if w]
+    if obj.dimensions:
+        observed.append("{:.0f} x {:.0f} x {:.0f} mm".format(*(d * 1000 for d in obj.dimensions)))
+    x, y, z = obj.position
+    text = (f"I see an object I do not know ({obj.name}): {', '.join(observed) or 'no details'}, "
+            f"at ({x:.2f}, {y:.2f}, {z:.2f}). What is it? Answer with a known type, or "
+            "'<name> is a <type>' for a new kind of thing.")
+    return Question(kind=UNKNOWN_OBJECT, text=text, step=step, subject=obj.name,
+                    status="unknown_concept",
+                    proposals=tuple(similar_types(obj, vocab)),
+                    context={"observed": describe_object(obj, vocab)})
+
+
+def similar_types(obj: SceneObject, vocab: Vocabulary, limit: int = 4) -> list[Proposal]:
+    """Known part types that resemble an unknown object (shape fixed by the type, size)."""
+    ranked = []
+    for cls in vocab.physical_types():
+        if cls in ("PhysicalObject", UNKNOWN_TYPE) or vocab.children(cls):
+            continue
+        fixed: Mapping[str, str] = vocab.fixed(cls)
+        score = 1.0
+        reasons = []
+        if obj.shape and fixed.get("shape"):
+            if fixed["shape"] == obj.shape:
+                score -= 0.6
+                reasons.append(f"{obj.shape} like it")
+            else:
+                score += 0.4
+        if vocab.is_a(cls, "Container") and obj.dimensions and max(obj.dimensions) < 0.05:
+            score += 0.5
+        ranked.append(Proposal(answer=cls, score=score,
+                               reason=", ".join(reasons) or "a known kind of object"))
+    ranked.sort(key=lambda p: (p.score, p.answer))
+    return ranked[:limit]

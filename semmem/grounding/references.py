@@ -1,0 +1,366 @@
+"""Resolving noun phrases to scene individuals.
+
+The type closure and the attribute filters are one SPARQL query (``candidates.rq``) with bound
+parameters; negation, spatial relations, superlatives and quantities then narrow the
+candidates on the scene snapshot. When nothing fits, the closest objects are ranked with
+reasons ("no green nut; nut_1 is a blue nut"); when a reference to one object fits several,
+the question lists them and how they differ. Nothing is chosen on a guess.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+from semmem.grounding import geometry
+from semmem.grounding.model import (
+    AMBIGUOUS,
+    CLOSEST_MATCH,
+    QUANTITY,
+    UNKNOWN_NOUN,
+    Proposal,
+    Question,
+)
+from semmem.language.frames import NounPhrase
+from semmem.memory.store import KnowledgeStore
+from semmem.memory.terms import base, local_name
+from semmem.memory.vocabulary import Vocabulary
+from semmem.records import SceneObject
+
+ANY = base("anyValue")
+ATTRIBUTES = ("color", "size", "shape")
+MAX_PROPOSAL_COST = 2.0
+
+
+@dataclass
+class SceneView:
+    """The scene as grounding sees it: the snapshot, with the expected effects of the plan's
+    earlier steps (objects taken away, objects moved)."""
+
+    objects: dict[str, SceneObject]
+    removed: set[str] = field(default_factory=set)
+    moved: dict[str, SceneObject] = field(default_factory=dict)
+
+    def get(self, name: str) -> SceneObject | None:
+        if name in self.removed:
+            return None
+        return self.moved.get(name) or self.objects.get(name)
+
+    def known(self, names: Sequence[str]) -> list[SceneObject]:
+        """The named objects, also those the plan took away (held, or in the bin)."""
+        out = []
+        for n in names:
+            obj = self.moved.get(n) or self.objects.get(n)
+            if obj is not None:
+                out.append(obj)
+        return out
+
+    def visible(self, names: Sequence[str]) -> list[SceneObject]:
+        out = []
+        for n in names:
+            obj = self.get(n)
+            if obj is not None:
+                out.append(obj)
+        return out
+
+
+@dataclass
+class Resolved:
+    """The outcome of resolving one noun phrase: objects, or a question."""
+
+    objects: list[SceneObject] = field(default_factory=list)
+    question: Question | None = None
+    explanation: list[str] = field(default_factory=list)
+
+
+class ReferenceResolver:
+    """Resolves noun phrases against one cell's scene graph.
+
+    Args:
+        store: the knowledge store (queries run there).
+        vocab: the prior knowledge.
+        view: the scene snapshot with the plan's expected effects.
+    """
+
+    def __init__(self, store: KnowledgeStore, vocab: Vocabulary, view: SceneView) -> None:
+        self.store = store
+        self.vocab = vocab
+        self.view = view
+
+    # ------------------------------------------------------------------ public
+    def resolve(self, np: NounPhrase, *, referents: Sequence[str] = (), step: int = 0,
+                want_one: bool | None = None) -> Resolved:
+        """Resolve ``np`` to scene objects.
+
+        Args:
+            np: the noun phrase.
+            referents: what a pronoun refers to (the previous step's or instruction's objects).
+            step: the step index, for questions.
+            want_one: force a reference to exactly one object (destinations, anchors: False
+                lets an anchor match several).
+        """
+        phrase = describe_phrase(np, self.vocab)
+        if np.pronoun is not None:
+            return self._resolve_pronoun(np, referents, phrase, step)
+        if np.type is None and np.noun:
+            return Resolved(question=Question(
+                kind=UNKNOWN_NOUN, step=step, subject=np.noun, status="unknown_concept",
+                text=f"I do not know what a '{np.noun}' is.",
+            ))
+        type_name = np.type or "PhysicalObject"
+        found = self._query(type_name, np)
+        explanation = [f"'{phrase}' -> {type_name}{_attribute_words(np)}: "
+                       f"candidates {_names(found) or 'none'}"]
+        found = self._apply_negation(np, found, explanation)
+        if np.relation is not None and np.relation.object.pronoun in ("me", "you"):
+            found = [o for o in found if geometry.side_of_table(
+                np.relation.relation, o, np.relation.object.pronoun)]
+            explanation.append(f"{np.relation.relation.replace('_', ' ')} "
+                               f"{np.relation.object.pronoun}: {_names(found) or 'none'}")
+        elif np.relation is not None:
+            anchor = self.resolve(np.relation.object, referents=referents, step=step,
+                                  want_one=False)
+            if anchor.question is not None:
+                return anchor
+            explanation.extend(anchor.explanation)
+            before = found
+            found = [o for o in found if any(
+                geometry.holds(np.relation.relation, o, a, np.relation.frame)
+                for a in anchor.objects)]
+            explanation.append(
+                f"{np.relation.relation.replace('_', ' ')} {_names(anchor.objects)}: "
+                f"{_names(found) or 'none'} of {_names(before) or 'none'}")
+        if not found:
+            return self._closest(np, type_name, phrase, step, explanation)
+        return self._choose(np, found, phrase, step, explanation, want_one)
+
+    # ------------------------------------------------------------------ steps
+    def _query(self, type_name: str, np: NounPhrase) -> list[SceneObject]:
+        params = [self.store.scene_node, base(type_name)]
+        params.extend(base(v) if v else ANY for v in (np.color, np.size, np.shape))
+        names = [local_name(row[0]) for row in self.store.select("candidates", params)]
+        objects = self.view.visible(names)
+        if type_name == "PhysicalObject":  # "the green one": parts and containers, not robots
+            objects = [o for o in objects if self.vocab.is_a(o.type, "PhysicalObject")]
+        return sorted(objects, key=_order)
+
+    def _apply_negation(self, np: NounPhrase, found: list[SceneObject],
+                        explanation: list[str]) -> list[SceneObject]:
+        if not np.negated:
+            return found
+        kept = [o for o in found
+                if all(getattr(o, k, None) != v and not (k == "type" and self.vocab.is_a(o.type, v))
+                       for k, v in np.negated.items())]
+        words = ", ".join(f"not {v}" for v in np.negated.values())
+        explanation.append(f"{words}: {_names(kept) or 'none'}")
+        return kept
+
+    def _resolve_pronoun(self, np: NounPhrase, referents: Sequence[str], phrase: str,
+                         step: int) -> Resolved:
+        referred = self.view.known(referents)
+        if not referred:
+            return Resolved(question=Question(
+                kind=AMBIGUOUS, step=step, subject=np.pronoun, status="no_match",
+                text=f"What does '{np.pronoun}' refer to? Nothing I can see was mentioned "
+                     "before."))
+        return Resolved(objects=referred,
+                        explanation=[f"'{phrase}' -> {_names(referred)} (mentioned before)"])
+
+    def resolve_correction(self, np: NounPhrase, referents: Sequence[str], step: int = 0
+                           ) -> Resolved:
+        """"not that one, the red one": another object like the one referred to before.
+
+        The phrase keeps the type of the previous referent unless it names one, and excludes
+        the previous referent when it says "not that one".
+        """
+        referred = self.view.visible(referents)
+        type_name = np.type or (referred[0].type if referred else None)
+        negated = dict(np.negated or {})
+        excluded = set(referents) if negated.pop("pronoun", None) else set()
+        other = replace(np, type=type_name, negated=negated or None, pronoun=None)
+        resolved = self.resolve(other, step=step)
+        if resolved.objects and excluded:
+            resolved.objects = [o for o in resolved.objects if o.name not in excluded]
+            if not resolved.objects:
+                return self._closest(other, type_name or "PhysicalObject",
+                                     describe_phrase(other, self.vocab), step,
+                                     resolved.explanation)
+        return resolved
+
+    def _choose(self, np: NounPhrase, found: list[SceneObject], phrase: str, step: int,
+                explanation: list[str], want_one: bool | None) -> Resolved:
+        if np.superlative is not None:
+            measured = [(geometry.volume(o), o) for o in found]
+            if any(m is None for m, _ in measured):
+                unknown = [o for m, o in measured if m is None]
+                return Resolved(question=Question(
+                    kind=AMBIGUOUS, step=step, subject=phrase,
+                    text=f"Which is the {np.superlative} {self._noun(np)}? I do not know the "
+                         f"size of {_names(unknown)}.",
+                    proposals=tuple(self._proposal(o, found) for o in found)),
+                    explanation=explanation)
+            pick_max = np.superlative == "biggest"
+            best = max(m for m, _ in measured) if pick_max else min(m for m, _ in measured)
+            top = [o for m, o in measured if m is not None and abs(m - best) <= 0.05 * best]
+            explanation.append(f"{np.superlative}: {_names(top)}")
+            found = top
+            if len(found) > 1:
+                return self._ambiguous(np, found, phrase, step, explanation)
+        quantity = np.quantity
+        if want_one is False:
+            return Resolved(objects=found, explanation=explanation)
+        if quantity == "all":
+            explanation.append(f"all: {_names(found)}")
+            return Resolved(objects=found, explanation=explanation)
+        wanted = 1 if quantity is None else int(quantity)
+        if len(found) == wanted:
+            return Resolved(objects=found, explanation=explanation)
+        if wanted == 1:
+            return self._ambiguous(np, found, phrase, step, explanation)
+        if len(found) > wanted:
+            chosen = sorted(found, key=_distance_to_robot)[:wanted]
+            explanation.append(
+                f"{wanted} of {len(found)}: {_names(chosen)} (nearest the robot first)")
+            return Resolved(objects=chosen, explanation=explanation)
+        return Resolved(question=Question(
+            kind=QUANTITY, step=step, subject=phrase,
+            text=f"You asked for {wanted} {self._noun(np, plural=True)}, but I see only "
+                 f"{len(found)}: {_names(found)}. Shall I take "
+                 f"{'it' if len(found) == 1 else 'them'}?",
+            proposals=(Proposal(answer="yes", targets=tuple(o.name for o in found),
+                                reason=f"the {len(found)} that fit"),)),
+            explanation=explanation)
+
+    def _ambiguous(self, np: NounPhrase, found: list[SceneObject], phrase: str, step: int,
+                   explanation: list[str]) -> Resolved:
+        proposals = tuple(self._proposal(o, found) for o in found)
+        listing = "; ".join(f"{p.answer} ({p.reason})" for p in proposals)
+        return Resolved(question=Question(
+            kind=AMBIGUOUS, step=step, subject=phrase,
+            text=f"Which {self._noun(np)} do you mean? {len(found)} fit '{phrase}': {listing}.",
+            proposals=proposals), explanation=explanation)
+
+    def _closest(self, np: NounPhrase, type_name: str, phrase: str, step: int,
+                 explanation: list[str]) -> Resolved:
+        ranked = self.closest(np, type_name)
+        if not ranked:
+            explanation.append(f"nothing fits '{phrase}' and nothing comes close")
+            return Resolved(question=Question(
+                kind=CLOSEST_MATCH, step=step, subject=phrase, status="no_match",
+                text=f"I see no {phrase}, and nothing close to it."), explanation=explanation)
+        best = ranked[0]
+        explanation.append(f"no {phrase}; closest: "
+                           + "; ".join(f"{p.answer} ({p.reason})" for p in ranked))
+        return Resolved(question=Question(
+            kind=CLOSEST_MATCH, step=step, subject=phrase,
+            text=f"I see no {phrase}. The closest is {best.answer}: {best.reason}. "
+                 "Do you mean it?",
+            proposals=tuple(ranked), context={"type": type_name}), explanation=explanation)
+
+    def closest(self, np: NounPhrase, type_name: str) -> list[Proposal]:
+        """Objects that come close to ``np``, ranked: each attribute that differs costs 1,
+        each step through the type tree costs 1; at most ``MAX_PROPOSAL_COST``."""
+        pool = self._query(_widest_below_root(self.vocab, type_name), NounPhrase())
+        ranked = []
+        if type_name not in ("PhysicalObject", "NewObject"):
+            # an object memory could not type may be what a (newly learned) word names
+            for obj in self._query("NewObject", NounPhrase()):
+                clash = [a for a in ATTRIBUTES
+                         if getattr(np, a) is not None and getattr(obj, a) not in (None,
+                                                                                getattr(np, a))]
+                if not clash:
+                    ranked.append(Proposal(
+                        answer=obj.name, targets=(obj.name,), score=0.5,
+                        reason=f"{obj.name} is an object I do not know "
+                               f"({describe_object(obj, self.vocab)}); it may be a "
+                               f"{self.vocab.labels.get(type_name, type_name)}"))
+        for obj in pool:
+            cost = 0.0
+            diffs = []
+            if not self.vocab.is_a(obj.type, type_name):
+                distance = self.vocab.tree_distance(obj.type, type_name)
+                cost += distance
+                diffs.append(f"is a {self.vocab.labels.get(obj.type, obj.type)}, "
+                             f"not a {self.vocab.labels.get(type_name, type_name)}")
+            for attr in ATTRIBUTES:
+                wanted = getattr(np, attr)
+                have = getattr(obj, attr)
+                if wanted is not None and have != wanted:
+                    cost += 1
+                    diffs.append(f"is {have or f'of unknown {attr}'}, not {wanted}")
+            if np.negated:
+                for attr, value in np.negated.items():
+                    if getattr(obj, attr, None) == value:
+                        cost += 1
+                        diffs.append(f"is {value}")
+            if np.relation is not None:
+                cost += 0.5
+                diffs.append(f"not {np.relation.relation.replace('_', ' ')} the "
+                             f"{describe_phrase(np.relation.object, self.vocab)}")
+            if 0 < cost <= MAX_PROPOSAL_COST:
+                ranked.append(Proposal(
+                    answer=obj.name, targets=(obj.name,), score=cost,
+                    reason=f"{obj.name} is a {describe_object(obj, self.vocab)}; "
+                           + "; ".join(diffs)))
+        ranked.sort(key=lambda p: (p.score, _natural(p.answer)))
+        return ranked[:5]
+
+    # ------------------------------------------------------------------ words
+    def _proposal(self, obj: SceneObject, others: Sequence[SceneObject]) -> Proposal:
+        differing = [a for a in ATTRIBUTES if len({getattr(o, a) for o in others}) > 1]
+        words = [str(getattr(obj, a)) for a in differing if getattr(obj, a)]
+        words.append(geometry.place_words(obj))
+        return Proposal(answer=obj.name, targets=(obj.name,), reason=", ".join(words))
+
+    def _noun(self, np: NounPhrase, plural: bool = False) -> str:
+        noun = self.vocab.labels.get(np.type or "PhysicalObject", "object")
+        return noun + ("s" if plural and not noun.endswith("s") else "")
+
+
+def _widest_below_root(vocab: Vocabulary, type_name: str) -> str:
+    """The ancestor of ``type_name`` just below PhysicalObject (Part for Nut)."""
+    chain = [c for c in vocab.ancestors(type_name) if vocab.is_a(c, "PhysicalObject")]
+    below = [c for c in chain if c != "PhysicalObject"]
+    return below[-1] if below else "PhysicalObject"
+
+
+def describe_object(obj: SceneObject, vocab: Vocabulary) -> str:
+    """``blue big clip`` — an object's attributes and type label."""
+    words = [w for w in (obj.color, obj.size) if w]
+    words.append(vocab.labels.get(obj.type, obj.type))
+    return " ".join(words)
+
+
+def describe_phrase(np: NounPhrase, vocab: Vocabulary) -> str:
+    """The noun phrase in words: ``green nut``, ``biggest clip``, ``it``."""
+    if np.pronoun is not None:
+        return np.pronoun
+    words = []
+    if np.superlative:
+        words.append(np.superlative)
+    words.extend(w for w in (np.color, np.size, np.shape) if w)
+    words.append(np.noun or vocab.labels.get(np.type or "PhysicalObject", "object"))
+    return " ".join(words)
+
+
+def _attribute_words(np: NounPhrase) -> str:
+    parts = [f"{a} {getattr(np, a)}" for a in ATTRIBUTES if getattr(np, a)]
+    return (" with " + ", ".join(parts)) if parts else ""
+
+
+def _names(objects: Sequence[SceneObject]) -> str:
+    return ", ".join(o.name for o in objects)
+
+
+def _natural(name: str) -> tuple[str, int]:
+    prefix, _, number = name.rpartition("_")
+    return (prefix, int(number)) if number.isdigit() else (name, 0)
+
+
+def _order(obj: SceneObject) -> tuple[str, int]:
+    return _natural(obj.name)
+
+
+def _distance_to_robot(obj: SceneObject) -> tuple[float, tuple[str, int]]:
+    x, y, _ = obj.position
+    return ((x * x + y * y) ** 0.5, _natural(obj.name))

@@ -1,0 +1,141 @@
+"""Turning answers into knowledge, safely.
+
+Every learning step is built as a ``Learning`` record, validated against the SHACL shapes,
+checked for consistency by HermiT (prior knowledge + the new axioms + the re-linked
+individuals), and only then applied by the store as one transaction, which also saves the
+ontology file atomically. A step that fails any check changes nothing.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+from collections.abc import Callable
+
+import rdflib
+from rdflib import RDF, RDFS, XSD, Literal, Namespace
+
+from semmem.errors import OntologyError, ValidationError
+from semmem.memory.changes import Learning, NewAction, NewClass, Relink
+from semmem.memory.store import KnowledgeStore
+from semmem.memory.terms import BASE, scene_iri
+from semmem.memory.validation import Validator
+from semmem.reasoner.hermit import ConsistencyReport, check_bytes
+
+SEMMEM = Namespace(BASE)
+OWL = Namespace("http://www.w3.org/2002/07/owl#")
+
+ConsistencyCheck = Callable[[bytes], ConsistencyReport]
+
+
+def _note(what: str) -> str:
+    stamp = dt.datetime.now(dt.UTC).replace(microsecond=0).isoformat()
+    return f"learned {stamp}: {what}"
+
+
+def new_type(label: str, class_name: str, parent: str, observed: str = "") -> NewClass:
+    """A type learned in dialogue."""
+    detail = f" (observed: {observed})" if observed else ""
+    return NewClass(name=class_name, label=label, parent=parent,
+                    note=_note(f"the operator said a {label} is a kind of {parent}{detail}"))
+
+
+def linked_action(store: KnowledgeStore, source_action: str, object_type: str) -> NewAction:
+    """A new action individual for ``object_type`` that uses the skill and parameters of an
+    existing action individual (the operator said that action applies)."""
+    vocab = store.vocabulary()
+    source = next((a for a in vocab.actions if a.name == source_action), None)
+    if source is None:
+        raise OntologyError(f"no action individual {source_action!r}")
+    parameters = store.action_parameters(source_action)
+    name = f"{source.action_class.lower()}_{_snake(object_type)}"
+    taken = {a.name for a in vocab.actions}
+    n = 2
+    while name in taken:
+        name = f"{source.action_class.lower()}_{_snake(object_type)}_{n}"
+        n += 1
+    return NewAction(
+        name=name, action_class=source.action_class, actor_type=source.actor_types[0],
+        object_type=object_type, skill=source.skill,
+        parameters={k: v for k, v in parameters.items() if k != "demonstration"},
+        destination_type=source.destination_types[0] if source.destination_types else None,
+        note=_note(f"the operator linked {object_type} to the skill of {source_action}"),
+    )
+
+
+class Learner:
+    """Validates, checks and applies learning steps.
+
+    Args:
+        store: where knowledge is kept.
+        validator: the SHACL validator.
+        consistency: the reasoner check (default: HermiT through the OWL API).
+    """
+
+    def __init__(self, store: KnowledgeStore, validator: Validator,
+                 consistency: ConsistencyCheck | None = None) -> None:
+        self.store = store
+        self.validator = validator
+        self.consistency = consistency or (lambda data: check_bytes(data, ".nt"))
+
+    def commit(self, learning: Learning) -> list[str]:
+        """Validate, check and apply one learning step; returns what was learned, in words.
+
+        Raises:
+            ValidationError: the new knowledge fails the shapes.
+            OntologyError: the reasoner finds memory inconsistent with it.
+        """
+        vocab = self.store.vocabulary()
+        problems = self.validator.check_learning(learning, vocab)
+        if problems:
+            raise ValidationError("what I was told does not fit the ontology; nothing was learned",
+                                  [str(p) for p in problems])
+        if learning.touches_prior() or learning.relinks:
+            graph = self.store.export("prior")
+            self._add_learning(graph, learning)
+            report = self.consistency(graph.serialize(format="nt", encoding="utf-8"))
+            if not report.consistent:
+                raise OntologyError(
+                    f"what I was told makes memory inconsistent, so nothing was learned: "
+                    f"{report.message}")
+        self.store.apply_learning(learning)
+        return describe(learning)
+
+    def _add_learning(self, g: rdflib.Graph, learning: Learning) -> None:
+        for c in learning.classes:
+            g.add((SEMMEM[c.name], RDF.type, OWL.Class))
+            g.add((SEMMEM[c.name], RDFS.subClassOf, SEMMEM[c.parent]))
+            g.add((SEMMEM[c.name], RDFS.label, Literal(c.label, lang="en")))
+        for a in learning.actions:
+            node = SEMMEM[a.name]
+            g.add((node, RDF.type, OWL.NamedIndividual))
+            g.add((node, RDF.type, SEMMEM[a.action_class]))
+            g.add((node, SEMMEM.actorType, SEMMEM[a.actor_type]))
+            g.add((node, SEMMEM.objectType, SEMMEM[a.object_type]))
+            g.add((node, SEMMEM.skillName, Literal(a.skill, datatype=XSD.string)))
+        for r in learning.relinks:
+            node = rdflib.URIRef(scene_iri(self.store.cell, r.individual))
+            g.add((node, RDF.type, OWL.NamedIndividual))
+            g.add((node, RDF.type, SEMMEM[r.new_type]))
+
+
+def describe(learning: Learning) -> list[str]:
+    """What a learning step adds, in words."""
+    out = [f"new type {c.name} ('{c.label}'), a kind of {c.parent}" for c in learning.classes]
+    out += [f"'{word}' now means {cls}" for cls, word in learning.synonyms]
+    out += [f"new action {a.name}: {a.actor_type} {a.action_class.lower()} {a.object_type} "
+            f"with skill {a.skill}" for a in learning.actions]
+    out += [f"{r.individual} is now a {r.new_type}" for r in learning.relinks]
+    return out
+
+
+def relink(individual: str, new_type_name: str) -> Relink:
+    return Relink(individual=individual, new_type=new_type_name)
+
+
+def _snake(name: str) -> str:
+    out = []
+    for i, ch in enumerate(name):
+        if ch.isupper() and i:
+            out.append("_")
+        out.append(ch.lower())
+    return "".join(out)

@@ -1,0 +1,145 @@
+"""``semmem run`` and ``semmem shell`` as library calls: choose the scene, build or continue the
+simulated cell, perceive it, and run the instructions in one session.
+
+The scene used is, in this order: ``--scene FILE``; else the scene already in the memory; else
+the built-in demo cell (the paper's Experiment 1 table). With simulation, the cell is built
+from that scene (or continued from the state saved beside the memory), perceived, and the
+perceived scene is merged into the scene graph before the first instruction is grounded.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from semmem.actions.registry import SkillRegistry
+from semmem.app import MemoryOptions, make_dialogue, open_store, reset_sim_state, validator
+from semmem.dialogue.channels import Dialogue
+from semmem.memory.scene_update import load_scene
+from semmem.memory.scenefile import read_scene_file
+from semmem.memory.store import KnowledgeStore
+from semmem.records import SceneSpec
+from semmem.session import RunResult, Session, run_all
+
+
+@dataclass
+class RunOptions:
+    """Everything ``semmem run`` was told."""
+
+    memory: MemoryOptions
+    instructions: list[str]
+    scene: Path | None = None
+    simulate: bool = True
+    yes: bool = False
+    no_input: bool = False
+    answers: Path | None = None
+    seed: int = 0
+    gui: bool = False
+    snapshot_dir: Path | None = None
+    ground_truth: bool = False
+    terminal: Dialogue | None = field(default=None, repr=False)
+
+
+def demo_scene() -> SceneSpec:
+    """The paper's Experiment 1 table: a green nut, a blue screw, a gray box and a YuMi."""
+    from semmem.sim.scenes import demo_scene as scene
+
+    return scene()
+
+
+def scene_of_memory(store: KnowledgeStore) -> SceneSpec | None:
+    """The memory's scene graph as a scene, or None when it is empty."""
+    objects = store.scene_objects()
+    if not objects and not store.robots():
+        return None
+    robot = next(iter(store.robots().values()), "YuMi")
+    return SceneSpec(objects=tuple(o.to_perceived() for o in objects), robot=robot,
+                     origin="<memory>")
+
+
+def run_instructions(options: RunOptions) -> list[RunResult]:
+    """Run the instructions of ``semmem run``; returns one result per instruction run."""
+    # read everything that can be wrong before anything is written
+    scene = read_scene_file(options.scene) if options.scene is not None else None
+    dialogue = make_dialogue(yes=options.yes, no_input=options.no_input,
+                             answers=options.answers, terminal=options.terminal)
+    registry = SkillRegistry.from_entry_points()
+    check = validator()
+    with open_store(options.memory, registry) as store:
+        if scene is not None:
+            load_scene(store, scene, check)
+            reset_sim_state(options.memory)
+        elif scene_of_memory(store) is None:
+            load_scene(store, demo_scene(), check)
+            reset_sim_state(options.memory)
+        executor = None
+        if options.simulate:
+            executor = _executor(options, store, registry, fresh=scene is not None)
+            load_scene(store, executor.observe(), check)
+        try:
+            session = Session(store, check, dialogue, executor=executor)
+            results = run_all(session, options.instructions)
+        finally:
+            if executor is not None:
+                executor.snapshot("after")
+                executor.save()
+                executor.close()
+    return results
+
+
+def _executor(options: RunOptions, store: KnowledgeStore, registry: SkillRegistry,
+              fresh: bool):  # type: ignore[no-untyped-def]
+    from semmem.execution import SimExecutor
+
+    memory_scene = scene_of_memory(store) or demo_scene()
+    perceiver = None if options.ground_truth else _perceiver(store)
+    return SimExecutor(options.memory.sim_state_path(),
+                       scene=memory_scene if fresh else None, fallback_scene=memory_scene,
+                       registry=registry, seed=options.seed, gui=options.gui,
+                       snapshot_dir=options.snapshot_dir, perceiver=perceiver)
+
+
+def _perceiver(store: KnowledgeStore):  # type: ignore[no-untyped-def]
+    """Perception of the cell's camera, when the perception package is installed and ready."""
+    try:
+        from semmem.perception.pipeline import Perceiver
+        from semmem.perception.knowledge import PerceptionKnowledge
+    except ImportError:
+        return None
+    from_store = getattr(PerceptionKnowledge, "from_vocabulary", None)
+    if from_store is not None:
+        return Perceiver.load(from_store(store.vocabulary()))
+    from semmem.memory.files import packaged_ontology
+
+    return Perceiver.load(PerceptionKnowledge.from_ontology_file(packaged_ontology()))
+
+
+class InteractiveRunner:
+    """``semmem shell``: one session, many instructions, the cell kept open between them."""
+
+    def __init__(self, memory: MemoryOptions, *, simulate: bool, seed: int,
+                 terminal: Dialogue | None) -> None:
+        self.options = RunOptions(memory=memory, instructions=[], simulate=simulate, seed=seed,
+                                  terminal=terminal)
+        self.registry = SkillRegistry.from_entry_points()
+        self.check = validator()
+        self.store = open_store(memory, self.registry)
+        if scene_of_memory(self.store) is None:
+            load_scene(self.store, demo_scene(), self.check)
+            reset_sim_state(memory)
+        self.executor = _executor(self.options, self.store, self.registry, fresh=False) \
+            if simulate else None
+        if self.executor is not None:
+            load_scene(self.store, self.executor.observe(), self.check)
+        dialogue = make_dialogue(yes=False, no_input=terminal is None, answers=None,
+                                 terminal=terminal)
+        self.session = Session(self.store, self.check, dialogue, executor=self.executor)
+
+    def run(self, text: str) -> RunResult:
+        return self.session.run(text)
+
+    def close(self) -> None:
+        if self.executor is not None:
+            self.executor.save()
+            self.executor.close()
+        self.store.close()

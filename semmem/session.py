@@ -1,0 +1,341 @@
+"""A session: instructions in, plans grounded, questions asked, knowledge learned, skills run.
+
+This is the library behind ``semmem run`` and ``semmem shell``: it parses an instruction with
+the memory's lexicon, grounds it, asks the operator through a dialogue channel until the plan
+is complete (or stops, changing nothing, when no answer can be had), executes the plan through
+an executor (the simulated cell) unless planning only, and updates the scene graph from what
+the executor observes afterwards.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from semmem.actions.base import SkillOutcome
+from semmem.dialogue.answers import interpret
+from semmem.dialogue.channels import Dialogue
+from semmem.errors import BadInputError, InstructionError, OntologyError, SemmemError
+from semmem.grounding import model as q
+from semmem.grounding.model import Grounding, PlannedStep, Question
+from semmem.grounding.planner import PlanContext, ground
+from semmem.language.frames import Frame
+from semmem.language.parser import parse
+from semmem.learning.learner import Learner, linked_action, new_type, relink
+from semmem.learning.type_answers import parse_type_answer
+from semmem.memory.changes import Learning, SceneChange
+from semmem.memory.scene_update import load_scene
+from semmem.memory.store import KnowledgeStore
+from semmem.memory.validation import Validator
+from semmem.records import SceneSpec
+
+MAX_INSTRUCTION_CHARS = 2000
+MAX_ROUNDS = 8
+_FORBIDDEN = re.compile(r"[\"`{}<>\[\]\\;$|&^~*=#@%\x00-\x08\x0b-\x1f\x7f]")
+_BAD_QUOTE = re.compile(r"(?<![A-Za-z])'|'(?![A-Za-z])")
+
+
+class Executor(Protocol):
+    """Runs planned steps in a cell and observes the cell afterwards."""
+
+    description: str
+
+    def execute(self, step: PlannedStep) -> SkillOutcome:
+        """Run one step's skill; report what happened."""
+        ...
+
+    def observe(self) -> SceneSpec:
+        """Perceive the cell as it is now."""
+        ...
+
+
+@dataclass
+class StepResult:
+    """One executed (or planned) step of a run."""
+
+    step: PlannedStep
+    executed: bool = False
+    success: bool | None = None
+    message: str | None = None
+    cause: str | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        out = self.step.to_json()
+        out["executed"] = self.executed
+        out["success"] = self.success
+        if self.message is not None:
+            out["message"] = self.message
+        if self.cause is not None:
+            out["cause"] = self.cause
+        return out
+
+
+@dataclass
+class RunResult:
+    """The outcome of one instruction (INTERFACES.md, ``semmem run --json``)."""
+
+    instruction: str
+    status: str
+    steps: list[StepResult] = field(default_factory=list)
+    question: Question | None = None
+    explanation: list[str] = field(default_factory=list)
+    learned: list[str] = field(default_factory=list)
+    scene: list[dict[str, Any]] = field(default_factory=list)
+    message: str | None = None
+    frame: Frame | None = None
+
+    @property
+    def exit_code(self) -> int:
+        if self.status == "done":
+            return 0
+        return 2 if self.status == "error" else 1
+
+    def to_json(self, explain: bool = True) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "instruction": self.instruction,
+            "status": self.status,
+            "steps": [s.to_json() for s in self.steps],
+            "question": self.question.text if self.question else None,
+            "proposals": [p.to_json() for p in self.question.proposals] if self.question else [],
+            "explanation": list(self.explanation) if explain else [],
+            "scene": self.scene,
+        }
+        if self.learned:
+            out["learned"] = list(self.learned)
+        if self.message is not None:
+            out["message"] = self.message
+        return out
+
+
+def check_instruction(text: str) -> str:
+    """Refuse text that cannot be an instruction, before it reaches the parser.
+
+    Raises:
+        InstructionError: empty, longer than ``MAX_INSTRUCTION_CHARS``, or containing
+            characters that belong to code, not to speech (quotes, braces, ``;`` …).
+    """
+    if not isinstance(text, str) or not text.strip():
+        raise InstructionError("the instruction is empty; expected a sentence such as "
+                               "'YuMi, pick the green nut!'")
+    if len(text) > MAX_INSTRUCTION_CHARS:
+        raise InstructionError(f"the instruction has {len(text)} characters; at most "
+                               f"{MAX_INSTRUCTION_CHARS} are accepted")
+    bad = sorted(set(_FORBIDDEN.findall(text)) | set(_BAD_QUOTE.findall(text)))
+    if bad:
+        shown = " ".join(repr(c) for c in bad)
+        raise InstructionError(
+            f"the instruction contains characters that are not part of a spoken instruction: "
+            f"{shown}; expected words, numbers and , . ! ? - (and ' inside words)")
+    return text
+
+
+class Session:
+    """Runs instructions on one cell's memory.
+
+    Args:
+        store: the knowledge store of the cell.
+        validator: the SHACL validator.
+        dialogue: where answers come from.
+        executor: the cell to act in; None plans on the knowledge graph only (``--no-sim``).
+        learner: applies what is learned (default: with HermiT's consistency check).
+    """
+
+    def __init__(self, store: KnowledgeStore, validator: Validator, dialogue: Dialogue,
+                 executor: Executor | None = None, learner: Learner | None = None) -> None:
+        self.store = store
+        self.validator = validator
+        self.dialogue = dialogue
+        self.executor = executor
+        self.learner = learner or Learner(store, validator)
+        self.last_action: str | None = None
+
+    # ------------------------------------------------------------------ run
+    def run(self, instruction: str) -> RunResult:
+        """Run one instruction to its end: done, a question left open, a refusal, a failure."""
+        try:
+            check_instruction(instruction)
+        except InstructionError as exc:
+            return self._result(instruction, "error", message=str(exc))
+        frame = parse(instruction, self.store.lexicon())
+        if not frame.ok:
+            return self._result(instruction, "error", frame=frame,
+                                message=frame.error or "no action recognised")
+        context = PlanContext(last_referents=self.store.last_referents(),
+                              last_action=self.last_action)
+        learned: list[str] = []
+        grounding = Grounding()
+        for _ in range(MAX_ROUNDS):
+            grounding = ground(frame, self.store, context)
+            if grounding.complete:
+                break
+            question = grounding.question
+            assert question is not None
+            raw = self.dialogue.ask(question) if _answerable(question) else None
+            if raw is None:
+                return self._result(instruction, question.status, question=question,
+                                    explanation=grounding.explanation, learned=learned,
+                                    frame=frame)
+            try:
+                outcome = self._apply_answer(question, raw, frame, context)
+            except (BadInputError, OntologyError) as exc:
+                return self._result(instruction, question.status, question=question,
+                                    explanation=grounding.explanation, learned=learned,
+                                    message=str(exc), frame=frame)
+            if outcome is None:  # declined
+                status = {q.CLOSEST_MATCH: "no_match", q.AMBIGUOUS: "no_match",
+                          q.QUANTITY: "no_match"}.get(question.kind, question.status)
+                if status == "needs_answer":
+                    status = "no_match"
+                return self._result(instruction, status, question=question,
+                                    explanation=[*grounding.explanation,
+                                                 "the operator declined"],
+                                    learned=learned, frame=frame)
+            learned.extend(outcome.learned)
+            if outcome.reparse:
+                frame = parse(instruction, self.store.lexicon())
+        else:
+            return self._result(instruction, "needs_answer", question=grounding.question,
+                                explanation=grounding.explanation, learned=learned,
+                                message=f"still unresolved after {MAX_ROUNDS} questions")
+        return self._execute(instruction, frame, grounding, learned)
+
+    def _execute(self, instruction: str, frame: Frame, grounding: Grounding,
+                 learned: list[str]) -> RunResult:
+        results = [StepResult(step=s) for s in grounding.steps]
+        status = "done"
+        explanation = list(grounding.explanation)
+        if self.executor is not None:
+            for result in results:
+                started = time.perf_counter()
+                outcome = self.executor.execute(result.step)
+                result.executed = True
+                result.success = outcome.success
+                result.message = outcome.message
+                result.cause = outcome.cause
+                explanation.append(
+                    f"{result.step.skill}({result.step.target.name}): "
+                    f"{'success' if outcome.success else 'failure'} - {outcome.message} "
+                    f"({time.perf_counter() - started:.1f} s)")
+                if not outcome.success:
+                    status = "failed"
+                    break
+            observed = self.executor.observe()
+            change = load_scene(self.store, observed, self.validator)
+            explanation.append(f"re-perceived ({self.executor.description}): "
+                               + _describe_change(change))
+        targets = [r.step.target.name for r in results]
+        if targets:
+            self.store.apply_scene_change(SceneChange(last_referents=tuple(dict.fromkeys(targets))))
+        steps_actions = [r.step.action for r in results]
+        if steps_actions:
+            self.last_action = steps_actions[-1]
+        return self._result(instruction, status, steps=results, explanation=explanation,
+                            learned=learned, frame=frame)
+
+    # ------------------------------------------------------------------ answers
+    def _apply_answer(self, question: Question, raw: str, frame: Frame,
+                      context: PlanContext) -> _Outcome | None:
+        answer = interpret(question, raw)
+        if answer.declined:
+            return None
+        kind = question.kind
+        if kind in (q.AMBIGUOUS, q.CLOSEST_MATCH, q.QUANTITY):
+            targets = list(answer.proposal.targets) if answer.proposal else []
+            if not targets:
+                raise BadInputError(
+                    f"{raw!r} is none of the proposals; expected one of "
+                    f"{', '.join(p.answer for p in question.proposals)} (or a number, yes, no)")
+            if question.context.get("role") == "destination":
+                context.chosen_destinations[question.step] = targets[0]
+            else:
+                context.chosen_objects[question.step] = targets
+            named_type = question.context.get("type")
+            unknown = [t for t in targets
+                       if (o := self.store.scene_snapshot().get(t)) and o.type == "NewObject"]
+            if kind == q.CLOSEST_MATCH and named_type and unknown:
+                # "pick the sprocket" -> "yes, new_obj_1": that object is a sprocket
+                learning = Learning(relinks=tuple(relink(t, str(named_type)) for t in unknown))
+                return _Outcome(learned=self.learner.commit(learning))
+            return _Outcome()
+        vocab = self.store.vocabulary()
+        if kind == q.UNKNOWN_OBJECT:
+            subject = question.subject or ""
+            typed = parse_type_answer(answer.proposal.answer if answer.proposal else raw, vocab)
+            learning = self._type_learning(typed, subject, str(question.context.get("observed",
+                                                                                      "")))
+            context.chosen_objects[question.step] = [subject]
+            return _Outcome(learned=self.learner.commit(learning))
+        if kind == q.UNKNOWN_NOUN:
+            noun = question.subject or ""
+            typed = parse_type_answer(answer.proposal.answer if answer.proposal else raw, vocab)
+            if typed.existing is not None:
+                learning = Learning(synonyms=((typed.existing, noun),))
+            else:
+                assert typed.parent is not None
+                learning = Learning(classes=(new_type(noun, typed.class_name or noun.title(),
+                                                      typed.parent),))
+            return _Outcome(learned=self.learner.commit(learning), reparse=True)
+        if kind == q.MISSING_ACTION:
+            object_type = str(question.context.get("object_type"))
+            name = answer.proposal.answer if answer.proposal else answer.text
+            if name.lower() not in {a.name for a in vocab.actions}:
+                raise BadInputError(
+                    f"{raw!r} is not an action I know; expected one of "
+                    f"{', '.join(p.answer for p in question.proposals)} or 'none'")
+            action = linked_action(self.store, name.lower(), object_type)
+            return _Outcome(learned=self.learner.commit(Learning(actions=(action,))))
+        raise BadInputError(f"I cannot take an answer to a question of kind {kind!r}")
+
+    def _type_learning(self, typed: Any, individual: str, observed: str) -> Learning:
+        if typed.existing is not None:
+            return Learning(relinks=(relink(individual, typed.existing),))
+        cls = new_type(typed.label, typed.class_name, typed.parent, observed)
+        return Learning(classes=(cls,), relinks=(relink(individual, cls.name),))
+
+    # ------------------------------------------------------------------ results
+    def _result(self, instruction: str, status: str, **kw: Any) -> RunResult:
+        result = RunResult(instruction=instruction, status=status, **kw)
+        try:
+            result.scene = [o.to_json() for o in self.store.scene_objects()]
+        except SemmemError:
+            result.scene = []
+        return result
+
+
+@dataclass
+class _Outcome:
+    learned: list[str] = field(default_factory=list)
+    reparse: bool = False
+
+
+def _answerable(question: Question) -> bool:
+    return bool(question.proposals) or question.kind in (q.UNKNOWN_OBJECT, q.UNKNOWN_NOUN)
+
+
+def _describe_change(change: SceneChange) -> str:
+    parts = []
+    if change.add:
+        parts.append("new " + ", ".join(o.name for o in change.add))
+    if change.update:
+        parts.append("moved " + ", ".join(o.name for o in change.update))
+    if change.remove:
+        parts.append("gone " + ", ".join(change.remove))
+    return "; ".join(parts) or "no change"
+
+
+def run_all(session: Session, instructions: Sequence[str]) -> list[RunResult]:
+    """Run several instructions in order, each on the scene the previous one left; stops at
+    the first that does not end ``done``."""
+    results = []
+    for text in instructions:
+        result = session.run(text)
+        results.append(result)
+        if result.status != "done":
+            break
+    return results
+
+
+__all__ = ["Executor", "RunResult", "Session", "StepResult", "check_instruction", "run_all"]
