@@ -27,6 +27,9 @@ tagger matches them, longest first, beside the lexicon's domain phrases. Kinds:
 ``corr``      correction markers: "no", "nope", "I meant", "instead", "sorry", …
 ``conj``      ``and`` (value ``"and"``) and step sequencers ``then``, "and then", "after
               that", "afterwards", "next", "finally" (value ``"then"``)
+``other``     "other", "another", "different": not the one referred to before, read as
+              ``negated: {"pronoun": "that one"}``
+``participle`` "lying", "sitting", "located" … between a noun and its relation
 ``of``        ``of``
 ``particle``  verb particles left behind ("pick it up", "put the nut down")
 ``filler``    politeness, greetings, adverbs and auxiliaries that carry no role ("could you",
@@ -55,9 +58,10 @@ you need to|you must|be so kind as to|be a dear and|would you mind|do you mind|m
 immediately|here|there|over there|over here|now then|then please|as well|the robot|
 if you can|if possible|if you could|when you can|asap|with care|would|could|can|will|
 need|want|like|i|we|to|yes|sure|great|good|fine|very|really|only|exactly|some|other|
-another|same|side|hand side|left|right|top|front|back|view|point|perspective|mine|my|your|
+same|side|hand side|left|right|top|front|back|view|point|perspective|mine|my|your|
 our|its|their|a bit|little bit|oh|hmm|er|okay then|and please|please and|what|where|when|
-how|why|whatever|of course|at once|straight away|
+how|why|whatever|of course|at once|straight away|maybe|perhaps|possibly|probably|
+do me a favour and|do me a favor and|if you would|if you do not mind|
 
 """.replace("\n", "")
 
@@ -85,7 +89,9 @@ _rel("in", "at", "in|inside|inside of|within|in the inside of")
 _rel("on", "at", "on|on top of|upon|atop|on the top of")
 _rel("in", "dest", "into|in to|inside to")
 _rel("on", "dest", "onto|on to|onto the top of")
-_rel("to", "dest", "to|towards|toward|over to|over into|across to|back to|back into")
+_rel("to", "dest", "to|towards|toward|over to|across to|back to")
+_rel("in", "dest", "back into|over into|back inside")
+_rel("on", "dest", "back onto|back on top of")
 _rel("in", "src", "from|out of|from inside|from within|from inside of|out from")
 _rel("on", "src", "off|off of|from on top of|from the top of")
 
@@ -163,6 +169,11 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
     for phrase in ("not", "but not", "and not", "never", "non"):
         table[phrase] = ("neg", None)
     table["but"] = ("but", None)
+    for phrase in ("other", "another", "different", "the other", "a different"):
+        table[phrase] = ("other", None)
+    for phrase in ("sitting", "lying", "located", "standing", "resting", "positioned",
+                   "situated", "placed", "seated", "kept"):
+        table[phrase] = ("participle", None)
     for phrase in ("except", "except for", "other than", "apart from", "excluding",
                    "save for", "with the exception of", "leave out", "but leave"):
         table[phrase] = ("except", None)

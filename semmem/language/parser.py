@@ -68,8 +68,8 @@ from semmem.language.tagger import Tag, Vocabulary
 _ATTRS = ("color", "size", "shape")
 _VIEW_RELATIONS = frozenset({"left_of", "right_of", "behind", "in_front_of"})
 _NP_START = frozenset({"det", "quant", "num", "one", "ones", "pron", "dem", "type", "color",
-                       "size", "shape", "super", "unknown", "me"})
-_SKIP_IN_CLAUSE = frozenset({"filler", "particle", "you"})
+                       "size", "shape", "super", "unknown", "me", "other"})
+_SKIP_IN_CLAUSE = frozenset({"filler", "particle", "you", "participle"})
 _CACHE_SIZE = 8
 
 
@@ -155,9 +155,17 @@ class Parser:
         starts_corrected = self._starts_with_correction(tags)
         steps: list[Step] = []
         if "action" in markers:
+            last_action: str | None = None
             while cur.peek() is not None:
                 if cur.kind() == "action":
+                    last_action = cur.peek().value  # type: ignore[union-attr]
                     steps.extend(self._clause(cur))
+                elif last_action is not None and cur.kind() in ("conj", "comma"):
+                    gapped = self._gapped(cur, last_action)
+                    if gapped:
+                        steps.extend(gapped)
+                    else:
+                        cur.i += 1
                 else:
                     cur.i += 1
             correction = starts_corrected
@@ -204,8 +212,22 @@ class Parser:
 
     # -- clauses ---------------------------------------------------------------------
 
-    def _clause(self, cur: _Cursor) -> list[Step]:
-        action = cur.take().value
+    def _gapped(self, cur: _Cursor, action: str) -> list[Step]:
+        """"…, then the screw" / "… and the screw to the tray": the verb left out.
+
+        Reads the separators at the cursor; when a noun phrase (not a verb) follows, parses
+        a clause with the previous clause's verb. Returns no steps, with the cursor where it
+        was, otherwise.
+        """
+        save = cur.i
+        cur.skip(frozenset({"conj", "comma", "filler"}))
+        if cur.kind() not in _NP_START or cur.kind() in ("unknown",):
+            cur.i = save
+            return []
+        return self._clause(cur, action)
+
+    def _clause(self, cur: _Cursor, gapped_action: str | None = None) -> list[Step]:
+        action = cur.take().value if gapped_action is None else gapped_action
         cur.skip(frozenset({"particle", "comma", "filler"}))
         recipient = False
         if cur.kind() == "me":
@@ -418,6 +440,8 @@ class Parser:
                 break
             if tag.kind in _ATTRS:
                 setattr(np, tag.kind, tag.value)
+            elif tag.kind == "other":
+                np.negated = {**(np.negated or {}), "pronoun": "that one"}
             elif tag.kind == "super":
                 np.superlative = tag.value
             elif tag.kind == "unknown":
@@ -448,6 +472,8 @@ class Parser:
             elif tag.kind == "side" and np.relation is None:
                 cur.i += 1
                 np.relation = self._side(tag)
+            elif tag.kind == "participle" and cur.kind(1) in ("rel", "side"):
+                cur.i += 1
             elif tag.kind in ("relpron", "dem") and (
                     tag.kind == "relpron" or cur.kind(1) == "cop"):
                 save = cur.i

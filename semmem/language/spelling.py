@@ -4,14 +4,16 @@ Owns the edit distance (optimal string alignment: insertions, deletions, substit
 transpositions of neighbours) and the policy of what counts as a safe correction:
 
 - words shorter than 3 letters, and words with digits, are never corrected;
-- a 3-letter word is corrected only by a transposition ("teh" -> "the");
+- a 3-letter word is corrected only by a transposition ("teh" -> "the") or one missing
+  letter ("nxt" -> "next");
 - 4 to 7 letters: one edit; 8 letters and more: up to two edits;
-- a function word (grammar, not domain) is reached only by a transposition, or by one edit
-  from a word of 5 letters or more, so that an unknown noun such as "gear" is not turned
-  into "near";
-- among candidates at the same distance the one with the same first letter wins, then the
-  more common kind (domain words before function words), then alphabetical order, so the
-  result never depends on set iteration order.
+- a function word (grammar, not domain) is reached only by a transposition or a missing or
+  extra letter, never by a substitution, so that an unknown word such as "gear" or "paint"
+  is not turned into "near" or "point";
+- among candidates at the same distance a transposition wins over a missing or extra letter,
+  which wins over a substitution ("plase" -> "please", not "place"); then the one with the
+  same first letter, then domain words before function words, then alphabetical order, so
+  the result never depends on set iteration order.
 
 Candidates are found with a symmetric-deletion index (every vocabulary word with one and
 two letters deleted), so a look-up costs a few dictionary probes, not a scan.
@@ -103,7 +105,7 @@ class SpellingCorrector:
             found = self._index.get(key)
             if found:
                 candidates |= found
-        best: tuple[int, int, int, str] | None = None
+        best: tuple[int, int, int, int, str] | None = None
         for cand in candidates:
             if abs(len(cand) - n) > limit:
                 continue
@@ -111,12 +113,18 @@ class SpellingCorrector:
             dist = 1 if transposed else edit_distance(word, cand)
             if dist > limit:
                 continue
-            if n == 3 and not transposed:
+            if transposed:
+                edit = 0
+            elif dist == 1 and len(cand) != n:
+                edit = 1
+            else:
+                edit = 2
+            if n == 3 and not (transposed or len(cand) == 4):
                 continue
             is_function = cand in self._function
-            if is_function and not (transposed or (n >= 5 and dist == 1)):
+            if is_function and not (dist == 1 and edit < 2):
                 continue
-            rank = (dist, 0 if cand[0] == word[0] else 1, 1 if is_function else 0, cand)
+            rank = (dist, edit, 0 if cand[0] == word[0] else 1, 1 if is_function else 0, cand)
             if best is None or rank < best:
                 best = rank
-        return best[3] if best is not None else None
+        return best[4] if best is not None else None
