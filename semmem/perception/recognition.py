@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from semmem.perception.descriptor import Description, roll_candidates
+from semmem.perception.descriptor import Description, footprint, roll_candidates
 from semmem.perception.pose import PlanarFit, icp_planar, wrap_angle
 from semmem.perception.templates import TemplateDB
 
@@ -149,6 +149,10 @@ class TemplateMatcher:
             src_centroid = src[:, :2].mean(axis=0)
             rolls = roll_candidates(desc.crh, self.db.crhs[index].astype(np.float64),
                                     cfg.roll_peaks)
+            # the minimum-area rectangles give starts too (strong for boxes, trays, bins)
+            tpl_angle = footprint(src_all, src_all[:, 2]).angle
+            rolls = rolls + [desc.footprint.angle - tpl_angle + k * math.pi / 2
+                             for k in range(2)]
             tried: list[float] = []
             angles = [a for roll in rolls for a in (roll, roll + math.pi)]
             for angle in angles:

@@ -82,16 +82,22 @@ class SegmentationConfig:
         ransac_samples: points given to RANSAC.
         smooth_residual: when the table's residual exceeds this (a noisy sensor), the depth
             image is median-filtered (5 x 5) before segmentation, metres.
+        workspace: ``(x_min, x_max, y_min, y_max)`` of the table area perceived, base frame
+            (the cell's output bin, in front of the robot, lies outside), or None for all.
+        drop_border: leave out candidates that touch the image border (cut off: the robot's
+            grippers at rest, objects half out of view).
     """
 
     plane_threshold: float = 0.0015
     min_height: float = 0.0006
     colour_delta_e: float = 14.0
-    max_height: float = 0.25
+    max_height: float = 0.12
     min_points: int = 12
     min_extent: float = 0.004
     ransac_samples: int = 6000
     smooth_residual: float = 0.0003
+    workspace: tuple[float, float, float, float] | None = (0.27, 0.66, -0.31, 0.31)
+    drop_border: bool = True
 
 
 def fit_table(frame: RGBDFrame, config: SegmentationConfig,
@@ -141,6 +147,21 @@ def fit_table(frame: RGBDFrame, config: SegmentationConfig,
     return TablePlane(normal=normal, offset=offset, residual=residual, lab=lab)
 
 
+def workspace_mask(frame: RGBDFrame, plane: TablePlane,
+                   area: tuple[float, float, float, float]) -> NDArray[np.bool_]:
+    """Pixels whose ray meets the table inside ``area`` (x_min, x_max, y_min, y_max)."""
+    import cv2
+
+    x0, x1, y0, y1 = area
+    corners = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=np.float64)
+    n = plane.normal
+    z = -(plane.offset + corners @ n[:2]) / n[2]
+    pixels = frame.project(np.column_stack([corners, z]))
+    mask = np.zeros(frame.depth.shape, dtype=np.uint8)
+    cv2.fillConvexPoly(mask, np.round(pixels).astype(np.int32), 1)
+    return mask.astype(bool)
+
+
 def smooth_depth(frame: RGBDFrame) -> RGBDFrame:
     """The frame with its depth median-filtered (5 x 5); pixels without depth stay so."""
     import cv2
@@ -183,6 +204,8 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
     delta = cv2.medianBlur(delta.astype(np.float32), 3)
     fg = valid & (height < config.max_height) & (
         (height > min_h) | ((delta > config.colour_delta_e) & (height > -3.0 * min_h)))
+    if config.workspace is not None:
+        fg &= workspace_mask(frame, plane, config.workspace)
     fg_u8 = fg.astype(np.uint8)
     count, labels, stats, _ = cv2.connectedComponentsWithStats(fg_u8, connectivity=8)
     h_img, w_img = valid.shape
@@ -201,6 +224,8 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
         if float(np.max(span[:2])) < config.min_extent:
             continue
         border = bool(x0 == 0 or y0 == 0 or x0 + w >= w_img or y0 + h >= h_img)
+        if border and config.drop_border:
+            continue
         clusters.append(Cluster(rows=rr, cols=cc, points=pts,
                                 colors=frame.rgb[rr, cc].astype(np.float64),
                                 heights=np.maximum(hts, 0.0), touches_border=border))

@@ -23,8 +23,8 @@ from semmem.records import PerceivedObject
 if TYPE_CHECKING:
     from semmem.sim.parts import PartModel
 
-VIEW_X = (0.24, 0.60)
-VIEW_Y = (-0.25, 0.25)
+VIEW_X = (0.29, 0.63)
+VIEW_Y = (-0.26, 0.26)
 UNKNOWN_SHAPES = ("rectangular", "cylindrical", "spherical", "hexagonal")
 
 

@@ -11,7 +11,6 @@ changes.
 from __future__ import annotations
 
 import hashlib
-import inspect
 import json
 import math
 import os
@@ -35,9 +34,9 @@ if TYPE_CHECKING:
 
 Progress = Callable[[int, int], None]
 
-SMALL_GRID_X = (0.27, 0.37, 0.47, 0.57)
+SMALL_GRID_X = (0.30, 0.39, 0.48, 0.57)
 SMALL_GRID_Y = (-0.22, -0.11, 0.0, 0.11, 0.22)
-LARGE_GRID = ((0.31, -0.16), (0.31, 0.16), (0.53, -0.16), (0.53, 0.16))
+LARGE_GRID = ((0.36, -0.16), (0.36, 0.16), (0.55, -0.16), (0.55, 0.16))
 TEMPLATE_RGBA = (0.2, 0.3, 0.75, 1.0)
 MAX_TEMPLATE_POINTS = 400
 
@@ -148,11 +147,18 @@ def template_models(types: tuple[str, ...] | None = None) -> list[PartModel]:
     return models
 
 
-def template_key(camera: CellCamera, renders_per_model: int) -> str:
-    """A hash of what a database depends on: part models' source, camera, descriptor."""
+def models_key() -> str:
+    """A hash of the part models' geometry and the table's colour (what a render shows)."""
     from semmem.sim import parts
 
-    text = json.dumps({"parts": inspect.getsource(parts), "camera": asdict(camera),
+    text = json.dumps({"models": [repr(m) for m in template_models()],
+                       "table": list(parts.TABLE_RGBA)})
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def template_key(camera: CellCamera, renders_per_model: int) -> str:
+    """A hash of what a database depends on: part models, camera, descriptor, build grid."""
+    text = json.dumps({"models": models_key(), "camera": asdict(camera),
                        "descriptor": DESCRIPTOR_VERSION, "renders": renders_per_model,
                        "noise": asdict(CameraNoise()), "noisy_copies": 1,
                        "grid": [SMALL_GRID_X, SMALL_GRID_Y, LARGE_GRID]}, sort_keys=True)
