@@ -110,7 +110,7 @@ def quat_to_rpy(quat: Sequence[float]) -> tuple[float, float, float]:
     return matrix_to_rpy(quat_to_matrix(quat))
 
 
-def transform(position: Sequence[float], rotation: Matrix) -> Matrix:
+def transform(position: Sequence[float] | Matrix, rotation: Matrix) -> Matrix:
     """The 4×4 homogeneous transform of a position and a rotation matrix."""
     t = np.eye(4)
     t[:3, :3] = rotation

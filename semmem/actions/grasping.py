@@ -1,0 +1,300 @@
+"""The grasp that pick and place share: choose an arm, approach, close, verify, lift.
+
+Everything here plans from the pose that memory holds for the target (``request.target``:
+what perception saw), never from the simulator's ground truth. The simulator is read only the
+way a real cell's sensors would be read: the fingers' opening and the bodies the fingers touch
+(tactile sensing), and, to *check* an outcome, where a part has ended up.
+
+The grasp is physical: two fingers close on the part with the action's ``graspForce`` and
+hold it by friction alone. No constraint is attached to steady it, and no object is ever moved
+other than by the fingers.
+
+Parameters (from the ontology's action individuals; defaults from the part's geometry when an
+action does not give one): ``openWidth`` (m, gripper opening for the approach),
+``graspForce`` (N per finger), ``approachHeight`` (m above the grasp point where the descent
+starts), ``graspOffset`` (the fingertips' height as a fraction of the part's height),
+``liftHeight`` (m) and ``releaseHeight`` (m above the destination where the part is let go).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from semmem.actions.base import ParameterValue
+from semmem.errors import SkillError
+from semmem.records import SceneObject
+from semmem.sim.kinematics import solve_ik
+from semmem.sim.motion import (
+    MotionResult,
+    grasp_pose,
+    move_joints,
+    move_linear,
+    move_to_pose,
+    set_gripper,
+)
+from semmem.sim.robot import READY
+from semmem.sim.yumi_model import ARMS, FINGER_STROKE
+
+if TYPE_CHECKING:
+    from semmem.sim.cell import SimCell
+
+MAX_OPENING = 2 * FINGER_STROKE
+MIN_FINGERTIP_Z = 0.0002
+"""The fingertips never aim lower than this above the table (a flat washer is gripped here)."""
+HOLD_FORCE_MIN = 0.3
+"""Newtons on each finger that count as holding."""
+CLEAR_Z = 0.12
+"""Height of the fingertips for moving between places, metres above the table."""
+
+
+@dataclass(frozen=True)
+class GraspParameters:
+    """The numbers of one grasp, from an action individual's parameters."""
+
+    open_width: float
+    grasp_force: float
+    approach_height: float
+    grasp_offset: float
+    lift_height: float
+    release_height: float
+
+    @classmethod
+    def from_parameters(
+        cls, parameters: Mapping[str, ParameterValue], dimensions: tuple[float, float, float]
+    ) -> GraspParameters:
+        """Read the parameters, filling what is missing from the part's dimensions.
+
+        Raises:
+            SkillError: a parameter is not a number or out of range.
+        """
+
+        def number(name: str, default: float, lo: float, hi: float) -> float:
+            raw = parameters.get(name, default)
+            try:
+                value = float(raw)
+            except (TypeError, ValueError):
+                raise SkillError(
+                    f"expected the parameter {name} to be a number, got {raw!r}"
+                ) from None
+            if not lo <= value <= hi:
+                raise SkillError(f"expected the parameter {name} within [{lo}, {hi}], got {value}")
+            return value
+
+        width, height = dimensions[1], dimensions[2]
+        thin = height < 0.003
+        return cls(
+            open_width=number("openWidth", min(MAX_OPENING, width + 0.015), 0.0, 1.0),
+            grasp_force=number("graspForce", 5.0 if thin else 10.0, 0.5, 40.0),
+            approach_height=number("approachHeight", 0.08, 0.01, 0.3),
+            grasp_offset=number("graspOffset", 0.1 if thin else 0.3, 0.0, 1.0),
+            lift_height=number("liftHeight", 0.1, 0.0, 0.3),
+            release_height=number("releaseHeight", 0.03, 0.0, 0.3),
+        )
+
+
+@dataclass
+class GraspResult:
+    """How a grasp attempt ended.
+
+    Attributes:
+        ok: the part is held, lifted by ``lift_height``.
+        cause: ``unreachable``, ``collision``, ``no_grasp``, ``slipped``, ``wrong_object``.
+        message: one sentence.
+        arm: the arm used (or tried).
+        key: the cell object held.
+        details: numbers worth reporting (opening, forces, yaw).
+    """
+
+    ok: bool
+    cause: str | None = None
+    message: str = ""
+    arm: str | None = None
+    key: str | None = None
+    details: dict[str, object] = field(default_factory=dict)
+
+
+def target_dimensions(target: SceneObject) -> tuple[float, float, float]:
+    """The target's extents as memory holds them (a small default when it has none)."""
+    if target.dimensions is not None:
+        return tuple(float(v) for v in target.dimensions)  # type: ignore[return-value]
+    return (0.02, 0.02, 2 * max(float(target.position[2]), 0.002))
+
+
+def arm_order(y: float) -> tuple[str, ...]:
+    """The arms to try for a point at ``y``: the one on that side first."""
+    return ("r", "l") if y < 0 else ("l", "r")
+
+
+def plan_grasp(
+    cell: SimCell,
+    target: SceneObject,
+    params: GraspParameters,
+    arms: Sequence[str] | None = None,
+) -> tuple[str, np.ndarray, np.ndarray, np.ndarray] | None:
+    """Choose an arm and a gripper yaw whose approach, grasp and lift poses are all reachable.
+
+    Args:
+        cell: the cell.
+        target: the part, as memory holds it.
+        params: the grasp's numbers.
+        arms: the arms to try, in order; by default the one on the part's side first.
+
+    Returns:
+        ``(arm, pre-grasp pose, grasp pose, lift pose)``, or None when no arm reaches them.
+    """
+    x, y, z = (float(v) for v in target.position)
+    height = target_dimensions(target)[2]
+    grasp_z = max(MIN_FINGERTIP_Z, z - height / 2 + params.grasp_offset * height)
+    yaw = float(target.orientation[2])
+    for arm in arms if arms is not None else arm_order(y):
+        best = None
+        for candidate in (yaw, yaw + math.pi):
+            grasp = grasp_pose((x, y, grasp_z), candidate)
+            pre = grasp_pose((x, y, grasp_z + params.approach_height), candidate)
+            lift = grasp_pose((x, y, grasp_z + params.lift_height), candidate)
+            q_pre = solve_ik(arm, pre, cell.robot.arm_q(arm), extra_seeds=(READY[arm],))
+            if q_pre is None:
+                continue
+            if solve_ik(arm, grasp, q_pre) is None or solve_ik(arm, lift, q_pre) is None:
+                continue
+            cost = float(np.sum(np.abs(q_pre - cell.robot.arm_q(arm))))
+            if best is None or cost < best[0]:
+                best = (cost, pre, grasp, lift)
+        if best is not None:
+            return arm, best[1], best[2], best[3]
+    return None
+
+
+def held_contact(cell: SimCell, arm: str) -> int | None:
+    """The body both fingers of the arm press on, or None (the tactile check of a grasp)."""
+    for contact in cell.robot.finger_contacts(arm):
+        if contact.body in (cell.table, cell.output_bin):
+            continue
+        if contact.force_a > HOLD_FORCE_MIN and contact.force_b > HOLD_FORCE_MIN:
+            return contact.body
+    return None
+
+
+def retreat(cell: SimCell, arm: str) -> MotionResult:
+    """Lift the fingertips straight up to the clear height, then go to the ready pose."""
+    pose = cell.robot.chains[arm].tcp(cell.robot.arm_q(arm))
+    if pose[2, 3] < CLEAR_Z:
+        up = pose.copy()
+        up[2, 3] = CLEAR_Z
+        move_linear(cell, arm, up, speed=0.1, watch=False)
+    return move_joints(cell, arm, np.asarray(READY[arm]), watch=False)
+
+
+def grasp(
+    cell: SimCell,
+    target: SceneObject,
+    params: GraspParameters,
+    arms: Sequence[str] | None = None,
+) -> GraspResult:
+    """Approach the target from above, close on it, check the grasp and lift it.
+
+    ``arms`` are the arms to try, in order (by default the one on the part's side first).
+
+    Returns:
+        The result; on failure the gripper is open and the arm back at its ready pose.
+    """
+    dims = target_dimensions(target)
+    if dims[1] + 0.002 > MAX_OPENING:
+        return GraspResult(
+            False,
+            "no_grasp",
+            f"the part is {dims[1] * 1000:.0f} mm wide; "
+            f"the gripper opens {MAX_OPENING * 1000:.0f} mm",
+        )
+    plan = plan_grasp(cell, target, params, arms)
+    if plan is None:
+        return GraspResult(
+            False,
+            "unreachable",
+            f"no arm reaches {target.name} at {np.round(target.position, 3).tolist()} from above",
+        )
+    arm, pre, grasp_at, lift = plan
+    allowed = {cell.table}
+    opening = min(MAX_OPENING, max(params.open_width, dims[1] + 0.006))
+    set_gripper(cell, arm, opening, params.grasp_force, timeout=1.0)
+    for step_pose, linear in ((pre, False), (grasp_at, True)):
+        if linear:
+            result = move_linear(cell, arm, step_pose, speed=0.06, allowed=allowed)
+        else:
+            result = move_to_pose(cell, arm, step_pose, allowed=allowed)
+        if not result.ok:
+            retreat(cell, arm)
+            return GraspResult(False, result.cause, result.message, arm=arm)
+    closed = set_gripper(cell, arm, 0.0, params.grasp_force)
+    body = held_contact(cell, arm)
+    details: dict[str, object] = {"arm": arm, "opening": round(closed, 5)}
+    if body is None or closed < 0.0005:
+        set_gripper(cell, arm, opening, params.grasp_force, timeout=0.5)
+        retreat(cell, arm)
+        return GraspResult(
+            False, "no_grasp", "the fingers closed on nothing", arm=arm, details=details
+        )
+    obj = cell.object_of_body(body)
+    if obj is None:
+        set_gripper(cell, arm, opening, params.grasp_force, timeout=0.5)
+        retreat(cell, arm)
+        return GraspResult(
+            False, "no_grasp", "the fingers closed on a fixture", arm=arm, details=details
+        )
+    cell.held[arm] = obj.key
+    result = move_linear(cell, arm, lift, speed=0.08, allowed={cell.table, body}, watch=True)
+    if not result.ok:
+        release(cell, arm, opening, params.grasp_force)
+        retreat(cell, arm)
+        return GraspResult(False, result.cause, result.message, arm=arm, details=details)
+    cell.run(0.2)
+    if held_contact(cell, arm) != body:
+        cell.held[arm] = None
+        set_gripper(cell, arm, opening, params.grasp_force, timeout=0.5)
+        retreat(cell, arm)
+        return GraspResult(
+            False,
+            "slipped",
+            "the part slipped out of the fingers while lifting",
+            arm=arm,
+            details=details,
+        )
+    if target.type not in (None, "NewObject") and obj.type_name != target.type:
+        # put it back where it was and report
+        details["held_type"] = obj.type_name
+        move_linear(cell, arm, grasp_at, speed=0.05, watch=False)
+        release(cell, arm, opening, params.grasp_force)
+        retreat(cell, arm)
+        return GraspResult(
+            False,
+            "wrong_object",
+            f"the fingers held a {obj.type_name}, not the {target.type}; put it back",
+            arm=arm,
+            details=details,
+        )
+    return GraspResult(True, None, "grasped and lifted", arm=arm, key=obj.key, details=details)
+
+
+def release(cell: SimCell, arm: str, opening: float, force: float) -> None:
+    """Open the fingers and forget what the arm held."""
+    set_gripper(cell, arm, opening, force, timeout=0.8)
+    cell.held[arm] = None
+    cell.run(0.3)
+
+
+def holding_arm(cell: SimCell, key: str | None = None) -> str | None:
+    """The arm that holds ``key`` (anything, when None) and still feels it in its fingers."""
+    for arm in ARMS:
+        held = cell.held.get(arm)
+        if held is None or (key is not None and held != key):
+            continue
+        body = cell.objects[held].body
+        if held_contact(cell, arm) == body:
+            return arm
+        cell.held[arm] = None
+    return None

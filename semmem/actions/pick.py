@@ -1,0 +1,135 @@
+"""The ``pick`` skill: grasp a part from above and take it to the output bin.
+
+Steps: choose the arm that reaches the part (the one on its side first), open to
+``openWidth``, move above the part (``approachHeight``), descend straight down, close with
+``graspForce``, check by touch that both fingers press on one part, lift by ``liftHeight``,
+check again, carry it above the cell's output bin, release, and go back to the ready pose.
+With ``request.keep_holding`` the part stays in the gripper, lifted, for a following
+``place``. The grasp is friction between the fingers and the part; nothing is attached or
+moved by other means (see ``semmem.actions.grasping``).
+
+The skill plans from ``request.target`` (the pose memory holds), and reports failures as
+``SkillOutcome(success=False, cause=...)``: ``unreachable``, ``collision``, ``no_grasp``,
+``slipped`` (lost while lifting or carrying), ``wrong_object`` or ``missed_destination`` (it
+did not end up in the output bin).
+"""
+
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING, ClassVar
+
+from semmem.actions.base import SkillOutcome, SkillRequest
+from semmem.actions.grasping import (
+    CLEAR_Z,
+    GraspParameters,
+    grasp,
+    held_contact,
+    release,
+    retreat,
+    target_dimensions,
+)
+from semmem.sim.motion import grasp_pose, move_linear, move_to_pose
+
+if TYPE_CHECKING:
+    from semmem.sim.cell import SimCell
+
+BIN_RELEASE_CLEARANCE = 0.04
+"""Fingertips above the output bin's rim when letting go, metres (plus the part's height)."""
+
+
+class PickSkill:
+    """Pick a part and put it in the output bin (or keep holding it)."""
+
+    name: ClassVar[str] = "pick"
+
+    def run(self, cell: SimCell, request: SkillRequest) -> SkillOutcome:
+        """Execute the pick in the cell and report what happened."""
+        started_wall, started_sim = time.perf_counter(), cell.sim_time
+
+        def outcome(
+            success: bool, message: str, cause: str | None = None, **details: object
+        ) -> SkillOutcome:
+            return SkillOutcome(
+                success=success,
+                message=message,
+                cause=cause,
+                sim_time=cell.sim_time - started_sim,
+                wall_time=time.perf_counter() - started_wall,
+                details=details,
+            )
+
+        dims = target_dimensions(request.target)
+        params = GraspParameters.from_parameters(request.parameters, dims)
+        result = grasp(cell, request.target, params)
+        if not result.ok or result.arm is None or result.key is None:
+            return outcome(
+                False,
+                f"could not pick {request.target.name}: {result.message}",
+                result.cause,
+                **result.details,
+            )
+        arm, key = result.arm, result.key
+        if request.keep_holding:
+            return outcome(
+                True, f"picked {request.target.name} and holds it", None, **result.details, held=key
+            )
+        carried = carry_to_output_bin(cell, arm, dims, params)
+        if carried is not None:
+            return outcome(
+                False,
+                f"could not take {request.target.name} to the output bin: {carried[1]}",
+                carried[0],
+                **result.details,
+            )
+        if held_contact(cell, arm) != cell.objects[key].body:
+            cell.held[arm] = None
+            retreat(cell, arm)
+            return outcome(
+                False,
+                f"{request.target.name} slipped out of the gripper on the way to the bin",
+                "slipped",
+                **result.details,
+            )
+        release(cell, arm, params.open_width, params.grasp_force)
+        retreat(cell, arm)
+        cell.run(0.3)
+        if not cell.in_output_bin(key):
+            return outcome(
+                False,
+                f"{request.target.name} did not land in the output bin",
+                "missed_destination",
+                **result.details,
+            )
+        return outcome(
+            True,
+            f"picked {request.target.name} and put it in the output bin",
+            None,
+            **result.details,
+        )
+
+
+def carry_to_output_bin(
+    cell: SimCell, arm: str, dims: tuple[float, float, float], params: GraspParameters
+) -> tuple[str, str] | None:
+    """Carry what the arm holds above the output bin; ``(cause, message)`` on failure."""
+    from semmem.sim.cell import OUTPUT_BIN_CENTER, OUTPUT_BIN_EXTENTS
+
+    pose = cell.robot.chains[arm].tcp(cell.robot.arm_q(arm))
+    yaw_pose = pose.copy()
+    if pose[2, 3] < CLEAR_Z:
+        yaw_pose[2, 3] = CLEAR_Z
+        moved = move_linear(cell, arm, yaw_pose, speed=0.08, watch=False)  # straight up
+        if not moved.ok:
+            return (moved.cause or "unreachable", moved.message)
+    height = OUTPUT_BIN_EXTENTS[2] + BIN_RELEASE_CLEARANCE + dims[2]
+    offset = 0.03 if arm == "l" else -0.03  # each arm drops on its own half of the bin
+    above = grasp_pose(
+        (OUTPUT_BIN_CENTER[0], OUTPUT_BIN_CENTER[1] + offset, max(height, CLEAR_Z)), 0.0
+    )
+    held = cell.held.get(arm)
+    allowed = {cell.output_bin} | ({cell.objects[held].body} if held else set())
+    moved = move_to_pose(cell, arm, above, allowed=allowed)
+    if not moved.ok:
+        return (moved.cause or "unreachable", moved.message)
+    return None
