@@ -61,7 +61,8 @@ need|want|like|i|we|to|yes|sure|great|good|fine|very|really|only|exactly|some|ot
 same|side|hand side|left|right|top|front|back|view|point|perspective|mine|my|your|
 our|its|their|a bit|little bit|oh|hmm|er|okay then|and please|please and|what|where|when|
 how|why|whatever|of course|at once|straight away|maybe|perhaps|possibly|probably|
-do me a favour and|do me a favor and|if you would|if you do not mind|
+do me a favour and|do me a favor and|if you would|if you do not mind|can i ask you to|
+may i ask you to|i ask you to|ask|be careful and|be careful|careful|be quick and|
 
 """.replace("\n", "")
 
@@ -141,7 +142,8 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
         table[phrase] = ("det", "def")
     for phrase in ("a", "an", "any", "any one", "a single", "single", "just one"):
         table[phrase] = ("det", "indef")
-    for phrase in ("all", "every", "each", "every single", "each and every", "all of"):
+    for phrase in ("all", "every", "each", "every single", "each and every", "all of",
+                   "every one of", "each one of", "every single one of"):
         table[phrase] = ("quant", "all")
     for phrase, value in (("it", "it"), ("them", "them"), ("that one", "that one"),
                           ("this one", "that one"), ("the same one", "it"),

@@ -144,8 +144,8 @@ class Parser:
             return Frame(instruction=text, ok=False,
                          error="empty instruction: expected a sentence such as "
                                "'YuMi, pick the green nut!'")
-        words = self.vocabulary.normalise_words(tokenize(text))
-        tags = self.vocabulary.tag(words)
+        words, written = self.vocabulary.normalise_words(tokenize(text))
+        tags = self.vocabulary.tag(words, written)
         actor, tags = self._addressee(tags)
         cur = _Cursor(tags)
         for idx, tag in enumerate(tags):

@@ -93,34 +93,41 @@ class Vocabulary:
         self.speller = SpellingCorrector(domain_words, function_words)
         self._function_words = frozenset(function_words - domain_words)
 
-    def normalise_words(self, tokens: list[str]) -> list[str]:
+    def normalise_words(self, tokens: list[str]) -> tuple[list[str], list[str]]:
         """Split unknown hyphenated words and correct misspelt ones.
 
         Args:
             tokens: output of ``normalize.tokenize``.
 
         Returns:
-            The tokens, each known word kept, each misspelt word replaced by its correction,
-            each unknown word kept as it is.
+            The words (each known word kept, each misspelt word replaced by its correction,
+            each unknown word kept as it is) and, in the same positions, the words as
+            written.
         """
         out: list[str] = []
+        written: list[str] = []
         for token in tokens:
             if "-" in token and not self.speller.is_known(token):
                 parts = [p for p in token.split("-") if p]
             else:
                 parts = [token]
             for part in parts:
+                written.append(part)
                 if self.speller.is_known(part) or not part.isalpha():
                     out.append(part)
                 else:
                     out.append(self.speller.correct(part) or part)
-        return out
+        return out, written
 
-    def tag(self, words: list[str]) -> list[Tag]:
+    def tag(self, words: list[str], written: list[str] | None = None) -> list[Tag]:
         """Tag words by longest match over the domain and function phrases.
+
+        A corrected word that still matches no phrase is given back as written: a
+        correction is kept only where it makes a phrase the parser knows.
 
         Args:
             words: corrected tokens (``normalise_words``).
+            written: the same tokens as written; defaults to ``words``.
 
         Returns:
             Tags in order; a word that no phrase covers is a ``num`` (digits), ``comma``,
@@ -153,10 +160,12 @@ class Vocabulary:
                         found = Tag("num", number, (word,))
                     else:
                         found = Tag("filler", None, (word,))
-                elif word in self._function_words or len(word) < 2:
-                    found = Tag("filler", None, (word,))
                 else:
-                    found = Tag("unknown", word, (word,))
+                    original = written[i] if written is not None else word
+                    if original in self._function_words or len(original) < 2:
+                        found = Tag("filler", None, (original,))
+                    else:
+                        found = Tag("unknown", original, (original,))
             tags.append(found)
             i += len(found.words)
         return tags
