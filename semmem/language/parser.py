@@ -57,46 +57,21 @@ How an instruction is read (the grammar is in code, the domain words in the lexi
 from __future__ import annotations
 
 from collections import OrderedDict
-from typing import Any
 
-from semmem.language import morphology
 from semmem.language.frames import Frame, NounPhrase, Relation, Step
 from semmem.language.lexicon import Lexicon
 from semmem.language.normalize import MAX_CHARS, tokenize
+from semmem.language.nounphrase import (
+    NP_START,
+    Cursor,
+    NounPhraseReader,
+    negate,
+    operator_frame,
+)
 from semmem.language.tagger import Tag, Vocabulary
 
-_ATTRS = ("color", "size", "shape")
-_VIEW_RELATIONS = frozenset({"left_of", "right_of", "behind", "in_front_of"})
-_NP_START = frozenset({"det", "quant", "num", "one", "ones", "pron", "dem", "type", "color",
-                       "size", "shape", "super", "unknown", "me", "other"})
 _SKIP_IN_CLAUSE = frozenset({"filler", "particle", "you", "participle"})
 _CACHE_SIZE = 8
-
-
-class _Cursor:
-    """Reads one instruction's tags; collects the unknown words in order."""
-
-    def __init__(self, tags: list[Tag]) -> None:
-        self.tags = tags
-        self.i = 0
-        self.unknown: dict[int, str] = {}
-
-    def peek(self, ahead: int = 0) -> Tag | None:
-        j = self.i + ahead
-        return self.tags[j] if j < len(self.tags) else None
-
-    def kind(self, ahead: int = 0) -> str | None:
-        tag = self.peek(ahead)
-        return tag.kind if tag is not None else None
-
-    def take(self) -> Tag:
-        tag = self.tags[self.i]
-        self.i += 1
-        return tag
-
-    def skip(self, kinds: frozenset[str]) -> None:
-        while self.kind() in kinds:
-            self.i += 1
 
 
 class Parser:
@@ -109,6 +84,7 @@ class Parser:
     def __init__(self, lexicon: Lexicon) -> None:
         self.lexicon = lexicon
         self.vocabulary = Vocabulary(lexicon)
+        self._nps = NounPhraseReader()
         placing = sorted(set(lexicon.actions.values()) & set(lexicon.placing))
         self._placing = frozenset(placing)
         self._only_placing = placing[0] if len(placing) == 1 else None
@@ -147,7 +123,7 @@ class Parser:
         words, written = self.vocabulary.normalise_words(tokenize(text))
         tags = self.vocabulary.tag(words, written)
         actor, tags = self._addressee(tags)
-        cur = _Cursor(tags)
+        cur = Cursor(tags)
         for idx, tag in enumerate(tags):
             if tag.kind == "unknown":
                 cur.unknown[idx] = tag.value
@@ -212,7 +188,7 @@ class Parser:
 
     # -- clauses ---------------------------------------------------------------------
 
-    def _gapped(self, cur: _Cursor, action: str) -> list[Step]:
+    def _gapped(self, cur: Cursor, action: str) -> list[Step]:
         """"…, then the screw" / "… and the screw to the tray": the verb left out.
 
         Reads the separators at the cursor; when a noun phrase (not a verb) follows, parses
@@ -221,12 +197,12 @@ class Parser:
         """
         save = cur.i
         cur.skip(frozenset({"conj", "comma", "filler"}))
-        if cur.kind() not in _NP_START or cur.kind() in ("unknown",):
+        if cur.kind() not in NP_START or cur.kind() in ("unknown",):
             cur.i = save
             return []
         return self._clause(cur, action)
 
-    def _clause(self, cur: _Cursor, gapped_action: str | None = None) -> list[Step]:
+    def _clause(self, cur: Cursor, gapped_action: str | None = None) -> list[Step]:
         action = cur.take().value if gapped_action is None else gapped_action
         cur.skip(frozenset({"particle", "comma", "filler"}))
         recipient = False
@@ -234,7 +210,7 @@ class Parser:
             cur.i += 1
             recipient = True
         objects: list[NounPhrase] = []
-        first = self._np(cur)
+        first = self._nps.read(cur)
         if first is not None:
             objects.append(first)
             while True:
@@ -245,8 +221,8 @@ class Parser:
                     if cur.kind() == "conj" and cur.peek().value == "and":  # type: ignore[union-attr]
                         cur.i += 1
                     cur.skip(frozenset({"filler"}))
-                    if cur.kind() in _NP_START:
-                        nxt = self._np(cur)
+                    if cur.kind() in NP_START:
+                        nxt = self._nps.read(cur)
                         if nxt is not None:
                             objects.append(nxt)
                             continue
@@ -262,34 +238,34 @@ class Parser:
                 cur.i += 1
             elif kind == "rel" and tag.value[1] == "dest" and destination is None:
                 cur.i += 1
-                anchor = self._np(cur)
+                anchor = self._nps.read(cur)
                 if anchor is None:
                     break
-                destination = self._relation(tag.value[0], anchor)
+                destination = self._nps.relation(tag.value[0], anchor)
             elif (kind in ("rel", "side") and destination is None and action in self._placing
                   and (kind == "side" or tag.value[1] == "at")):
                 cur.i += 1
                 if kind == "side":
-                    destination = self._side(tag)
+                    destination = self._nps.side(tag)
                     continue
-                anchor = self._np(cur)
+                anchor = self._nps.read(cur)
                 if anchor is None:
                     break
-                destination = self._relation(tag.value[0], anchor)
+                destination = self._nps.relation(tag.value[0], anchor)
             elif kind in ("neg", "except", "but") and objects:
                 cur.i += 1
                 cur.skip(frozenset({"comma", "filler"}))
-                other = self._np(cur)
+                other = self._nps.read(cur)
                 if other is None:
                     break
-                _negate(objects[-1], other)
+                negate(objects[-1], other)
             elif kind == "comma" and cur.kind(1) in ("neg", "except", "but", "opframe"):
                 cur.i += 1
             elif kind == "opframe":
                 cur.i += 1
                 for obj in objects:
-                    _operator_frame(obj.relation)
-                _operator_frame(destination)
+                    operator_frame(obj.relation)
+                operator_frame(destination)
             else:
                 break
         if destination is None and action in self._placing and objects:
@@ -305,7 +281,7 @@ class Parser:
             return [Step(action=action, object=None, destination=destination)]
         return [Step(action=action, object=obj, destination=destination) for obj in objects]
 
-    def _correction(self, cur: _Cursor) -> Step | None:
+    def _correction(self, cur: Cursor) -> Step | None:
         """A verbless correction: what is meant, with what is not meant as ``negated``."""
         positive: NounPhrase | None = None
         negatives: list[NounPhrase] = []
@@ -318,8 +294,8 @@ class Parser:
             elif kind == "but":
                 negate_next = False
                 cur.i += 1
-            elif kind in _NP_START:
-                np = self._np(cur)
+            elif kind in NP_START:
+                np = self._nps.read(cur)
                 if np is None:
                     cur.i += 1
                     continue
@@ -336,236 +312,8 @@ class Parser:
             return None
         target = positive if positive is not None else NounPhrase()
         for neg in negatives:
-            _negate(target, neg)
+            negate(target, neg)
         return Step(action=None, object=target, destination=None)
-
-    # -- noun phrases ----------------------------------------------------------------
-
-    def _np(self, cur: _Cursor) -> NounPhrase | None:
-        start = cur.i
-        tag = cur.peek()
-        if tag is None:
-            return None
-        if tag.kind == "pron":
-            cur.i += 1
-            np = NounPhrase(pronoun=tag.value, quantity=None)
-            return self._postmodifiers(cur, np)
-        if tag.kind == "me":
-            cur.i += 1
-            return NounPhrase(pronoun="me", quantity=None)
-        if tag.kind == "you":
-            cur.i += 1
-            return NounPhrase(pronoun="you", quantity=None)
-        if tag.kind == "dem":
-            cur.i += 1
-            plural = tag.value == "pl"
-            np = NounPhrase(pronoun="them" if plural else "that one", quantity=None)
-            self._modifiers(cur, np)
-            head = cur.peek()
-            if head is not None and head.kind == "type":
-                np.type = head.value[0]
-                cur.i += 1
-            elif head is not None and head.kind in ("one", "ones"):
-                cur.i += 1
-            return self._postmodifiers(cur, np)
-        quantity: Any = None
-        seen_det = False
-        while True:
-            tag = cur.peek()
-            if tag is None:
-                break
-            if tag.kind == "det":
-                seen_det = True
-                if tag.value == "indef" and quantity is None:
-                    quantity = 1
-                cur.i += 1
-            elif tag.kind == "quant":
-                quantity = "all"
-                cur.i += 1
-            elif tag.kind == "num" or (tag.kind == "one" and cur.kind(1) in (
-                    "type", "color", "size", "shape", "unknown", "of", "super")):
-                quantity = tag.value
-                cur.i += 1
-            elif tag.kind == "of" and (seen_det or quantity is not None):
-                cur.i += 1
-                if cur.kind() == "pron":
-                    pron = cur.take()
-                    return self._postmodifiers(cur, NounPhrase(pronoun=pron.value,
-                                                               quantity=None))
-            else:
-                break
-        np = NounPhrase(quantity=None)
-        modifiers = self._modifiers(cur, np)
-        # "the biggest of the clips": the phrase after "of" gives the head
-        if cur.kind() == "of" and (modifiers or seen_det) and cur.kind(1) in _NP_START:
-            cur.i += 1
-            inner = self._np(cur)
-            if inner is not None:
-                for key in ("type", *_ATTRS, "superlative", "relation", "noun"):
-                    if getattr(np, key) is None:
-                        setattr(np, key, getattr(inner, key))
-                np.quantity = quantity if quantity is not None else 1
-                return np
-        plural = False
-        head_tag = cur.peek()
-        if head_tag is not None and head_tag.kind == "type":
-            cur.i += 1
-            np.type, plural = head_tag.value
-        elif head_tag is not None and head_tag.kind in ("one", "ones"):
-            cur.i += 1
-            plural = head_tag.kind == "ones"
-        elif modifiers and modifiers[-1].kind == "unknown":
-            noun_index = cur.i - 1
-            word = modifiers[-1].value
-            single = morphology.singular(word)
-            if single is not None:
-                plural = True
-                word = single
-            np.noun = word
-            cur.unknown[noun_index] = word
-        elif not modifiers and not seen_det and quantity is None:
-            cur.i = start
-            return None
-        if quantity is None:
-            quantity = "all" if plural else 1
-        np.quantity = quantity
-        return self._postmodifiers(cur, np)
-
-    def _modifiers(self, cur: _Cursor, np: NounPhrase) -> list[Tag]:
-        """Adjectives before the head; unknown words are kept as possible nouns."""
-        seen: list[Tag] = []
-        while True:
-            tag = cur.peek()
-            if tag is None:
-                break
-            if tag.kind in _ATTRS:
-                setattr(np, tag.kind, tag.value)
-            elif tag.kind == "other":
-                np.negated = {**(np.negated or {}), "pronoun": "that one"}
-            elif tag.kind == "super":
-                np.superlative = tag.value
-            elif tag.kind == "unknown":
-                pass
-            elif (tag.kind == "comma" or (tag.kind == "conj" and tag.value == "and")) and \
-                    seen and seen[-1].kind in _ATTRS and cur.kind(1) in _ATTRS:
-                cur.i += 1
-                continue
-            else:
-                break
-            seen.append(tag)
-            cur.i += 1
-        return seen
-
-    def _postmodifiers(self, cur: _Cursor, np: NounPhrase) -> NounPhrase:
-        while True:
-            tag = cur.peek()
-            if tag is None:
-                break
-            if tag.kind == "rel" and tag.value[1] in ("at", "src") and np.relation is None:
-                save = cur.i
-                cur.i += 1
-                anchor = self._np(cur)
-                if anchor is None:
-                    cur.i = save
-                    break
-                np.relation = self._relation(tag.value[0], anchor)
-            elif tag.kind == "side" and np.relation is None:
-                cur.i += 1
-                np.relation = self._side(tag)
-            elif tag.kind == "participle" and cur.kind(1) in ("rel", "side"):
-                cur.i += 1
-            elif tag.kind in ("relpron", "dem") and (
-                    tag.kind == "relpron" or cur.kind(1) == "cop"):
-                save = cur.i
-                cur.i += 1
-                if tag.kind == "dem" or cur.kind() == "cop":
-                    cur.skip(frozenset({"cop"}))
-                if not self._predicate(cur, np):
-                    cur.i = save
-                    break
-            else:
-                break
-        return np
-
-    def _predicate(self, cur: _Cursor, np: NounPhrase) -> bool:
-        """'(that is) [not] blue [and small]' or '(that is) in the box'."""
-        said = False
-        negate = False
-        while True:
-            tag = cur.peek()
-            if tag is None:
-                break
-            if tag.kind == "neg":
-                negate = True
-            elif tag.kind in _ATTRS:
-                if negate:
-                    np.negated = {**(np.negated or {}), tag.kind: tag.value}
-                else:
-                    setattr(np, tag.kind, tag.value)
-                said = True
-            elif tag.kind == "super" and not negate:
-                np.superlative = tag.value
-                said = True
-            elif tag.kind in ("det", "one", "filler"):
-                pass
-            elif tag.kind in ("rel", "side") and not negate and np.relation is None and (
-                    tag.kind == "side" or tag.value[1] in ("at", "src")):
-                cur.i += 1
-                if tag.kind == "side":
-                    np.relation = self._side(tag)
-                else:
-                    anchor = self._np(cur)
-                    if anchor is None:
-                        return said
-                    np.relation = self._relation(tag.value[0], anchor)
-                said = True
-                continue
-            elif tag.kind in ("comma", "conj", "except") and tag.value in (None, "and") \
-                    and said and cur.kind(1) in ("neg", "cop", *_ATTRS):
-                negate = False
-            elif tag.kind == "cop" and said:
-                pass
-            else:
-                break
-            cur.i += 1
-        return said
-
-    @staticmethod
-    def _relation(relation: str, anchor: NounPhrase) -> Relation:
-        frame = "operator" if (anchor.pronoun == "me" and relation in _VIEW_RELATIONS) \
-            else None
-        return Relation(relation, anchor, frame=frame)
-
-    @staticmethod
-    def _side(tag: Tag) -> Relation:
-        relation, anchor, frame = tag.value
-        return Relation(relation, NounPhrase(pronoun=anchor, quantity=None), frame=frame)
-
-
-def _negate(target: NounPhrase, other: NounPhrase) -> None:
-    """Put what ``other`` says into ``target.negated``."""
-    negated = dict(target.negated or {})
-    if other.pronoun is not None and other.type is None and not any(
-            getattr(other, a) for a in _ATTRS):
-        negated["pronoun"] = other.pronoun
-    for key in _ATTRS:
-        value = getattr(other, key)
-        if value is not None:
-            negated[key] = value
-    if other.type is not None and other.type != target.type:
-        negated["type"] = other.type
-    if other.superlative is not None:
-        negated["superlative"] = other.superlative
-    if negated:
-        target.negated = negated
-
-
-def _operator_frame(relation: Relation | None) -> None:
-    """Mark every view-dependent relation of a chain as seen from the operator."""
-    while relation is not None:
-        if relation.relation in _VIEW_RELATIONS:
-            relation.frame = "operator"
-        relation = relation.object.relation
 
 
 _parsers: OrderedDict[tuple[int, int], tuple[Lexicon, Parser]] = OrderedDict()

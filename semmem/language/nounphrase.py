@@ -1,0 +1,308 @@
+"""Noun phrases: the reading of one reference to objects, from tags to a ``NounPhrase``.
+
+Owns the grammar of a noun phrase (module docstring of ``parser`` gives the whole
+instruction grammar):
+
+``[det | number | all/every/each] {colour | size | shape | superlative | other} head
+{relation | relative clause}``
+
+- head: a type noun (singular or plural), "one"/"ones", or an unknown word (``type`` null,
+  ``noun`` set, listed in ``unknown`` in its singular form); a plural head without a number
+  means ``quantity: "all"``; "the biggest of the clips" takes its head from the "of" phrase;
+- pronouns ("it", "them", "that one") and demonstratives ("that red one", "those screws");
+- relations nest to the right ("the screw next to the nut in the tray"); a relative clause
+  ("that is not blue", "which is in the box") gives attributes, ``negated`` or a relation;
+- "other"/"another" give ``negated: {"pronoun": "that one"}``;
+- ``negate`` folds a second phrase ("not the blue one") into a phrase's ``negated``.
+
+``Cursor`` is the reading position over one instruction's tags, shared with the clause
+grammar of ``parser``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from semmem.language import morphology
+from semmem.language.frames import NounPhrase, Relation
+from semmem.language.tagger import Tag
+
+ATTRS = ("color", "size", "shape")
+VIEW_RELATIONS = frozenset({"left_of", "right_of", "behind", "in_front_of"})
+NP_START = frozenset({"det", "quant", "num", "one", "ones", "pron", "dem", "type", "color",
+                      "size", "shape", "super", "unknown", "me", "other"})
+
+
+class Cursor:
+    """Reads one instruction's tags; collects the unknown words in order."""
+
+    def __init__(self, tags: list[Tag]) -> None:
+        self.tags = tags
+        self.i = 0
+        self.unknown: dict[int, str] = {}
+
+    def peek(self, ahead: int = 0) -> Tag | None:
+        """The tag ``ahead`` places after the cursor, or None past the end."""
+        j = self.i + ahead
+        return self.tags[j] if j < len(self.tags) else None
+
+    def kind(self, ahead: int = 0) -> str | None:
+        """The kind of the tag ``ahead`` places after the cursor, or None past the end."""
+        tag = self.peek(ahead)
+        return tag.kind if tag is not None else None
+
+    def take(self) -> Tag:
+        """The tag at the cursor; the cursor moves past it."""
+        tag = self.tags[self.i]
+        self.i += 1
+        return tag
+
+    def skip(self, kinds: frozenset[str]) -> None:
+        """Move the cursor past every tag whose kind is in ``kinds``."""
+        while self.kind() in kinds:
+            self.i += 1
+
+
+class NounPhraseReader:
+    """Reads noun phrases at a cursor (stateless: one reader serves every instruction)."""
+
+    def read(self, cur: Cursor) -> NounPhrase | None:
+        """Read one noun phrase at the cursor.
+
+        Args:
+            cur: the reading position; moved past the phrase.
+
+        Returns:
+            The phrase, or None (cursor unmoved) when no noun phrase starts here.
+        """
+        start = cur.i
+        tag = cur.peek()
+        if tag is None:
+            return None
+        if tag.kind == "pron":
+            cur.i += 1
+            np = NounPhrase(pronoun=tag.value, quantity=None)
+            return self.postmodifiers(cur, np)
+        if tag.kind == "me":
+            cur.i += 1
+            return NounPhrase(pronoun="me", quantity=None)
+        if tag.kind == "you":
+            cur.i += 1
+            return NounPhrase(pronoun="you", quantity=None)
+        if tag.kind == "dem":
+            cur.i += 1
+            plural = tag.value == "pl"
+            np = NounPhrase(pronoun="them" if plural else "that one", quantity=None)
+            self.modifiers(cur, np)
+            head = cur.peek()
+            if head is not None and head.kind == "type":
+                np.type = head.value[0]
+                cur.i += 1
+            elif head is not None and head.kind in ("one", "ones"):
+                cur.i += 1
+            return self.postmodifiers(cur, np)
+        quantity: Any = None
+        seen_det = False
+        while True:
+            tag = cur.peek()
+            if tag is None:
+                break
+            if tag.kind == "det":
+                seen_det = True
+                if tag.value == "indef" and quantity is None:
+                    quantity = 1
+                cur.i += 1
+            elif tag.kind == "quant":
+                quantity = "all"
+                cur.i += 1
+            elif tag.kind == "num" or (tag.kind == "one" and cur.kind(1) in (
+                    "type", "color", "size", "shape", "unknown", "of", "super")):
+                quantity = tag.value
+                cur.i += 1
+            elif tag.kind == "of" and (seen_det or quantity is not None):
+                cur.i += 1
+                if cur.kind() == "pron":
+                    pron = cur.take()
+                    return self.postmodifiers(cur, NounPhrase(pronoun=pron.value,
+                                                               quantity=None))
+            else:
+                break
+        np = NounPhrase(quantity=None)
+        modifiers = self.modifiers(cur, np)
+        # "the biggest of the clips": the phrase after "of" gives the head
+        if cur.kind() == "of" and (modifiers or seen_det) and cur.kind(1) in NP_START:
+            cur.i += 1
+            inner = self.read(cur)
+            if inner is not None:
+                for key in ("type", *ATTRS, "superlative", "relation", "noun"):
+                    if getattr(np, key) is None:
+                        setattr(np, key, getattr(inner, key))
+                np.quantity = quantity if quantity is not None else 1
+                return np
+        plural = False
+        head_tag = cur.peek()
+        if head_tag is not None and head_tag.kind == "type":
+            cur.i += 1
+            np.type, plural = head_tag.value
+        elif head_tag is not None and head_tag.kind in ("one", "ones"):
+            cur.i += 1
+            plural = head_tag.kind == "ones"
+        elif modifiers and modifiers[-1].kind == "unknown":
+            noun_index = cur.i - 1
+            word = modifiers[-1].value
+            single = morphology.singular(word)
+            if single is not None:
+                plural = True
+                word = single
+            np.noun = word
+            cur.unknown[noun_index] = word
+        elif not modifiers and not seen_det and quantity is None:
+            cur.i = start
+            return None
+        if quantity is None:
+            quantity = "all" if plural else 1
+        np.quantity = quantity
+        return self.postmodifiers(cur, np)
+
+    def modifiers(self, cur: Cursor, np: NounPhrase) -> list[Tag]:
+        """Read the adjectives before the head into ``np``; return the tags read.
+
+        Unknown words are read too: the last one is the noun when no type noun follows.
+        """
+        seen: list[Tag] = []
+        while True:
+            tag = cur.peek()
+            if tag is None:
+                break
+            if tag.kind in ATTRS:
+                setattr(np, tag.kind, tag.value)
+            elif tag.kind == "other":
+                np.negated = {**(np.negated or {}), "pronoun": "that one"}
+            elif tag.kind == "super":
+                np.superlative = tag.value
+            elif tag.kind == "unknown":
+                pass
+            elif (tag.kind == "comma" or (tag.kind == "conj" and tag.value == "and")) and \
+                    seen and seen[-1].kind in ATTRS and cur.kind(1) in ATTRS:
+                cur.i += 1
+                continue
+            else:
+                break
+            seen.append(tag)
+            cur.i += 1
+        return seen
+
+    def postmodifiers(self, cur: Cursor, np: NounPhrase) -> NounPhrase:
+        """Read relations and relative clauses after the head into ``np``; return it."""
+        while True:
+            tag = cur.peek()
+            if tag is None:
+                break
+            if tag.kind == "rel" and tag.value[1] in ("at", "src") and np.relation is None:
+                save = cur.i
+                cur.i += 1
+                anchor = self.read(cur)
+                if anchor is None:
+                    cur.i = save
+                    break
+                np.relation = self.relation(tag.value[0], anchor)
+            elif tag.kind == "side" and np.relation is None:
+                cur.i += 1
+                np.relation = self.side(tag)
+            elif tag.kind == "participle" and cur.kind(1) in ("rel", "side"):
+                cur.i += 1
+            elif tag.kind in ("relpron", "dem") and (
+                    tag.kind == "relpron" or cur.kind(1) == "cop"):
+                save = cur.i
+                cur.i += 1
+                if tag.kind == "dem" or cur.kind() == "cop":
+                    cur.skip(frozenset({"cop"}))
+                if not self.predicate(cur, np):
+                    cur.i = save
+                    break
+            else:
+                break
+        return np
+
+    def predicate(self, cur: Cursor, np: NounPhrase) -> bool:
+        """Read what a relative clause says after "that is": "[not] blue [and small]",
+        "the smallest", "in the box". Returns whether it said anything."""
+        said = False
+        negate = False
+        while True:
+            tag = cur.peek()
+            if tag is None:
+                break
+            if tag.kind == "neg":
+                negate = True
+            elif tag.kind in ATTRS:
+                if negate:
+                    np.negated = {**(np.negated or {}), tag.kind: tag.value}
+                else:
+                    setattr(np, tag.kind, tag.value)
+                said = True
+            elif tag.kind == "super" and not negate:
+                np.superlative = tag.value
+                said = True
+            elif tag.kind in ("det", "one", "filler"):
+                pass
+            elif tag.kind in ("rel", "side") and not negate and np.relation is None and (
+                    tag.kind == "side" or tag.value[1] in ("at", "src")):
+                cur.i += 1
+                if tag.kind == "side":
+                    np.relation = self.side(tag)
+                else:
+                    anchor = self.read(cur)
+                    if anchor is None:
+                        return said
+                    np.relation = self.relation(tag.value[0], anchor)
+                said = True
+                continue
+            elif tag.kind in ("comma", "conj", "except") and tag.value in (None, "and") \
+                    and said and cur.kind(1) in ("neg", "cop", *ATTRS):
+                negate = False
+            elif tag.kind == "cop" and said:
+                pass
+            else:
+                break
+            cur.i += 1
+        return said
+
+    @staticmethod
+    def relation(relation: str, anchor: NounPhrase) -> Relation:
+        """A relation to ``anchor``; in the operator's frame when the anchor is "me"."""
+        frame = "operator" if (anchor.pronoun == "me" and relation in VIEW_RELATIONS) \
+            else None
+        return Relation(relation, anchor, frame=frame)
+
+    @staticmethod
+    def side(tag: Tag) -> Relation:
+        """The relation of a ``side`` tag ("on my left", "on the right")."""
+        relation, anchor, frame = tag.value
+        return Relation(relation, NounPhrase(pronoun=anchor, quantity=None), frame=frame)
+
+
+def negate(target: NounPhrase, other: NounPhrase) -> None:
+    """Put what ``other`` says into ``target.negated``."""
+    negated = dict(target.negated or {})
+    if other.pronoun is not None and other.type is None and not any(
+            getattr(other, a) for a in ATTRS):
+        negated["pronoun"] = other.pronoun
+    for key in ATTRS:
+        value = getattr(other, key)
+        if value is not None:
+            negated[key] = value
+    if other.type is not None and other.type != target.type:
+        negated["type"] = other.type
+    if other.superlative is not None:
+        negated["superlative"] = other.superlative
+    if negated:
+        target.negated = negated
+
+
+def operator_frame(relation: Relation | None) -> None:
+    """Mark every view-dependent relation of a chain as seen from the operator."""
+    while relation is not None:
+        if relation.relation in VIEW_RELATIONS:
+            relation.frame = "operator"
+        relation = relation.object.relation
