@@ -20,6 +20,6 @@ def export_text(store: KnowledgeStore, *, graph: str = "all", fmt: str = "turtle
     data = store.export(graph)
     if fmt == "xml" and graph == "prior" and hasattr(store, "ontology_path"):
         # the memory's own ontology file: RDF/XML as Protégé writes and reads it
-        return store.ontology_path.read_bytes()  # type: ignore[no-any-return]
+        return bytes(store.ontology_path.read_bytes())
     out = data.serialize(format=FORMATS[fmt], encoding="utf-8")
     return out if isinstance(out, bytes) else out.encode("utf-8")

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from semmem.actions.registry import SkillRegistry
 from semmem.app import MemoryOptions, make_dialogue, open_store, reset_sim_state, validator
@@ -88,7 +89,7 @@ def run_instructions(options: RunOptions) -> list[RunResult]:
 
 
 def _executor(options: RunOptions, store: KnowledgeStore, registry: SkillRegistry,
-              fresh: bool):  # type: ignore[no-untyped-def]
+              fresh: bool) -> Any:
     from semmem.execution import SimExecutor
 
     memory_scene = scene_of_memory(store) or demo_scene()
@@ -99,11 +100,11 @@ def _executor(options: RunOptions, store: KnowledgeStore, registry: SkillRegistr
                        snapshot_dir=options.snapshot_dir, perceiver=perceiver)
 
 
-def _perceiver(store: KnowledgeStore):  # type: ignore[no-untyped-def]
+def _perceiver(store: KnowledgeStore) -> Any:
     """Perception of the cell's camera, when the perception package is installed and ready."""
     try:
-        from semmem.perception.pipeline import Perceiver
         from semmem.perception.knowledge import PerceptionKnowledge
+        from semmem.perception.pipeline import Perceiver
     except ImportError:
         return None
     from_store = getattr(PerceptionKnowledge, "from_vocabulary", None)

@@ -43,7 +43,7 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
                         [base(action_class), base(robot_type), base(object_type)])
     by_name = {a.name: a for a in vocab.actions}
     ranked = []
-    for action_iri, actor, obj, dest, _skill in rows:
+    for action_iri, actor, obj, _dest, _skill in rows:
         info = by_name.get(local_name(action_iri))
         if info is None:
             continue

@@ -98,6 +98,4 @@ def side_of_table(relation: str, obj: SceneObject, who: str) -> bool:
         return robot_left
     if relation == "right_of":
         return robot_right
-    if relation in ("next_to", "in_front_of"):
-        return True
-    return False
+    return relation in ("next_to", "in_front_of")

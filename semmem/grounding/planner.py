@@ -227,7 +227,7 @@ def similar_types(obj: SceneObject, vocab: Vocabulary, limit: int = 4) -> list[P
             else:
                 score += 0.4
         if vocab.is_a(cls, "Container") and obj.dimensions and max(obj.dimensions) < 0.05:
-            score += 0.5
+            score += 1.0  # too small to hold parts
         ranked.append(Proposal(answer=cls, score=score,
                                reason=", ".join(reasons) or "a known kind of object"))
     ranked.sort(key=lambda p: (p.score, p.answer))

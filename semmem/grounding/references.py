@@ -103,9 +103,15 @@ class ReferenceResolver:
         if np.pronoun is not None:
             return self._resolve_pronoun(np, referents, phrase, step)
         if np.type is None and np.noun:
+            unknown = self._query("NewObject", NounPhrase())
+            seen = (" I also see objects I do not know: " + "; ".join(
+                f"{o.name} ({describe_object(o, self.vocab)})" for o in unknown) + "."
+                    if unknown else "")
             return Resolved(question=Question(
                 kind=UNKNOWN_NOUN, step=step, subject=np.noun, status="unknown_concept",
-                text=f"I do not know what a '{np.noun}' is.",
+                text=f"I do not know what a '{np.noun}' is. Answer with the type it is another "
+                     f"word for (e.g. 'nut'), or say what kind of thing it is: "
+                     f"'a {np.noun} is a part'.{seen}",
             ))
         type_name = np.type or "PhysicalObject"
         found = self._query(type_name, np)
@@ -199,9 +205,10 @@ class ReferenceResolver:
                          f"size of {_names(unknown)}.",
                     proposals=tuple(self._proposal(o, found) for o in found)),
                     explanation=explanation)
+            sizes = [(m, o) for m, o in measured if m is not None]
             pick_max = np.superlative == "biggest"
-            best = max(m for m, _ in measured) if pick_max else min(m for m, _ in measured)
-            top = [o for m, o in measured if m is not None and abs(m - best) <= 0.05 * best]
+            best = max(m for m, _ in sizes) if pick_max else min(m for m, _ in sizes)
+            top = [o for m, o in sizes if abs(m - best) <= 0.05 * best]
             explanation.append(f"{np.superlative}: {_names(top)}")
             found = top
             if len(found) > 1:
@@ -278,6 +285,10 @@ class ReferenceResolver:
             cost = 0.0
             diffs = []
             if not self.vocab.is_a(obj.type, type_name):
+                shared = [a for a in ATTRIBUTES
+                          if getattr(np, a) is not None and getattr(obj, a) == getattr(np, a)]
+                if not shared:
+                    continue  # another type is close only if it has what was asked for
                 distance = self.vocab.tree_distance(obj.type, type_name)
                 cost += distance
                 diffs.append(f"is a {self.vocab.labels.get(obj.type, obj.type)}, "

@@ -89,7 +89,7 @@ def add_object(record: PerceivedObject, vocab: Vocabulary, namer: Namer, index: 
 def robot_individuals(robot_class: str, existing: Mapping[str, str], namer: Namer
                       ) -> dict[str, str]:
     """The robot individual of a scene (``yumi_1``): kept if present, else named anew."""
-    for name, cls in existing.items():
+    for _name, cls in existing.items():
         if cls == robot_class:
             return {}
     return {namer.next_name(robot_class): robot_class}

@@ -103,7 +103,8 @@ class EmbeddedStore(KnowledgeStore):
         try:
             data = self.ontology_path.read_bytes()
         except OSError as exc:
-            raise OntologyError(f"cannot read ontology file {str(self.ontology_path)!r}: {exc}")
+            raise OntologyError(
+                f"cannot read ontology file {str(self.ontology_path)!r}: {exc}") from None
         digest = hashlib.sha256(data).hexdigest()
         if self._meta("ontology_sha256") == digest and self._prior() is not None:
             self._version = digest
@@ -296,7 +297,7 @@ class EmbeddedStore(KnowledgeStore):
                 for c in learning.classes:
                     if self.world[BASE + c.name] is not None:
                         raise OntologyError(f"the ontology already has a term {c.name!r}")
-                    new = types.new_class(c.name, (self._entity(c.parent),))
+                    new: Any = types.new_class(c.name, (self._entity(c.parent),))
                     new.label = [owlready2.locstr(c.label, "en")]
                     for word in c.synonyms:
                         alt[new].append(owlready2.locstr(word, "en"))

@@ -10,7 +10,7 @@ what was expected.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -92,8 +92,8 @@ class Validator:
                              lambda n: _record_where(nodes, n, origin), only=set(nodes))
         out = []
         for p in _unique(problems):
-            hint = hints.get((p.where, p.field))
-            out.append(Problem(p.where, p.field, f"{p.message}; {hint}", p.value) if hint else p)
+            extra = hints.get((p.where, p.field))
+            out.append(Problem(p.where, p.field, f"{p.message}; {extra}", p.value) if extra else p)
         return out
 
     def _record_triples(self, g: rdflib.Graph, node: URIRef, r: PerceivedObject,
@@ -191,7 +191,7 @@ class Validator:
         if cached is not None:
             return cached
         out = rdflib.Graph()
-        todo = [SHAPES[n] for n in names]
+        todo: list[rdflib.term.Node] = [SHAPES[n] for n in names]
         seen: set[object] = set()
         while todo:
             node = todo.pop()
@@ -208,8 +208,8 @@ class Validator:
         self._subsets[names] = out
         return out
 
-    def _run(self, data: rdflib.Graph, shape_names: tuple[str, ...], where, only=None
-             ) -> list[Problem]:  # type: ignore[no-untyped-def]
+    def _run(self, data: rdflib.Graph, shape_names: tuple[str, ...],
+             where: Callable[[object], str], only: set[URIRef] | None = None) -> list[Problem]:
         import pyshacl
 
         conforms, report, _ = pyshacl.validate(

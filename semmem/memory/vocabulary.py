@@ -174,7 +174,8 @@ class Vocabulary:
         """
         table = {"color": self.lexicon.colors, "size": self.lexicon.sizes,
                  "shape": self.lexicon.shapes}[kind]
-        terms = {"color": set(self.colors), "size": set(self.sizes), "shape": set(self.shapes)}[kind]
+        terms = {"color": set(self.colors), "size": set(self.sizes),
+                 "shape": set(self.shapes)}[kind]
         key = " ".join(word.split()).lower()
         if key in terms:
             return key
@@ -256,9 +257,9 @@ class Vocabulary:
                 dests.add(local_name(dest))
         actions = tuple(
             ActionInfo(name=name, action_class=str(e["class"]),
-                       actor_types=tuple(sorted(e["actors"])),  # type: ignore[arg-type]
+                       actor_types=tuple(sorted(e["actors"])),
                        object_type=str(e["object"]),
-                       destination_types=tuple(sorted(e["dests"])),  # type: ignore[arg-type]
+                       destination_types=tuple(sorted(e["dests"])),
                        skill=str(e["skill"]))
             for name, e in sorted(grouped.items())
         )

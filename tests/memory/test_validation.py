@@ -1,0 +1,75 @@
+"""Bad scene input is refused with plain words, and nothing is written."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from semmem.errors import SceneFileError, ValidationError
+from semmem.memory.embedded import EmbeddedStore
+from semmem.memory.scene_update import load_scene
+from semmem.memory.scenefile import parse_scene_text, read_scene_file
+from semmem.memory.validation import Validator
+
+
+def load_text(store: EmbeddedStore, validator: Validator, text: str) -> None:
+    load_scene(store, parse_scene_text(text, origin="bad.yaml"), validator)
+
+
+@pytest.mark.parametrize(("text", "fragments"), [
+    ("objects:\n  - {type: Nut, color: purpel, position: [0.4, 0, 0]}",
+     ["record 1", "'color'", "colour terms", "did you mean 'purple'"]),
+    ("objects:\n  - {type: Nut, position: [0.4, .nan, 0]}",
+     ["record 1", "position[1]", "finite number"]),
+    ("objects:\n  - {type: Nut, position: [0.4, 0, 0]}\n  - {type: Nut, position: [3.0, 0, 0]}",
+     ["record 2", "position[0]", "inside the workspace"]),
+    ("objects:\n  - {type: Sprokett, position: [0.4, 0, 0]}",
+     ["record 1", "'type'", "type of physical object"]),
+    ("objects:\n  - {type: Color, position: [0.4, 0, 0]}", ["'type'"]),
+    ("objects:\n  - {type: Nut, position: [0.4, 0, 0], confidence: 1.5}",
+     ["'confidence'", "from 0 to 1"]),
+    ("objects:\n  - {type: Nut, position: [0.4, 0, 0], dimensions: [0.01, -0.01, 0.01]}",
+     ["dimensions[1]"]),
+    ("objects:\n  - {type: Nut, position: [0.4, 0, 0], size: enormous}", ["'size'"]),
+])
+def test_invalid_records_are_reported_and_nothing_is_written(
+        demo_store: EmbeddedStore, validator: Validator, text: str, fragments: list[str]) -> None:
+    before = demo_store.scene_objects()
+    with pytest.raises(ValidationError) as info:
+        load_text(demo_store, validator, text)
+    message = str(info.value)
+    for fragment in fragments:
+        assert fragment in message
+    assert "nothing was written" in message
+    assert demo_store.scene_objects() == before
+
+
+@pytest.mark.parametrize(("text", "fragment"), [
+    ("objects: [{type: Nut}]", "'position' is missing"),
+    ("objects: [{type: Nut, position: [0.4, 0]}]", "list of 3 numbers"),
+    ("objects: [{type: Nut, position: ['a', 0, 0]}]", "must be a number"),
+    ("objects: {type: Nut}", "'objects' must be a list"),
+    ("objects: [{type: Nut, position: [0.4, 0, 0], colour: red}]", "unknown fields"),
+    ("- just a list", "expected a mapping"),
+    ("objects: [ {type: Nut, position: [0.4, 0, 0]", "not valid YAML"),
+])
+def test_malformed_scene_files_are_refused(text: str, fragment: str) -> None:
+    with pytest.raises(SceneFileError, match=fragment.replace("[", r"\[")):
+        parse_scene_text(text)
+
+
+def test_unreadable_scene_file(tmp_path: Path) -> None:
+    with pytest.raises(SceneFileError, match="does not exist"):
+        read_scene_file(tmp_path / "missing.yaml")
+    binary = tmp_path / "binary.yaml"
+    binary.write_bytes(b"\xff\xfe\x00garbage")
+    with pytest.raises(SceneFileError, match="cannot read"):
+        read_scene_file(binary)
+
+
+def test_a_valid_file_conforms(validator: Validator, store: EmbeddedStore) -> None:
+    from tests.conftest import SCENES
+
+    spec = read_scene_file(SCENES / "workbench.yaml")
+    assert validator.check_records(spec.objects, store.vocabulary()) == []
