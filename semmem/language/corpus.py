@@ -41,11 +41,17 @@ def _expected(case: Mapping[str, Any], source: str) -> dict[str, Any]:
     if "text" not in case or extra:
         raise BadInputError(
             f"corpus case {source}: expected the keys {sorted(_CASE_KEYS)} with 'text' "
-            f"required, got {sorted(case)}")
+            f"required, got {sorted(case)}"
+        )
     steps = []
     for step in case.get("steps") or []:
-        steps.append({"action": step.get("action"), "object": step.get("object"),
-                      "destination": step.get("destination")})
+        steps.append(
+            {
+                "action": step.get("action"),
+                "object": step.get("object"),
+                "destination": step.get("destination"),
+            }
+        )
     out: dict[str, Any] = {
         "instruction": case["text"],
         "ok": case.get("ok", True),
@@ -79,11 +85,18 @@ def load_corpus(directory: str | Path) -> list[CorpusCase]:
         if not isinstance(data, dict) or "category" not in data or "cases" not in data:
             raise BadInputError(
                 f"corpus file {path.name}: expected a mapping with 'category' and 'cases', "
-                f"got {type(data).__name__}")
+                f"got {type(data).__name__}"
+            )
         for index, case in enumerate(data["cases"]):
             source = f"{path.name}:{index}"
-            cases.append(CorpusCase(category=str(data["category"]), text=str(case["text"]),
-                                    expected=_expected(case, source), source=source))
+            cases.append(
+                CorpusCase(
+                    category=str(data["category"]),
+                    text=str(case["text"]),
+                    expected=_expected(case, source),
+                    source=source,
+                )
+            )
     return cases
 
 

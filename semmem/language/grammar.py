@@ -42,9 +42,28 @@ from typing import Any
 
 Entry = tuple[str, Any]
 
-_NUMBERS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
-            "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen",
-            "eighteen", "nineteen", "twenty")
+_NUMBERS = (
+    "one",
+    "two",
+    "three",
+    "four",
+    "five",
+    "six",
+    "seven",
+    "eight",
+    "nine",
+    "ten",
+    "eleven",
+    "twelve",
+    "thirteen",
+    "fourteen",
+    "fifteen",
+    "sixteen",
+    "seventeen",
+    "eighteen",
+    "nineteen",
+    "twenty",
+)
 
 _FILLERS = """
 please|kindly|pls|plz|could you|can you|would you|will you|could you please|can you please|
@@ -75,15 +94,33 @@ def _rel(relation: str, mode: str, phrases: str) -> None:
 
 
 for _side, _rname in (("left", "left_of"), ("right", "right_of")):
-    _rel(_rname, "at", "|".join(
-        p.format(s=_side) for p in (
-            "{s} of", "to the {s} of", "on the {s} of", "on the {s} side of",
-            "to the {s} side of", "on the {s} hand side of", "to the {s} hand side of",
-            "at the {s} of", "{s} side of", "to the {s}-hand side of",
-            "on the {s}-hand side of")))
-_rel("next_to", "at", "next to|beside|by|near|near to|close to|nearby|alongside|"
-     "by the side of|adjacent to|right next to|close by|at the side of|neighbouring|"
-     "neighboring")
+    _rel(
+        _rname,
+        "at",
+        "|".join(
+            p.format(s=_side)
+            for p in (
+                "{s} of",
+                "to the {s} of",
+                "on the {s} of",
+                "on the {s} side of",
+                "to the {s} side of",
+                "on the {s} hand side of",
+                "to the {s} hand side of",
+                "at the {s} of",
+                "{s} side of",
+                "to the {s}-hand side of",
+                "on the {s}-hand side of",
+            )
+        ),
+    )
+_rel(
+    "next_to",
+    "at",
+    "next to|beside|by|near|near to|close to|nearby|alongside|"
+    "by the side of|adjacent to|right next to|close by|at the side of|neighbouring|"
+    "neighboring",
+)
 _rel("behind", "at", "behind|in back of|at the back of|back of|right behind")
 _rel("in_front_of", "at", "in front of|right in front of|ahead of")
 _rel("in", "at", "in|inside|inside of|within|in the inside of")
@@ -98,29 +135,70 @@ _rel("on", "src", "off|off of|from on top of|from the top of")
 
 _SIDES: dict[str, tuple[str, str, str | None]] = {}
 for _side, _rname in (("left", "left_of"), ("right", "right_of")):
-    for _tmpl in ("on the {s}", "to the {s}", "at the {s}", "on the {s} side",
-                  "on the {s} hand side", "on the {s}-hand side", "to the {s} side",
-                  "on your {s}", "to your {s}", "on your {s} side", "at your {s}"):
+    for _tmpl in (
+        "on the {s}",
+        "to the {s}",
+        "at the {s}",
+        "on the {s} side",
+        "on the {s} hand side",
+        "on the {s}-hand side",
+        "to the {s} side",
+        "on your {s}",
+        "to your {s}",
+        "on your {s} side",
+        "at your {s}",
+    ):
         _SIDES[_tmpl.format(s=_side)] = (_rname, "you", None)
-    for _tmpl in ("on my {s}", "to my {s}", "at my {s}", "on my {s} side",
-                  "on my {s} hand side", "on my {s}-hand side", "to my {s} side",
-                  "by my {s}", "on my {s}-hand side"):
+    for _tmpl in (
+        "on my {s}",
+        "to my {s}",
+        "at my {s}",
+        "on my {s} side",
+        "on my {s} hand side",
+        "on my {s}-hand side",
+        "to my {s} side",
+        "by my {s}",
+        "on my {s}-hand side",
+    ):
         _SIDES[_tmpl.format(s=_side)] = (_rname, "me", "operator")
 
-_OPFRAME = ("from my point of view|from my perspective|from my side|from where i stand|"
-            "from where i am standing|as i see it|from my view|as seen from me|"
-            "seen from me|from me|as i look at it|from my position|from my viewpoint")
+_OPFRAME = (
+    "from my point of view|from my perspective|from my side|from where i stand|"
+    "from where i am standing|as i see it|from my view|as seen from me|"
+    "seen from me|from me|as i look at it|from my position|from my viewpoint"
+)
 
-_CORRECTIONS = ("no|nope|nah|i meant|i mean|i said|meant|instead|rather|sorry|wrong one|"
-                "wrong|no no|oops|i meant to say|not quite|actually")
+_CORRECTIONS = (
+    "no|nope|nah|i meant|i mean|i said|meant|instead|rather|sorry|wrong one|"
+    "wrong|no no|oops|i meant to say|not quite|actually"
+)
 
-_CONJ = {"and": "and", "plus": "and", "as well as": "and", "and also": "and",
-         "then": "then", "and then": "then", "after that": "then", "and after that": "then",
-         "afterwards": "then", "afterward": "then", "and afterwards": "then",
-         "next": "then", "and next": "then", "finally": "then", "and finally": "then",
-         "after which": "then", "once done": "then", "when done": "then",
-         "when you are done": "then", "once that is done": "then", "and when done": "then",
-         "subsequently": "then", "followed by": "then", "later": "then"}
+_CONJ = {
+    "and": "and",
+    "plus": "and",
+    "as well as": "and",
+    "and also": "and",
+    "then": "then",
+    "and then": "then",
+    "after that": "then",
+    "and after that": "then",
+    "afterwards": "then",
+    "afterward": "then",
+    "and afterwards": "then",
+    "next": "then",
+    "and next": "then",
+    "finally": "then",
+    "and finally": "then",
+    "after which": "then",
+    "once done": "then",
+    "when done": "then",
+    "when you are done": "then",
+    "once that is done": "then",
+    "and when done": "then",
+    "subsequently": "then",
+    "followed by": "then",
+    "later": "then",
+}
 
 
 def function_phrases() -> dict[tuple[str, ...], Entry]:
@@ -135,21 +213,44 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
         table[word] = ("num", i)
     table["one"] = ("one", 1)
     table["ones"] = ("ones", None)
-    for phrase, n in (("both", 2), ("a couple of", 2), ("a pair of", 2), ("couple of", 2),
-                      ("a dozen", 12), ("dozen", 12)):
+    for phrase, n in (
+        ("both", 2),
+        ("a couple of", 2),
+        ("a pair of", 2),
+        ("couple of", 2),
+        ("a dozen", 12),
+        ("dozen", 12),
+    ):
         table[phrase] = ("num", n)
     for phrase in ("the",):
         table[phrase] = ("det", "def")
     for phrase in ("a", "an", "any", "any one", "a single", "single", "just one"):
         table[phrase] = ("det", "indef")
-    for phrase in ("all", "every", "each", "every single", "each and every", "all of",
-                   "every one of", "each one of", "every single one of"):
+    for phrase in (
+        "all",
+        "every",
+        "each",
+        "every single",
+        "each and every",
+        "all of",
+        "every one of",
+        "each one of",
+        "every single one of",
+    ):
         table[phrase] = ("quant", "all")
-    for phrase, value in (("it", "it"), ("them", "them"), ("that one", "that one"),
-                          ("this one", "that one"), ("the same one", "it"),
-                          ("those ones", "them"), ("these ones", "them"),
-                          ("all of them", "them"), ("both of them", "them"),
-                          ("they", "them"), ("the same", "it")):
+    for phrase, value in (
+        ("it", "it"),
+        ("them", "them"),
+        ("that one", "that one"),
+        ("this one", "that one"),
+        ("the same one", "it"),
+        ("those ones", "them"),
+        ("these ones", "them"),
+        ("all of them", "them"),
+        ("both of them", "them"),
+        ("they", "them"),
+        ("the same", "it"),
+    ):
         table[phrase] = ("pron", value)
     for phrase, value in (("that", "sg"), ("this", "sg"), ("those", "pl"), ("these", "pl")):
         table[phrase] = ("dem", value)
@@ -163,8 +264,18 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
         table[phrase] = ("side", side)
     for phrase in _OPFRAME.split("|"):
         table[phrase] = ("opframe", None)
-    for phrase in ("is", "are", "is colored", "is coloured", "are colored", "are coloured",
-                   "looks", "look", "is a", "is an"):
+    for phrase in (
+        "is",
+        "are",
+        "is colored",
+        "is coloured",
+        "are colored",
+        "are coloured",
+        "looks",
+        "look",
+        "is a",
+        "is an",
+    ):
         table[phrase] = ("cop", None)
     for phrase in ("which", "who", "which is", "that is", "that are", "which are"):
         table[phrase] = ("relpron", None)
@@ -173,11 +284,30 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
     table["but"] = ("but", None)
     for phrase in ("other", "another", "different", "the other", "a different"):
         table[phrase] = ("other", None)
-    for phrase in ("sitting", "lying", "located", "standing", "resting", "positioned",
-                   "situated", "placed", "seated", "kept"):
+    for phrase in (
+        "sitting",
+        "lying",
+        "located",
+        "standing",
+        "resting",
+        "positioned",
+        "situated",
+        "placed",
+        "seated",
+        "kept",
+    ):
         table[phrase] = ("participle", None)
-    for phrase in ("except", "except for", "other than", "apart from", "excluding",
-                   "save for", "with the exception of", "leave out", "but leave"):
+    for phrase in (
+        "except",
+        "except for",
+        "other than",
+        "apart from",
+        "excluding",
+        "save for",
+        "with the exception of",
+        "leave out",
+        "but leave",
+    ):
         table[phrase] = ("except", None)
     for phrase in _CORRECTIONS.split("|"):
         table[phrase] = ("corr", None)

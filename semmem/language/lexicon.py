@@ -48,8 +48,15 @@ class Lexicon:
     def all_words(self) -> set[str]:
         """Every single word that occurs in a lexicon entry (for spelling correction)."""
         words: set[str] = set()
-        for table in (self.types, self.robots, self.colors, self.sizes, self.shapes,
-                      self.actions, self.plurals):
+        for table in (
+            self.types,
+            self.robots,
+            self.colors,
+            self.sizes,
+            self.shapes,
+            self.actions,
+            self.plurals,
+        ):
             for phrase in table:
                 words.update(phrase.split())
         return words
@@ -61,8 +68,8 @@ class Lexicon:
         Args:
             rows: ``(kind, term local name, word)`` with kind one of ``type``, ``robot``,
                 ``color``, ``size``, ``shape``, ``action``; also ``plural`` (word: an
-                irregular plural of the type noun ``term``) and ``placing`` (an action term
-                that takes a destination; word ignored).
+                irregular plural; term: the class local name, or the singular noun) and
+                ``placing`` (an action term that takes a destination; word ignored).
 
         Returns:
             The lexicon; words are lowercased and whitespace-normalised; action terms and
@@ -77,11 +84,16 @@ class Lexicon:
         type or synonym learned in dialogue is understood at once.
         """
         tables: dict[str, dict[str, str]] = {
-            "type": dict(self.types), "robot": dict(self.robots), "color": dict(self.colors),
-            "size": dict(self.sizes), "shape": dict(self.shapes), "action": dict(self.actions),
+            "type": dict(self.types),
+            "robot": dict(self.robots),
+            "color": dict(self.colors),
+            "size": dict(self.sizes),
+            "shape": dict(self.shapes),
+            "action": dict(self.actions),
         }
         plurals = dict(self.plurals)
         placing: set[str] = set()
+        pending_plurals: list[tuple[str, str]] = []
         for kind, term, word in rows:
             if kind == "placing":
                 placing.add(str(term).lower())
@@ -90,20 +102,39 @@ class Lexicon:
             if not key:
                 continue
             if kind == "plural":
-                plurals.setdefault(key, " ".join(str(term).lower().split()))
+                pending_plurals.append((key, str(term)))
                 continue
             table = tables.get(kind)
             if table is None:
                 continue
             value = term if kind in ("type", "robot") else term.lower()
             table.setdefault(key, value)
+        for plural_word, term in pending_plurals:
+            singular = _singular_noun(term, tables["type"])
+            if singular is not None:
+                plurals.setdefault(plural_word, singular)
         if placing and self.placing is not DEFAULT_PLACING:
             placing |= self.placing
         return Lexicon(
-            types=tables["type"], robots=tables["robot"], colors=tables["color"],
-            sizes=tables["size"], shapes=tables["shape"], actions=tables["action"],
-            plurals=plurals, placing=frozenset(placing) if placing else self.placing,
+            types=tables["type"],
+            robots=tables["robot"],
+            colors=tables["color"],
+            sizes=tables["size"],
+            shapes=tables["shape"],
+            actions=tables["action"],
+            plurals=plurals,
+            placing=frozenset(placing) if placing else self.placing,
         )
+
+
+def _singular_noun(term: str, types: Mapping[str, str]) -> str | None:
+    """The noun an irregular plural belongs to: ``term`` itself when it is a type noun,
+    else the first noun (in sorted order) of the class named ``term``."""
+    key = " ".join(term.lower().split())
+    if key in types:
+        return key
+    nouns = sorted(noun for noun, cls in types.items() if cls == term)
+    return nouns[0] if nouns else None
 
 
 def lexicon_from_ontology_file(path: str | Path) -> Lexicon:

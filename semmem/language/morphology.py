@@ -50,8 +50,12 @@ def _doubles_final_consonant(word: str) -> bool:
     last, vowel, before = word[-1], word[-2], word[-3]
     if last in _VOWELS or last in "wxy" or vowel not in _VOWELS or before in _VOWELS:
         return False
-    return sum(1 for i, c in enumerate(word) if c in _VOWELS and
-               (i == 0 or word[i - 1] not in _VOWELS)) == 1
+    return (
+        sum(
+            1 for i, c in enumerate(word) if c in _VOWELS and (i == 0 or word[i - 1] not in _VOWELS)
+        )
+        == 1
+    )
 
 
 def _graded(adjective: str, suffix: str) -> str:

@@ -20,18 +20,44 @@ INNER_MARKS = frozenset({",", ";", ":"})
 FINAL_MARKS = frozenset({".", "!", "?"})
 
 _TOKEN = re.compile(r"[^\W_]+(?:['\-][^\W_]+)*|[,;:.!?]")
-_APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "\u02bc": "'", "`": "'",
-                              "\u2010": "-", "\u2011": "-", "\u2013": "-"})
+_APOSTROPHES = str.maketrans(
+    {
+        "\u2019": "'",
+        "\u2018": "'",
+        "\u02bc": "'",
+        "`": "'",
+        "\u2010": "-",
+        "\u2011": "-",
+        "\u2013": "-",
+    }
+)
 
 _CONTRACTIONS: dict[str, tuple[str, ...]] = {
-    "i'd": ("i", "would"), "i'm": ("i", "am"), "i'll": ("i", "will"), "i've": ("i", "have"),
-    "you'd": ("you", "would"), "you'll": ("you", "will"), "we'd": ("we", "would"),
-    "let's": ("let", "us"), "that's": ("that", "is"), "it's": ("it", "is"),
-    "what's": ("what", "is"), "there's": ("there", "is"), "here's": ("here", "is"),
-    "isn't": ("is", "not"), "aren't": ("are", "not"), "don't": ("do", "not"),
-    "doesn't": ("does", "not"), "can't": ("can", "not"), "won't": ("will", "not"),
-    "wouldn't": ("would", "not"), "couldn't": ("could", "not"), "shouldn't": ("should", "not"),
-    "wasn't": ("was", "not"), "weren't": ("were", "not"), "didn't": ("did", "not"),
+    "i'd": ("i", "would"),
+    "i'm": ("i", "am"),
+    "i'll": ("i", "will"),
+    "i've": ("i", "have"),
+    "you'd": ("you", "would"),
+    "you'll": ("you", "will"),
+    "we'd": ("we", "would"),
+    "let's": ("let", "us"),
+    "that's": ("that", "is"),
+    "it's": ("it", "is"),
+    "what's": ("what", "is"),
+    "there's": ("there", "is"),
+    "here's": ("here", "is"),
+    "isn't": ("is", "not"),
+    "aren't": ("are", "not"),
+    "don't": ("do", "not"),
+    "doesn't": ("does", "not"),
+    "can't": ("can", "not"),
+    "won't": ("will", "not"),
+    "wouldn't": ("would", "not"),
+    "couldn't": ("could", "not"),
+    "shouldn't": ("should", "not"),
+    "wasn't": ("was", "not"),
+    "weren't": ("were", "not"),
+    "didn't": ("did", "not"),
 }
 
 

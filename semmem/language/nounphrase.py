@@ -29,8 +29,25 @@ from semmem.language.tagger import Tag
 
 ATTRS = ("color", "size", "shape")
 VIEW_RELATIONS = frozenset({"left_of", "right_of", "behind", "in_front_of"})
-NP_START = frozenset({"det", "quant", "num", "one", "ones", "pron", "dem", "type", "color",
-                      "size", "shape", "super", "unknown", "me", "other"})
+NP_START = frozenset(
+    {
+        "det",
+        "quant",
+        "num",
+        "one",
+        "ones",
+        "pron",
+        "dem",
+        "type",
+        "color",
+        "size",
+        "shape",
+        "super",
+        "unknown",
+        "me",
+        "other",
+    }
+)
 
 
 class Cursor:
@@ -115,16 +132,17 @@ class NounPhraseReader:
             elif tag.kind == "quant":
                 quantity = "all"
                 cur.i += 1
-            elif tag.kind == "num" or (tag.kind == "one" and cur.kind(1) in (
-                    "type", "color", "size", "shape", "unknown", "of", "super")):
+            elif tag.kind == "num" or (
+                tag.kind == "one"
+                and cur.kind(1) in ("type", "color", "size", "shape", "unknown", "of", "super")
+            ):
                 quantity = tag.value
                 cur.i += 1
             elif tag.kind == "of" and (seen_det or quantity is not None):
                 cur.i += 1
                 if cur.kind() == "pron":
                     pron = cur.take()
-                    return self.postmodifiers(cur, NounPhrase(pronoun=pron.value,
-                                                               quantity=None))
+                    return self.postmodifiers(cur, NounPhrase(pronoun=pron.value, quantity=None))
             else:
                 break
         np = NounPhrase(quantity=None)
@@ -182,8 +200,12 @@ class NounPhraseReader:
                 np.superlative = tag.value
             elif tag.kind == "unknown":
                 pass
-            elif (tag.kind == "comma" or (tag.kind == "conj" and tag.value == "and")) and \
-                    seen and seen[-1].kind in ATTRS and cur.kind(1) in ATTRS:
+            elif (
+                (tag.kind == "comma" or (tag.kind == "conj" and tag.value == "and"))
+                and seen
+                and seen[-1].kind in ATTRS
+                and cur.kind(1) in ATTRS
+            ):
                 cur.i += 1
                 continue
             else:
@@ -211,8 +233,7 @@ class NounPhraseReader:
                 np.relation = self.side(tag)
             elif tag.kind == "participle" and cur.kind(1) in ("rel", "side"):
                 cur.i += 1
-            elif tag.kind in ("relpron", "dem") and (
-                    tag.kind == "relpron" or cur.kind(1) == "cop"):
+            elif tag.kind in ("relpron", "dem") and (tag.kind == "relpron" or cur.kind(1) == "cop"):
                 save = cur.i
                 cur.i += 1
                 if tag.kind == "dem" or cur.kind() == "cop":
@@ -246,8 +267,12 @@ class NounPhraseReader:
                 said = True
             elif tag.kind in ("det", "one", "filler"):
                 pass
-            elif tag.kind in ("rel", "side") and not negate and np.relation is None and (
-                    tag.kind == "side" or tag.value[1] in ("at", "src")):
+            elif (
+                tag.kind in ("rel", "side")
+                and not negate
+                and np.relation is None
+                and (tag.kind == "side" or tag.value[1] in ("at", "src"))
+            ):
                 cur.i += 1
                 if tag.kind == "side":
                     np.relation = self.side(tag)
@@ -258,8 +283,12 @@ class NounPhraseReader:
                     np.relation = self.relation(tag.value[0], anchor)
                 said = True
                 continue
-            elif tag.kind in ("comma", "conj", "except") and tag.value in (None, "and") \
-                    and said and cur.kind(1) in ("neg", "cop", *ATTRS):
+            elif (
+                tag.kind in ("comma", "conj", "except")
+                and tag.value in (None, "and")
+                and said
+                and cur.kind(1) in ("neg", "cop", *ATTRS)
+            ):
                 negate = False
             elif tag.kind == "cop" and said:
                 pass
@@ -271,8 +300,7 @@ class NounPhraseReader:
     @staticmethod
     def relation(relation: str, anchor: NounPhrase) -> Relation:
         """A relation to ``anchor``; in the operator's frame when the anchor is "me"."""
-        frame = "operator" if (anchor.pronoun == "me" and relation in VIEW_RELATIONS) \
-            else None
+        frame = "operator" if (anchor.pronoun == "me" and relation in VIEW_RELATIONS) else None
         return Relation(relation, anchor, frame=frame)
 
     @staticmethod
@@ -285,8 +313,11 @@ class NounPhraseReader:
 def negate(target: NounPhrase, other: NounPhrase) -> None:
     """Put what ``other`` says into ``target.negated``."""
     negated = dict(target.negated or {})
-    if other.pronoun is not None and other.type is None and not any(
-            getattr(other, a) for a in ATTRS):
+    if (
+        other.pronoun is not None
+        and other.type is None
+        and not any(getattr(other, a) for a in ATTRS)
+    ):
         negated["pronoun"] = other.pronoun
     for key in ATTRS:
         value = getattr(other, key)

@@ -99,27 +99,37 @@ class Parser:
             The frame (``ok: false`` with ``error`` set when no action is recognised).
         """
         if not isinstance(text, str):
-            return Frame(instruction="", ok=False,
-                         error=f"expected the instruction as text (str), got "
-                               f"{type(text).__name__}")
+            return Frame(
+                instruction="",
+                ok=False,
+                error=f"expected the instruction as text (str), got {type(text).__name__}",
+            )
         if len(text) > MAX_CHARS:
-            return Frame(instruction=text, ok=False,
-                         error=f"instruction too long: {len(text)} characters, at most "
-                               f"{MAX_CHARS} are accepted")
+            return Frame(
+                instruction=text,
+                ok=False,
+                error=f"instruction too long: {len(text)} characters, at most "
+                f"{MAX_CHARS} are accepted",
+            )
         try:
             return self._parse(text)
         except Exception as exc:  # the contract: never raise on any string
-            return Frame(instruction=text, ok=False,
-                         error=f"internal parser error ({type(exc).__name__}: {exc}); "
-                               "please report this instruction")
+            return Frame(
+                instruction=text,
+                ok=False,
+                error=f"internal parser error ({type(exc).__name__}: {exc}); "
+                "please report this instruction",
+            )
 
     # -- the instruction -------------------------------------------------------------
 
     def _parse(self, text: str) -> Frame:
         if not text.strip():
-            return Frame(instruction=text, ok=False,
-                         error="empty instruction: expected a sentence such as "
-                               "'YuMi, pick the green nut!'")
+            return Frame(
+                instruction=text,
+                ok=False,
+                error="empty instruction: expected a sentence such as 'YuMi, pick the green nut!'",
+            )
         words, written = self.vocabulary.normalise_words(tokenize(text))
         tags = self.vocabulary.tag(words, written)
         actor, tags = self._addressee(tags)
@@ -155,11 +165,21 @@ class Parser:
         unknown = list(OrderedDict.fromkeys(w for _, w in sorted(cur.unknown.items())))
         if not steps:
             said = f" (words not known: {', '.join(unknown)})" if unknown else ""
-            return Frame(instruction=text, ok=False, actor=actor, unknown=unknown,
-                         error="no action recognised: expected a verb such as 'pick' or "
-                               f"'place'{said}")
-        return Frame(instruction=text, ok=True, actor=actor, steps=steps, unknown=unknown,
-                     correction=correction)
+            return Frame(
+                instruction=text,
+                ok=False,
+                actor=actor,
+                unknown=unknown,
+                error=f"no action recognised: expected a verb such as 'pick' or 'place'{said}",
+            )
+        return Frame(
+            instruction=text,
+            ok=True,
+            actor=actor,
+            steps=steps,
+            unknown=unknown,
+            correction=correction,
+        )
 
     @staticmethod
     def _starts_with_correction(tags: list[Tag]) -> bool:
@@ -189,7 +209,7 @@ class Parser:
     # -- clauses ---------------------------------------------------------------------
 
     def _gapped(self, cur: Cursor, action: str) -> list[Step]:
-        """"…, then the screw" / "… and the screw to the tray": the verb left out.
+        """ "…, then the screw" / "… and the screw to the tray": the verb left out.
 
         Reads the separators at the cursor; when a noun phrase (not a verb) follows, parses
         a clause with the previous clause's verb. Returns no steps, with the cursor where it
@@ -215,8 +235,7 @@ class Parser:
             objects.append(first)
             while True:
                 save = cur.i
-                if cur.kind() == "comma" or (cur.kind() == "conj"
-                                             and cur.peek().value == "and"):  # type: ignore[union-attr]
+                if cur.kind() == "comma" or (cur.kind() == "conj" and cur.peek().value == "and"):  # type: ignore[union-attr]
                     cur.i += 1
                     if cur.kind() == "conj" and cur.peek().value == "and":  # type: ignore[union-attr]
                         cur.i += 1
@@ -242,8 +261,12 @@ class Parser:
                 if anchor is None:
                     break
                 destination = self._nps.relation(tag.value[0], anchor)
-            elif (kind in ("rel", "side") and destination is None and action in self._placing
-                  and (kind == "side" or tag.value[1] == "at")):
+            elif (
+                kind in ("rel", "side")
+                and destination is None
+                and action in self._placing
+                and (kind == "side" or tag.value[1] == "at")
+            ):
                 cur.i += 1
                 if kind == "side":
                     destination = self._nps.side(tag)
@@ -274,8 +297,11 @@ class Parser:
                 destination, last.relation = last.relation, None
         if destination is None and recipient:
             destination = Relation("to", NounPhrase(pronoun="me", quantity=None))
-        if (destination is not None and action not in self._placing
-                and self._only_placing is not None):
+        if (
+            destination is not None
+            and action not in self._placing
+            and self._only_placing is not None
+        ):
             action = self._only_placing
         if not objects:
             return [Step(action=action, object=None, destination=destination)]
@@ -320,12 +346,18 @@ _parsers: OrderedDict[tuple[int, int], tuple[Lexicon, Parser]] = OrderedDict()
 
 
 def _fingerprint(lexicon: Lexicon) -> int:
-    return hash((
-        frozenset(lexicon.types.items()), frozenset(lexicon.robots.items()),
-        frozenset(lexicon.colors.items()), frozenset(lexicon.sizes.items()),
-        frozenset(lexicon.shapes.items()), frozenset(lexicon.actions.items()),
-        frozenset(lexicon.plurals.items()), lexicon.placing,
-    ))
+    return hash(
+        (
+            frozenset(lexicon.types.items()),
+            frozenset(lexicon.robots.items()),
+            frozenset(lexicon.colors.items()),
+            frozenset(lexicon.sizes.items()),
+            frozenset(lexicon.shapes.items()),
+            frozenset(lexicon.actions.items()),
+            frozenset(lexicon.plurals.items()),
+            lexicon.placing,
+        )
+    )
 
 
 def parser_for(lexicon: Lexicon) -> Parser:
@@ -360,6 +392,9 @@ def parse(text: str, lexicon: Lexicon) -> Frame:
     try:
         parser = parser_for(lexicon)
     except Exception as exc:  # a malformed lexicon must not make parse raise either
-        return Frame(instruction=text if isinstance(text, str) else "", ok=False,
-                     error=f"the lexicon cannot be used ({type(exc).__name__}: {exc})")
+        return Frame(
+            instruction=text if isinstance(text, str) else "",
+            ok=False,
+            error=f"the lexicon cannot be used ({type(exc).__name__}: {exc})",
+        )
     return parser.parse(text)

@@ -148,7 +148,7 @@ class Vocabulary:
                 continue
             found: Tag | None = None
             for length in range(min(self.max_len, n - i), 0, -1):
-                key = tuple(words[i:i + length])
+                key = tuple(words[i : i + length])
                 entry = self.domain.get(key) or self.function.get(key)
                 if entry is not None:
                     found = Tag(entry[0], entry[1], key)

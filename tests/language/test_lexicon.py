@@ -63,9 +63,12 @@ def test_a_lexicon_changed_in_place_is_read_again() -> None:
 
 def test_irregular_plurals_come_from_the_lexicon() -> None:
     rows = [("type", "Mouse", "mouse"), ("action", "Pick", "pick"),
-            ("plural", "mouse", "mice")]
+            ("plural", "mouse", "mice"), ("plural", "Mouse", "meece"),
+            ("type", "Die", "die"), ("plural", "Die", "dice"), ("plural", "Nothing", "nix")]
     lex = Lexicon.from_rows(rows)
-    assert lex.plurals == {"mice": "mouse"}
+    assert lex.plurals == {"mice": "mouse", "meece": "mouse", "dice": "die"}
+    assert parse("pick two dice", lex).to_json()["steps"][0]["object"] == {
+        "type": "Die", "quantity": 2}
     obj = parse("pick the mice", lex).to_json()["steps"][0]["object"]
     assert obj == {"type": "Mouse", "quantity": "all"}
 
