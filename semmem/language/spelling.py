@@ -3,7 +3,8 @@
 Owns the edit distance (optimal string alignment: insertions, deletions, substitutions and
 transpositions of neighbours) and the policy of what counts as a safe correction:
 
-- words shorter than 3 letters, and words with digits, are never corrected;
+- words shorter than 3 letters, words with digits, and words longer than any vocabulary
+  word by more than two letters are never corrected;
 - a 3-letter word is corrected only by a transposition ("teh" -> "the") or one missing
   letter ("nxt" -> "next");
 - 4 to 7 letters: one edit; 8 letters and more: up to two edits;
@@ -80,6 +81,7 @@ class SpellingCorrector:
         self._function = frozenset(function_words) - self._domain
         self._known = self._domain | self._function
         self._index: dict[str, set[str]] = {}
+        self._longest = max((len(w) for w in self._known), default=0)
         for word in self._known:
             if len(word) < 2 or not word.isalpha():
                 continue
@@ -101,7 +103,7 @@ class SpellingCorrector:
             module.
         """
         n = len(word)
-        if n < 3 or not word.isalpha():
+        if n < 3 or n > self._longest + 2 or not word.isalpha():
             return None
         limit = 1 if n < 8 else 2
         candidates: set[str] = set()

@@ -154,7 +154,7 @@ class Vocabulary:
                     found = Tag(entry[0], entry[1], key)
                     break
             if found is None:
-                if word.isdigit():
+                if word.isdecimal():
                     number = int(word) if len(word) <= 3 else 0
                     if 0 < number <= MAX_QUANTITY:
                         found = Tag("num", number, (word,))

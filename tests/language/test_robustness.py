@@ -101,3 +101,21 @@ def test_an_empty_lexicon_gives_not_ok() -> None:
     frame = parse("pick the nut", Lexicon())
     assert not frame.ok
     assert frame.unknown == ["pick", "nut"]
+
+
+def test_long_unknown_words_are_not_spell_corrected() -> None:
+    # a 1,991-letter word: correcting it by deletions would build millions of strings
+    import random
+    import string
+
+    rng = random.Random(7)
+    word = "".join(rng.choice(string.ascii_lowercase) for _ in range(MAX_CHARS - 9))
+    frame = parse("pick the " + word, LEXICON)
+    assert frame.ok and frame.unknown == [word]
+
+
+def test_unicode_digits_and_superscripts() -> None:
+    for text in ("pick ² nuts", "pick ٣ nuts", "pick ⑴ nut", "pick 𝟐 nuts", "pick 1000 nuts"):
+        _check(parse(text, LEXICON), text)
+    obj = parse("pick ٣ nuts", LEXICON).to_json()["steps"][0]["object"]
+    assert obj == {"type": "Nut", "quantity": 3}
