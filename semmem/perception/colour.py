@@ -52,7 +52,7 @@ class ColourNamer:
     """
 
     def __init__(self, references: Mapping[str, tuple[int, int, int]],
-                 gain_range: tuple[float, float] = (0.85, 1.6), steps: int = 16) -> None:
+                 gain_range: tuple[float, float] = (0.8, 2.3), steps: int = 24) -> None:
         self.terms = tuple(references)
         refs = np.array([references[t] for t in self.terms], dtype=np.float64)
         self._ref_lab = srgb255_to_lab(refs)

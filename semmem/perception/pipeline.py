@@ -110,10 +110,14 @@ class Perceiver:
         camera: the cell camera used by ``perceive_cell``.
     """
 
-    def __init__(self, knowledge: PerceptionKnowledge, templates: TemplateDB,
-                 classifier: PartClassifier | None = None,
-                 config: PerceptionConfig | None = None,
-                 camera: CellCamera | None = None) -> None:
+    def __init__(
+        self,
+        knowledge: PerceptionKnowledge,
+        templates: TemplateDB,
+        classifier: PartClassifier | None = None,
+        config: PerceptionConfig | None = None,
+        camera: CellCamera | None = None,
+    ) -> None:
         from semmem.sim.camera import CellCamera
 
         self.knowledge = knowledge
@@ -136,9 +140,16 @@ class Perceiver:
         self._rng = np.random.default_rng(cfg.seed)
 
     @classmethod
-    def load(cls, knowledge: PerceptionKnowledge, *, config: PerceptionConfig | None = None,
-             camera: CellCamera | None = None, cache_dir: str | Path | None = None,
-             classifier: bool | str | Path = True, progress: Any = None) -> Perceiver:
+    def load(
+        cls,
+        knowledge: PerceptionKnowledge,
+        *,
+        config: PerceptionConfig | None = None,
+        camera: CellCamera | None = None,
+        cache_dir: str | Path | None = None,
+        classifier: bool | str | Path = True,
+        progress: Any = None,
+    ) -> Perceiver:
         """Load (or build and cache) the template database and the classifier.
 
         Args:
@@ -167,15 +178,20 @@ class Perceiver:
             elif config is not None and config.fusion != "descriptor":
                 raise ValueError(
                     "expected classifier weights for the current part models and camera, found "
-                    "none; run `semmem perception train` first")
+                    "none; run `semmem perception train` first"
+                )
             else:
-                warnings.warn("no classifier weights match the current part models; "
-                              "perceiving with the template descriptor only "
-                              "(run `semmem perception train`)", stacklevel=2)
+                warnings.warn(
+                    "no classifier weights match the current part models; "
+                    "perceiving with the template descriptor only "
+                    "(run `semmem perception train`)",
+                    stacklevel=2,
+                )
         return cls(knowledge, db, net, config, cam)
 
-    def perceive_cell(self, cell: Any, *, light_direction: tuple[float, float, float] | None = None
-                      ) -> list[PerceivedObject]:
+    def perceive_cell(
+        self, cell: Any, *, light_direction: tuple[float, float, float] | None = None
+    ) -> list[PerceivedObject]:
         """Render the cell's camera and perceive the frame.
 
         Args:
@@ -184,6 +200,19 @@ class Perceiver:
         """
         frame = self.camera.render(int(cell.client_id), light_direction=light_direction)
         return self.perceive_frame(frame)
+
+    def perceive_points(
+        self, points: np.ndarray, colours: np.ndarray | None = None
+    ) -> list[PerceivedObject]:
+        """Perceive a point cloud in the base frame, seen from the cell camera's viewpoint.
+
+        Args:
+            points: ``(N, 3)`` base-frame points.
+            colours: ``(N, 3)`` sRGB 0..255, or None.
+        """
+        from semmem.perception.io import frame_from_points
+
+        return self.perceive_frame(frame_from_points(points, colours, self.camera))
 
     def perceive_frame(self, frame: RGBDFrame) -> list[PerceivedObject]:
         """Perceive one RGB-D frame (see ``perceive``)."""
@@ -199,8 +228,7 @@ class Perceiver:
             The detections, the table plane and per-stage timings.
         """
         t_start = time.perf_counter()
-        timings = {"segment": 0.0, "describe": 0.0, "match": 0.0, "classify": 0.0,
-                   "pose": 0.0}
+        timings = {"segment": 0.0, "describe": 0.0, "match": 0.0, "classify": 0.0, "pose": 0.0}
         plane, clusters, used = segment(frame, self.config.segmentation, self._rng)
         t = time.perf_counter()
         timings["segment"] = t - t_start
@@ -229,21 +257,33 @@ class Perceiver:
                 classifier_type = self.classifier.classes[int(np.argmax(cls_probs))]
                 classifier_type = None if classifier_type == "unknown" else classifier_type
             t = time.perf_counter()
-            pose = (self.matcher.estimate_pose(desc, type_name, dists[i])
-                    if type_name is not None else None)
+            pose = (
+                self.matcher.estimate_pose(desc, type_name, dists[i])
+                if type_name is not None
+                else None
+            )
             timings["pose"] += time.perf_counter() - t
-            record = self._record(cluster, desc, plane, type_name, confidence, pose,
-                                  match.distance, viewpoint)
-            detections.append(Detection(record=record, cluster=cluster, description=desc,
-                                        template_distance=match.distance,
-                                        template_type=match.type,
-                                        classifier_type=classifier_type, pose=pose,
-                                        descriptor_s=desc_times[i]))
+            record = self._record(
+                cluster, desc, plane, type_name, confidence, pose, match.distance, viewpoint
+            )
+            detections.append(
+                Detection(
+                    record=record,
+                    cluster=cluster,
+                    description=desc,
+                    template_distance=match.distance,
+                    template_type=match.type,
+                    classifier_type=classifier_type,
+                    pose=pose,
+                    descriptor_s=desc_times[i],
+                )
+            )
         timings["total"] = time.perf_counter() - t_start
         return FrameResult(detections=tuple(detections), plane=plane, timings=timings)
 
-    def _decide(self, type_distances: dict[str, float],
-                cls_probs: np.ndarray | None) -> tuple[str | None, float]:
+    def _decide(
+        self, type_distances: dict[str, float], cls_probs: np.ndarray | None
+    ) -> tuple[str | None, float]:
         """The type (None = unknown) and its probability under the configured fusion."""
         cfg = self.config
         names = [*type_distances, None]
@@ -262,9 +302,17 @@ class Perceiver:
         best = int(np.argmax(p))
         return names[best], float(p[best])
 
-    def _record(self, cluster: Cluster, desc: Description, plane: TablePlane,
-                type_name: str | None, confidence: float, pose: PoseEstimate | None,
-                distance: float, viewpoint: np.ndarray) -> PerceivedObject:
+    def _record(
+        self,
+        cluster: Cluster,
+        desc: Description,
+        plane: TablePlane,
+        type_name: str | None,
+        confidence: float,
+        pose: PoseEstimate | None,
+        distance: float,
+        viewpoint: np.ndarray,
+    ) -> PerceivedObject:
         fp = desc.footprint
         if pose is not None:
             x, y, yaw = pose.x, pose.y, pose.yaw
@@ -282,20 +330,33 @@ class Perceiver:
         z_table = -(plane.offset + plane.normal[0] * x + plane.normal[1] * y) / plane.normal[2]
         colour = self.namer.name(colour_sample(cluster, desc, viewpoint, plane.lab))[0]
         size = self.knowledge.size_term(max(dims))
-        label = (f"{variant}, template distance {distance:.2f}" if type_name is not None else
-                 f"unrecognised object {dims[0] * 1000:.0f} x {dims[1] * 1000:.0f} x "
-                 f"{dims[2] * 1000:.0f} mm, template distance {distance:.2f}")
+        label = (
+            f"{variant}, template distance {distance:.2f}"
+            if type_name is not None
+            else f"unrecognised object {dims[0] * 1000:.0f} x {dims[1] * 1000:.0f} x "
+            f"{dims[2] * 1000:.0f} mm, template distance {distance:.2f}"
+        )
         z = float(z_table + height / 2)
         return PerceivedObject(
             position=(round(float(x), 5), round(float(y), 5), round(z, 5)),
-            type=type_name, color=colour, size=size,
+            type=type_name,
+            color=colour,
+            size=size,
             orientation=(0.0, 0.0, round(float(yaw), 5)),
             dimensions=tuple(round(v, 5) for v in dims),  # type: ignore[arg-type]
-            confidence=round(confidence, 4), label=label, source="perception")
+            confidence=round(confidence, 4),
+            label=label,
+            source="perception",
+        )
 
 
-def colour_sample(cluster: Cluster, desc: Description, viewpoint: np.ndarray,
-                  table_lab: np.ndarray, table_delta_e: float = 12.0) -> np.ndarray:
+def colour_sample(
+    cluster: Cluster,
+    desc: Description,
+    viewpoint: np.ndarray,
+    table_lab: np.ndarray,
+    table_delta_e: float = 12.0,
+) -> np.ndarray:
     """The colour of a cluster's best-lit surfaces that face the camera (sRGB 0..255).
 
     Points of the table's own colour (fringe pixels of a thin part) are left out unless
