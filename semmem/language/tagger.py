@@ -16,7 +16,7 @@ from typing import Any
 from semmem.language import morphology
 from semmem.language.grammar import function_phrases
 from semmem.language.lexicon import Lexicon
-from semmem.language.normalize import FINAL_MARKS, INNER_MARKS
+from semmem.language.normalize import FINAL_MARKS, INNER_MARKS, tokenize
 from semmem.language.spelling import SpellingCorrector
 
 #: Largest number written in digits that is read as a quantity.
@@ -57,7 +57,9 @@ class Vocabulary:
         domain: dict[tuple[str, ...], tuple[str, Any]] = {}
 
         def add(phrase: str, kind: str, value: Any) -> None:
-            key = tuple(phrase.split())
+            # the same tokenizer as the instruction's, so "O'Ring" or "M8 nut (hex)" match
+            key = tuple(t for t in tokenize(phrase)
+                        if t not in INNER_MARKS and t not in FINAL_MARKS)
             if key:
                 domain.setdefault(key, (kind, value))
 

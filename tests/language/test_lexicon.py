@@ -94,3 +94,13 @@ def test_regular_plurals_in_code(lexicon: Lexicon) -> None:
                       ("trays", "Tray"), ("pieces", "Part")):
         obj = parse(f"pick the {text}", lexicon).to_json()["steps"][0]["object"]
         assert obj == {"type": cls, "quantity": "all"}, text
+
+
+def test_labels_with_capitals_and_punctuation_match_as_typed() -> None:
+    lex = Lexicon(types={"O'Ring": "ORing", "M8 nut (hex)": "Nut", "T-Bracket": "Bracket"},
+                  actions={"pick": "pick"})
+    for text, cls in (("pick the O'Ring", "ORing"), ("pick the oring", "ORing"),
+                      ("pick the m8 nut hex", "Nut"), ("pick the t-bracket", "Bracket")):
+        frame = parse(text, lex)
+        assert frame.unknown == [], text
+        assert frame.steps[0].object is not None and frame.steps[0].object.type == cls, text
