@@ -2,7 +2,10 @@
 
 Prints, per corpus category, how many frames are exactly right, and the parse time
 (median and 95th percentile over every instruction, each parsed ``--repeat`` times with a
-compiled lexicon; the first, compiling call is timed apart).
+compiled lexicon; the first, compiling call is timed apart). Then a typo check: in every
+right instruction, one known word of five letters or more is misspelt (two neighbouring inner
+letters swapped, or one inner letter dropped; seeded) and the frame compared with the
+expected one.
 
     .venv/bin/python bench/bench_parse.py [--corpus tests/data/corpus] [--repeat 20]
         [--ontology ontology/base.owl] [--show-failures]
@@ -12,6 +15,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import random
+import re
 import statistics
 import time
 from collections import defaultdict
@@ -19,7 +24,7 @@ from pathlib import Path
 
 from semmem.language.corpus import compare, frame_json, load_corpus
 from semmem.language.lexicon import lexicon_from_ontology_file
-from semmem.language.parser import Parser, parse
+from semmem.language.parser import Parser, parse, parser_for
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -36,6 +41,7 @@ def main() -> None:
     ap.add_argument("--ontology", default=str(ROOT / "ontology" / "base.owl"))
     ap.add_argument("--repeat", type=int, default=20)
     ap.add_argument("--show-failures", action="store_true")
+    ap.add_argument("--seed", type=int, default=0, help="seed of the typo check")
     args = ap.parse_args()
 
     lexicon = lexicon_from_ontology_file(args.ontology)
@@ -73,11 +79,48 @@ def main() -> None:
     print(f"{'per instruction':<22} {statistics.median(times):>8.1f} "
           f"{_percentile(times, 0.95):>8.1f} {max(times):>8.1f}   {len(times)}")
     print(f"compiling the lexicon (once per lexicon): {compile_ms:.1f} ms")
+
+    known = parser_for(lexicon).vocabulary.speller.is_known
+    rng = random.Random(args.seed)
+    typo_right = {"swap": 0, "drop": 0}
+    typo_total = {"swap": 0, "drop": 0}
+    typo_failures = []
+    for case, _ in ((c, None) for c in cases if c.expected["ok"]):
+        if (case, None) in failures:
+            continue
+        words = [m for m in re.finditer(r"[A-Za-z]{5,}", case.text)
+                 if known(m.group(0).lower())]
+        if not words:
+            continue
+        m = rng.choice(words)
+        w = m.group(0)
+        for kind in ("swap", "drop"):
+            i = rng.randrange(1, len(w) - 2)
+            bad = w[:i] + w[i + 1] + w[i] + w[i + 2:] if kind == "swap" else w[:i] + w[i + 1:]
+            if bad.lower() == w.lower():
+                continue
+            text = case.text[:m.start()] + bad + case.text[m.end():]
+            got = frame_json(parse(text, lexicon))
+            got["instruction"] = case.text
+            typo_total[kind] += 1
+            if got == case.expected:
+                typo_right[kind] += 1
+            else:
+                typo_failures.append((kind, text, got, case))
+    print()
+    print(f"{'typo check':<22} {'same frame':>10} {'total':>6} {'rate':>7}")
+    for kind, label in (("swap", "letters swapped"), ("drop", "letter dropped")):
+        n = typo_total[kind]
+        rate = 100.0 * typo_right[kind] / n if n else 0.0
+        print(f"{label:<22} {typo_right[kind]:>10} {n:>6} {rate:>6.1f}%")
     if args.show_failures:
         for case, frame in failures:
             print(f"\n{case.source} [{case.category}] {case.text!r}")
             print(f"  got:      {json.dumps(frame_json(frame))}")
             print(f"  expected: {json.dumps(case.expected)}")
+        for kind, text, got, case in typo_failures:
+            print(f"\ntypo ({kind}) {text!r}  [from {case.source}]")
+            print(f"  got:      {json.dumps(got)}")
 
 
 if __name__ == "__main__":

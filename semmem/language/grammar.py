@@ -79,7 +79,7 @@ if you can|if possible|if you could|when you can|asap|with care|would|could|can|
 need|want|like|i|we|to|yes|sure|great|good|fine|very|really|only|exactly|some|other|
 same|side|hand side|left|right|top|front|back|view|point|perspective|mine|my|your|
 our|its|their|a bit|little bit|oh|hmm|er|okay then|and please|please and|what|where|when|
-how|why|whatever|of course|at once|straight away|maybe|perhaps|possibly|probably|
+how|why|whatever|of course|at once|straight away|maybe|perhaps|possibly|probably|possible|
 do me a favour and|do me a favor and|if you would|if you do not mind|can i ask you to|
 may i ask you to|i ask you to|ask|be careful and|be careful|careful|be quick and|
 

@@ -11,8 +11,9 @@ transpositions of neighbours) and the policy of what counts as a safe correction
 - a function word (grammar, not domain) is reached only by a transposition or a missing or
   extra letter, never by a substitution, so that an unknown word such as "gear" or "paint"
   is not turned into "near" or "point";
-- among candidates at the same distance a transposition wins over a missing or extra letter,
-  which wins over a substitution ("plase" -> "please", not "place"); then the one with the
+- among candidates at the same distance a transposition wins over a missing letter, which
+  wins over an extra letter ("bing" -> "bring", not "bin"), which wins over a substitution
+  ("plase" -> "please", not "place"); then the one with the
   same first letter, then domain words before function words, then alphabetical order, so
   the result never depends on set iteration order.
 
@@ -121,14 +122,16 @@ class SpellingCorrector:
                 continue
             if transposed:
                 edit = 0
-            elif dist == 1 and len(cand) != n:
+            elif dist == 1 and len(cand) > n:
                 edit = 1
-            else:
+            elif dist == 1 and len(cand) < n:
                 edit = 2
+            else:
+                edit = 3
             if n == 3 and not (transposed or len(cand) == 4):
                 continue
             is_function = cand in self._function
-            if is_function and not (dist == 1 and edit < 2):
+            if is_function and not (dist == 1 and edit < 3):
                 continue
             rank = (dist, edit, 0 if cand[0] == word[0] else 1, 1 if is_function else 0, cand)
             if best is None or rank < best:
