@@ -56,8 +56,8 @@ def holds(relation: str, a: SceneObject, b: SceneObject, frame: str | None = Non
     hax, hay, haz = half_extents(a)
     hbx, hby, hbz = half_extents(b)
     inside_xy = abs(ax - bx) <= hbx and abs(ay - by) <= hby
-    if relation == "in":
-        return inside_xy and (bz - hbz - 0.005) <= az <= (bz + hbz + 0.005)
+    if relation == "in":  # within the footprint, its bottom below the rim
+        return inside_xy and (bz - hbz - 0.005) <= az and (az - haz) < (bz + hbz - 0.002)
     if relation == "on":
         top = bz + hbz
         return inside_xy and abs((az - haz) - top) <= 0.01
