@@ -59,7 +59,6 @@ def test_missing_pieces_are_reported(tmp_path: Path) -> None:
         read_rgbd([meta])
     with pytest.raises(BadInputError, match="one JSON intrinsics file"):
         read_rgbd([tmp_path / "a.png"])
-    meta.write_text(json.dumps({"width": 4}))
     with pytest.raises(BadInputError, match="point cloud file"):
         read_point_cloud(tmp_path / "none.ply")
 
