@@ -1,7 +1,7 @@
 """SHACL validation (pyshacl) of what enters memory, with violations in plain words.
 
 Perceived records are turned into small RDF graphs of ``rec:PerceivedRecord`` nodes and checked
-against ``shapes:PerceivedRecordShape``; learned types and action individuals against
+against the record shapes (one per field, each targeting every record); learned types and action individuals against
 ``shapes:LearnedClassShape`` and ``shapes:ActionShape``. Only the nodes being added are
 validated (focus nodes), never the whole memory. Each problem names the record, the field and
 what was expected.
@@ -88,7 +88,7 @@ class Validator:
                 hints[(_record_label(index, origin), field)] = hint
         if not records:
             return []
-        problems = self._run(data, ("PerceivedRecordShape",),
+        problems = self._run(data, self._record_shapes(),
                              lambda n: _record_where(nodes, n, origin), only=set(nodes))
         out = []
         for p in _unique(problems):
@@ -184,6 +184,11 @@ class Validator:
             g.add((SEMMEM[action_class], RDFS.subClassOf, SEMMEM.Action))
         self._vocab_graphs = {vocab.version: g}
         return g
+
+    def _record_shapes(self) -> tuple[str, ...]:
+        """The shapes that target perceived records."""
+        return tuple(sorted(str(s).rsplit("#", 1)[-1]
+                            for s in self._shapes.subjects(SH.targetClass, REC.PerceivedRecord)))
 
     def _subset(self, names: tuple[str, ...]) -> rdflib.Graph:
         """The shapes graph restricted to the named shapes and what they refer to."""
