@@ -21,22 +21,25 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from semmem.actions.base import ParameterValue
-from semmem.errors import SkillError
+from semmem.errors import SimulationError, SkillError
 from semmem.records import SceneObject
-from semmem.sim.kinematics import solve_ik
+from semmem.sim.kinematics import ArmChain, solve_ik
 from semmem.sim.motion import (
     MotionResult,
+    follow_line,
     grasp_pose,
     move_joints,
     move_linear,
-    move_to_pose,
+    plan_linear,
     set_gripper,
 )
+from semmem.sim.parts import part_model
 from semmem.sim.robot import READY
 from semmem.sim.yumi_model import ARMS, FINGER_STROKE
 
@@ -130,13 +133,57 @@ def arm_order(y: float) -> tuple[str, ...]:
     return ("r", "l") if y < 0 else ("l", "r")
 
 
+@dataclass(frozen=True)
+class GraspPlan:
+    """A grasp planned before anything moves: the arm, where to start the descent, the paths.
+
+    Attributes:
+        arm: the arm.
+        q_pre: joint angles above the part (the descent starts there).
+        down: straight-line waypoints from there to the grasp.
+        up: straight-line waypoints from the grasp up by the lift height.
+        grasp: the fingertip pose of the grasp.
+    """
+
+    arm: str
+    q_pre: np.ndarray
+    down: list[np.ndarray]
+    up: list[np.ndarray]
+    grasp: np.ndarray
+
+
+def grasp_yaws(target: SceneObject, yaw: float) -> list[float]:
+    """Gripper yaws that grip the part the same way: its symmetries about the table normal.
+
+    Every part can be gripped at its yaw and turned by π (the gripper is symmetric); a
+    hexagonal part also across its other flats (steps of π/3), a ring or disc at any yaw
+    (steps of π/6).
+    """
+    shape = target.shape
+    if shape is None and target.type not in (None, "NewObject"):
+        try:
+            shape = part_model(target.type).shape
+        except SimulationError:
+            shape = None
+    step = {"hexagonal": math.pi / 3, "ring": math.pi / 6}.get(shape or "", math.pi)
+    return [yaw + k * step for k in range(round(2 * math.pi / step))]
+
+
+@lru_cache(maxsize=2)
+def ik_seeds(arm: str) -> tuple[np.ndarray, ...]:
+    """Start configurations for hard poses: the ready pose and a fixed spread over the joints."""
+    chain = ArmChain.of(arm)
+    spread = np.random.default_rng(20261213 + ord(arm))
+    return (np.asarray(READY[arm]), *(spread.uniform(chain.lower, chain.upper) for _ in range(16)))
+
+
 def plan_grasp(
     cell: SimCell,
     target: SceneObject,
     params: GraspParameters,
     arms: Sequence[str] | None = None,
-) -> tuple[str, np.ndarray, np.ndarray, np.ndarray] | None:
-    """Choose an arm and a gripper yaw whose approach, grasp and lift poses are all reachable.
+) -> GraspPlan | None:
+    """Choose an arm and a gripper yaw whose approach, descent and lift are all reachable.
 
     Args:
         cell: the cell.
@@ -145,28 +192,36 @@ def plan_grasp(
         arms: the arms to try, in order; by default the one on the part's side first.
 
     Returns:
-        ``(arm, pre-grasp pose, grasp pose, lift pose)``, or None when no arm reaches them.
+        The plan, or None when no arm reaches the part from above within its joint limits.
     """
     x, y, z = (float(v) for v in target.position)
     height = target_dimensions(target)[2]
     grasp_z = max(MIN_FINGERTIP_Z, z - height / 2 + params.grasp_offset * height)
     yaw = float(target.orientation[2])
     for arm in arms if arms is not None else arm_order(y):
-        best = None
-        for candidate in (yaw, yaw + math.pi):
+        best: tuple[float, GraspPlan] | None = None
+        for candidate in grasp_yaws(target, yaw):
             grasp = grasp_pose((x, y, grasp_z), candidate)
             pre = grasp_pose((x, y, grasp_z + params.approach_height), candidate)
             lift = grasp_pose((x, y, grasp_z + params.lift_height), candidate)
-            q_pre = solve_ik(arm, pre, cell.robot.arm_q(arm), extra_seeds=(READY[arm],))
-            if q_pre is None:
+            # the grasp, low over the table, is the hardest pose: solve it first, then plan
+            # the straight lines up from it (the descent is the line to the approach, reversed)
+            q_grasp = solve_ik(arm, grasp, cell.robot.arm_q(arm), extra_seeds=ik_seeds(arm))
+            if q_grasp is None:
                 continue
-            if solve_ik(arm, grasp, q_pre) is None or solve_ik(arm, lift, q_pre) is None:
+            rise = plan_linear(cell, arm, pre, start_q=q_grasp)
+            if rise is None:
+                continue
+            q_pre = rise[-1]
+            down = [*reversed(rise[:-1]), q_grasp]
+            up = plan_linear(cell, arm, lift, start_q=q_grasp)
+            if up is None:
                 continue
             cost = float(np.sum(np.abs(q_pre - cell.robot.arm_q(arm))))
             if best is None or cost < best[0]:
-                best = (cost, pre, grasp, lift)
+                best = (cost, GraspPlan(arm, q_pre, down, up, grasp))
         if best is not None:
-            return arm, best[1], best[2], best[3]
+            return best[1]
     return None
 
 
@@ -218,18 +273,16 @@ def grasp(
             "unreachable",
             f"no arm reaches {target.name} at {np.round(target.position, 3).tolist()} from above",
         )
-    arm, pre, grasp_at, lift = plan
+    arm, grasp_at = plan.arm, plan.grasp
     allowed = {cell.table}
     opening = min(MAX_OPENING, max(params.open_width, dims[1] + 0.006))
     set_gripper(cell, arm, opening, params.grasp_force, timeout=1.0)
-    for step_pose, linear in ((pre, False), (grasp_at, True)):
-        if linear:
-            result = move_linear(cell, arm, step_pose, speed=0.06, allowed=allowed)
-        else:
-            result = move_to_pose(cell, arm, step_pose, allowed=allowed)
-        if not result.ok:
-            retreat(cell, arm)
-            return GraspResult(False, result.cause, result.message, arm=arm)
+    result = move_joints(cell, arm, plan.q_pre, allowed=allowed)
+    if result.ok:
+        result = follow_line(cell, arm, plan.down, speed=0.06, allowed=allowed)
+    if not result.ok:
+        retreat(cell, arm)
+        return GraspResult(False, result.cause, result.message, arm=arm)
     closed = set_gripper(cell, arm, 0.0, params.grasp_force)
     body = held_contact(cell, arm)
     details: dict[str, object] = {"arm": arm, "opening": round(closed, 5)}
@@ -247,7 +300,7 @@ def grasp(
             False, "no_grasp", "the fingers closed on a fixture", arm=arm, details=details
         )
     cell.held[arm] = obj.key
-    result = move_linear(cell, arm, lift, speed=0.08, allowed={cell.table, body}, watch=True)
+    result = follow_line(cell, arm, plan.up, speed=0.08, allowed={cell.table, body})
     if not result.ok:
         release(cell, arm, opening, params.grasp_force)
         retreat(cell, arm)

@@ -30,6 +30,7 @@ from semmem.actions.grasping import (
     arm_order,
     grasp,
     holding_arm,
+    ik_seeds,
     release,
     retreat,
     target_dimensions,
@@ -38,7 +39,7 @@ from semmem.errors import SkillError
 from semmem.records import SceneObject
 from semmem.sim.geometry import quat_to_matrix
 from semmem.sim.kinematics import solve_ik
-from semmem.sim.motion import follow, grasp_pose, move_joints, move_linear, plan_linear, solve
+from semmem.sim.motion import follow, grasp_pose, move_joints, move_linear, plan_linear
 from semmem.sim.robot import READY
 
 if TYPE_CHECKING:
@@ -189,12 +190,12 @@ class PlaceSkill:
                     (spot[0], spot[1], max(release_z + params.approach_height, CLEAR_Z)), candidate
                 )
                 low = grasp_pose((spot[0], spot[1], release_z), candidate)
-                q_high = solve(cell, arm, high)
-                if q_high is None:
+                q_low = solve_ik(arm, low, cell.robot.arm_q(arm), extra_seeds=ik_seeds(arm))
+                if q_low is None:
                     continue
-                path = plan_linear(cell, arm, low, start_q=q_high)
-                if path is not None:
-                    plan = (side, spot, q_high, path)
+                rise = plan_linear(cell, arm, high, start_q=q_low)
+                if rise is not None:
+                    plan = (side, spot, rise[-1], [*reversed(rise[:-1]), q_low])
                     break
             if plan is not None:
                 break
@@ -255,18 +256,13 @@ class PlaceSkill:
     ) -> bool:
         for _, spot in spots:
             z = spot[2] + grasp_height + params.release_height
-            if (
-                solve_ik(arm, grasp_pose((spot[0], spot[1], z), 0.0), np.asarray(READY[arm]))
-                is not None
-            ):
-                return True
-            if (
-                solve_ik(
-                    arm, grasp_pose((spot[0], spot[1], z), math.pi / 2), np.asarray(READY[arm])
-                )
-                is not None
-            ):
-                return True
+            for yaw in (0.0, math.pi / 2):
+                pose = grasp_pose((spot[0], spot[1], z), yaw)
+                if (
+                    solve_ik(arm, pose, np.asarray(READY[arm]), extra_seeds=ik_seeds(arm))
+                    is not None
+                ):
+                    return True
         return False
 
 

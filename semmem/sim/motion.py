@@ -172,6 +172,28 @@ def plan_linear(
     return waypoints
 
 
+def follow_line(
+    cell: SimCell,
+    arm: str,
+    waypoints: list[NDArray[np.float64]],
+    *,
+    speed: float = 0.05,
+    allowed: Collection[int] = (),
+    watch: bool = True,
+) -> MotionResult:
+    """Drive planned straight-line waypoints (``plan_linear``) at ``speed`` m/s."""
+    chain = cell.robot.chains[arm]
+    previous = chain.tcp(cell.robot.arm_q(arm))[:3, 3]
+    durations = []
+    for q in waypoints:
+        point = chain.tcp(q)[:3, 3]
+        durations.append(
+            max(float(np.linalg.norm(point - previous)) / speed, cell.settings.time_step)
+        )
+        previous = point
+    return follow(cell, arm, waypoints, durations, allowed=allowed, watch=watch)
+
+
 def move_linear(
     cell: SimCell,
     arm: str,
@@ -189,10 +211,7 @@ def move_linear(
             "unreachable",
             f"arm {arm} cannot move straight to {np.round(goal[:3, 3], 3).tolist()}",
         )
-    start = cell.robot.chains[arm].tcp(cell.robot.arm_q(arm))
-    distance = float(np.linalg.norm(goal[:3, 3] - start[:3, 3]))
-    per = max(distance / len(waypoints) / speed, cell.settings.time_step)
-    return follow(cell, arm, waypoints, [per] * len(waypoints), allowed=allowed, watch=watch)
+    return follow_line(cell, arm, waypoints, speed=speed, allowed=allowed, watch=watch)
 
 
 def set_gripper(
