@@ -76,8 +76,10 @@ def main() -> None:
     print(f"{'ALL':<14} {n_right:>6} {n_total:>6} {100.0 * n_right / n_total:>8.1f}%")
     print()
     print(f"{'parse time (µs)':<22} {'median':>8} {'p95':>8} {'max':>8}   n")
-    print(f"{'per instruction':<22} {statistics.median(times):>8.1f} "
-          f"{_percentile(times, 0.95):>8.1f} {max(times):>8.1f}   {len(times)}")
+    print(
+        f"{'per instruction':<22} {statistics.median(times):>8.1f} "
+        f"{_percentile(times, 0.95):>8.1f} {max(times):>8.1f}   {len(times)}"
+    )
     print(f"compiling the lexicon (once per lexicon): {compile_ms:.1f} ms")
 
     known = parser_for(lexicon).vocabulary.speller.is_known
@@ -88,18 +90,17 @@ def main() -> None:
     for case, _ in ((c, None) for c in cases if c.expected["ok"]):
         if (case, None) in failures:
             continue
-        words = [m for m in re.finditer(r"[A-Za-z]{5,}", case.text)
-                 if known(m.group(0).lower())]
+        words = [m for m in re.finditer(r"[A-Za-z]{5,}", case.text) if known(m.group(0).lower())]
         if not words:
             continue
         m = rng.choice(words)
         w = m.group(0)
         for kind in ("swap", "drop"):
             i = rng.randrange(1, len(w) - 2)
-            bad = w[:i] + w[i + 1] + w[i] + w[i + 2:] if kind == "swap" else w[:i] + w[i + 1:]
+            bad = w[:i] + w[i + 1] + w[i] + w[i + 2 :] if kind == "swap" else w[:i] + w[i + 1 :]
             if bad.lower() == w.lower():
                 continue
-            text = case.text[:m.start()] + bad + case.text[m.end():]
+            text = case.text[: m.start()] + bad + case.text[m.end() :]
             got = frame_json(parse(text, lexicon))
             got["instruction"] = case.text
             typo_total[kind] += 1

@@ -118,6 +118,7 @@ _rel(
     "next_to",
     "at",
     "next to|beside|by|near|near to|close to|nearby|alongside|"
+    "closest to|nearest to|nearest|the closest to|the nearest to|"
     "by the side of|adjacent to|right next to|close by|at the side of|neighbouring|"
     "neighboring",
 )

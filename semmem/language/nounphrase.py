@@ -57,6 +57,10 @@ class Cursor:
         self.tags = tags
         self.i = 0
         self.unknown: dict[int, str] = {}
+        #: ids of the relations that certainly belong to their noun phrase, never a
+        #: destination: read from "from"/"out of"/"off" (where an object comes from) or from
+        #: a relative clause ("the nut that is in the box")
+        self.fixed: set[int] = set()
 
     def peek(self, ahead: int = 0) -> Tag | None:
         """The tag ``ahead`` places after the cursor, or None past the end."""
@@ -228,6 +232,8 @@ class NounPhraseReader:
                     cur.i = save
                     break
                 np.relation = self.relation(tag.value[0], anchor)
+                if tag.value[1] == "src":
+                    cur.fixed.add(id(np.relation))
             elif tag.kind == "side" and np.relation is None:
                 cur.i += 1
                 np.relation = self.side(tag)
@@ -281,6 +287,7 @@ class NounPhraseReader:
                     if anchor is None:
                         return said
                     np.relation = self.relation(tag.value[0], anchor)
+                cur.fixed.add(id(np.relation))
                 said = True
                 continue
             elif (

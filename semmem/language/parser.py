@@ -27,8 +27,11 @@ How an instruction is read (the grammar is in code, the domain words in the lexi
    ``on``. A relative clause gives attributes or, with "not", ``negated`` ("the nut that is not
    blue").
 6. Destinations: "into"/"onto"/"to" always start one. After a verb that places (an action
-   term in ``Lexicon.placing``), the outermost relation of the last object is the destination
-   ("put the nut in the box"); "move/bring/put X to/in Y" is one step. A verb that does not
+   term in ``Lexicon.placing``), a relation of the last object is the destination: the
+   first one down its chain that is not fixed to its phrase by "from"/"out of"/"off" or by a
+   relative clause ("put the nut in the box"; "put the nut that is in the box on the tray"
+   puts onto the tray; "move the nut from the box" has no destination); "move/bring/put X
+   to/in Y" is one step. A verb that does not
    place but is given a "to"/"into"/"onto" destination ("take the nut to the tray") becomes
    the placing action when the lexicon has exactly one. "Give me X" / "hand X to me" has the
    destination ``{"relation": "to", "object": {"pronoun": "me"}}``.
@@ -43,7 +46,10 @@ How an instruction is read (the grammar is in code, the domain words in the lexi
    whose anchor is "me" ("in front of me") is in the operator's frame too.
 9. Negation: "the nut that is not blue" and "pick a nut, not the blue one" / "… except the
    blue ones" give ``negated: {"color": "blue"}`` on the object; a negated phrase that names
-   a type gives ``{"type": "Nut"}``, a negated pronoun ``{"pronoun": "that one"}``.
+   a type gives ``{"type": "Nut"}``, a superlative ``{"superlative": "biggest"}``, a negated
+   pronoun ``{"pronoun": "that one"}``. "the other nut" / "another screw" also give
+   ``negated: {"pronoun": "that one"}`` (not the one referred to before). So ``negated`` may
+   hold the keys ``color``, ``size``, ``shape``, ``type``, ``superlative`` and ``pronoun``.
 10. Corrections: an instruction with no verb that starts with or contains a correction
    marker ("no", "not", "I meant", "instead", "sorry") is a correction of the previous
    instruction: ``correction: true`` and one step with ``action: null`` whose object is what
@@ -52,6 +58,15 @@ How an instruction is read (the grammar is in code, the domain words in the lexi
    the red one" gives the red one without ``negated``. An instruction with a verb that
    starts with a correction marker ("no, pick the red one") is parsed as usual and also has
    ``correction: true``.
+11. Odds and ends: a shape word used as a noun ("the blue cylinder", "the ball") gives
+   ``type: null`` with the shape and nothing unknown; "closest to"/"nearest" read as
+   ``next_to``; a verb with no object ("pick") gives a step whose ``object`` is null; a
+   spelling correction is kept only where it makes a phrase the parser knows, else the word
+   is reported in ``unknown`` as written.
+
+Compiled parsers are cached per lexicon (``parser_for``): a few at most, keyed by the
+lexicon object and a fingerprint of its words, so that a lexicon changed in place is
+compiled again; the cache holds no other state and parsing never changes it otherwise.
 """
 
 from __future__ import annotations
@@ -292,9 +307,7 @@ class Parser:
             else:
                 break
         if destination is None and action in self._placing and objects:
-            last = objects[-1]
-            if last.relation is not None:
-                destination, last.relation = last.relation, None
+            destination = _detach_destination(objects[-1], cur.fixed)
         if destination is None and recipient:
             destination = Relation("to", NounPhrase(pronoun="me", quantity=None))
         if (
@@ -340,6 +353,23 @@ class Parser:
         for neg in negatives:
             negate(target, neg)
         return Step(action=None, object=target, destination=None)
+
+
+def _detach_destination(np: NounPhrase, fixed: set[int]) -> Relation | None:
+    """The destination of a placing verb read as a relation of its object.
+
+    The first relation down the object's chain that is not fixed to its phrase (by "from"
+    or a relative clause) is taken off its phrase and returned: "put the nut in the box"
+    puts into the box; "put the nut that is in the box on the tray" onto the tray.
+    """
+    holder: NounPhrase | None = np
+    while holder is not None and holder.relation is not None:
+        relation = holder.relation
+        if id(relation) not in fixed:
+            holder.relation = None
+            return relation
+        holder = relation.object
+    return None
 
 
 _parsers: OrderedDict[tuple[int, int], tuple[Lexicon, Parser]] = OrderedDict()

@@ -58,8 +58,9 @@ class Vocabulary:
 
         def add(phrase: str, kind: str, value: Any) -> None:
             # the same tokenizer as the instruction's, so "O'Ring" or "M8 nut (hex)" match
-            key = tuple(t for t in tokenize(phrase)
-                        if t not in INNER_MARKS and t not in FINAL_MARKS)
+            key = tuple(
+                t for t in tokenize(phrase) if t not in INNER_MARKS and t not in FINAL_MARKS
+            )
             if key:
                 domain.setdefault(key, (kind, value))
 

@@ -17,10 +17,26 @@ CORPUS = load_corpus(Path(__file__).resolve().parents[1] / "data" / "corpus")
 def test_corpus_is_large_and_covers_every_category() -> None:
     assert len(CORPUS) >= 300
     categories = {case.category for case in CORPUS}
-    assert {"paper", "addressee", "polite", "verbs", "attributes", "quantity",
-            "superlative", "relation", "destination", "multistep", "pronoun", "negation",
-            "correction", "spelling", "formatting", "viewpoint", "unknown",
-            "garbage"} <= categories
+    assert {
+        "paper",
+        "addressee",
+        "polite",
+        "verbs",
+        "attributes",
+        "quantity",
+        "superlative",
+        "relation",
+        "destination",
+        "multistep",
+        "pronoun",
+        "negation",
+        "correction",
+        "spelling",
+        "formatting",
+        "viewpoint",
+        "unknown",
+        "garbage",
+    } <= categories
     texts = [case.text for case in CORPUS]
     assert len(texts) == len(set(texts)), "an instruction is in the corpus twice"
 
@@ -30,4 +46,5 @@ def test_corpus_case(case: CorpusCase, lexicon: Lexicon) -> None:
     frame = parse(case.text, lexicon)
     assert compare(case, frame), (
         f"{case.source}\n got:      {json.dumps(frame_json(frame))}\n"
-        f" expected: {json.dumps(case.expected)}")
+        f" expected: {json.dumps(case.expected)}"
+    )

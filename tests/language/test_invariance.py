@@ -13,8 +13,11 @@ from semmem.language.parser import parse
 
 ROOT = Path(__file__).resolve().parents[2]
 LEXICON = lexicon_from_ontology_file(ROOT / "ontology" / "base.owl")
-CASES = [c for c in load_corpus(ROOT / "tests" / "data" / "corpus")
-         if c.expected["ok"] and c.category != "garbage"]
+CASES = [
+    c
+    for c in load_corpus(ROOT / "tests" / "data" / "corpus")
+    if c.expected["ok"] and c.category != "garbage"
+]
 
 
 def _roles(text: str) -> dict:

@@ -17,18 +17,25 @@ def _steps(text: str, lexicon: Lexicon) -> list[dict]:
     return frame.to_json()["steps"]
 
 
-@pytest.mark.parametrize(("text", "obj"), [
-    ("YuMi, pick the screw!", {"type": "Screw", "quantity": 1}),
-    ("YuMi, pick the green nut!", {"type": "Nut", "color": "green", "quantity": 1}),
-    ("YuMi, pick the big clip!", {"type": "Clip", "size": "big", "quantity": 1}),
-    ("YuMi, pick the blue clip!", {"type": "Clip", "color": "blue", "quantity": 1}),
-    ("YuMi, pick the new object!", {"type": "NewObject", "quantity": 1}),
-])
+@pytest.mark.parametrize(
+    ("text", "obj"),
+    [
+        ("YuMi, pick the screw!", {"type": "Screw", "quantity": 1}),
+        ("YuMi, pick the green nut!", {"type": "Nut", "color": "green", "quantity": 1}),
+        ("YuMi, pick the big clip!", {"type": "Clip", "size": "big", "quantity": 1}),
+        ("YuMi, pick the blue clip!", {"type": "Clip", "color": "blue", "quantity": 1}),
+        ("YuMi, pick the new object!", {"type": "NewObject", "quantity": 1}),
+    ],
+)
 def test_paper_sentences(text: str, obj: dict, lexicon: Lexicon) -> None:
     frame = parse(text, lexicon).to_json()
-    assert frame == {"instruction": text, "ok": True, "actor": "YuMi",
-                     "steps": [{"action": "pick", "object": obj, "destination": None}],
-                     "unknown": []}
+    assert frame == {
+        "instruction": text,
+        "ok": True,
+        "actor": "YuMi",
+        "steps": [{"action": "pick", "object": obj, "destination": None}],
+        "unknown": [],
+    }
 
 
 def test_interfaces_example(lexicon: Lexicon) -> None:
@@ -39,7 +46,8 @@ def test_interfaces_example(lexicon: Lexicon) -> None:
         '{"action": "pick", "object": {"type": "Nut", "color": "green", "quantity": 1},'
         ' "destination": null},'
         '{"action": "place", "object": {"pronoun": "it"}, "destination": {"relation": "in",'
-        ' "object": {"type": "Box", "quantity": 1}}}], "unknown": []}')
+        ' "object": {"type": "Box", "quantity": 1}}}], "unknown": []}'
+    )
     assert parse(text, lexicon).to_json() == expected
 
 
@@ -97,11 +105,24 @@ def test_same_text_same_frame(lexicon: Lexicon) -> None:
 def test_correction(lexicon: Lexicon) -> None:
     frame = parse("not that one, the red one", lexicon).to_json()
     assert frame["correction"] is True
-    assert frame["steps"] == [{"action": None, "destination": None, "object": {
-        "type": None, "color": "red", "quantity": 1, "negated": {"pronoun": "that one"}}}]
+    assert frame["steps"] == [
+        {
+            "action": None,
+            "destination": None,
+            "object": {
+                "type": None,
+                "color": "red",
+                "quantity": 1,
+                "negated": {"pronoun": "that one"},
+            },
+        }
+    ]
 
 
 def test_operator_left(lexicon: Lexicon) -> None:
     steps = _steps("pick the nut on my left", lexicon)
     assert steps[0]["object"]["relation"] == {
-        "relation": "left_of", "object": {"pronoun": "me"}, "frame": "operator"}
+        "relation": "left_of",
+        "object": {"pronoun": "me"},
+        "frame": "operator",
+    }

@@ -15,15 +15,53 @@ from semmem.language.parser import parse
 
 LEXICON = lexicon_from_ontology_file(Path(__file__).resolve().parents[2] / "ontology" / "base.owl")
 
-_WORDS = sorted({w for phrase in (*LEXICON.types, *LEXICON.colors, *LEXICON.sizes,
-                                  *LEXICON.shapes, *LEXICON.actions, *LEXICON.robots)
-                 for w in phrase.split()}
-                | {"the", "a", "all", "it", "them", "that", "one", "not", "and", "then",
-                   "in", "on", "to", "next", "left", "of", "my", "is", "no", ",", ".", "!",
-                   "two", "every", "except", "from", "please", "could", "you"})
+_WORDS = sorted(
+    {
+        w
+        for phrase in (
+            *LEXICON.types,
+            *LEXICON.colors,
+            *LEXICON.sizes,
+            *LEXICON.shapes,
+            *LEXICON.actions,
+            *LEXICON.robots,
+        )
+        for w in phrase.split()
+    }
+    | {
+        "the",
+        "a",
+        "all",
+        "it",
+        "them",
+        "that",
+        "one",
+        "not",
+        "and",
+        "then",
+        "in",
+        "on",
+        "to",
+        "next",
+        "left",
+        "of",
+        "my",
+        "is",
+        "no",
+        ",",
+        ".",
+        "!",
+        "two",
+        "every",
+        "except",
+        "from",
+        "please",
+        "could",
+        "you",
+    }
+)
 
-_SETTINGS = settings(max_examples=300, deadline=None,
-                     suppress_health_check=[HealthCheck.too_slow])
+_SETTINGS = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 def _check(frame: Frame, text: str) -> None:
@@ -79,13 +117,16 @@ def test_exactly_at_the_limit_is_parsed() -> None:
 
 
 def test_sparql_and_shell_syntax() -> None:
-    for text in ('SELECT ?x WHERE { ?x a <https://w3id.org/semmem/base#Nut> } #',
-                 'pick the nut"; DELETE WHERE { ?s ?p ?o } ; "',
-                 "pick the nut && rm -rf / ; `reboot` $(shutdown -h now) | tee /etc/passwd",
-                 "pick the \x00nut\x1b[31m red \u202e box",
-                 "pick the nut\r\nput it in the box",
-                 "\ufeffpick the nut", "pick " + "(" * 500 + "nut" + ")" * 500,
-                 "pick the " + "very " * 300 + "small nut"):
+    for text in (
+        "SELECT ?x WHERE { ?x a <https://w3id.org/semmem/base#Nut> } #",
+        'pick the nut"; DELETE WHERE { ?s ?p ?o } ; "',
+        "pick the nut && rm -rf / ; `reboot` $(shutdown -h now) | tee /etc/passwd",
+        "pick the \x00nut\x1b[31m red \u202e box",
+        "pick the nut\r\nput it in the box",
+        "\ufeffpick the nut",
+        "pick " + "(" * 500 + "nut" + ")" * 500,
+        "pick the " + "very " * 300 + "small nut",
+    ):
         _check(parse(text, LEXICON), text)
 
 
