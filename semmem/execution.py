@@ -8,7 +8,11 @@ it is available (``perceiver``), else through the simulator's object states, nam
 
 from __future__ import annotations
 
+import contextlib
+import os
+import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +21,21 @@ from semmem.actions.registry import SkillRegistry
 from semmem.errors import MissingDependencyError, SemmemError
 from semmem.grounding.model import PlannedStep
 from semmem.records import SceneSpec
+
+
+@contextlib.contextmanager
+def _c_stdout_to_stderr() -> Iterator[None]:
+    """Send what C code writes to standard output to standard error meanwhile, so that
+    ``--json`` output stays clean."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        os.dup2(2, 1)
+        yield
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
 
 
 class SimExecutor:
@@ -38,7 +57,8 @@ class SimExecutor:
                  registry: SkillRegistry, seed: int = 0, gui: bool = False,
                  snapshot_dir: Path | None = None, perceiver: Any = None) -> None:
         try:
-            from semmem.sim.cell import SimCell
+            with _c_stdout_to_stderr():  # PyBullet prints its build time on stdout at import
+                from semmem.sim.cell import SimCell
         except ImportError as exc:
             raise MissingDependencyError("pybullet", "sim") from exc
         self.state_path = state_path

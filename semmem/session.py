@@ -320,7 +320,7 @@ def _describe_change(change: SceneChange) -> str:
     if change.add:
         parts.append("new " + ", ".join(o.name for o in change.add))
     if change.update:
-        parts.append("moved " + ", ".join(o.name for o in change.update))
+        parts.append("updated " + ", ".join(o.name for o in change.update))
     if change.remove:
         parts.append("gone " + ", ".join(change.remove))
     return "; ".join(parts) or "no change"

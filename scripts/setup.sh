@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Set up semmem on a fresh machine: system libraries, a virtual environment, the package with
+# all its extras, and what perception builds from the project's own models.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PYTHON=${PYTHON:-python3}
+
+# open3d needs libusb-1.0 at import; rapper (raptor2-utils) checks exported RDF in the tests.
+missing=""
+for pkg in libusb-1.0-0 raptor2-utils; do
+    dpkg -s "$pkg" >/dev/null 2>&1 || missing="$missing $pkg"
+done
+if [ -n "$missing" ]; then
+    if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+        apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $missing
+    elif command -v apt-get >/dev/null 2>&1; then
+        echo "semmem setup: please run: sudo apt-get install -y$missing" >&2
+    fi
+fi
+
+[ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
+.venv/bin/python -m pip install -q --upgrade pip
+# the CPU build of torch (a plain 'torch' would download a CUDA build of several GB)
+.venv/bin/python -c "import torch" 2>/dev/null || .venv/bin/python -m pip install -q "torch==2.13.0"
+.venv/bin/python -m pip install -q -e ".[all,dev]"
+echo "semmem setup: done ($(.venv/bin/semmem --version))"
