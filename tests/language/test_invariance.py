@@ -7,7 +7,7 @@ from pathlib import Path
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from semmem.language.corpus import load_corpus
+from semmem.language.corpus import CorpusCase, load_corpus
 from semmem.language.lexicon import lexicon_from_ontology_file
 from semmem.language.parser import parse
 
@@ -28,7 +28,7 @@ def _roles(text: str) -> dict:
 
 @settings(max_examples=250, deadline=None)
 @given(case=st.sampled_from(CASES), data=st.data())
-def test_surface_changes_keep_the_frame(case, data) -> None:  # type: ignore[no-untyped-def]
+def test_surface_changes_keep_the_frame(case: CorpusCase, data: st.DataObject) -> None:
     text = case.text
     flips = data.draw(st.lists(st.booleans(), min_size=len(text), max_size=len(text)))
     text = "".join(c.upper() if f else c.lower() for c, f in zip(text, flips, strict=True))
