@@ -55,7 +55,7 @@ class MotionResult:
     message: str = ""
 
 
-def grasp_pose(position: Sequence[float], yaw: float) -> Pose:
+def grasp_pose(position: Sequence[float] | NDArray[np.float64], yaw: float) -> Pose:
     """The fingertip frame pointing down at ``position``, closing along the yaw-turned y axis."""
     return transform(position, rot_z(yaw + math.pi / 2.0) @ rot_x(math.pi))
 
