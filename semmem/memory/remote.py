@@ -1,0 +1,624 @@
+"""The remote store: prior knowledge and scene graphs on a SPARQL 1.1 server, shared by cells.
+
+Speaks only the standard protocols (SPARQL 1.1 Query and Update over HTTP, POST with a form
+body), so any conforming server serves: Oxigraph, Apache Jena Fuseki, GraphDB, Virtuoso.
+
+Layout on the server:
+
+- the prior knowledge in the named graph ``https://w3id.org/semmem/base`` (loaded from the
+  packaged ``ontology/base.owl`` when the server has none), shared by every cell;
+- each cell's scene in its own named graph, ``semmem.memory.terms.scene_graph(cell)``;
+- revision tokens in ``https://w3id.org/semmem/meta``: one per graph, replaced in the same
+  update request as every change of that graph, so that ``prior_version()`` and
+  ``scene_version()`` change when any cell changes them.
+
+Queries are sent with the prior graph and this cell's scene graph as the default graph
+(``default-graph-uri`` parameters). Parameters (``??1`` …) are bound by writing each value as
+an escaped RDF term: an IRI checked against the IRI grammar and written ``<…>``, a literal
+through rdflib's N3 form; user text is never formatted into a query.
+
+Every change (one scene load, one learning step) is one update request, which a server
+applies as one transaction. Changes are guarded: a scene change that would give a name or a
+counter number that another process gave meanwhile, or a learning step that defines a term
+that another cell defined meanwhile, is applied not at all and raises ``StoreError``.
+"""
+
+from __future__ import annotations
+
+import base64
+import http.client
+import json
+import os
+import re
+import threading
+import urllib.parse
+import uuid
+from collections.abc import Collection, Iterable, Sequence
+from typing import TYPE_CHECKING, Any
+
+from semmem.errors import MemoryFileError, OntologyError, StoreError
+from semmem.memory.changes import Learning, SceneChange
+from semmem.memory.files import packaged_ontology
+from semmem.memory.prior_check import check_prior_graph
+from semmem.memory.store import KnowledgeStore, Param, Row
+from semmem.memory.terms import (
+    BASE,
+    BASE_ONTOLOGY,
+    IRI,
+    RDF_TYPE,
+    RDFS_LABEL,
+    SKOS_ALT,
+    check_individual_name,
+    scene_graph,
+    scene_iri,
+)
+from semmem.reasoner.queries import load_query
+from semmem.records import SceneObject
+
+if TYPE_CHECKING:
+    import rdflib
+
+META_GRAPH = "https://w3id.org/semmem/meta"
+REVISION = BASE + "revision"
+APPLIED = BASE + "appliedChange"
+OWL = "http://www.w3.org/2002/07/owl#"
+XSD = "http://www.w3.org/2001/XMLSchema#"
+DEFAULT_TIMEOUT_S = 30.0
+MAX_ERROR_BODY = 300
+
+_PARAM_RE = re.compile(r"\?\?(\d+)")
+_IRI_RE = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:[^\x00-\x20<>\"{}|^`\\]*$")
+_TERM_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]{0,99}$")
+_INT_TYPES = {XSD + t for t in ("integer", "int", "long", "short", "byte", "nonNegativeInteger",
+                                "positiveInteger", "negativeInteger", "nonPositiveInteger",
+                                "unsignedInt", "unsignedLong", "unsignedShort", "unsignedByte")}
+_FLOAT_TYPES = {XSD + "decimal", XSD + "double", XSD + "float"}
+
+
+# ---------------------------------------------------------------------- RDF terms
+def iri_term(value: str) -> str:
+    """``<value>`` for an IRI that the IRI grammar allows.
+
+    Raises:
+        StoreError: the value cannot be an IRI (spaces, ``<``, ``>``, quotes, braces …).
+    """
+    if not _IRI_RE.match(value):
+        raise StoreError(f"expected an IRI without spaces, quotes, '<', '>' or braces; "
+                         f"got {value!r}")
+    return f"<{value}>"
+
+
+def literal_term(value: str | float | int | bool, *, lang: str | None = None) -> str:
+    """A literal written as SPARQL/N-Triples text, escaped by rdflib."""
+    from rdflib import Literal
+
+    if isinstance(value, bool | int | float) and lang is None:
+        return str(Literal(value).n3())
+    if not isinstance(value, str):
+        raise StoreError(f"expected a str, float, int or bool literal; got {type(value).__name__}")
+    return str(Literal(value, lang=lang).n3())
+
+
+def param_term(value: Param) -> str:
+    """A query parameter as an RDF term: ``IRI`` as ``<…>``, everything else as a literal."""
+    if isinstance(value, IRI):
+        return iri_term(str(value))
+    if isinstance(value, str | bool | int | float):
+        return literal_term(value)
+    raise StoreError(f"expected an IRI, str, float, int or bool parameter; got {value!r}")
+
+
+def bind_params(text: str, params: Sequence[Param]) -> str:
+    """Replace ``??1``, ``??2`` … of a query by the parameters written as RDF terms.
+
+    Raises:
+        StoreError: a parameter the query uses is missing.
+    """
+    terms = [param_term(p) for p in params]
+
+    def one(match: re.Match[str]) -> str:
+        index = int(match.group(1)) - 1
+        if not 0 <= index < len(terms):
+            raise StoreError(f"the query uses ??{index + 1}; {len(terms)} parameter(s) given")
+        return terms[index]
+
+    return _PARAM_RE.sub(one, text)
+
+
+def _base_term(local: str) -> str:
+    if not _TERM_RE.match(local):
+        raise OntologyError(f"expected an ontology term name (letters, digits, '_'); "
+                            f"got {local!r}")
+    return iri_term(BASE + local)
+
+
+def _value(binding: dict[str, Any] | None) -> Any:
+    if binding is None:
+        return None
+    kind, text = binding.get("type"), binding.get("value", "")
+    if kind == "uri":
+        return IRI(text)
+    if kind == "bnode":
+        return "_:" + text
+    datatype = binding.get("datatype")
+    try:
+        if datatype in _INT_TYPES:
+            return int(text)
+        if datatype in _FLOAT_TYPES:
+            return float(text)
+    except ValueError:
+        return text
+    if datatype == XSD + "boolean":
+        return text.strip() in ("true", "1")
+    return text
+
+
+# ---------------------------------------------------------------------- HTTP
+class _Endpoint:
+    """One SPARQL protocol endpoint (query or update): POST with a form body, Basic auth."""
+
+    def __init__(self, url: str, auth: tuple[str, str] | None, timeout: float) -> None:
+        parts = urllib.parse.urlsplit(url)
+        if parts.scheme not in ("http", "https") or not parts.hostname:
+            raise StoreError(f"expected an http:// or https:// SPARQL endpoint URL; got {url!r}",
+                             hint="e.g. --store http://127.0.0.1:7878/query")
+        if parts.username is not None and auth is None:
+            auth = (urllib.parse.unquote(parts.username),
+                    urllib.parse.unquote(parts.password or ""))
+        netloc = parts.hostname + (f":{parts.port}" if parts.port else "")
+        self.url = urllib.parse.urlunsplit((parts.scheme, netloc, parts.path, parts.query, ""))
+        self.scheme, self.host, self.port = parts.scheme, parts.hostname, parts.port
+        self.path = (parts.path or "/") + (f"?{parts.query}" if parts.query else "")
+        self.timeout = timeout
+        self._auth = None
+        if auth is not None:
+            token = base64.b64encode(f"{auth[0]}:{auth[1]}".encode()).decode("ascii")
+            self._auth = f"Basic {token}"
+        self._conn: http.client.HTTPConnection | None = None
+        self._lock = threading.Lock()
+
+    def _connect(self) -> http.client.HTTPConnection:
+        cls = http.client.HTTPSConnection if self.scheme == "https" else http.client.HTTPConnection
+        return cls(self.host, self.port, timeout=self.timeout)
+
+    def post(self, form: list[tuple[str, str]], accept: str) -> bytes:
+        """POST the form; returns the response body.
+
+        Raises:
+            StoreError: the server cannot be reached, times out, or answers with an error.
+        """
+        body = urllib.parse.urlencode(form).encode("utf-8")
+        headers = {"Content-Type": "application/x-www-form-urlencoded; charset=utf-8",
+                   "Accept": accept, "Content-Length": str(len(body))}
+        if self._auth:
+            headers["Authorization"] = self._auth
+        with self._lock:
+            for attempt in (0, 1):
+                reused = self._conn is not None
+                if self._conn is None:
+                    self._conn = self._connect()
+                try:
+                    self._conn.request("POST", self.path, body=body, headers=headers)
+                    response = self._conn.getresponse()
+                    data = response.read()
+                    status, reason = response.status, response.reason
+                    if response.getheader("Connection", "").lower() == "close":
+                        self.close_connection()
+                    break
+                except (http.client.RemoteDisconnected, BrokenPipeError,
+                        ConnectionResetError) as exc:
+                    # a kept-alive connection the server closed: the request did not arrive
+                    self.close_connection()
+                    if reused and attempt == 0:
+                        continue
+                    raise StoreError(f"the SPARQL server at {self.url} closed the connection: "
+                                     f"{exc}") from None
+                except TimeoutError:
+                    self.close_connection()
+                    raise StoreError(f"the SPARQL server at {self.url} did not answer within "
+                                     f"{self.timeout:g} s", hint="raise the timeout or check "
+                                     "the server's load") from None
+                except OSError as exc:
+                    self.close_connection()
+                    raise StoreError(f"cannot reach the SPARQL server at {self.url}: {exc}",
+                                     hint="is the server running? (oxigraph serve, Fuseki …)"
+                                     ) from None
+        if status in (401, 403):
+            raise StoreError(f"the SPARQL server at {self.url} refused the request: {status} "
+                             f"{reason}", hint="give credentials in the URL "
+                             "(http://user:password@host/…) or SEMMEM_STORE_USER and "
+                             "SEMMEM_STORE_PASSWORD")
+        if status >= 300:
+            text = data.decode("utf-8", "replace").strip()[:MAX_ERROR_BODY]
+            raise StoreError(f"the SPARQL server at {self.url} refused the request: "
+                             f"{status} {reason}: {text}")
+        return data
+
+    def close_connection(self) -> None:
+        if self._conn is not None:
+            self._conn.close()
+            self._conn = None
+
+
+def default_update_url(query_url: str) -> str:
+    """The update endpoint beside a query endpoint: a final ``/query`` becomes ``/update``
+    (Oxigraph, Fuseki); any other URL is its own update endpoint (Virtuoso's ``/sparql``)."""
+    parts = urllib.parse.urlsplit(query_url)
+    if parts.path.endswith("/query"):
+        parts = parts._replace(path=parts.path[: -len("/query")] + "/update")
+    return urllib.parse.urlunsplit(parts)
+
+
+# ---------------------------------------------------------------------- the store
+class RemoteStore(KnowledgeStore):
+    """Prior knowledge and this cell's scene on a SPARQL 1.1 server.
+
+    Args:
+        url: the query endpoint, e.g. ``http://127.0.0.1:7878/query``.
+        update_url: the update endpoint (default: ``url`` with ``/query`` -> ``/update``).
+        cell: the cell whose scene graph this store reads and writes.
+        skill_names: the registered skills; a prior graph naming any other skill is refused.
+        auth: HTTP Basic credentials (user, password); default: the URL's user info, else
+            ``SEMMEM_STORE_USER`` / ``SEMMEM_STORE_PASSWORD``.
+        timeout: seconds to wait for the server on each request.
+
+    Raises:
+        StoreError: the server cannot be reached or refuses.
+        OntologyError: the prior graph on the server is malformed or names unregistered
+            skills.
+    """
+
+    def __init__(
+        self,
+        url: str,
+        *,
+        update_url: str | None = None,
+        cell: str = "default",
+        skill_names: Collection[str] | None = None,
+        auth: tuple[str, str] | None = None,
+        timeout: float = DEFAULT_TIMEOUT_S,
+    ) -> None:
+        super().__init__(cell)
+        self.graph = scene_graph(cell)  # validates the cell name
+        self.skill_names = skill_names
+        if auth is None and os.environ.get("SEMMEM_STORE_USER"):
+            auth = (os.environ["SEMMEM_STORE_USER"], os.environ.get("SEMMEM_STORE_PASSWORD", ""))
+        self._query = _Endpoint(url, auth, timeout)
+        self._update = _Endpoint(update_url or default_update_url(url), auth, timeout)
+        self.url, self.update_url = self._query.url, self._update.url
+        self._client = f"urn:uuid:{uuid.uuid4()}"
+        self._checked_prior: str | None = None
+        self._ensure_prior()
+        self.prior_version()
+
+    # ------------------------------------------------------------------ protocol
+    def _sparql(self, text: str, *, accept: str = "application/sparql-results+json",
+                dataset: bool = True) -> bytes:
+        form = [("query", text)]
+        if dataset:
+            form += [("default-graph-uri", BASE_ONTOLOGY), ("default-graph-uri", self.graph)]
+        return self._query.post(form, accept)
+
+    def _rows(self, text: str, *, dataset: bool = True) -> list[Row]:
+        raw = self._sparql(text, dataset=dataset)
+        try:
+            doc = json.loads(raw)
+            names = doc["head"]["vars"]
+            return [tuple(_value(b.get(n)) for n in names) for b in doc["results"]["bindings"]]
+        except (ValueError, KeyError, TypeError) as exc:
+            raise StoreError(f"the SPARQL server at {self.url} sent results that are not "
+                             f"SPARQL JSON: {exc}") from None
+
+    def _ask(self, text: str, *, dataset: bool = False) -> bool:
+        raw = self._sparql(text, dataset=dataset)
+        try:
+            return bool(json.loads(raw)["boolean"])
+        except (ValueError, KeyError, TypeError) as exc:
+            raise StoreError(f"the SPARQL server at {self.url} sent an ASK result that is not "
+                             f"SPARQL JSON: {exc}") from None
+
+    def _run_update(self, text: str) -> None:
+        self._update.post([("update", text)], "*/*")
+
+    def _revision(self, graph: str) -> str | None:
+        rows = self._rows(f"SELECT ?r WHERE {{ GRAPH {iri_term(META_GRAPH)} {{ "
+                          f"{iri_term(graph)} {iri_term(REVISION)} ?r }} }}", dataset=False)
+        return None if not rows else str(sorted(str(r[0]) for r in rows)[0])
+
+    def _guarded_update(self, operations: Iterable[str], guards: Iterable[str],
+                        graphs: Sequence[str]) -> bool:
+        """Apply ``operations`` in one request if every guard (a SPARQL group pattern) holds;
+        the revision of each of ``graphs`` is replaced in the same request.
+
+        Returns:
+            True if the change was applied; False if a guard failed (nothing was written).
+        """
+        token = str(uuid.uuid4())
+        meta, client, applied = iri_term(META_GRAPH), iri_term(self._client), iri_term(APPLIED)
+        mark = f"GRAPH {meta} {{ {client} {applied} {literal_term(token)} }}"
+        first = (f"DELETE {{ GRAPH {meta} {{ {client} {applied} ?old }} }}\n"
+                 f"INSERT {{ {mark} }}\nWHERE {{ OPTIONAL {{ GRAPH {meta} {{ {client} "
+                 f"{applied} ?old }} }}\n" + "\n".join(guards) + " }")
+        ops = [first]
+        for graph in graphs:
+            g, rev = iri_term(graph), iri_term(REVISION)
+            ops.append(f"DELETE {{ GRAPH {meta} {{ {g} {rev} ?r }} }} INSERT {{ GRAPH {meta} "
+                       f"{{ {g} {rev} {literal_term(token)} }} }} WHERE {{ {mark} OPTIONAL "
+                       f"{{ GRAPH {meta} {{ {g} {rev} ?r }} }} }}")
+        ops.extend(op.replace("%MARK%", mark) for op in operations)
+        self._run_update(" ;\n".join(ops))
+        rows = self._rows(f"SELECT ?t WHERE {{ GRAPH {meta} {{ {client} {applied} ?t }} }}",
+                          dataset=False)
+        return any(str(r[0]) == token for r in rows)
+
+    # ------------------------------------------------------------------ prior knowledge
+    def _ensure_prior(self) -> None:
+        base_g = iri_term(BASE_ONTOLOGY)
+        present = (f"GRAPH {base_g} {{ {base_g} {iri_term(RDF_TYPE)} "
+                   f"{iri_term(OWL + 'Ontology')} }}")
+        if self._ask(f"ASK {{ {present} }}"):
+            return
+        data = packaged_ontology().read_bytes()
+        graph = check_prior_graph(data, str(packaged_ontology()), self.skill_names)
+        triples = graph.serialize(format="nt", encoding="utf-8").decode("utf-8")
+        op = f"INSERT {{ GRAPH {base_g} {{\n{triples}\n}} }} WHERE {{ %MARK% }}"
+        # two cells starting at once: only the first insert applies (the guard)
+        self._guarded_update([op], [f"FILTER NOT EXISTS {{ {present} }}"], [BASE_ONTOLOGY])
+
+    def _check_prior(self, version: str) -> None:
+        data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(BASE_ONTOLOGY)} "
+                            f"{{ ?s ?p ?o }} }}", accept="application/n-triples", dataset=False)
+        check_prior_graph(data, f"{BASE_ONTOLOGY} on {self.url}", self.skill_names)
+        self._checked_prior = version
+
+    def prior_version(self) -> str:
+        version = self._revision(BASE_ONTOLOGY) or ""
+        if version != self._checked_prior:
+            self._check_prior(version)
+        return version
+
+    def scene_version(self) -> object:
+        return self._revision(self.graph)
+
+    # ------------------------------------------------------------------ reads
+    def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
+        return self._rows(bind_params(load_query(query), params))
+
+    def export(self, graph: str) -> rdflib.Graph:
+        import rdflib
+
+        sources = {"prior": [BASE_ONTOLOGY], "scene": [self.graph],
+                   "all": [BASE_ONTOLOGY, self.graph]}.get(graph)
+        if sources is None:
+            raise StoreError(f"expected graph 'prior', 'scene' or 'all'; got {graph!r}")
+        out = rdflib.Graph()
+        out.bind("semmem", BASE)
+        out.bind("skos", "http://www.w3.org/2004/02/skos/core#")
+        for name in sources:
+            data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(name)} "
+                                f"{{ ?s ?p ?o }} }}", accept="application/n-triples",
+                                dataset=False)
+            out.parse(data=data.decode("utf-8"), format="nt")
+        return out
+
+    # ------------------------------------------------------------------ scene writes
+    def _object_triples(self, obj: SceneObject, cls: str, qualities: set[str]) -> list[str]:
+        ind = _scene_term(self.cell, obj.name)
+        pose = _scene_term(self.cell, obj.name, "_pose")
+        typ = iri_term(RDF_TYPE)
+        out = [f"{ind} {typ} {iri_term(OWL + 'NamedIndividual')}", f"{ind} {typ} {cls}",
+               f"{ind} {_s('inScene')} {iri_term(self.scene_node)}",
+               f"{ind} {_s('hasPose')} {pose}", *_individual(pose, "Pose")]
+        for key, value in zip(("x", "y", "z", "roll", "pitch", "yaw"),
+                              (*obj.position, *obj.orientation), strict=True):
+            out.append(f"{pose} {_s(key)} {literal_term(float(value))}")
+        for prop, term in (("hasColor", obj.color), ("hasSize", obj.size),
+                           ("hasShape", obj.shape)):
+            if term:
+                if term not in qualities:
+                    raise OntologyError(f"the ontology has no term {term!r}")
+                out.append(f"{ind} {_s(prop)} {_base_term(term)}")
+        if obj.dimensions is not None:
+            dims = _scene_term(self.cell, obj.name, "_dims")
+            out += [f"{ind} {_s('hasDimensions')} {dims}", *_individual(dims, "Dimensions")]
+            for key, value in zip(("extentX", "extentY", "extentZ"), obj.dimensions,
+                                  strict=True):
+                out.append(f"{dims} {_s(key)} {literal_term(float(value))}")
+        if obj.confidence is not None:
+            out.append(f"{ind} {_s('confidence')} {literal_term(float(obj.confidence))}")
+        if obj.label is not None:
+            out.append(f"{ind} {_s('detectorLabel')} {literal_term(str(obj.label))}")
+        return out
+
+    def apply_scene_change(self, change: SceneChange) -> None:
+        if change.is_empty():
+            return
+        vocab = self.vocabulary()
+        classes = set(vocab.parents) | set(vocab.labels)
+        qualities = set(vocab.colors) | set(vocab.sizes) | set(vocab.shapes)
+
+        def cls_term(name: str) -> str:
+            if name not in classes:
+                raise OntologyError(f"the ontology has no term {name!r}")
+            return _base_term(name)
+
+        g, typ = iri_term(self.graph), iri_term(RDF_TYPE)
+        named = iri_term(OWL + "NamedIndividual")
+        scene = iri_term(self.scene_node)
+        ops: list[str] = []
+        guards: list[str] = []
+        insert = [f"{g} {typ} {iri_term(OWL + 'Ontology')}", *_individual(scene, "Scene")]
+        if change.clear:
+            ops.append(_delete(g, "?s ?p ?o"))
+        for name in change.remove:
+            for node in _nodes(self.cell, name):
+                ops += [_delete(g, f"{node} ?p ?o"), _delete(g, f"?s ?p {node}")]
+        for obj in change.add:
+            ind = _scene_term(self.cell, obj.name)
+            if not change.clear:
+                guards.append(f"FILTER NOT EXISTS {{ GRAPH {g} {{ {ind} ?p ?o }} }}")
+            insert += self._object_triples(obj, cls_term(obj.type), qualities)
+        for obj in change.update:
+            ind, cls = _scene_term(self.cell, obj.name), cls_term(obj.type)
+            # the individual's types are kept if they include the new one (as owlready2 does)
+            ops.append(_delete(g, f"{ind} {typ} ?t", f"FILTER(?t != {named}) FILTER NOT EXISTS "
+                                                     f"{{ {ind} {typ} {cls} }}"))
+            ops.append(_delete(g, f"{ind} ?p ?o", f"FILTER(?p != {typ})"))
+            ops += [_delete(g, f"{node} ?p ?o") for node in _nodes(self.cell, obj.name)[1:]]
+            insert += self._object_triples(obj, cls, qualities)
+        for name, robot_class in change.robots.items():
+            robot = _scene_term(self.cell, name)
+            pose = _scene_term(self.cell, name, "_pose")
+            triples = [f"{robot} {typ} {named}", f"{robot} {typ} {cls_term(robot_class)}",
+                       f"{robot} {_s('inScene')} {scene}", f"{robot} {_s('hasPose')} {pose}",
+                       *_individual(pose, "Pose"),
+                       *(f"{pose} {_s(k)} {literal_term(0.0)}"
+                         for k in ("x", "y", "z", "roll", "pitch", "yaw"))]
+            # a robot already present is kept as it is
+            ops.append(f"INSERT {{ GRAPH {g} {{ {' . '.join(triples)} }} }} WHERE {{ %MARK% "
+                       f"FILTER NOT EXISTS {{ GRAPH {g} {{ {robot} ?p ?o }} }} }}")
+        last = _s("lastNumber")
+        for type_name, number in change.counters.items():
+            counter = _scene_term(self.cell, f"Counter_{type_name}")
+            if not change.clear:
+                guards.append(f"FILTER NOT EXISTS {{ GRAPH {g} {{ {counter} {last} ?n "
+                              f"FILTER(?n >= {int(number)}) }} }}")
+            ops.append(_delete(g, f"{counter} {last} ?n"))
+            insert += [*_individual(counter, "NameCounter"), f"{counter} {_s('inScene')} {scene}",
+                       f"{counter} {_s('countsType')} {cls_term(type_name)}",
+                       f"{counter} {last} {literal_term(int(number))}"]
+        ops.append(f"INSERT {{ GRAPH {g} {{\n" + " .\n".join(insert) + " }} WHERE { %MARK% }")
+        if change.last_referents is not None:
+            ref = _s("lastReferent")
+            ops.append(_delete(g, f"{scene} {ref} ?o"))
+            for name in change.last_referents:
+                ind = _scene_term(self.cell, name)
+                ops.append(f"INSERT {{ GRAPH {g} {{ {scene} {ref} {ind} }} }} WHERE {{ %MARK% "
+                           f"GRAPH {g} {{ {ind} {_s('inScene')} {scene} }} }}")
+        if not self._guarded_update(ops, guards, [self.graph]):
+            raise StoreError(
+                f"the scene of cell {self.cell!r} was changed by another process while this "
+                "change was planned (a name or counter number it gives is taken); nothing "
+                "was written", hint="run it again: it is planned afresh")
+
+    # ------------------------------------------------------------------ learning
+    def apply_learning(self, learning: Learning) -> None:
+        vocab = self.vocabulary()
+        known = set(vocab.parents) | set(vocab.labels) | {a.name for a in vocab.actions}
+        b = iri_term(BASE_ONTOLOGY)
+        typ, label, alt = iri_term(RDF_TYPE), iri_term(RDFS_LABEL), iri_term(SKOS_ALT)
+        triples: list[str] = []
+        guards: list[str] = []
+        for c in learning.classes:
+            if c.name in known:
+                raise OntologyError(f"the ontology already has a term {c.name!r}")
+            node = _base_term(c.name)
+            guards.append(f"FILTER NOT EXISTS {{ GRAPH {b} {{ {node} ?p ?o }} }}")
+            triples += [f"{node} {typ} {iri_term(OWL + 'Class')}",
+                        f"{node} {iri_term('http://www.w3.org/2000/01/rdf-schema#subClassOf')} "
+                        f"{self._term_in_prior(c.parent, vocab)}",
+                        f"{node} {label} {literal_term(c.label, lang='en')}"]
+            triples += [f"{node} {alt} {literal_term(w, lang='en')}" for w in c.synonyms]
+            if c.note:
+                triples.append(f"{node} {_s('learned')} {literal_term(c.note)}")
+        new_classes = {c.name for c in learning.classes}
+        for cls_name, word in learning.synonyms:
+            node = (_base_term(cls_name) if cls_name in new_classes
+                    else self._term_in_prior(cls_name, vocab))
+            triples.append(f"{node} {alt} {literal_term(word, lang='en')}")
+        for a in learning.actions:
+            if a.name in known or self._has_subject(a.name):
+                raise OntologyError(f"the ontology already has a term {a.name!r}")
+            node = _base_term(a.name)
+            guards.append(f"FILTER NOT EXISTS {{ GRAPH {b} {{ {node} ?p ?o }} }}")
+            triples += [f"{node} {typ} {iri_term(OWL + 'NamedIndividual')}",
+                        f"{node} {typ} {self._term_in_prior(a.action_class, vocab)}",
+                        f"{node} {label} {literal_term(a.name.replace('_', ' '), lang='en')}",
+                        f"{node} {_s('actorType')} {self._term_in_prior(a.actor_type, vocab)}",
+                        f"{node} {_s('objectType')} {self._term_in_prior(a.object_type, vocab)}",
+                        f"{node} {_s('skillName')} {literal_term(a.skill)}"]
+            if a.destination_type:
+                triples.append(f"{node} {_s('destinationType')} "
+                               f"{self._term_in_prior(a.destination_type, vocab)}")
+            for key, value in a.parameters.items():
+                prop = _base_term(key)
+                if not self._ask(f"ASK {{ GRAPH {b} {{ {prop} {typ} "
+                                 f"{iri_term(OWL + 'DatatypeProperty')} }} }}"):
+                    raise OntologyError(f"the ontology has no datatype property {key!r}")
+                literal = literal_term(value if isinstance(value, str) else float(value))
+                triples.append(f"{node} {prop} {literal}")
+            if a.note:
+                triples.append(f"{node} {_s('learned')} {literal_term(a.note)}")
+        ops = []
+        if triples:
+            ops.append(f"INSERT {{ GRAPH {b} {{\n" + " .\n".join(triples)
+                       + " }} WHERE { %MARK% }")
+        g = iri_term(self.graph)
+        snapshot = self.scene_snapshot()
+        for r in learning.relinks:
+            if r.individual not in snapshot:
+                raise MemoryFileError(f"no scene individual {r.individual!r}")
+            ind = iri_term(scene_iri(self.cell, check_individual_name(r.individual)))
+            cls = (_base_term(r.new_type) if r.new_type in new_classes
+                   else self._term_in_prior(r.new_type, vocab))
+            guards.append(f"FILTER EXISTS {{ GRAPH {g} {{ {ind} {_s('inScene')} ?s }} }}")
+            ops.append(f"DELETE {{ GRAPH {g} {{ {ind} {typ} ?t }} }} INSERT {{ GRAPH {g} {{ "
+                       f"{ind} {typ} {cls} }} }} WHERE {{ %MARK% GRAPH {g} {{ {ind} {typ} ?t "
+                       f"FILTER(?t != {iri_term(OWL + 'NamedIndividual')}) }} }}")
+        if not ops:
+            return
+        graphs = ([BASE_ONTOLOGY] if learning.touches_prior() else []) + (
+            [self.graph] if learning.relinks else [])
+        if not self._guarded_update(ops, guards, graphs):
+            raise StoreError("another cell changed the same knowledge while this was learned "
+                             "(a term it defines exists now, or an individual it re-links is "
+                             "gone); nothing was learned", hint="ask again")
+
+    def _term_in_prior(self, local: str, vocab: Any) -> str:
+        if local in vocab.parents or local in vocab.labels or self._has_subject(local):
+            return _base_term(local)
+        raise OntologyError(f"the ontology has no term {local!r}")
+
+    def _has_subject(self, local: str) -> bool:
+        return self._ask(f"ASK {{ GRAPH {iri_term(BASE_ONTOLOGY)} {{ {_base_term(local)} ?p ?o "
+                         f"}} }}")
+
+    def close(self) -> None:
+        """Forget this client's change marker on the server and close the connections."""
+        try:
+            meta, client = iri_term(META_GRAPH), iri_term(self._client)
+            self._run_update(f"DELETE WHERE {{ GRAPH {meta} {{ {client} ?p ?o }} }}")
+        except StoreError:
+            pass
+        self._query.close_connection()
+        self._update.close_connection()
+
+
+def _s(local: str) -> str:
+    return iri_term(BASE + local)
+
+
+def _scene_term(cell: str, name: str, suffix: str = "") -> str:
+    """``<…/scene/<cell>#<name><suffix>>`` for a valid individual or counter name."""
+    if name.startswith("Counter_"):
+        _base_term(name[len("Counter_"):])
+    else:
+        check_individual_name(name)
+    return iri_term(scene_iri(cell, name + suffix))
+
+
+def _nodes(cell: str, name: str) -> list[str]:
+    """The individual ``name`` and its pose and dimensions individuals."""
+    return [_scene_term(cell, name, suffix) for suffix in ("", "_pose", "_dims")]
+
+
+def _individual(node: str, cls: str) -> list[str]:
+    return [f"{node} {iri_term(RDF_TYPE)} {iri_term(OWL + 'NamedIndividual')}",
+            f"{node} {iri_term(RDF_TYPE)} {_base_term(cls)}"]
+
+
+def _delete(graph: str, pattern: str, filters: str = "") -> str:
+    """Delete the triples of ``graph`` that match ``pattern``, if this request's change marker
+    is set (``%MARK%``, see ``RemoteStore._guarded_update``)."""
+    return (f"DELETE {{ GRAPH {graph} {{ {pattern} }} }} WHERE {{ %MARK% GRAPH {graph} "
+            f"{{ {pattern} {filters} }} }}")
