@@ -1,8 +1,9 @@
 """Scenario tests: a scene file, instructions, answers and the expected outcome, as data.
 
 Each file of ``tests/data/scenarios`` is one scenario, run on a fresh memory with planning only
-(``--no-sim``): the paper's three experiments, closest match accepted and declined, unknown
-words, ambiguous references, missing actions, learning kept across a restart.
+(``--no-sim``), once on the embedded store and once on a SPARQL server (the remote store): the
+paper's three experiments, closest match accepted and declined, unknown words, ambiguous
+references, missing actions, learning kept across a restart.
 """
 
 from __future__ import annotations
@@ -14,17 +15,17 @@ import pytest
 import yaml
 
 from semmem.dialogue.channels import NoInput, Scripted
-from semmem.memory.embedded import EmbeddedStore
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
+from semmem.memory.store import KnowledgeStore
 from semmem.memory.validation import Validator
 from semmem.session import RunResult, Session
-from tests.conftest import DATA, SCENES, SKILLS
+from tests.conftest import DATA, SCENES, StoreOpener
 
 SCENARIOS = sorted((DATA / "scenarios").glob("*.yaml"))
 
 
-def _check(result: RunResult, expect: dict[str, Any], store: EmbeddedStore) -> None:
+def _check(result: RunResult, expect: dict[str, Any], store: KnowledgeStore) -> None:
     where = f"{result.instruction!r} -> {result.to_json()}"
     if "status" in expect:
         assert result.status == expect["status"], where
@@ -48,7 +49,7 @@ def _check(result: RunResult, expect: dict[str, Any], store: EmbeddedStore) -> N
     _check_scene(expect, store)
 
 
-def _check_scene(expect: dict[str, Any], store: EmbeddedStore) -> None:
+def _check_scene(expect: dict[str, Any], store: KnowledgeStore) -> None:
     objects = {o.name: o for o in store.scene_objects()}
     if "scene_names" in expect:
         assert sorted(objects) == sorted(expect["scene_names"])
@@ -57,16 +58,15 @@ def _check_scene(expect: dict[str, Any], store: EmbeddedStore) -> None:
 
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
-def test_scenario(path: Path, tmp_path: Path, validator: Validator) -> None:
+def test_scenario(path: Path, open_store: StoreOpener, validator: Validator) -> None:
     scenario = yaml.safe_load(path.read_text(encoding="utf-8"))
-    memory = tmp_path / "memory.sqlite3"
-    store = EmbeddedStore(memory, skill_names=SKILLS)
+    store = open_store()
     try:
         load_scene(store, read_scene_file(SCENES / scenario["scene"]), validator)
         for step in scenario["steps"]:
             if step.get("restart"):
                 store.close()
-                store = EmbeddedStore(memory, skill_names=SKILLS)
+                store = open_store()
                 continue
             if "load" in step:
                 load_scene(store, read_scene_file(SCENES / step["load"]), validator)
