@@ -2,9 +2,9 @@
 
 Owns what is done to the raw characters before any word is looked up: Unicode
 normalisation (NFKC), case folding, typographic apostrophes, English contractions
-("I'd" -> "i would", "isn't" -> "is not"), and splitting into words and the punctuation
-marks the grammar uses as boundaries (``,`` and ``;`` inside a sentence, ``.``, ``!`` and
-``?`` at its end). Every other character separates words and is otherwise ignored.
+("I'd" -> "i would", "isn't" -> "is not"), chat abbreviations ("u" -> "you"), and
+splitting into words and the punctuation marks the grammar uses as boundaries (``,`` and
+``;`` inside a sentence, ``.``, ``!`` and ``?`` at its end). Every other character separates words and is otherwise ignored.
 """
 
 from __future__ import annotations
@@ -61,6 +61,16 @@ _CONTRACTIONS: dict[str, tuple[str, ...]] = {
 }
 
 
+#: Chat abbreviations read as the words they stand for.
+_ABBREVIATIONS: dict[str, str] = {
+    "u": "you",
+    "ur": "your",
+    "thx": "thanks",
+    "pls": "please",
+    "plz": "please",
+}
+
+
 def tokenize(text: str) -> list[str]:
     """Split an instruction into lowercase word tokens and punctuation tokens.
 
@@ -86,5 +96,5 @@ def tokenize(text: str) -> list[str]:
             token = token.replace("'", "")
             if not token:
                 continue
-        tokens.append(token)
+        tokens.append(_ABBREVIATIONS.get(token, token))
     return tokens

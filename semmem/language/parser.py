@@ -156,18 +156,23 @@ class Parser:
         starts_corrected = self._starts_with_correction(tags)
         steps: list[Step] = []
         if "action" in markers:
+            # a verb may be left out only right after a clause ("pick the nut, then the
+            # screw"), not after words the grammar skipped ("… between the nut and the box")
             last_action: str | None = None
             while cur.peek() is not None:
-                if cur.kind() == "action":
+                kind = cur.kind()
+                if kind == "action":
                     last_action = cur.peek().value  # type: ignore[union-attr]
                     steps.extend(self._clause(cur))
-                elif last_action is not None and cur.kind() in ("conj", "comma"):
+                elif last_action is not None and kind in ("conj", "comma"):
                     gapped = self._gapped(cur, last_action)
                     if gapped:
                         steps.extend(gapped)
                     else:
                         cur.i += 1
                 else:
+                    if kind not in ("end", "filler"):
+                        last_action = None
                     cur.i += 1
             correction = starts_corrected
         elif markers & {"corr", "neg", "except", "but"}:

@@ -11,11 +11,12 @@ transpositions of neighbours) and the policy of what counts as a safe correction
 - a function word (grammar, not domain) is reached only by a transposition or a missing or
   extra letter, never by a substitution, so that an unknown word such as "gear" or "paint"
   is not turned into "near" or "point";
-- among candidates at the same distance a transposition wins over a missing letter, which
-  wins over an extra letter ("bing" -> "bring", not "bin"), which wins over a substitution
-  ("plase" -> "please", not "place"); then the one with the
-  same first letter, then domain words before function words, then alphabetical order, so
-  the result never depends on set iteration order.
+- among candidates at the same distance the one with the same first letter wins ("evry" ->
+  "every", not "very"); then a transposition wins over a missing letter, which wins over an
+  extra letter ("bing" -> "bring", not "bin"), which wins over a substitution ("plase" ->
+  "please", not "place"); then domain words before function words, then alphabetical
+  order, so the result never depends on set iteration order;
+- the -ing forms of verbs are known but never proposed.
 
 Candidates are found with a symmetric-deletion index (every vocabulary word with one and
 two letters deleted), so a look-up costs a few dictionary probes, not a scan.
@@ -75,15 +76,23 @@ class SpellingCorrector:
     Args:
         domain_words: words of the lexicon (and their inflected forms).
         function_words: the grammar's words.
+        known_only: words that are correct as typed but never proposed as a correction
+            (the -ing forms of verbs: "stting" must not become the verb "setting").
     """
 
-    def __init__(self, domain_words: Iterable[str], function_words: Iterable[str]) -> None:
+    def __init__(
+        self,
+        domain_words: Iterable[str],
+        function_words: Iterable[str],
+        known_only: Iterable[str] = (),
+    ) -> None:
         self._domain = frozenset(domain_words)
         self._function = frozenset(function_words) - self._domain
-        self._known = self._domain | self._function
+        targets = self._domain | self._function
+        self._known = targets | frozenset(known_only)
         self._index: dict[str, set[str]] = {}
         self._longest = max((len(w) for w in self._known), default=0)
-        for word in self._known:
+        for word in targets:
             if len(word) < 2 or not word.isalpha():
                 continue
             for key in _deletions(word, 2):
@@ -133,7 +142,7 @@ class SpellingCorrector:
             is_function = cand in self._function
             if is_function and not (dist == 1 and edit < 3):
                 continue
-            rank = (dist, edit, 0 if cand[0] == word[0] else 1, 1 if is_function else 0, cand)
+            rank = (dist, 0 if cand[0] == word[0] else 1, edit, 1 if is_function else 0, cand)
             if best is None or rank < best:
                 best = rank
         return best[4] if best is not None else None

@@ -86,14 +86,18 @@ class Vocabulary:
             add(word, "shape", shape)
         for verb, action in lexicon.actions.items():
             add(verb, "action", action)
+        plain_words = {w for key in domain for w in key}
+        gerunds: set[str] = set()
         for verb, action in lexicon.actions.items():
-            add(morphology.gerund(verb), "action", action)
+            gerund = morphology.gerund(verb)
+            add(gerund, "action", action)
+            gerunds.update(w for w in gerund.split()[:1] if w not in plain_words)
         self.domain = domain
         self.function = function_phrases()
         self.max_len = max(len(k) for k in (*domain, *self.function))
-        domain_words = {w for key in domain for w in key}
+        domain_words = {w for key in domain for w in key} - gerunds
         function_words = {w for key in self.function for w in key}
-        self.speller = SpellingCorrector(domain_words, function_words)
+        self.speller = SpellingCorrector(domain_words, function_words, gerunds)
         self._function_words = frozenset(function_words - domain_words)
 
     def normalise_words(self, tokens: list[str]) -> tuple[list[str], list[str]]:

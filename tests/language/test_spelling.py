@@ -99,3 +99,10 @@ def test_same_answer_whatever_the_set_order() -> None:
     }
     assert answers == {"nuts"}
     assert SPELLER.correct("bix") is None
+
+
+def test_known_only_words_are_kept_but_never_proposed() -> None:
+    speller = SpellingCorrector({"set", "nut"}, {"sitting"}, known_only={"setting"})
+    assert speller.is_known("setting")
+    assert speller.correct("stting") == "sitting"
+    assert speller.correct("settin") is None
