@@ -160,3 +160,73 @@ def test_unicode_digits_and_superscripts() -> None:
         _check(parse(text, LEXICON), text)
     obj = parse("pick ٣ nuts", LEXICON).to_json()["steps"][0]["object"]
     assert obj == {"type": "Nut", "quantity": 3}
+
+
+_RELATIONS = {"in", "on", "next_to", "left_of", "right_of", "behind", "in_front_of", "to"}
+_PRONOUNS = {"it", "them", "that one", "me", "you"}
+
+
+def _check_np(np: dict) -> None:
+    allowed = {
+        "type",
+        "color",
+        "size",
+        "shape",
+        "quantity",
+        "superlative",
+        "relation",
+        "pronoun",
+        "negated",
+    }
+    assert set(np) <= allowed, np
+    if "pronoun" in np:
+        assert np["pronoun"] in _PRONOUNS
+        assert "quantity" not in np
+    else:
+        assert "type" in np and "quantity" in np
+        q = np["quantity"]
+        assert q == "all" or (isinstance(q, int) and q >= 1), q
+    if np.get("type") is not None:
+        assert np["type"] in set(LEXICON.types.values())
+    for key, table in (
+        ("color", LEXICON.colors),
+        ("size", LEXICON.sizes),
+        ("shape", LEXICON.shapes),
+    ):
+        if key in np:
+            assert np[key] in set(table.values())
+    if "superlative" in np:
+        assert np["superlative"] in {"biggest", "smallest"}
+    if "negated" in np:
+        assert np["negated"] and set(np["negated"]) <= {
+            "color",
+            "size",
+            "shape",
+            "type",
+            "superlative",
+            "pronoun",
+        }
+    if "relation" in np:
+        _check_relation(np["relation"])
+
+
+def _check_relation(rel: dict) -> None:
+    assert set(rel) <= {"relation", "object", "frame"}
+    assert rel["relation"] in _RELATIONS
+    assert rel.get("frame", "operator") == "operator"
+    _check_np(rel["object"])
+
+
+@_SETTINGS
+@given(st.lists(st.sampled_from(_WORDS), max_size=25).map(" ".join))
+def test_frames_use_only_ontology_terms_and_interface_values(text: str) -> None:
+    out = parse(text, LEXICON).to_json()
+    actions = set(LEXICON.actions.values())
+    assert out["actor"] is None or out["actor"] in set(LEXICON.robots.values())
+    for step in out["steps"]:
+        assert set(step) == {"action", "object", "destination"}
+        assert step["action"] in actions or (step["action"] is None and out.get("correction"))
+        if step["object"] is not None:
+            _check_np(step["object"])
+        if step["destination"] is not None:
+            _check_relation(step["destination"])
