@@ -291,7 +291,12 @@ class Session:
 
     def _type_learning(self, typed: Any, individual: str, observed: str) -> Learning:
         if typed.existing is not None:
-            return Learning(relinks=(relink(individual, typed.existing),))
+            # the operator's word wins over what perception made of it: take the type's values
+            obj = self.store.scene_snapshot().get(individual)
+            fixed = self.store.vocabulary().fixed(typed.existing)
+            values = {k: v for k, v in fixed.items()
+                      if obj is not None and getattr(obj, k) not in (None, v)}
+            return Learning(relinks=(relink(individual, typed.existing, values),))
         cls = new_type(typed.label, typed.class_name, typed.parent, observed)
         return Learning(classes=(cls,), relinks=(relink(individual, cls.name),))
 

@@ -112,10 +112,17 @@ class Learner:
             g.add((node, SEMMEM.actorType, SEMMEM[a.actor_type]))
             g.add((node, SEMMEM.objectType, SEMMEM[a.object_type]))
             g.add((node, SEMMEM.skillName, Literal(a.skill, datatype=XSD.string)))
+        snapshot = self.store.scene_snapshot()
         for r in learning.relinks:
             node = rdflib.URIRef(scene_iri(self.store.cell, r.individual))
             g.add((node, RDF.type, OWL.NamedIndividual))
             g.add((node, RDF.type, SEMMEM[r.new_type]))
+            obj = snapshot.get(r.individual)
+            for attr, prop in (("color", SEMMEM.hasColor), ("size", SEMMEM.hasSize),
+                               ("shape", SEMMEM.hasShape)):
+                value = r.values.get(attr) or (getattr(obj, attr) if obj is not None else None)
+                if value:
+                    g.add((node, prop, SEMMEM[value]))
 
 
 def describe(learning: Learning) -> list[str]:
@@ -124,12 +131,15 @@ def describe(learning: Learning) -> list[str]:
     out += [f"'{word}' now means {cls}" for cls, word in learning.synonyms]
     out += [f"new action {a.name}: {a.actor_type} {a.action_class.lower()} {a.object_type} "
             f"with skill {a.skill}" for a in learning.actions]
-    out += [f"{r.individual} is now a {r.new_type}" for r in learning.relinks]
+    out += [f"{r.individual} is now a {r.new_type}"
+            + "".join(f"; its {k} is now {v}, as for every {r.new_type}"
+                      for k, v in r.values.items())
+            for r in learning.relinks]
     return out
 
 
-def relink(individual: str, new_type_name: str) -> Relink:
-    return Relink(individual=individual, new_type=new_type_name)
+def relink(individual: str, new_type_name: str, values: dict[str, str] | None = None) -> Relink:
+    return Relink(individual=individual, new_type=new_type_name, values=values or {})
 
 
 def _snake(name: str) -> str:

@@ -68,10 +68,15 @@ class NewAction:
 
 @dataclass(frozen=True)
 class Relink:
-    """Re-link a scene individual to another type (``new_obj_1`` instance-of ``Sprocket``)."""
+    """Re-link a scene individual to another type (``new_obj_1`` instance-of ``Sprocket``).
+
+    ``values`` are attribute values (``{"shape": "ring"}``) the new type fixes and the
+    individual takes with it.
+    """
 
     individual: str
     new_type: str
+    values: Mapping[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

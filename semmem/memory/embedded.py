@@ -324,6 +324,9 @@ class EmbeddedStore(KnowledgeStore):
                 if ind is None:
                     raise MemoryFileError(f"no scene individual {relink.individual!r}")
                 ind.is_a = [self._entity(relink.new_type)]
+                for attr, value in relink.values.items():
+                    prop = {"color": "hasColor", "size": "hasSize", "shape": "hasShape"}[attr]
+                    setattr(ind, prop, self._entity(value))
             if learning.touches_prior():
                 self._save_prior_file(prior)
 
