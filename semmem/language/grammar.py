@@ -82,6 +82,11 @@ our|its|their|a bit|little bit|oh|hmm|er|okay then|and please|please and|what|wh
 how|why|whatever|of course|at once|straight away|maybe|perhaps|possibly|probably|possible|
 do me a favour and|do me a favor and|if you would|if you do not mind|can i ask you to|
 may i ask you to|i ask you to|ask|be careful and|be careful|careful|be quick and|
+with your left hand|with your right hand|with the left hand|with the right hand|
+with your left arm|with your right arm|with the left arm|with the right arm|
+using your left arm|using your right arm|using the left arm|using the right arm|
+with both hands|with both arms|left arm|right arm|left hand|right hand|with one hand|
+in place|back in place|in its place|into place|back into place|in position|
 
 """.replace("\n", "")
 
