@@ -255,9 +255,9 @@ class Parser:
             objects.append(first)
             while True:
                 save = cur.i
-                if cur.kind() == "comma" or (cur.kind() == "conj" and cur.peek().value == "and"):  # type: ignore[union-attr]
+                if cur.kind() == "comma" or _is_and(cur.peek()):
                     cur.i += 1
-                    if cur.kind() == "conj" and cur.peek().value == "and":  # type: ignore[union-attr]
+                    if _is_and(cur.peek()):
                         cur.i += 1
                     cur.skip(frozenset({"filler"}))
                     if cur.kind() in NP_START:
@@ -358,6 +358,11 @@ class Parser:
         for neg in negatives:
             negate(target, neg)
         return Step(action=None, object=target, destination=None)
+
+
+def _is_and(tag: Tag | None) -> bool:
+    """True for the conjunction "and" (not for the sequencers "then", "after that")."""
+    return tag is not None and tag.kind == "conj" and tag.value == "and"
 
 
 def _detach_destination(np: NounPhrase, fixed: set[int]) -> Relation | None:
