@@ -43,7 +43,6 @@ class ReplaySkill:
         Raises:
             SkillError: the request carries no valid demonstration.
         """
-        started_wall, started_sim = time.perf_counter(), cell.sim_time
         raw = request.parameters.get("demonstration")
         if not isinstance(raw, str):
             raise SkillError(
@@ -51,6 +50,7 @@ class ReplaySkill:
                 f"'{request.action_individual}', got {raw!r}"
             )
         demo = Demonstration.from_json(raw)
+        started_wall, started_sim = time.perf_counter(), cell.sim_time
 
         def outcome(
             success: bool, message: str, cause: str | None = None, **details: object
