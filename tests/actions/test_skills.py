@@ -8,8 +8,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-pytest.importorskip("pybullet")
-
 from semmem.actions.base import SkillRequest
 from semmem.actions.pick import PickSkill
 from semmem.actions.place import PlaceSkill
@@ -26,6 +24,9 @@ from tests.actions.skill_helpers import (
     by_type,
     scene_object,
 )
+
+pytest.importorskip("pybullet")
+pytestmark = pytest.mark.slow  # each test runs skills in a simulated cell (seconds)
 
 
 def pick_request(record: PerceivedObject, name: str, **kwargs) -> SkillRequest:
@@ -173,3 +174,31 @@ def test_same_seed_same_outcome() -> None:
             )
     assert results[0] == results[1]
     assert results[0][0]
+
+
+def test_a_held_part_stays_held_across_save_and_load(tmp_path) -> None:
+    """`semmem run` continues in the same cell in a later process: the grasp survives."""
+    path = tmp_path / "cell.json"
+    with SimCell.from_scene(demo_scene()) as cell:
+        seen = by_type(cell.observe_ground_truth())
+        assert PickSkill().run(cell, pick_request(seen["Nut"], "nut_1", keep_holding=True)).success
+        cell.save_state(path)
+    with SimCell.load_state(path) as cell:
+        assert cell.held["l"] or cell.held["r"]
+        cell.run(0.5)
+        nut = by_type(cell.observe_ground_truth())["Nut"]
+        assert nut.label is not None and nut.label.startswith("held by")
+        assert nut.position[2] > 0.05
+        placed = PlaceSkill().run(
+            cell,
+            SkillRequest(
+                action="place",
+                action_individual="place_in_container",
+                actor="yumi_1",
+                target=scene_object(seen["Nut"], "nut_1"),
+                destination=scene_object(seen["Box"], "box_1"),
+                relation="in",
+                parameters=PLACE_IN_CONTAINER,
+            ),
+        )
+        assert placed.success, placed.message

@@ -7,13 +7,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-pytest.importorskip("pybullet")
-
 from semmem.errors import SimulationError
 from semmem.records import PerceivedObject, SceneSpec
 from semmem.sim.cell import OUTPUT_BIN_CENTER, SimCell
 from semmem.sim.colors import ontology_colors
 from semmem.sim.scenes import WORK_AREA_X, WORK_AREA_Y, demo_scene, random_scene
+
+pytest.importorskip("pybullet")
 
 COLORS = ontology_colors()
 
