@@ -109,8 +109,13 @@ class PartClassifier:
         image = torch.from_numpy(np.stack([i for i, _ in inputs]))
         numbers = torch.from_numpy(np.stack([n for _, n in inputs]))
         self.network.eval()
-        with torch.no_grad():
-            probs = torch.softmax(self.network(image, numbers), dim=1)
+        threads = torch.get_num_threads()
+        torch.set_num_threads(1)  # a batch of a few 32 x 32 maps: threads only contend
+        try:
+            with torch.no_grad():
+                probs = torch.softmax(self.network(image, numbers), dim=1)
+        finally:
+            torch.set_num_threads(threads)
         return np.asarray(probs.numpy(), dtype=np.float64)
 
     def save(self, path: str | Path) -> None:

@@ -66,6 +66,8 @@ class Detection:
         classifier_type: the classifier's best class (``None`` = unknown), if it ran.
         pose: the ICP pose, for recognised parts.
         descriptor_s: seconds spent describing it.
+        type_distances: the nearest template distance of every type.
+        classifier_probs: the classifier's probabilities (its ``classes``), if it ran.
     """
 
     record: PerceivedObject
@@ -76,6 +78,8 @@ class Detection:
     classifier_type: str | None
     pose: PoseEstimate | None
     descriptor_s: float
+    type_distances: dict[str, float] = field(default_factory=dict)
+    classifier_probs: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -241,7 +245,7 @@ class Perceiver:
         timings["describe"] = float(sum(desc_times))
         t = time.perf_counter()
         dists = [self.matcher.distances(d) for d in descs]
-        matches = [self.matcher.match(d) for d in descs]
+        matches = [self.matcher.match(d, dist) for d, dist in zip(descs, dists, strict=True)]
         timings["match"] = time.perf_counter() - t
         probs = None
         if self.classifier is not None:
@@ -251,7 +255,7 @@ class Perceiver:
         detections = []
         for i, (cluster, desc, match) in enumerate(zip(clusters, descs, matches, strict=True)):
             cls_probs = None if probs is None else probs[i]
-            type_name, confidence = self._decide(match.type_distances, cls_probs)
+            type_name, confidence = self.decide(match.type_distances, cls_probs)
             classifier_type = None
             if cls_probs is not None and self.classifier is not None:
                 classifier_type = self.classifier.classes[int(np.argmax(cls_probs))]
@@ -276,28 +280,44 @@ class Perceiver:
                     classifier_type=classifier_type,
                     pose=pose,
                     descriptor_s=desc_times[i],
+                    type_distances=match.type_distances,
+                    classifier_probs=cls_probs,
                 )
             )
         timings["total"] = time.perf_counter() - t_start
         return FrameResult(detections=tuple(detections), plane=plane, timings=timings)
 
-    def _decide(
-        self, type_distances: dict[str, float], cls_probs: np.ndarray | None
+    def decide(
+        self,
+        type_distances: dict[str, float],
+        cls_probs: np.ndarray | None,
+        fusion: Fusion | None = None,
     ) -> tuple[str | None, float]:
-        """The type (None = unknown) and its probability under the configured fusion."""
+        """The type (None = unknown) and its probability.
+
+        Template distances become probabilities by ``exp(-(d - d_min) / temperature)`` over
+        the types and an ``unknown`` entry at ``unknown_distance``; the classifier gives its
+        own; ``product`` multiplies the two and renormalises.
+
+        Args:
+            type_distances: nearest template distance of every type.
+            cls_probs: the classifier's probabilities, or None.
+            fusion: the rule (the configured one when None).
+        """
         cfg = self.config
+        rule = fusion or cfg.fusion
         names = [*type_distances, None]
         d = np.array([*type_distances.values(), cfg.match.unknown_distance])
         p_desc = np.exp(-(d - d.min()) / cfg.temperature)
         p_desc /= p_desc.sum()
-        if cls_probs is None or cfg.fusion == "descriptor":
+        if cls_probs is None or rule == "descriptor":
             p = p_desc
         else:
             assert self.classifier is not None
             lookup = {c: float(cls_probs[j]) for j, c in enumerate(self.classifier.classes)}
             p_cls = np.array([lookup.get(n if n is not None else "unknown", 0.0) for n in names])
             p_cls = np.maximum(p_cls, 1e-6)
-            p = p_cls if cfg.fusion == "classifier" else p_desc * p_cls
+            p = p_cls if rule == "classifier" else p_desc * p_cls
             p = p / p.sum()
         best = int(np.argmax(p))
         return names[best], float(p[best])

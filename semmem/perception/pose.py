@@ -48,7 +48,8 @@ def apply_planar(points: FloatArray, angle: float, translation: tuple[float, flo
 
 def icp_planar(source: FloatArray, target: FloatArray, angle: float,
                translation: tuple[float, float], *, iterations: int = 20,
-               max_distance: float = 0.004, target_tree: Any = None) -> PlanarFit:
+               max_distance: float = 0.004, target_tree: Any = None,
+               score_points: FloatArray | None = None) -> PlanarFit:
     """Refine a planar transform that maps ``source`` onto ``target``.
 
     Args:
@@ -59,6 +60,8 @@ def icp_planar(source: FloatArray, target: FloatArray, angle: float,
         iterations: most iterations.
         max_distance: pairs farther apart than this are not used, metres.
         target_tree: a ``scipy.spatial.cKDTree`` of ``target``, to reuse across calls.
+        score_points: the observed points whose distance to the fitted template scores the
+            fit from the observation's side (all of ``target`` when None).
 
     Returns:
         The refined transform and its fit.
@@ -84,7 +87,7 @@ def icp_planar(source: FloatArray, target: FloatArray, angle: float,
             break
     moved = apply_planar(source, a, (float(t[0]), float(t[1])))
     d_src, _ = tree.query(moved)
-    d_dst, _ = cKDTree(moved).query(target)
+    d_dst, _ = cKDTree(moved).query(target if score_points is None else score_points)
     rmse = float(np.sqrt(np.mean(np.minimum(d_src, max_distance) ** 2)))
     score = 0.5 * (float(np.mean(d_src)) + float(np.mean(d_dst)))
     return PlanarFit(angle=a, translation=(float(t[0]), float(t[1])), rmse=rmse, score=score)

@@ -34,16 +34,21 @@ class MatchConfig:
         icp_points: template points used by ICP.
         coarse_iterations: ICP iterations of every start (template, roll).
         fine_iterations: ICP iterations of the best start.
+        score_points: observed points used to score a fit from the observation's side.
+        start_separation: starts closer than this (radians, modulo the part's symmetry) to
+            one already tried are skipped.
     """
 
     hist_weight: float = 0.5
     shape_abs_tol: float = 0.0015
     shape_rel_tol: float = 0.08
     unknown_distance: float = 0.6
-    pose_templates: int = 2
+    pose_templates: int = 1
     roll_peaks: int = 2
     icp_points: int = 160
     coarse_iterations: int = 4
+    score_points: int = 250
+    start_separation: float = 0.15
     fine_iterations: int = 15
 
 
@@ -96,21 +101,27 @@ class TemplateMatcher:
     def __init__(self, db: TemplateDB, config: MatchConfig | None = None) -> None:
         self.db = db
         self.config = config or MatchConfig()
-        self._hist = db.histograms.astype(np.float64)
-        self._feat = db.features.astype(np.float64)
+        self._hist = db.histograms.astype(np.float32)
+        self._feat = db.features.astype(np.float32)
         self._tol = self.config.shape_abs_tol + self.config.shape_rel_tol * self._feat
         self._types = np.array(db.types)
         self.type_names = tuple(sorted(set(db.types)))
 
     def distances(self, desc: Description) -> np.ndarray:
         """Distance of a description to every template."""
-        dh = np.abs(self._hist - desc.histogram).sum(axis=1) / 10.0
-        ds = (np.abs(self._feat - desc.footprint.as_features()) / self._tol).mean(axis=1)
+        dh = np.abs(self._hist - desc.histogram.astype(np.float32)).sum(axis=1) / 10.0
+        feat = desc.footprint.as_features().astype(np.float32)
+        ds = (np.abs(self._feat - feat) / self._tol).mean(axis=1)
         return np.asarray(self.config.hist_weight * dh + ds)
 
-    def match(self, desc: Description) -> TemplateMatch:
-        """The nearest template and the nearest distance of every type."""
-        d = self.distances(desc)
+    def match(self, desc: Description, distances: np.ndarray | None = None) -> TemplateMatch:
+        """The nearest template and the nearest distance of every type.
+
+        Args:
+            desc: the cluster's description.
+            distances: its template distances, when already computed.
+        """
+        d = self.distances(desc) if distances is None else distances
         best = int(np.argmin(d))
         per_type = {t: float(d[self._types == t].min()) for t in self.type_names}
         dist = float(d[best])
@@ -139,6 +150,8 @@ class TemplateMatcher:
         target = desc.points
         tree = cKDTree(target)
         centroid = target[:, :2].mean(axis=0)
+        check = target[np.linspace(0, len(target) - 1,
+                                   min(len(target), cfg.score_points)).astype(np.intp)]
         starts: list[tuple[float, int, float, tuple[float, float]]] = []
         sources: dict[int, np.ndarray] = {}
         for index in nearest:
@@ -155,8 +168,12 @@ class TemplateMatcher:
                              for k in range(2)]
             tried: list[float] = []
             angles = [a for roll in rolls for a in (roll, roll + math.pi)]
+            sym = int(self.db.symmetry[index])
+            if sym == 0:  # a washer: any roll is the same
+                angles = angles[:1]
+            period = 2 * math.pi / max(sym, 1)
             for angle in angles:
-                if any(abs(wrap_angle(angle - a)) < 0.05 for a in tried):
+                if any(_periodic_gap(angle, a, period) < cfg.start_separation for a in tried):
                     continue
                 tried.append(angle)
                 c, s = math.cos(angle), math.sin(angle)
@@ -164,12 +181,19 @@ class TemplateMatcher:
                                     s * src_centroid[0] + c * src_centroid[1]])
                 t0 = centroid - rotated
                 coarse = icp_planar(src, target, angle, (float(t0[0]), float(t0[1])),
-                                    iterations=cfg.coarse_iterations, target_tree=tree)
+                                    iterations=cfg.coarse_iterations, target_tree=tree,
+                                    score_points=check)
                 starts.append((coarse.score, int(index), coarse.angle, coarse.translation))
         _, index, angle, trans = min(starts)
         fit = icp_planar(sources[index], target, angle, trans, iterations=cfg.fine_iterations,
-                         target_tree=tree)
+                         target_tree=tree, score_points=check)
         best = PoseEstimate(x=fit.translation[0], y=fit.translation[1],
                             yaw=wrap_angle(float(self.db.yaws[index]) + fit.angle),
                             template=index, fit=fit)
         return best
+
+
+def _periodic_gap(a: float, b: float, period: float) -> float:
+    """The distance between two angles modulo ``period``."""
+    d = (a - b) % period
+    return min(d, period - d)

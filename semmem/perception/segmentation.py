@@ -79,6 +79,7 @@ class SegmentationConfig:
         max_height: points higher than this above the table are ignored (robot, camera rig).
         min_points: fewest points of a candidate.
         min_extent: smallest largest-extent of a candidate, metres (from the part models).
+        min_width: smallest shorter side of a candidate's footprint, metres.
         ransac_samples: points given to RANSAC.
         smooth_residual: when the table's residual exceeds this (a noisy sensor), the depth
             image is median-filtered (5 x 5) before segmentation, metres.
@@ -94,9 +95,10 @@ class SegmentationConfig:
     max_height: float = 0.12
     min_points: int = 12
     min_extent: float = 0.004
+    min_width: float = 0.003
     ransac_samples: int = 6000
     smooth_residual: float = 0.0003
-    workspace: tuple[float, float, float, float] | None = (0.27, 0.66, -0.31, 0.31)
+    workspace: tuple[float, float, float, float] | None = (0.27, 0.66, -0.27, 0.27)
     drop_border: bool = True
 
 
@@ -204,6 +206,11 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
     delta = cv2.medianBlur(delta.astype(np.float32), 3)
     fg = valid & (height < config.max_height) & (
         (height > min_h) | ((delta > config.colour_delta_e) & (height > -3.0 * min_h)))
+    # the rim of what is too high to be a part (the robot's grippers) is left out as well: a
+    # smoothed noisy depth image blends the rim's depth with the table's
+    tall = (valid & (height >= config.max_height)).astype(np.uint8)
+    if tall.any():
+        fg &= cv2.dilate(tall, np.ones((9, 9), np.uint8)) == 0
     if config.workspace is not None:
         fg &= workspace_mask(frame, plane, config.workspace)
     fg_u8 = fg.astype(np.uint8)
@@ -222,6 +229,9 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
         hts = height[rr, cc].astype(np.float64)
         span = pts.max(axis=0) - pts.min(axis=0)
         if float(np.max(span[:2])) < config.min_extent:
+            continue
+        _, sides, _ = cv2.minAreaRect(np.ascontiguousarray(pts[:, :2], dtype=np.float32))
+        if min(sides) < config.min_width:  # a streak: a shadow edge or a gripper's rim
             continue
         border = bool(x0 == 0 or y0 == 0 or x0 + w >= w_img or y0 + h >= h_img)
         if border and config.drop_border:

@@ -47,7 +47,7 @@ def test_candidates_smaller_than_the_threshold_are_rejected(
     parts.spawn_model(client, speck, (0.9, 0.1, 0.1, 1.0), (0.4, 0.0, 0.0015))
     parts.spawn_part(client, "Nut", (0.9, 0.1, 0.1, 1.0), (0.45, 0.1), 0.0)
     frame = camera.render(client)
-    loose = replace(SegmentationConfig(), min_extent=0.001, min_points=3)
+    loose = replace(SegmentationConfig(), min_extent=0.001, min_width=0.001, min_points=3)
     assert len(segment(frame, loose, rng)[1]) == 2
     strict = replace(SegmentationConfig(), min_extent=0.007)
     _, clusters, _ = segment(frame, strict, rng)
