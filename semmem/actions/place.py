@@ -149,6 +149,15 @@ class PlaceSkill:
 
         arm = holding_arm(cell)
         details: dict[str, object] = {"relation": relation}
+        if arm is not None:
+            held = cell.objects[str(cell.held[arm])]
+            if target.type not in (None, "NewObject") and held.type_name != target.type:
+                return outcome(
+                    False,
+                    f"the gripper holds a {held.type_name}, not {target.name}",
+                    "wrong_object",
+                    **details,
+                )
         if arm is None:
             arms = [
                 a
