@@ -30,6 +30,7 @@ from semmem.records import SceneObject
 ANY = base("anyValue")
 ATTRIBUTES = ("color", "size", "shape")
 MAX_PROPOSAL_COST = 2.0
+MAX_LISTED = 10  # candidates a question lists by name
 
 
 @dataclass
@@ -117,7 +118,7 @@ class ReferenceResolver:
         found = self._query(type_name, np)
         explanation = [f"'{phrase}' -> {type_name}{_attribute_words(np)}: "
                        f"candidates {_names(found) or 'none'}"]
-        found = self._apply_negation(np, found, explanation)
+        found = self._apply_negation(np, found, explanation, referents)
         if np.relation is not None and np.relation.object.pronoun in ("me", "you"):
             found = [o for o in found if geometry.side_of_table(
                 np.relation.relation, o, np.relation.object.pronoun)]
@@ -151,12 +152,25 @@ class ReferenceResolver:
         return sorted(objects, key=_order)
 
     def _apply_negation(self, np: NounPhrase, found: list[SceneObject],
-                        explanation: list[str]) -> list[SceneObject]:
+                        explanation: list[str], referents: Sequence[str] = ()
+                        ) -> list[SceneObject]:
+        """Drop what "not blue", "not a nut", "the other one", "not the biggest" exclude."""
         if not np.negated:
             return found
-        kept = [o for o in found
-                if all(getattr(o, k, None) != v and not (k == "type" and self.vocab.is_a(o.type, v))
-                       for k, v in np.negated.items())]
+        kept = list(found)
+        for key, value in np.negated.items():
+            if key == "pronoun":  # "the other nut", "another screw": not the one meant before
+                kept = [o for o in kept if o.name not in referents]
+            elif key == "type":
+                kept = [o for o in kept if not self.vocab.is_a(o.type, value)]
+            elif key == "superlative":
+                measured = [(geometry.volume(o), o) for o in kept]
+                sizes = [m for m, _ in measured if m is not None]
+                if sizes:
+                    best = max(sizes) if value == "biggest" else min(sizes)
+                    kept = [o for m, o in measured if m is None or abs(m - best) > 0.05 * best]
+            else:
+                kept = [o for o in kept if getattr(o, key, None) != value]
         words = ", ".join(f"not {v}" for v in np.negated.values())
         explanation.append(f"{words}: {_names(kept) or 'none'}")
         return kept
@@ -203,7 +217,8 @@ class ReferenceResolver:
                     kind=AMBIGUOUS, step=step, subject=phrase,
                     text=f"Which is the {np.superlative} {self._noun(np)}? I do not know the "
                          f"size of {_names(unknown)}.",
-                    proposals=tuple(self._proposal(o, found) for o in found)),
+                    proposals=tuple(self._proposal(o, _differing(found))
+                                    for o in found[:MAX_LISTED])),
                     explanation=explanation)
             sizes = [(m, o) for m, o in measured if m is not None]
             pick_max = np.superlative == "biggest"
@@ -240,11 +255,15 @@ class ReferenceResolver:
 
     def _ambiguous(self, np: NounPhrase, found: list[SceneObject], phrase: str, step: int,
                    explanation: list[str]) -> Resolved:
-        proposals = tuple(self._proposal(o, found) for o in found)
+        differing = _differing(found)
+        shown = found[:MAX_LISTED]
+        proposals = tuple(self._proposal(o, differing) for o in shown)
         listing = "; ".join(f"{p.answer} ({p.reason})" for p in proposals)
+        more = f"; and {len(found) - len(shown)} more" if len(found) > len(shown) else ""
         return Resolved(question=Question(
             kind=AMBIGUOUS, step=step, subject=phrase,
-            text=f"Which {self._noun(np)} do you mean? {len(found)} fit '{phrase}': {listing}.",
+            text=f"Which {self._noun(np)} do you mean? {len(found)} fit '{phrase}': "
+                 f"{listing}{more}.",
             proposals=proposals), explanation=explanation)
 
     def _closest(self, np: NounPhrase, type_name: str, phrase: str, step: int,
@@ -317,8 +336,7 @@ class ReferenceResolver:
         return ranked[:5]
 
     # ------------------------------------------------------------------ words
-    def _proposal(self, obj: SceneObject, others: Sequence[SceneObject]) -> Proposal:
-        differing = [a for a in ATTRIBUTES if len({getattr(o, a) for o in others}) > 1]
+    def _proposal(self, obj: SceneObject, differing: Sequence[str]) -> Proposal:
         words = [str(getattr(obj, a)) for a in differing if getattr(obj, a)]
         words.append(geometry.place_words(obj))
         return Proposal(answer=obj.name, targets=(obj.name,), reason=", ".join(words))
@@ -326,6 +344,11 @@ class ReferenceResolver:
     def _noun(self, np: NounPhrase, plural: bool = False) -> str:
         noun = self.vocab.labels.get(np.type or "PhysicalObject", "object")
         return noun + ("s" if plural and not noun.endswith("s") else "")
+
+
+def _differing(objects: Sequence[SceneObject]) -> list[str]:
+    """The attributes whose values differ among ``objects`` (how the candidates differ)."""
+    return [a for a in ATTRIBUTES if len({getattr(o, a) for o in objects}) > 1]
 
 
 def _widest_below_root(vocab: Vocabulary, type_name: str) -> str:

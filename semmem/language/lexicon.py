@@ -150,8 +150,9 @@ def lexicon_from_ontology_file(path: str | Path) -> Lexicon:
     graph = rdflib.Graph()
     graph.parse(str(path))
     rows = []
-    for kind, term, word in graph.query(load_query("lexicon")):  # type: ignore[misc]
-        rows.append((str(kind), local_name(str(term)), str(word)))
+    for query in ("lexicon", "lexicon_extra"):
+        for kind, term, word in graph.query(load_query(query)):  # type: ignore[misc]
+            rows.append((str(kind), local_name(str(term)), str(word)))
     return Lexicon.from_rows(rows)
 
 

@@ -40,6 +40,8 @@ class KnowledgeStore(ABC):
         self._vocabulary: Vocabulary | None = None
         self._snapshot: dict[str, SceneObject] | None = None
         self._snapshot_version: object = None
+        self._robots: dict[str, str] | None = None
+        self._robots_version: object = None
 
     # ------------------------------------------------------------------ to implement
     @abstractmethod
@@ -101,7 +103,8 @@ class KnowledgeStore(ABC):
     def _build_vocabulary(self, version: str) -> Vocabulary:
         lexicon = Lexicon.from_rows(
             (str(kind), local_name(term), str(word))
-            for kind, term, word in self.select("lexicon")
+            for query in ("lexicon", "lexicon_extra")
+            for kind, term, word in self.select(query)
         )
         return Vocabulary.from_rows(
             class_rows=self.select("class_tree"),
@@ -155,7 +158,15 @@ class KnowledgeStore(ABC):
         return self._snapshot
 
     def robots(self) -> dict[str, str]:
-        """Robot individuals of this cell: name -> most specific robot class."""
+        """Robot individuals of this cell: name -> most specific robot class (cached until the
+        scene graph changes)."""
+        version = self.scene_version()
+        if self._robots is None or version is None or version != self._robots_version:
+            self._robots = self._read_robots()
+            self._robots_version = version
+        return dict(self._robots)
+
+    def _read_robots(self) -> dict[str, str]:
         vocab = self.vocabulary()
         found: dict[str, set[str]] = {}
         for robot, typ in self.select("scene_robots", [self.scene_node]):
