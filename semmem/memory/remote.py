@@ -82,7 +82,7 @@ def iri_term(value: str) -> str:
     Raises:
         StoreError: the value cannot be an IRI (spaces, ``<``, ``>``, quotes, braces …).
     """
-    if not _IRI_RE.match(value):
+    if not _IRI_RE.fullmatch(value):
         raise StoreError(f"expected an IRI without spaces, quotes, '<', '>' or braces; "
                          f"got {value!r}")
     return f"<{value}>"
@@ -126,7 +126,7 @@ def bind_params(text: str, params: Sequence[Param]) -> str:
 
 
 def _base_term(local: str) -> str:
-    if not _TERM_RE.match(local):
+    if not _TERM_RE.fullmatch(local):
         raise OntologyError(f"expected an ontology term name (letters, digits, '_'); "
                             f"got {local!r}")
     return iri_term(BASE + local)
@@ -368,7 +368,8 @@ class RemoteStore(KnowledgeStore):
     def _check_prior(self, version: str) -> None:
         data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(BASE_ONTOLOGY)} "
                             f"{{ ?s ?p ?o }} }}", accept="application/n-triples", dataset=False)
-        check_prior_graph(data, f"{BASE_ONTOLOGY} on {self.url}", self.skill_names)
+        text = _normalised(data).serialize(format="nt", encoding="utf-8")
+        check_prior_graph(text, f"{BASE_ONTOLOGY} on {self.url}", self.skill_names)
         self._checked_prior = version
 
     def prior_version(self) -> str:
@@ -398,7 +399,7 @@ class RemoteStore(KnowledgeStore):
             data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(name)} "
                                 f"{{ ?s ?p ?o }} }}", accept="application/n-triples",
                                 dataset=False)
-            out.parse(data=data.decode("utf-8"), format="nt")
+            out += _normalised(data)
         return out
 
     # ------------------------------------------------------------------ scene writes
@@ -592,6 +593,21 @@ class RemoteStore(KnowledgeStore):
             pass
         self._query.close_connection()
         self._update.close_connection()
+
+
+def _normalised(ntriples: bytes) -> rdflib.Graph:
+    """Parse N-Triples; a literal without datatype or language becomes ``xsd:string`` (RDF 1.1
+    makes them one, rdflib does not; owlready2 and the ontology file write ``xsd:string``)."""
+    import rdflib
+
+    graph = rdflib.Graph()
+    graph.parse(data=ntriples.decode("utf-8"), format="nt")
+    plain = [(s, p, o) for s, p, o in graph
+             if isinstance(o, rdflib.Literal) and o.datatype is None and o.language is None]
+    for s, p, o in plain:
+        graph.remove((s, p, o))
+        graph.add((s, p, rdflib.Literal(str(o), datatype=rdflib.XSD.string)))
+    return graph
 
 
 def _s(local: str) -> str:
