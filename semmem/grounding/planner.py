@@ -85,6 +85,13 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             if dest is None:
                 return out
             destination = dest
+        gone = [t.name for t in targets if term == "pick" and t.name in view.removed]
+        if gone:
+            out.question = Question(
+                kind="ambiguous", step=index, subject=gone[0], status="no_match",
+                text=f"{', '.join(gone)} will not be on the table any more: an earlier step "
+                     "takes it away.")
+            return out
         for target in targets:
             if target.type == UNKNOWN_TYPE:
                 out.question = unknown_object_question(target, vocab, index)
