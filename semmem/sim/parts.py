@@ -7,7 +7,7 @@ part it stands for (ISO/DIN sizes, steel masses from the standards' tables):
 | --- | --- | --- |
 | ``Nut`` | M8 hex nut, ISO 4032: 13 mm across flats, 6.5 mm high | 15.0 × 13 × 6.5 mm |
 | ``Screw`` | M6 × 20 socket-head cap screw, ISO 4762 (head Ø10 × 6), lying | 26.7 × 10 × 10.5 mm |
-| ``Bolt`` | M8 × 30 hex bolt, ISO 4017 (head 13 AF × 5.3, as a Ø14.4 disc), lying | 36.3 × 14.4 × 14.9 mm |
+| ``Bolt`` | M8 × 30 hex bolt, ISO 4017 (head 13 AF × 5.3: a Ø14.4 disc) | 36.3 × 14.4 × 14.9 mm |
 | ``Washer`` | M8 flat washer, ISO 7089: Ø8.4 / Ø16 × 1.6 mm | 16 × 16 × 1.6 mm |
 | ``Clip`` | U-shaped spring clip 25 × 8 × 6 mm | 25 × 8 × 6 mm |
 | ``Box`` | open plastic box 120 × 90 × 50 mm, 3 mm walls | 120 × 90 × 50 mm |
