@@ -24,8 +24,11 @@ def _levels(vocab: Vocabulary, roots: list[str], keep: set[str]) -> list[list[st
     while frontier:
         levels.append(frontier)
         seen.update(frontier)
-        frontier = sorted({c for f in frontier for c in vocab.children(f)
-                           if c in keep and c not in seen})
+        nxt: list[str] = []
+        for f in frontier:  # children in their parent's order: fewer crossing lines
+            nxt.extend(c for c in vocab.children(f) if c in keep and c not in seen
+                       and c not in nxt)
+        frontier = nxt
     return levels
 
 
@@ -49,7 +52,9 @@ def layout(vocab: Vocabulary, objects: list[SceneObject], robots: dict[str, str]
             for p in vocab.parents.get(cls, ()):
                 if p in keep:
                     edges.append((cls, p, "is"))
-    individuals = [*sorted(robots), *(o.name for o in objects)]
+    order = {cls: pos[cls][0] for cls in pos}
+    typed = [*robots.items(), *((o.name, o.type) for o in objects)]
+    individuals = [n for n, t in sorted(typed, key=lambda nt: (order.get(nt[1], 0.0), nt[0]))]
     bottom = 1.0 - len(levels) * 0.16 - 0.08
     for i, name in enumerate(individuals):
         pos[name] = ((i + 1) / (len(individuals) + 1), bottom)
