@@ -73,6 +73,7 @@ _INT_TYPES = {XSD + t for t in ("integer", "int", "long", "short", "byte", "nonN
                                 "positiveInteger", "negativeInteger", "nonPositiveInteger",
                                 "unsignedInt", "unsignedLong", "unsignedShort", "unsignedByte")}
 _FLOAT_TYPES = {XSD + "decimal", XSD + "double", XSD + "float"}
+_QUALITY_PROPS = {"color": "hasColor", "size": "hasSize", "shape": "hasShape"}
 
 
 # ---------------------------------------------------------------------- RDF terms
@@ -556,6 +557,7 @@ class RemoteStore(KnowledgeStore):
                        + " }} WHERE { %MARK% }")
         g = iri_term(self.graph)
         snapshot = self.scene_snapshot()
+        qualities = set(vocab.colors) | set(vocab.sizes) | set(vocab.shapes)
         for r in learning.relinks:
             if r.individual not in snapshot:
                 raise MemoryFileError(f"no scene individual {r.individual!r}")
@@ -566,6 +568,14 @@ class RemoteStore(KnowledgeStore):
             ops.append(f"DELETE {{ GRAPH {g} {{ {ind} {typ} ?t }} }} INSERT {{ GRAPH {g} {{ "
                        f"{ind} {typ} {cls} }} }} WHERE {{ %MARK% GRAPH {g} {{ {ind} {typ} ?t "
                        f"FILTER(?t != {iri_term(OWL + 'NamedIndividual')}) }} }}")
+            for attr, value in r.values.items():
+                prop = _QUALITY_PROPS.get(attr, "")
+                if not prop or value not in qualities:
+                    raise OntologyError(f"expected a colour, size or shape value for "
+                                        f"{r.individual!r}; got {attr}={value!r}")
+                ops.append(f"DELETE {{ GRAPH {g} {{ {ind} {_s(prop)} ?v }} }} INSERT {{ GRAPH "
+                           f"{g} {{ {ind} {_s(prop)} {_base_term(value)} }} }} WHERE {{ %MARK% "
+                           f"OPTIONAL {{ GRAPH {g} {{ {ind} {_s(prop)} ?v }} }} }}")
         if not ops:
             return
         graphs = ([BASE_ONTOLOGY] if learning.touches_prior() else []) + (
