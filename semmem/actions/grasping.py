@@ -317,7 +317,8 @@ def grasp(
             arm=arm,
             details=details,
         )
-    if target.type not in (None, "NewObject") and obj.type_name != target.type:
+    # a part the cell built as an unknown solid may have any type memory learned for it
+    if target.type not in (None, "NewObject") and obj.type_name not in ("NewObject", target.type):
         # put it back where it was and report
         details["held_type"] = obj.type_name
         move_linear(cell, arm, grasp_at, speed=0.05, watch=False)

@@ -151,7 +151,8 @@ class PlaceSkill:
         details: dict[str, object] = {"relation": relation}
         if arm is not None:
             held = cell.objects[str(cell.held[arm])]
-            if target.type not in (None, "NewObject") and held.type_name != target.type:
+            if target.type not in (None, "NewObject") and held.type_name not in (
+                    "NewObject", target.type):
                 return outcome(
                     False,
                     f"the gripper holds a {held.type_name}, not {target.name}",

@@ -59,10 +59,11 @@ class SkillRegistry:
                 f"{', '.join(self.names()) or 'none'}",
                 hint=did_you_mean(name, self._entries),
             )
-        if isinstance(entry, EntryPoint):
+        if hasattr(entry, "load") and not hasattr(entry, "run"):
+            # an entry point (of importlib.metadata or of its backport, whichever found it)
             factory = entry.load()
             skill: Skill = factory() if isinstance(factory, type) else factory
         else:
-            skill = entry
+            skill = entry  # type: ignore[assignment]
         self._loaded[name] = skill
         return skill
