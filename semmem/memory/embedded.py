@@ -6,7 +6,17 @@ and reloaded whenever that file changes. Each cell's scene graph is another onto
 same World (``https://w3id.org/semmem/scene/<cell>``). Queries run on owlready2's native SPARQL
 engine with bound parameters; writes go through owlready2's API inside one SQLite
 transaction, serialised between processes by a lock file, and are rolled back whole on error.
-Learned knowledge is also written to the ontology file, atomically (write, fsync, rename).
+
+Several processes may share one memory file: a write first re-reads the World if another
+process committed since (so that nothing it wrote is lost), and a change planned on a scene
+that another process changed meanwhile (a name or counter number it gives is taken) is
+refused whole with ``StoreError``; ``prior_version()`` changes when another process learns.
+
+Learned knowledge is also written to the ontology file, crash-safely: the new file is written
+beside the old one (``<file>.pending``: write, fsync, rename) inside the SQLite transaction, and
+replaces the old one (rename) once the transaction is committed; a process killed in between
+leaves a pending file that the next opening completes (committed) or discards (not committed),
+so memory and ontology file are always both from before or both from after a learning step.
 """
 
 from __future__ import annotations
@@ -24,7 +34,7 @@ from typing import Any
 
 import owlready2
 
-from semmem.errors import MemoryFileError, OntologyError, SemmemError
+from semmem.errors import MemoryFileError, OntologyError, SemmemError, StoreError
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.files import atomic_write_bytes, packaged_ontology
 from semmem.memory.prior_check import check_prior_graph
@@ -65,14 +75,19 @@ class EmbeddedStore(KnowledgeStore):
             else self.memory_path.with_suffix(".owl")
         )
         self.skill_names = skill_names
+        self.pending_path = self.ontology_path.with_name(self.ontology_path.name + ".pending")
         self._prepared: dict[str, Any] = {}
         self._writes = 0
+        self._pending = False
+        self._version = ""
+        self._lock_depth = 0
         self.memory_path.parent.mkdir(parents=True, exist_ok=True)
         _check_memory_file(self.memory_path)
         with self._process_lock():
+            self._open_world()
+            self._recover_pending()
             if not self.ontology_path.exists():
                 atomic_write_bytes(self.ontology_path, packaged_ontology().read_bytes())
-            self._open_world()
             self._sync_prior()
 
     # ------------------------------------------------------------------ opening
@@ -97,6 +112,34 @@ class EmbeddedStore(KnowledgeStore):
             ) from None
         self._prepared.clear()
         self.scene_onto = self.world.get_ontology(scene_graph(self.cell) + "#")
+        if self.world.graph.db.in_transaction:
+            # a new cell's ontology row: commit it now, or the open write transaction would
+            # lock every other process out of the file for as long as this store lives
+            self.world.graph.db.commit()
+        self._seen_data_version = self._data_version()
+
+    def _data_version(self) -> int:
+        """SQLite's count of commits by other connections, as this connection sees it."""
+        return int(self.world.graph.db.execute("PRAGMA data_version").fetchone()[0])
+
+    def _recover_pending(self) -> None:
+        """Finish or undo a learning step whose process died between commit and rename."""
+        if not self.pending_path.exists():
+            return
+        data = self.pending_path.read_bytes()
+        if hashlib.sha256(data).hexdigest() == self._meta("ontology_sha256"):
+            os.replace(self.pending_path, self.ontology_path)  # committed: roll forward
+            _fsync_dir(self.ontology_path.parent)
+        else:
+            self.pending_path.unlink()  # never committed: the old file stands
+
+    def _refresh(self) -> None:
+        """Re-read the World if another process committed since we last looked (under the
+        lock), so that owlready2's caches hold nothing stale."""
+        if self._data_version() != self._seen_data_version:
+            self.world.close()
+            self._open_world()
+            self._version = self._meta("ontology_sha256") or self._version
 
     def _sync_prior(self) -> None:
         """Load the ontology file into the World if it changed since it was last loaded."""
@@ -145,6 +188,11 @@ class EmbeddedStore(KnowledgeStore):
 
     # ------------------------------------------------------------------ reads
     def prior_version(self) -> str:
+        committed = self._meta("ontology_sha256")
+        if committed is not None and committed != self._version:
+            with self._process_lock():  # another process learned: take its prior
+                self._refresh()
+                self._version = self._meta("ontology_sha256") or self._version
         return self._version
 
     def scene_version(self) -> object:
@@ -171,24 +219,42 @@ class EmbeddedStore(KnowledgeStore):
     # ------------------------------------------------------------------ writes
     @contextlib.contextmanager
     def _process_lock(self) -> Iterator[None]:
-        lock_path = self.memory_path.with_name(self.memory_path.name + ".lock")
-        with open(lock_path, "a+") as handle:
-            fcntl.flock(handle, fcntl.LOCK_EX)
+        if self._lock_depth:  # held already by this store (flock would wait on itself)
+            self._lock_depth += 1
             try:
                 yield
             finally:
+                self._lock_depth -= 1
+            return
+        lock_path = self.memory_path.with_name(self.memory_path.name + ".lock")
+        with open(lock_path, "a+") as handle:
+            fcntl.flock(handle, fcntl.LOCK_EX)
+            self._lock_depth = 1
+            try:
+                yield
+            finally:
+                self._lock_depth = 0
                 fcntl.flock(handle, fcntl.LOCK_UN)
 
     @contextlib.contextmanager
     def _transaction(self) -> Iterator[None]:
         with self._process_lock():
+            self._refresh()
             try:
                 yield
                 self.world.save()
                 self._writes += 1
             except BaseException:
                 self._rollback()
+                if self._pending:
+                    self._pending = False
+                    with contextlib.suppress(OSError):
+                        self.pending_path.unlink()
                 raise
+            if self._pending:  # committed: the new ontology file replaces the old one
+                self._pending = False
+                os.replace(self.pending_path, self.ontology_path)
+                _fsync_dir(self.ontology_path.parent)
 
     def _rollback(self) -> None:
         self._writes += 1
@@ -204,6 +270,8 @@ class EmbeddedStore(KnowledgeStore):
         with self._transaction():
             if change.clear:
                 self._clear_scene()
+            else:
+                self._check_unchanged(change)
             scene = self._scene_node()
             for name in change.remove:
                 self._destroy(name)
@@ -229,6 +297,19 @@ class EmbeddedStore(KnowledgeStore):
                     e for e in (self.world[scene_iri(self.cell, n)] for n in change.last_referents)
                     if e is not None
                 ]
+
+    def _check_unchanged(self, change: SceneChange) -> None:
+        """Refuse a change whose names or counter numbers another process gave meanwhile."""
+        taken = [o.name for o in change.add if self.world[scene_iri(self.cell, o.name)]]
+        for type_name, number in change.counters.items():
+            counter = self.world[scene_iri(self.cell, f"Counter_{type_name}")]
+            if counter is not None and (counter.lastNumber or 0) >= number:
+                taken.append(f"number {number} of {type_name}")
+        if taken:
+            raise StoreError(
+                f"the scene of cell {self.cell!r} was changed by another process while this "
+                f"change was planned ({', '.join(taken)} taken); nothing was written",
+                hint="run it again: it is planned afresh")
 
     def _scene_node(self) -> Any:
         node = self.world[self.scene_node]
@@ -334,7 +415,8 @@ class EmbeddedStore(KnowledgeStore):
         buffer = io.BytesIO()
         prior.save(file=buffer, format="rdfxml")
         data = _tidy_rdfxml(buffer.getvalue())
-        atomic_write_bytes(self.ontology_path, data)
+        atomic_write_bytes(self.pending_path, data)  # renamed over the file once committed
+        self._pending = True
         digest = hashlib.sha256(data).hexdigest()
         self._set_meta("ontology_sha256", digest)
         self._version = digest
@@ -373,6 +455,14 @@ def _tidy_rdfxml(data: bytes) -> bytes:
     text = data.decode("utf-8")
     text = text.replace("xmlns:core=", "xmlns:skos=").replace("<core:", "<skos:")
     return text.replace("</core:", "</skos:").encode("utf-8")
+
+
+def _fsync_dir(folder: Path) -> None:
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
 
 
 def _check_memory_file(path: Path) -> None:
