@@ -477,7 +477,8 @@ def _check_memory_file(path: Path) -> None:
             hint="give another --memory PATH, or move the file away to start a new memory",
         )
     try:
-        con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+        # read-write: after a crash SQLite rolls the hot journal back on this first read
+        con = sqlite3.connect(f"file:{path}?mode=rw", uri=True)
         try:
             tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master")}
         finally:
