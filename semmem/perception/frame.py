@@ -8,6 +8,7 @@ simulator's camera and file readers can build frames without importing open3d or
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -105,14 +106,11 @@ class RGBDFrame:
                          cam[:, 1] / cam[:, 2] * k.fy + k.cy], axis=1)
 
     def rays(self) -> NDArray[np.float32]:
-        """``(H, W, 3)`` camera-frame rays with unit z: a pixel's point is ``depth * ray``."""
-        k = self.intrinsics
-        cols = (np.arange(k.width, dtype=np.float32) - np.float32(k.cx)) / np.float32(k.fx)
-        rows = (np.arange(k.height, dtype=np.float32) - np.float32(k.cy)) / np.float32(k.fy)
-        out = np.ones((k.height, k.width, 3), dtype=np.float32)
-        out[:, :, 0] = cols[None, :]
-        out[:, :, 1] = rows[:, None]
-        return out
+        """``(H, W, 3)`` camera-frame rays with unit z: a pixel's point is ``depth * ray``.
+
+        The array is shared between frames of the same intrinsics: do not write to it.
+        """
+        return _rays(self.intrinsics)
 
     def points_at(self, rows: NDArray[np.intp], cols: NDArray[np.intp]) -> FloatArray:
         """Base-frame points of the given pixels (their depth must be valid)."""
@@ -155,3 +153,15 @@ def look_at(eye: tuple[float, float, float], target: tuple[float, float, float],
     pose = np.eye(4)
     pose[:3, 0], pose[:3, 1], pose[:3, 2], pose[:3, 3] = right, down, forward, e
     return pose
+
+
+@functools.lru_cache(maxsize=8)
+def _rays(k: CameraIntrinsics) -> NDArray[np.float32]:
+    """Camera-frame rays with unit z of every pixel of an image with intrinsics ``k``."""
+    cols = (np.arange(k.width, dtype=np.float32) - np.float32(k.cx)) / np.float32(k.fx)
+    rows = (np.arange(k.height, dtype=np.float32) - np.float32(k.cy)) / np.float32(k.fy)
+    out = np.ones((k.height, k.width, 3), dtype=np.float32)
+    out[:, :, 0] = cols[None, :]
+    out[:, :, 1] = rows[:, None]
+    out.setflags(write=False)
+    return out

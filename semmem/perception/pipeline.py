@@ -44,6 +44,9 @@ class PerceptionConfig:
             ``classifier`` (the network only) or ``product`` (both probabilities multiplied).
         temperature: scale turning template distances into probabilities.
         seed: seed of the pipeline's random draws (RANSAC subsample).
+        position: where a recognised part's position comes from: ``box``, the centre of
+            the seen points' bounding box along the part's own axes (the yaw from ICP), or
+            ``icp``, the fitted template's body frame.
     """
 
     segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
@@ -51,6 +54,7 @@ class PerceptionConfig:
     fusion: Fusion = "descriptor"
     temperature: float = 0.1
     seed: int = 0
+    position: Literal["box", "icp"] = "box"
 
 
 @dataclass(frozen=True)
@@ -343,10 +347,14 @@ class Perceiver:
             yaw = fp.angle if fp.angle <= math.pi / 2 else fp.angle - math.pi
             height = fp.height
             variant = "unrecognised"
-        c, s = math.cos(-yaw), math.sin(-yaw)
-        rel = desc.points[:, :2] - np.array([x, y])
-        local = rel @ np.array([[c, s], [-s, c]])
-        dims = (float(np.ptp(local[:, 0])), float(np.ptp(local[:, 1])), float(fp.height))
+        c, s = math.cos(yaw), math.sin(yaw)
+        axes = np.array([[c, -s], [s, c]])  # columns: the object's x and y in the base frame
+        local = (desc.points[:, :2] - np.array([x, y])) @ axes
+        lo, hi = local.min(axis=0), local.max(axis=0)
+        dims = (float(hi[0] - lo[0]), float(hi[1] - lo[1]), float(fp.height))
+        if self.config.position == "box" or pose is None:
+            # the bounding-box centre of what is seen, along the object's own axes
+            x, y = (np.array([x, y]) + axes @ ((lo + hi) / 2.0)).tolist()
         z_table = -(plane.offset + plane.normal[0] * x + plane.normal[1] * y) / plane.normal[2]
         colour = self.namer.name(colour_sample(cluster, desc, viewpoint, plane.lab))[0]
         size = self.knowledge.size_term(max(dims))

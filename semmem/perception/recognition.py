@@ -32,7 +32,9 @@ class MatchConfig:
         pose_templates: templates of the winning type tried for the pose.
         roll_peaks: CRH peaks tried per template (each also turned by half a turn).
         icp_points: template points used by ICP.
-        coarse_iterations: ICP iterations of every start (template, roll).
+        coarse_iterations: ICP iterations of the best-scoring starts.
+        coarse_starts: how many starts (template, roll), ranked by their fit before any
+            iteration, get ``coarse_iterations``.
         fine_iterations: ICP iterations of the best start.
         score_points: observed points used to score a fit from the observation's side.
         start_separation: starts closer than this (radians, modulo the part's symmetry) to
@@ -45,11 +47,12 @@ class MatchConfig:
     unknown_distance: float = 0.6
     pose_templates: int = 1
     roll_peaks: int = 2
-    icp_points: int = 160
+    icp_points: int = 128
     coarse_iterations: int = 4
+    coarse_starts: int = 3
     score_points: int = 250
     start_separation: float = 0.15
-    fine_iterations: int = 15
+    fine_iterations: int = 12
 
 
 @dataclass(frozen=True)
@@ -180,11 +183,17 @@ class TemplateMatcher:
                 rotated = np.array([c * src_centroid[0] - s * src_centroid[1],
                                     s * src_centroid[0] + c * src_centroid[1]])
                 t0 = centroid - rotated
-                coarse = icp_planar(src, target, angle, (float(t0[0]), float(t0[1])),
-                                    iterations=cfg.coarse_iterations, target_tree=tree,
-                                    score_points=check)
-                starts.append((coarse.score, int(index), coarse.angle, coarse.translation))
-        _, index, angle, trans = min(starts)
+                screen = icp_planar(src, target, angle, (float(t0[0]), float(t0[1])),
+                                    iterations=0, target_tree=tree, score_points=check)
+                starts.append((screen.score, int(index), angle, screen.translation))
+        starts.sort(key=lambda item: item[0])
+        coarse_fits = []
+        for _, index, angle, trans in starts[: cfg.coarse_starts]:
+            coarse = icp_planar(sources[index], target, angle, trans,
+                                iterations=cfg.coarse_iterations, target_tree=tree,
+                                score_points=check)
+            coarse_fits.append((coarse.score, index, coarse.angle, coarse.translation))
+        _, index, angle, trans = min(coarse_fits)
         fit = icp_planar(sources[index], target, angle, trans, iterations=cfg.fine_iterations,
                          target_tree=tree, score_points=check)
         best = PoseEstimate(x=fit.translation[0], y=fit.translation[1],

@@ -96,7 +96,7 @@ class SegmentationConfig:
     min_points: int = 12
     min_extent: float = 0.004
     min_width: float = 0.003
-    ransac_samples: int = 6000
+    ransac_samples: int = 4000
     smooth_residual: float = 0.0003
     workspace: tuple[float, float, float, float] | None = (0.27, 0.66, -0.27, 0.27)
     drop_border: bool = True

@@ -148,11 +148,12 @@ def template_models(types: tuple[str, ...] | None = None) -> list[PartModel]:
 
 
 def models_key() -> str:
-    """A hash of the part models' geometry and the table's colour (what a render shows)."""
+    """A hash of what a render of the part models shows: their pieces and the table's colour
+    (not their mass or friction)."""
     from semmem.sim import parts
 
-    text = json.dumps({"models": [repr(m) for m in template_models()],
-                       "table": list(parts.TABLE_RGBA)})
+    shapes = [[m.type_name, repr(m.primitives), m.ring_hole] for m in template_models()]
+    text = json.dumps({"models": shapes, "table": list(parts.TABLE_RGBA)})
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
