@@ -182,15 +182,22 @@ class _Endpoint:
         cls = http.client.HTTPSConnection if self.scheme == "https" else http.client.HTTPConnection
         return cls(self.host, self.port, timeout=self.timeout)
 
-    def post(self, form: list[tuple[str, str]], accept: str) -> bytes:
-        """POST the form; returns the response body.
+    def post(self, form: list[tuple[str, str]], accept: str, *, update: str | None = None
+             ) -> bytes:
+        """POST the form (or an update, directly, as ``application/sparql-update``); returns
+        the response body.
 
         Raises:
             StoreError: the server cannot be reached, times out, or answers with an error.
         """
-        body = urllib.parse.urlencode(form).encode("utf-8")
-        headers = {"Content-Type": "application/x-www-form-urlencoded; charset=utf-8",
-                   "Accept": accept, "Content-Length": str(len(body))}
+        if update is not None:
+            body = update.encode("utf-8")
+            content_type = "application/sparql-update; charset=utf-8"
+        else:
+            body = urllib.parse.urlencode(form).encode("utf-8")
+            content_type = "application/x-www-form-urlencoded; charset=utf-8"
+        headers = {"Content-Type": content_type, "Accept": accept,
+                   "Content-Length": str(len(body))}
         if self._auth:
             headers["Authorization"] = self._auth
         with self._lock:
@@ -212,8 +219,10 @@ class _Endpoint:
                     self.close_connection()
                     if reused and attempt == 0:
                         continue
-                    raise StoreError(f"the SPARQL server at {self.url} closed the connection: "
-                                     f"{exc}") from None
+                    raise StoreError(f"the SPARQL server at {self.url} closed the connection "
+                                     f"on a request of {len(body):,} bytes: {exc}",
+                                     hint="a server may limit the size of a request; "
+                                     "load a large scene in parts") from None
                 except TimeoutError:
                     self.close_connection()
                     raise StoreError(f"the SPARQL server at {self.url} did not answer within "
@@ -319,7 +328,7 @@ class RemoteStore(KnowledgeStore):
                              f"SPARQL JSON: {exc}") from None
 
     def _run_update(self, text: str) -> None:
-        self._update.post([("update", text)], "*/*")
+        self._update.post([], "*/*", update=text)
 
     def _revision(self, graph: str) -> str | None:
         rows = self._rows(f"SELECT ?r WHERE {{ GRAPH {iri_term(META_GRAPH)} {{ "
@@ -347,7 +356,9 @@ class RemoteStore(KnowledgeStore):
                        f"{{ {g} {rev} {literal_term(token)} }} }} WHERE {{ {mark} OPTIONAL "
                        f"{{ GRAPH {meta} {{ {g} {rev} ?r }} }} }}")
         ops.extend(op.replace("%MARK%", mark) for op in operations)
-        self._run_update(" ;\n".join(ops))
+        # one prologue for the whole request: its prefixes hold for every operation after it
+        prologue = f"PREFIX sm: <{BASE}>\nPREFIX sc: <{scene_iri(self.cell, '')}>\n"
+        self._run_update(prologue + " ;\n".join(ops))
         rows = self._rows(f"SELECT ?t WHERE {{ GRAPH {meta} {{ {client} {applied} ?t }} }}",
                           dataset=False)
         return any(str(r[0]) == token for r in rows)
@@ -452,22 +463,29 @@ class RemoteStore(KnowledgeStore):
         insert = [f"{g} {typ} {iri_term(OWL + 'Ontology')}", *_individual(scene, "Scene")]
         if change.clear:
             ops.append(_delete(g, "?s ?p ?o"))
-        for name in change.remove:
-            for node in _nodes(self.cell, name):
-                ops += [_delete(g, f"{node} ?p ?o"), _delete(g, f"?s ?p {node}")]
+        gone = [node for name in change.remove for node in _nodes(self.cell, name)]
+        if gone:
+            ops.append(_delete(g, "?n ?p ?o", values=("?n", gone)))
+            ops.append(_delete(g, "?s ?p ?n", values=("?n", gone)))
+        if change.add and not change.clear:
+            added = [_scene_term(self.cell, o.name) for o in change.add]
+            guards.append(f"FILTER NOT EXISTS {{ VALUES ?n {{ {' '.join(added)} }} "
+                          f"GRAPH {g} {{ ?n ?p ?o }} }}")
         for obj in change.add:
-            ind = _scene_term(self.cell, obj.name)
-            if not change.clear:
-                guards.append(f"FILTER NOT EXISTS {{ GRAPH {g} {{ {ind} ?p ?o }} }}")
             insert += self._object_triples(obj, cls_term(obj.type), qualities)
+        if change.update:
+            pairs = " ".join(f"({_scene_term(self.cell, o.name)} {cls_term(o.type)})"
+                             for o in change.update)
+            # an individual's types are kept if they include the new one (as owlready2 does)
+            ops.append(f"DELETE {{ GRAPH {g} {{ ?n {typ} ?t }} }} WHERE {{ %MARK% VALUES (?n "
+                       f"?c) {{ {pairs} }} GRAPH {g} {{ ?n {typ} ?t FILTER(?t != {named}) "
+                       f"FILTER NOT EXISTS {{ ?n {typ} ?c }} }} }}")
+            inds = [_scene_term(self.cell, o.name) for o in change.update]
+            ops.append(_delete(g, "?n ?p ?o", f"FILTER(?p != {typ})", values=("?n", inds)))
+            parts = [n for o in change.update for n in _nodes(self.cell, o.name)[1:]]
+            ops.append(_delete(g, "?n ?p ?o", values=("?n", parts)))
         for obj in change.update:
-            ind, cls = _scene_term(self.cell, obj.name), cls_term(obj.type)
-            # the individual's types are kept if they include the new one (as owlready2 does)
-            ops.append(_delete(g, f"{ind} {typ} ?t", f"FILTER(?t != {named}) FILTER NOT EXISTS "
-                                                     f"{{ {ind} {typ} {cls} }}"))
-            ops.append(_delete(g, f"{ind} ?p ?o", f"FILTER(?p != {typ})"))
-            ops += [_delete(g, f"{node} ?p ?o") for node in _nodes(self.cell, obj.name)[1:]]
-            insert += self._object_triples(obj, cls, qualities)
+            insert += self._object_triples(obj, cls_term(obj.type), qualities)
         for name, robot_class in change.robots.items():
             robot = _scene_term(self.cell, name)
             pose = _scene_term(self.cell, name, "_pose")
@@ -480,12 +498,16 @@ class RemoteStore(KnowledgeStore):
             ops.append(f"INSERT {{ GRAPH {g} {{ {' . '.join(triples)} }} }} WHERE {{ %MARK% "
                        f"FILTER NOT EXISTS {{ GRAPH {g} {{ {robot} ?p ?o }} }} }}")
         last = _s("lastNumber")
+        if change.counters:
+            counters = [(_scene_term(self.cell, f"Counter_{t}"), int(n))
+                        for t, n in change.counters.items()]
+            if not change.clear:
+                pairs = " ".join(f"({c} {n})" for c, n in counters)
+                guards.append(f"FILTER NOT EXISTS {{ VALUES (?c ?m) {{ {pairs} }} GRAPH {g} "
+                              f"{{ ?c {last} ?n FILTER(?n >= ?m) }} }}")
+            ops.append(_delete(g, f"?n {last} ?v", values=("?n", [c for c, _ in counters])))
         for type_name, number in change.counters.items():
             counter = _scene_term(self.cell, f"Counter_{type_name}")
-            if not change.clear:
-                guards.append(f"FILTER NOT EXISTS {{ GRAPH {g} {{ {counter} {last} ?n "
-                              f"FILTER(?n >= {int(number)}) }} }}")
-            ops.append(_delete(g, f"{counter} {last} ?n"))
             insert += [*_individual(counter, "NameCounter"), f"{counter} {_s('inScene')} {scene}",
                        f"{counter} {_s('countsType')} {cls_term(type_name)}",
                        f"{counter} {last} {literal_term(int(number))}"]
@@ -493,10 +515,10 @@ class RemoteStore(KnowledgeStore):
         if change.last_referents is not None:
             ref = _s("lastReferent")
             ops.append(_delete(g, f"{scene} {ref} ?o"))
-            for name in change.last_referents:
-                ind = _scene_term(self.cell, name)
-                ops.append(f"INSERT {{ GRAPH {g} {{ {scene} {ref} {ind} }} }} WHERE {{ %MARK% "
-                           f"GRAPH {g} {{ {ind} {_s('inScene')} {scene} }} }}")
+            if change.last_referents:
+                names = " ".join(_scene_term(self.cell, n) for n in change.last_referents)
+                ops.append(f"INSERT {{ GRAPH {g} {{ {scene} {ref} ?n }} }} WHERE {{ %MARK% "
+                           f"VALUES ?n {{ {names} }} GRAPH {g} {{ ?n {_s('inScene')} {scene} }} }}")
         if not self._guarded_update(ops, guards, [self.graph]):
             raise StoreError(
                 f"the scene of cell {self.cell!r} was changed by another process while this "
@@ -621,7 +643,9 @@ def _normalised(ntriples: bytes) -> rdflib.Graph:
 
 
 def _s(local: str) -> str:
-    return iri_term(BASE + local)
+    """A term of the prior ontology, written ``sm:local`` (prefix declared in every update)."""
+    _base_term(local)
+    return f"sm:{local}"
 
 
 def _scene_term(cell: str, name: str, suffix: str = "") -> str:
@@ -630,7 +654,8 @@ def _scene_term(cell: str, name: str, suffix: str = "") -> str:
         _base_term(name[len("Counter_"):])
     else:
         check_individual_name(name)
-    return iri_term(scene_iri(cell, name + suffix))
+    iri_term(scene_iri(cell, name + suffix))
+    return f"sc:{name}{suffix}"  # prefix declared in every update of this cell's store
 
 
 def _nodes(cell: str, name: str) -> list[str]:
@@ -643,8 +668,11 @@ def _individual(node: str, cls: str) -> list[str]:
             f"{node} {iri_term(RDF_TYPE)} {_base_term(cls)}"]
 
 
-def _delete(graph: str, pattern: str, filters: str = "") -> str:
-    """Delete the triples of ``graph`` that match ``pattern``, if this request's change marker
-    is set (``%MARK%``, see ``RemoteStore._guarded_update``)."""
-    return (f"DELETE {{ GRAPH {graph} {{ {pattern} }} }} WHERE {{ %MARK% GRAPH {graph} "
+def _delete(graph: str, pattern: str, filters: str = "",
+            values: tuple[str, Sequence[str]] | None = None) -> str:
+    """Delete the triples of ``graph`` that match ``pattern`` (for each of ``values``: a
+    variable and its terms), if this request's change marker is set (``%MARK%``, see
+    ``RemoteStore._guarded_update``)."""
+    bound = f"VALUES {values[0]} {{ {' '.join(values[1])} }} " if values else ""
+    return (f"DELETE {{ GRAPH {graph} {{ {pattern} }} }} WHERE {{ %MARK% {bound}GRAPH {graph} "
             f"{{ {pattern} {filters} }} }}")
