@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 import time
 from collections import defaultdict
@@ -162,6 +163,8 @@ def main() -> None:
     parser.add_argument("--fusion", choices=FUSIONS, default="descriptor",
                         help="the rule whose types drive pose, colour and size")
     parser.add_argument("--no-classifier", action="store_true")
+    parser.add_argument("--depth-sigma", type=float, default=CameraNoise().depth_sigma,
+                        help="depth noise (m at 0.62 m) of the noisy frames")
     args = parser.parse_args()
 
     knowledge = PerceptionKnowledge.from_ontology_file(packaged_ontology())
@@ -169,7 +172,7 @@ def main() -> None:
                                                                   seed=args.seed),
                                classifier=not args.no_classifier)
     has_classifier = perceiver.classifier is not None
-    noise = CameraNoise()
+    noise = CameraNoise(depth_sigma=args.depth_sigma)
     rng = np.random.default_rng(args.seed)
     rows = {name: defaultdict(Row) for name in ("clean", "noisy")}
     extra: dict[str, list[int]] = {"clean": [], "noisy": []}
@@ -208,7 +211,9 @@ def main() -> None:
     print(f"# perception benchmark: {args.scenes} scenes, seed {args.seed}, "
           f"pose/colour from fusion '{args.fusion}', camera {perceiver.camera.width}x"
           f"{perceiver.camera.height}, {len(perceiver.templates)} templates, classifier "
-          f"{'loaded' if has_classifier else 'not loaded'}")
+          f"{'loaded' if has_classifier else 'not loaded'}, noisy frames: {noise}")
+    print(f"load average at the end: {' '.join(f'{v:.2f}' for v in os.getloadavg())} "
+          f"on {os.cpu_count()} CPUs (other work on the machine slows the times)")
     for name in ("clean", "noisy"):
         report(f"{name} frames", rows[name], extra[name], has_classifier)
     for name in ("clean", "noisy"):

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from semmem.perception.synthetic import _model_features, random_unknown
+from semmem.perception.synthetic import model_features, random_unknown
 from semmem.records import PerceivedObject, SceneSpec
 from semmem.sim.parts import PART_TYPES, part_model
 from semmem.sim.scenes import SCENE_COLORS, WORK_AREA_X, WORK_AREA_Y, random_scene
@@ -26,7 +26,7 @@ def benchmark_scene(rng: np.random.Generator, n_parts: int, n_unknown: int,
     for r in spec.objects:
         ext = part_model(r.type, r.size).extents
         placed.append((r.position[0], r.position[1], 0.5 * math.hypot(ext[0], ext[1])))
-    known = _model_features(types)
+    known = model_features(types)
     extra = []
     for _ in range(n_unknown):
         shape, dims = random_unknown(rng, known)

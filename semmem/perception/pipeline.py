@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
-from semmem.perception.colour import ColourNamer, srgb255_to_lab
+from semmem.perception.colour import ColourNamer, srgb255_to_lab, srgb_to_linear
 from semmem.perception.descriptor import Description, describe
 from semmem.perception.frame import RGBDFrame
 from semmem.perception.knowledge import PerceptionKnowledge
@@ -47,6 +47,9 @@ class PerceptionConfig:
         position: where a recognised part's position comes from: ``box``, the centre of
             the seen points' bounding box along the part's own axes (the yaw from ICP), or
             ``icp``, the fitted template's body frame.
+        white_balance: balance colours against the table, whose appearance in the clean
+            template renders is the cell's white reference (undoes a sensor's gain and
+            offset drift and a change of light).
     """
 
     segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
@@ -55,6 +58,7 @@ class PerceptionConfig:
     temperature: float = 0.1
     seed: int = 0
     position: Literal["box", "icp"] = "box"
+    white_balance: bool = True
 
 
 @dataclass(frozen=True)
@@ -356,7 +360,10 @@ class Perceiver:
             # the bounding-box centre of what is seen, along the object's own axes
             x, y = (np.array([x, y]) + axes @ ((lo + hi) / 2.0)).tolist()
         z_table = -(plane.offset + plane.normal[0] * x + plane.normal[1] * y) / plane.normal[2]
-        colour = self.namer.name(colour_sample(cluster, desc, viewpoint, plane.lab))[0]
+        sample = colour_sample(cluster, desc, viewpoint, plane.lab)
+        if self.config.white_balance:
+            sample = white_balance(sample, plane.rgb, self.templates.table_rgb)
+        colour = self.namer.name(sample)[0]
         size = self.knowledge.size_term(max(dims))
         label = (
             f"{variant}, template distance {distance:.2f}"
@@ -376,6 +383,25 @@ class Perceiver:
             label=label,
             source="perception",
         )
+
+
+def white_balance(sample: np.ndarray, table_seen: np.ndarray,
+                  table_reference: np.ndarray) -> np.ndarray:
+    """Scale a colour per channel (in linear RGB) by the table's reference / seen colour.
+
+    Args:
+        sample: sRGB 0..255 to balance.
+        table_seen: the table's sRGB in this frame.
+        table_reference: the table's sRGB under the reference camera and light.
+
+    Returns:
+        The balanced sRGB 0..255.
+    """
+    lin = srgb_to_linear(np.asarray(sample, dtype=np.float64) / 255.0)
+    seen = np.maximum(srgb_to_linear(np.asarray(table_seen) / 255.0), 1e-4)
+    gain = srgb_to_linear(np.asarray(table_reference) / 255.0) / seen
+    out = np.clip(lin * gain, 0.0, 1.0)
+    return 255.0 * np.where(out <= 0.0031308, 12.92 * out, 1.055 * out ** (1 / 2.4) - 0.055)
 
 
 def colour_sample(

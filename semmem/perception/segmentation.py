@@ -28,12 +28,14 @@ class TablePlane:
         offset: plane offset.
         residual: robust spread (1.4826 MAD) of the inliers' distances, metres.
         lab: median CIELAB colour of the table.
+        rgb: median sRGB colour (0..255) of the table.
     """
 
     normal: FloatArray
     offset: float
     residual: float
     lab: FloatArray
+    rgb: FloatArray
 
     def height(self, points: FloatArray) -> FloatArray:
         """Signed height of points above the plane, metres."""
@@ -145,8 +147,10 @@ def fit_table(frame: RGBDFrame, config: SegmentationConfig,
     normal, offset = refined, float(-(refined @ centre))
     dist = inl @ normal + offset
     residual = float(1.4826 * np.median(np.abs(dist - np.median(dist))))
-    lab = np.median(srgb255_to_lab(colours[np.asarray(inliers, dtype=np.intp)]), axis=0)
-    return TablePlane(normal=normal, offset=offset, residual=residual, lab=lab)
+    on_table = colours[np.asarray(inliers, dtype=np.intp)]
+    lab = np.median(srgb255_to_lab(on_table), axis=0)
+    return TablePlane(normal=normal, offset=offset, residual=residual, lab=lab,
+                      rgb=np.median(on_table, axis=0))
 
 
 def workspace_mask(frame: RGBDFrame, plane: TablePlane,

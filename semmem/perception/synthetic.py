@@ -62,7 +62,8 @@ class LayoutObject:
                                 dimensions=self.dimensions)
 
 
-def _model_features(types: Sequence[str]) -> list[FloatArray]:
+def model_features(types: Sequence[str]) -> list[FloatArray]:
+    """``[long side, short side, height]`` of every model (all size variants) of the types."""
     from semmem.perception.templates import template_models
 
     out = []
@@ -119,7 +120,7 @@ def random_layout(rng: np.random.Generator, colours: Mapping[str, tuple[int, int
     Returns:
         The layout (fewer objects when no free place is found after many tries).
     """
-    known = _model_features(types)
+    known = model_features(types)
     names = sorted(colours)
     wanted: list[tuple[str | None, str | None, str | None, tuple[float, float, float] | None]] = []
     for _ in range(n_parts):

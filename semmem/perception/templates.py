@@ -26,7 +26,7 @@ from semmem.errors import BadInputError
 from semmem.perception.descriptor import DESCRIPTOR_VERSION, Description, describe
 from semmem.perception.frame import FloatArray, RGBDFrame
 from semmem.perception.noise import CameraNoise
-from semmem.perception.segmentation import Cluster, SegmentationConfig, segment
+from semmem.perception.segmentation import Cluster, SegmentationConfig, TablePlane, segment
 
 if TYPE_CHECKING:
     from semmem.sim.camera import CellCamera
@@ -39,6 +39,7 @@ SMALL_GRID_Y = (-0.22, -0.11, 0.0, 0.11, 0.22)
 LARGE_GRID = ((0.36, -0.16), (0.36, 0.16), (0.55, -0.16), (0.55, 0.16))
 TEMPLATE_RGBA = (0.2, 0.3, 0.75, 1.0)
 MAX_TEMPLATE_POINTS = 400
+TEMPLATE_FORMAT = 2
 
 
 @dataclass(frozen=True)
@@ -58,6 +59,8 @@ class TemplateDB:
         points: all templates' points, centred on their part's body frame (x, y).
         offsets: template i owns ``points[offsets[i]:offsets[i + 1]]``.
         key: what the database was built from (see ``template_key``).
+        table_rgb: the table's median sRGB colour in the clean renders: the cell's white
+            reference (``pipeline`` balances a frame's colours against it).
     """
 
     types: tuple[str, ...]
@@ -72,6 +75,7 @@ class TemplateDB:
     points: NDArray[np.float32]
     offsets: NDArray[np.int64]
     key: str
+    table_rgb: FloatArray
 
     def __len__(self) -> int:
         return len(self.types)
@@ -89,7 +93,8 @@ class TemplateDB:
             tmp, types=np.array(self.types), variants=np.array(self.variants), yaws=self.yaws,
             positions=self.positions, extents=self.extents, symmetry=self.symmetry,
             histograms=self.histograms, features=self.features, crhs=self.crhs,
-            points=self.points, offsets=self.offsets, key=np.array(self.key))
+            points=self.points, offsets=self.offsets, key=np.array(self.key),
+            table_rgb=self.table_rgb)
         os.replace(tmp, target)
 
     @classmethod
@@ -107,7 +112,8 @@ class TemplateDB:
                     yaws=data["yaws"], positions=data["positions"], extents=data["extents"],
                     symmetry=data["symmetry"], histograms=data["histograms"],
                     features=data["features"], crhs=data["crhs"], points=data["points"],
-                    offsets=data["offsets"], key=str(data["key"]))
+                    offsets=data["offsets"], key=str(data["key"]),
+                    table_rgb=data["table_rgb"])
         except (OSError, KeyError, ValueError) as exc:
             raise BadInputError(
                 f"expected a template database (.npz written by build-templates) at {path}, "
@@ -162,6 +168,7 @@ def template_key(camera: CellCamera, renders_per_model: int) -> str:
     text = json.dumps({"models": models_key(), "camera": asdict(camera),
                        "descriptor": DESCRIPTOR_VERSION, "renders": renders_per_model,
                        "noise": asdict(CameraNoise()), "noisy_copies": 1,
+                       "format": TEMPLATE_FORMAT,
                        "grid": [SMALL_GRID_X, SMALL_GRID_Y, LARGE_GRID]}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
@@ -179,9 +186,14 @@ def _match_cluster(clusters: list[Cluster], xy: tuple[float, float],
 
 def _add_views(rows: dict[str, list[Any]], model: PartModel, sym: int,
                placed: list[tuple[tuple[float, float], float]], frame: RGBDFrame,
-               cfg: SegmentationConfig, rng: np.random.Generator, radius: float) -> None:
-    """Describe every placed part of one rendered frame and append its template rows."""
-    _, clusters, used = segment(frame, cfg, rng)
+               cfg: SegmentationConfig, rng: np.random.Generator,
+               radius: float) -> TablePlane:
+    """Describe every placed part of one rendered frame and append its template rows.
+
+    Returns:
+        The frame's table plane.
+    """
+    plane, clusters, used = segment(frame, cfg, rng)
     for xy, yaw in placed:
         cluster = _match_cluster(clusters, xy, radius)
         if cluster is None:
@@ -199,6 +211,7 @@ def _add_views(rows: dict[str, list[Any]], model: PartModel, sym: int,
         rows["feat"].append(desc.footprint.as_features())
         rows["crh"].append(desc.crh)
         rows["points"].append(local[keep.astype(np.intp)])
+    return plane
 
 
 def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int = 0,
@@ -236,7 +249,7 @@ def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int
         for _ in range(4 if large else renders_per_model):
             jobs.append((model, grid, model_symmetry(model)))
     names = ("types", "variants", "yaws", "positions", "extents", "symmetry", "hist", "feat",
-             "crh", "points")
+             "crh", "points", "table")
     rows: dict[str, list[Any]] = {k: [] for k in names}
     golden = math.pi * (3.0 - math.sqrt(5.0))
     counter = 0
@@ -254,9 +267,11 @@ def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int
                 placed.append((xy, yaw))
             clean = camera.render(client)
             views = [clean] + [noise.apply(clean, rng) for _ in range(noisy_copies)]
-            for frame in views:
-                _add_views(rows, model, sym, placed, frame, cfg, rng,
-                           0.03 if len(grid) > 4 else 0.06)
+            for k, frame in enumerate(views):
+                plane = _add_views(rows, model, sym, placed, frame, cfg, rng,
+                                   0.03 if len(grid) > 4 else 0.06)
+                if k == 0:
+                    rows["table"].append(plane.rgb)
             if progress is not None:
                 progress(done, len(jobs))
     finally:
@@ -271,7 +286,8 @@ def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int
         crhs=np.array(rows["crh"], dtype=np.float32),
         points=np.vstack(rows["points"]).astype(np.float32),
         offsets=np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64),
-        key=template_key(camera, renders_per_model))
+        key=template_key(camera, renders_per_model),
+        table_rgb=np.median(np.array(rows["table"]), axis=0))
 
 
 def default_cache_dir() -> Path:

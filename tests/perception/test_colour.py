@@ -36,3 +36,21 @@ def test_grey_is_not_made_white_nor_black_grey(knowledge: PerceptionKnowledge) -
     assert namer.name((113, 113, 113))[0] == "gray"
     assert namer.name((197, 197, 197))[0] == "white"
     assert namer.name((28, 28, 28))[0] == "black"
+
+
+def test_white_balance_undoes_a_gain_seen_on_the_table(knowledge: PerceptionKnowledge) -> None:
+    from semmem.perception.colour import srgb_to_linear
+    from semmem.perception.pipeline import white_balance
+
+    table_ref = np.array([181.0, 153.0, 114.0])
+    gain = np.array([0.6, 0.7, 0.9])  # a dim, bluish light, applied in linear RGB
+
+    def seen(rgb: np.ndarray) -> np.ndarray:
+        lin = srgb_to_linear(rgb / 255.0) * gain
+        return 255.0 * (1.055 * lin ** (1 / 2.4) - 0.055)
+
+    namer = ColourNamer(knowledge.colors)
+    for term, rgb in knowledge.colors.items():
+        balanced = white_balance(seen(np.array(rgb, float)), seen(table_ref), table_ref)
+        assert np.allclose(balanced, rgb, atol=1.0)
+        assert namer.name(balanced)[0] == term
