@@ -335,10 +335,14 @@ class RemoteStore(KnowledgeStore):
                           f"{iri_term(graph)} {iri_term(REVISION)} ?r }} }}", dataset=False)
         return None if not rows else str(sorted(str(r[0]) for r in rows)[0])
 
-    def _guarded_update(self, operations: Iterable[str], guards: Iterable[str],
+    def _guarded_update(self, operations: Iterable[str], guards: Iterable[tuple[str, bool]],
                         graphs: Sequence[str]) -> bool:
-        """Apply ``operations`` in one request if every guard (a SPARQL group pattern) holds;
-        the revision of each of ``graphs`` is replaced in the same request.
+        """Apply ``operations`` in one request if every guard holds; the revision of each of
+        ``graphs`` is replaced in the same request.
+
+        A guard is a graph pattern and whether it must match (True) or must not (False). It is
+        tested as a counting sub-query, not with ``FILTER [NOT] EXISTS``, which Oxigraph
+        evaluates slowly on large patterns (10 s for 2,000 names on 6,000 objects).
 
         Returns:
             True if the change was applied; False if a guard failed (nothing was written).
@@ -348,7 +352,10 @@ class RemoteStore(KnowledgeStore):
         mark = f"GRAPH {meta} {{ {client} {applied} {literal_term(token)} }}"
         first = (f"DELETE {{ GRAPH {meta} {{ {client} {applied} ?old }} }}\n"
                  f"INSERT {{ {mark} }}\nWHERE {{ OPTIONAL {{ GRAPH {meta} {{ {client} "
-                 f"{applied} ?old }} }}\n" + "\n".join(guards) + " }")
+                 f"{applied} ?old }} }}\n" + "\n".join(
+                     f"{{ SELECT (COUNT(*) AS ?guard{k}) WHERE {{ {pattern} }} }} "
+                     f"FILTER(?guard{k} {'>' if exists else '='} 0)"
+                     for k, (pattern, exists) in enumerate(guards)) + " }")
         ops = [first]
         for graph in graphs:
             g, rev = iri_term(graph), iri_term(REVISION)
@@ -375,7 +382,7 @@ class RemoteStore(KnowledgeStore):
         triples = graph.serialize(format="nt", encoding="utf-8").decode("utf-8")
         op = f"INSERT {{ GRAPH {base_g} {{\n{triples}\n}} }} WHERE {{ %MARK% }}"
         # two cells starting at once: only the first insert applies (the guard)
-        self._guarded_update([op], [f"FILTER NOT EXISTS {{ {present} }}"], [BASE_ONTOLOGY])
+        self._guarded_update([op], [(present, False)], [BASE_ONTOLOGY])
 
     def _check_prior(self, version: str) -> None:
         data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(BASE_ONTOLOGY)} "
@@ -459,7 +466,7 @@ class RemoteStore(KnowledgeStore):
         named = iri_term(OWL + "NamedIndividual")
         scene = iri_term(self.scene_node)
         ops: list[str] = []
-        guards: list[str] = []
+        guards: list[tuple[str, bool]] = []
         insert = [f"{g} {typ} {iri_term(OWL + 'Ontology')}", *_individual(scene, "Scene")]
         if change.clear:
             ops.append(_delete(g, "?s ?p ?o"))
@@ -469,8 +476,8 @@ class RemoteStore(KnowledgeStore):
             ops.append(_delete(g, "?s ?p ?n", values=("?n", gone)))
         if change.add and not change.clear:
             added = [_scene_term(self.cell, o.name) for o in change.add]
-            guards.append(f"FILTER NOT EXISTS {{ VALUES ?n {{ {' '.join(added)} }} "
-                          f"GRAPH {g} {{ ?n ?p ?o }} }}")
+            guards.append((f"VALUES ?n {{ {' '.join(added)} }} GRAPH {g} {{ ?n ?p ?o }}",
+                           False))
         for obj in change.add:
             insert += self._object_triples(obj, cls_term(obj.type), qualities)
         if change.update:
@@ -478,8 +485,9 @@ class RemoteStore(KnowledgeStore):
                              for o in change.update)
             # an individual's types are kept if they include the new one (as owlready2 does)
             ops.append(f"DELETE {{ GRAPH {g} {{ ?n {typ} ?t }} }} WHERE {{ %MARK% VALUES (?n "
-                       f"?c) {{ {pairs} }} GRAPH {g} {{ ?n {typ} ?t FILTER(?t != {named}) "
-                       f"FILTER NOT EXISTS {{ ?n {typ} ?c }} }} }}")
+                       f"?c) {{ {pairs} }} GRAPH {g} {{ ?n {typ} ?t FILTER(?t != {named}) }} "
+                       f"OPTIONAL {{ GRAPH {g} {{ ?n {typ} ?c }} BIND(true AS ?has) }} "
+                       f"FILTER(!BOUND(?has)) }}")
             inds = [_scene_term(self.cell, o.name) for o in change.update]
             ops.append(_delete(g, "?n ?p ?o", f"FILTER(?p != {typ})", values=("?n", inds)))
             parts = [n for o in change.update for n in _nodes(self.cell, o.name)[1:]]
@@ -503,8 +511,8 @@ class RemoteStore(KnowledgeStore):
                         for t, n in change.counters.items()]
             if not change.clear:
                 pairs = " ".join(f"({c} {n})" for c, n in counters)
-                guards.append(f"FILTER NOT EXISTS {{ VALUES (?c ?m) {{ {pairs} }} GRAPH {g} "
-                              f"{{ ?c {last} ?n FILTER(?n >= ?m) }} }}")
+                guards.append((f"VALUES (?c ?m) {{ {pairs} }} GRAPH {g} "
+                               f"{{ ?c {last} ?n FILTER(?n >= ?m) }}", False))
             ops.append(_delete(g, f"?n {last} ?v", values=("?n", [c for c, _ in counters])))
         for type_name, number in change.counters.items():
             counter = _scene_term(self.cell, f"Counter_{type_name}")
@@ -532,12 +540,12 @@ class RemoteStore(KnowledgeStore):
         b = iri_term(BASE_ONTOLOGY)
         typ, label, alt = iri_term(RDF_TYPE), iri_term(RDFS_LABEL), iri_term(SKOS_ALT)
         triples: list[str] = []
-        guards: list[str] = []
+        guards: list[tuple[str, bool]] = []
         for c in learning.classes:
             if c.name in known:
                 raise OntologyError(f"the ontology already has a term {c.name!r}")
             node = _base_term(c.name)
-            guards.append(f"FILTER NOT EXISTS {{ GRAPH {b} {{ {node} ?p ?o }} }}")
+            guards.append((f"GRAPH {b} {{ {node} ?p ?o }}", False))
             triples += [f"{node} {typ} {iri_term(OWL + 'Class')}",
                         f"{node} {iri_term('http://www.w3.org/2000/01/rdf-schema#subClassOf')} "
                         f"{self._term_in_prior(c.parent, vocab)}",
@@ -554,7 +562,7 @@ class RemoteStore(KnowledgeStore):
             if a.name in known or self._has_subject(a.name):
                 raise OntologyError(f"the ontology already has a term {a.name!r}")
             node = _base_term(a.name)
-            guards.append(f"FILTER NOT EXISTS {{ GRAPH {b} {{ {node} ?p ?o }} }}")
+            guards.append((f"GRAPH {b} {{ {node} ?p ?o }}", False))
             triples += [f"{node} {typ} {iri_term(OWL + 'NamedIndividual')}",
                         f"{node} {typ} {self._term_in_prior(a.action_class, vocab)}",
                         f"{node} {label} {literal_term(a.name.replace('_', ' '), lang='en')}",
@@ -586,7 +594,7 @@ class RemoteStore(KnowledgeStore):
             ind = iri_term(scene_iri(self.cell, check_individual_name(r.individual)))
             cls = (_base_term(r.new_type) if r.new_type in new_classes
                    else self._term_in_prior(r.new_type, vocab))
-            guards.append(f"FILTER EXISTS {{ GRAPH {g} {{ {ind} {_s('inScene')} ?s }} }}")
+            guards.append((f"GRAPH {g} {{ {ind} {_s('inScene')} ?s }}", True))
             ops.append(f"DELETE {{ GRAPH {g} {{ {ind} {typ} ?t }} }} INSERT {{ GRAPH {g} {{ "
                        f"{ind} {typ} {cls} }} }} WHERE {{ %MARK% GRAPH {g} {{ {ind} {typ} ?t "
                        f"FILTER(?t != {iri_term(OWL + 'NamedIndividual')}) }} }}")
