@@ -17,6 +17,10 @@ Queries are sent with the prior graph and this cell's scene graph as the default
 an escaped RDF term: an IRI checked against the IRI grammar and written ``<…>``, a literal
 through rdflib's N3 form; user text is never formatted into a query.
 
+Query results are cached per query text while both revision tokens stay the same (one small
+request checks them), so a cell re-planning on an unchanged scene does not re-run the server's
+work; any change through semmem replaces a token and so invalidates what depends on it.
+
 Every change (one scene load, one learning step) is one update request, which a server
 applies as one transaction. Changes are guarded: a scene change that would give a name or a
 counter number that another process gave meanwhile, or a learning step that defines a term
@@ -33,6 +37,7 @@ import re
 import threading
 import urllib.parse
 import uuid
+from collections import OrderedDict
 from collections.abc import Collection, Iterable, Sequence
 from typing import TYPE_CHECKING, Any
 
@@ -64,6 +69,7 @@ APPLIED = BASE + "appliedChange"
 OWL = "http://www.w3.org/2002/07/owl#"
 XSD = "http://www.w3.org/2001/XMLSchema#"
 DEFAULT_TIMEOUT_S = 30.0
+DEFAULT_CACHE_SIZE = 256
 MAX_ERROR_BODY = 300
 
 _PARAM_RE = re.compile(r"\?\?(\d+)")
@@ -271,6 +277,10 @@ class RemoteStore(KnowledgeStore):
         auth: HTTP Basic credentials (user, password); default: the URL's user info, else
             ``SEMMEM_STORE_USER`` / ``SEMMEM_STORE_PASSWORD``.
         timeout: seconds to wait for the server on each request.
+        cache_size: how many query results to keep, each valid while the revisions of the
+            prior graph and this cell's scene graph stay the same (checked with one small
+            request per query); 0 turns the cache off. A tool that edits the graphs without
+            semmem must replace their revision tokens (graph ``…/semmem/meta``) too.
 
     Raises:
         StoreError: the server cannot be reached or refuses.
@@ -287,6 +297,7 @@ class RemoteStore(KnowledgeStore):
         skill_names: Collection[str] | None = None,
         auth: tuple[str, str] | None = None,
         timeout: float = DEFAULT_TIMEOUT_S,
+        cache_size: int = DEFAULT_CACHE_SIZE,
     ) -> None:
         super().__init__(cell)
         self.graph = scene_graph(cell)  # validates the cell name
@@ -298,6 +309,9 @@ class RemoteStore(KnowledgeStore):
         self.url, self.update_url = self._query.url, self._update.url
         self._client = f"urn:uuid:{uuid.uuid4()}"
         self._checked_prior: str | None = None
+        self.cache_size = max(0, int(cache_size))
+        self._cache: OrderedDict[str, tuple[tuple[str | None, str | None], tuple[Row, ...]]] = (
+            OrderedDict())
         self._ensure_prior()
         self.prior_version()
 
@@ -402,7 +416,28 @@ class RemoteStore(KnowledgeStore):
 
     # ------------------------------------------------------------------ reads
     def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
-        return self._rows(bind_params(load_query(query), params))
+        text = bind_params(load_query(query), params)
+        if not self.cache_size:
+            return self._rows(text)
+        revisions = self._revisions()
+        hit = self._cache.get(text)
+        if hit is not None and hit[0] == revisions:
+            self._cache.move_to_end(text)
+            return list(hit[1])
+        rows = self._rows(text)
+        self._cache[text] = (revisions, tuple(rows))
+        while len(self._cache) > self.cache_size:
+            self._cache.popitem(last=False)
+        return rows
+
+    def _revisions(self) -> tuple[str | None, str | None]:
+        """The revisions of the prior graph and this cell's scene graph, in one request."""
+        rev = iri_term(REVISION)
+        rows = self._rows(f"SELECT ?g ?r WHERE {{ VALUES ?g {{ {iri_term(BASE_ONTOLOGY)} "
+                          f"{iri_term(self.graph)} }} GRAPH {iri_term(META_GRAPH)} {{ ?g {rev} "
+                          f"?r }} }}", dataset=False)
+        found = {str(g): str(r) for g, r in sorted(rows, key=lambda row: str(row[1]))}
+        return found.get(BASE_ONTOLOGY), found.get(self.graph)
 
     def export(self, graph: str) -> rdflib.Graph:
         import rdflib

@@ -214,3 +214,18 @@ def test_a_prior_graph_changed_to_name_code_is_refused_while_open(
     with pytest.raises(OntologyError, match="pick_nut"):
         store.vocabulary()
     store.close()
+
+
+@pytest.mark.parametrize("cache_size", [0, 256])
+def test_cached_answers_follow_changes_made_by_another_process(
+        server: OxigraphServer, validator: Validator, cache_size: int) -> None:
+    a = RemoteStore(server.query_url, skill_names=SKILLS, cache_size=cache_size)
+    b = _remote(server)
+    load_scene(a, read_scene_file(SCENES / "experiment1.yaml"), validator)
+    nuts = [a.scene_node, base("Nut"), ANY, ANY, ANY]
+    assert a.select("candidates", nuts) == [(IRI(a.scene_node.replace("Scene", "nut_1")),)]
+    assert a.select("candidates", nuts) == a.select("candidates", nuts)
+    b.apply_scene_change(SceneChange(remove=("nut_1",)))
+    assert a.select("candidates", nuts) == []
+    a.close()
+    b.close()
