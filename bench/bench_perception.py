@@ -160,7 +160,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--scenes", type=int, default=200)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--fusion", choices=FUSIONS, default="descriptor",
+    parser.add_argument("--fusion", choices=FUSIONS, default="product",
                         help="the rule whose types drive pose, colour and size")
     parser.add_argument("--no-classifier", action="store_true")
     parser.add_argument("--depth-sigma", type=float, default=CameraNoise().depth_sigma,

@@ -96,9 +96,10 @@ def _bar(label: str) -> Callable[[int, int], None]:
 @click.option(
     "--fusion",
     type=click.Choice(["descriptor", "classifier", "product"]),
-    default="descriptor",
+    default="product",
     show_default=True,
-    help="How the type is decided: template descriptor, classifier, or both.",
+    help="How the type is decided: template descriptor, classifier, or both (the descriptor "
+    "alone when no classifier weights fit the part models).",
 )
 @click.option(
     "--save-frame",

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
+from semmem.errors import BadInputError
 from semmem.perception.colour import ColourNamer, srgb255_to_lab, srgb_to_linear
 from semmem.perception.descriptor import Description, describe
 from semmem.perception.frame import RGBDFrame
@@ -41,7 +42,9 @@ class PerceptionConfig:
         segmentation: segmentation thresholds (``min_extent`` is raised from the models).
         match: template-matching weights and thresholds.
         fusion: how the type is decided: ``descriptor`` (nearest template only),
-            ``classifier`` (the network only) or ``product`` (both probabilities multiplied).
+            ``classifier`` (the network only) or ``product`` (both probabilities multiplied;
+            the default: in ``bench/bench_perception.py`` with 3 mm depth noise it kept
+            every part and unknown solid right where each alone did not).
         temperature: scale turning template distances into probabilities.
         seed: seed of the pipeline's random draws (RANSAC subsample).
         position: where a recognised part's position comes from: ``box``, the centre of
@@ -54,7 +57,7 @@ class PerceptionConfig:
 
     segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
     match: MatchConfig = field(default_factory=MatchConfig)
-    fusion: Fusion = "descriptor"
+    fusion: Fusion = "product"
     temperature: float = 0.1
     seed: int = 0
     position: Literal["box", "icp"] = "box"
@@ -137,7 +140,9 @@ class Perceiver:
         self.classifier = classifier
         cfg = config or PerceptionConfig()
         if classifier is None and cfg.fusion != "descriptor":
-            raise ValueError(f"expected a classifier for fusion {cfg.fusion!r}, got none")
+            raise BadInputError(
+                f"expected a classifier for fusion {cfg.fusion!r}, got none",
+                hint="pass fusion='descriptor' or load weights (`semmem perception train`)")
         smallest = float(np.min(np.max(templates.extents[:, :2], axis=1)))
         seg = cfg.segmentation
         if seg.min_extent < 0.5 * smallest:
@@ -170,7 +175,8 @@ class Perceiver:
             camera: the cell camera (the default cell camera when None).
             cache_dir: where template databases are cached.
             classifier: True to load the shipped or cached classifier if one matches the
-                models, False for none, or a weights file.
+                models, False for none, or a weights file. Without weights the fusion falls
+                back to ``descriptor`` (with a warning when weights were asked for).
             progress: called with ``(done, total)`` while templates are built.
 
         Returns:
@@ -187,11 +193,6 @@ class Perceiver:
             path = find_weights(cam, cache_dir) if classifier is True else Path(str(classifier))
             if path is not None:
                 net = PartClassifier.load(path)
-            elif config is not None and config.fusion != "descriptor":
-                raise ValueError(
-                    "expected classifier weights for the current part models and camera, found "
-                    "none; run `semmem perception train` first"
-                )
             else:
                 warnings.warn(
                     "no classifier weights match the current part models; "
@@ -199,7 +200,12 @@ class Perceiver:
                     "(run `semmem perception train`)",
                     stacklevel=2,
                 )
-        return cls(knowledge, db, net, config, cam)
+        cfg = config or PerceptionConfig()
+        if net is None and cfg.fusion != "descriptor":
+            from dataclasses import replace
+
+            cfg = replace(cfg, fusion="descriptor")
+        return cls(knowledge, db, net, cfg, cam)
 
     def perceive_cell(
         self, cell: Any, *, light_direction: tuple[float, float, float] | None = None

@@ -35,7 +35,8 @@ def template_db(tmp_path_factory: pytest.TempPathFactory, camera: CellCamera) ->
 @pytest.fixture(scope="session")
 def perceiver(knowledge: PerceptionKnowledge, template_db: TemplateDB,
               camera: CellCamera) -> Perceiver:
-    return Perceiver(knowledge, template_db, None, PerceptionConfig(seed=0), camera)
+    return Perceiver(knowledge, template_db, None, PerceptionConfig(fusion="descriptor", seed=0),
+                     camera)
 
 
 @pytest.fixture
