@@ -19,7 +19,7 @@ starts), ``graspOffset`` (the fingertips' height as a fraction of the part's hei
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING
@@ -29,6 +29,7 @@ import numpy as np
 from semmem.actions.base import ParameterValue
 from semmem.errors import SimulationError, SkillError
 from semmem.records import SceneObject
+from semmem.sim.geometry import rot_z
 from semmem.sim.kinematics import ArmChain, solve_ik
 from semmem.sim.motion import (
     MotionResult,
@@ -51,7 +52,13 @@ MIN_FINGERTIP_Z = 0.0002
 """The fingertips never aim lower than this above the table (a flat washer is gripped here)."""
 HOLD_FORCE_MIN = 0.3
 """Newtons on each finger that count as holding."""
+TOUCH_WINDOW = 30
+"""Physics steps over which the fingers are felt before a grasp counts as lost."""
 CLEAR_Z = 0.12
+HIGH_Z = 0.22
+"""Fingertip height for a carrying joint motion when no level line is possible, metres."""
+CARRY_SPEED = 0.12
+"""Fingertip speed while carrying a part, m/s."""
 """Height of the fingertips for moving between places, metres above the table."""
 
 
@@ -169,6 +176,16 @@ def grasp_yaws(target: SceneObject, yaw: float) -> list[float]:
     return [yaw + k * step for k in range(round(2 * math.pi / step))]
 
 
+def grasp_point(target: SceneObject) -> tuple[float, float]:
+    """Where on a part of a known type the fingers close (its model's grasp point, own frame)."""
+    if target.type in (None, "NewObject"):
+        return (0.0, 0.0)
+    try:
+        return part_model(target.type, target.size).grasp_point
+    except SimulationError:
+        return (0.0, 0.0)
+
+
 @lru_cache(maxsize=2)
 def ik_seeds(arm: str) -> tuple[np.ndarray, ...]:
     """Start configurations for hard poses: the ready pose and a fixed spread over the joints."""
@@ -198,6 +215,8 @@ def plan_grasp(
     height = target_dimensions(target)[2]
     grasp_z = max(MIN_FINGERTIP_Z, z - height / 2 + params.grasp_offset * height)
     yaw = float(target.orientation[2])
+    gx, gy = grasp_point(target)
+    x, y = x + gx * math.cos(yaw) - gy * math.sin(yaw), y + gx * math.sin(yaw) + gy * math.cos(yaw)
     for arm in arms if arms is not None else arm_order(y):
         best: tuple[float, GraspPlan] | None = None
         for candidate in grasp_yaws(target, yaw):
@@ -226,12 +245,19 @@ def plan_grasp(
 
 
 def held_contact(cell: SimCell, arm: str) -> int | None:
-    """The body both fingers of the arm press on, or None (the tactile check of a grasp)."""
-    for contact in cell.robot.finger_contacts(arm):
-        if contact.body in (cell.table, cell.output_bin):
-            continue
-        if contact.force_a > HOLD_FORCE_MIN and contact.force_b > HOLD_FORCE_MIN:
-            return contact.body
+    """The body both fingers of the arm press on, or None (the tactile check of a grasp).
+
+    Contact forces flicker from one physics step to the next, so the fingers are felt for up
+    to ``TOUCH_WINDOW`` steps (the arm holds still meanwhile) before the answer is no.
+    """
+    for k in range(TOUCH_WINDOW):
+        if k:
+            cell.step()
+        for contact in cell.robot.finger_contacts(arm):
+            if contact.body in (cell.table, cell.output_bin):
+                continue
+            if contact.force_a > HOLD_FORCE_MIN and contact.force_b > HOLD_FORCE_MIN:
+                return contact.body
     return None
 
 
@@ -332,6 +358,73 @@ def grasp(
             details=details,
         )
     return GraspResult(True, None, "grasped and lifted", arm=arm, key=obj.key, details=details)
+
+
+def carry(
+    cell: SimCell, arm: str, point: Sequence[float], *, allowed: Collection[int] = ()
+) -> MotionResult:
+    """Carry what the arm holds to the fingertip position ``point`` in straight lines.
+
+    The fingertips first rise straight up to at least ``CLEAR_Z``, then travel level (so a
+    part hanging from the fingers never sweeps over the table or the other parts), turning
+    as little as the arm allows, and end at ``point``. Where no level line is possible, the
+    arm rises to ``HIGH_Z`` and makes a joint motion to above ``point`` instead.
+    """
+    chain = cell.robot.chains[arm]
+    held = cell.held.get(arm)
+    watched = set(allowed) | ({cell.objects[held].body} if held else set())
+
+    def rise_to(z: float) -> MotionResult | None:
+        """Go straight up to ``z``; None when that line cannot be planned."""
+        pose = chain.tcp(cell.robot.arm_q(arm))
+        if pose[2, 3] >= z - 1e-3:
+            return MotionResult(True)
+        up = pose.copy()
+        up[2, 3] = z
+        path = plan_linear(cell, arm, up)
+        if path is None:
+            return None
+        return follow_line(cell, arm, path, speed=CARRY_SPEED, allowed=watched)
+
+    def lower_to(target: np.ndarray) -> MotionResult:
+        if target[2, 3] - float(point[2]) <= 1e-3:
+            return MotionResult(True)
+        down = target.copy()
+        down[2, 3] = float(point[2])
+        return move_linear(cell, arm, down, speed=0.06, allowed=watched)
+
+    height = max(CLEAR_Z, float(point[2]), float(chain.tcp(cell.robot.arm_q(arm))[2, 3]))
+    risen = rise_to(height)
+    if risen is not None and not risen.ok:
+        return risen
+    if risen is not None:
+        pose = chain.tcp(cell.robot.arm_q(arm))
+        for turn in (0.0, math.pi, math.pi / 2, -math.pi / 2):
+            level = pose.copy()
+            level[:3, :3] = rot_z(turn) @ pose[:3, :3]
+            level[:3, 3] = (float(point[0]), float(point[1]), height)
+            path = plan_linear(cell, arm, level)
+            if path is None:
+                continue
+            result = follow_line(cell, arm, path, speed=CARRY_SPEED, allowed=watched)
+            return lower_to(level) if result.ok else result
+    # no level line: a joint motion between two poses high above the table
+    risen = rise_to(HIGH_Z)
+    if risen is not None and not risen.ok:
+        return risen
+    pose = chain.tcp(cell.robot.arm_q(arm))
+    for turn in (0.0, math.pi, math.pi / 2, -math.pi / 2):
+        target = pose.copy()
+        target[:3, :3] = rot_z(turn) @ pose[:3, :3]
+        target[:3, 3] = (float(point[0]), float(point[1]), max(float(pose[2, 3]), height))
+        q = solve_ik(arm, target, cell.robot.arm_q(arm), extra_seeds=ik_seeds(arm))
+        if q is None:
+            continue
+        result = move_joints(cell, arm, q, allowed=watched)
+        return lower_to(target) if result.ok else result
+    return MotionResult(
+        False, "unreachable", f"arm {arm} cannot carry to {np.round(point, 3).tolist()}"
+    )
 
 
 def release(cell: SimCell, arm: str, opening: float, force: float) -> None:

@@ -23,13 +23,13 @@ from semmem.actions.base import SkillOutcome, SkillRequest
 from semmem.actions.grasping import (
     CLEAR_Z,
     GraspParameters,
+    carry,
     grasp,
     held_contact,
     release,
     retreat,
     target_dimensions,
 )
-from semmem.sim.motion import grasp_pose, move_linear, move_to_pose
 
 if TYPE_CHECKING:
     from semmem.sim.cell import SimCell
@@ -115,21 +115,10 @@ def carry_to_output_bin(
     """Carry what the arm holds above the output bin; ``(cause, message)`` on failure."""
     from semmem.sim.cell import OUTPUT_BIN_CENTER, OUTPUT_BIN_EXTENTS
 
-    pose = cell.robot.chains[arm].tcp(cell.robot.arm_q(arm))
-    yaw_pose = pose.copy()
-    if pose[2, 3] < CLEAR_Z:
-        yaw_pose[2, 3] = CLEAR_Z
-        moved = move_linear(cell, arm, yaw_pose, speed=0.08, watch=False)  # straight up
-        if not moved.ok:
-            return (moved.cause or "unreachable", moved.message)
     height = OUTPUT_BIN_EXTENTS[2] + BIN_RELEASE_CLEARANCE + dims[2]
     offset = 0.03 if arm == "l" else -0.03  # each arm drops on its own half of the bin
-    above = grasp_pose(
-        (OUTPUT_BIN_CENTER[0], OUTPUT_BIN_CENTER[1] + offset, max(height, CLEAR_Z)), 0.0
-    )
-    held = cell.held.get(arm)
-    allowed = {cell.output_bin} | ({cell.objects[held].body} if held else set())
-    moved = move_to_pose(cell, arm, above, allowed=allowed)
+    point = (OUTPUT_BIN_CENTER[0], OUTPUT_BIN_CENTER[1] + offset, max(height, CLEAR_Z))
+    moved = carry(cell, arm, point, allowed={cell.output_bin})
     if not moved.ok:
         return (moved.cause or "unreachable", moved.message)
     return None

@@ -28,6 +28,7 @@ from semmem.actions.grasping import (
     CLEAR_Z,
     GraspParameters,
     arm_order,
+    carry,
     grasp,
     holding_arm,
     ik_seeds,
@@ -39,7 +40,7 @@ from semmem.errors import SkillError
 from semmem.records import SceneObject
 from semmem.sim.geometry import quat_to_matrix
 from semmem.sim.kinematics import solve_ik
-from semmem.sim.motion import follow, grasp_pose, move_joints, move_linear, plan_linear
+from semmem.sim.motion import follow_line, grasp_pose, move_joints, move_linear, plan_linear
 from semmem.sim.robot import READY
 
 if TYPE_CHECKING:
@@ -152,7 +153,9 @@ class PlaceSkill:
         if arm is not None:
             held = cell.objects[str(cell.held[arm])]
             if target.type not in (None, "NewObject") and held.type_name not in (
-                    "NewObject", target.type):
+                "NewObject",
+                target.type,
+            ):
                 return outcome(
                     False,
                     f"the gripper holds a {held.type_name}, not {target.name}",
@@ -218,19 +221,26 @@ class PlaceSkill:
             )
         side, spot, q_high, path = plan
         details["relation"] = side
-        moved = move_joints(cell, arm, q_high, allowed={held_body})
-        if not moved.ok:
+        high_point = cell.robot.chains[arm].tcp(q_high)[:3, 3]
+        moved = carry(cell, arm, high_point.tolist())
+        lowered = None
+        if moved.ok:
+            low_now = cell.robot.chains[arm].tcp(cell.robot.arm_q(arm))
+            low_now[2, 3] = spot[2] + grasp_height + params.release_height
+            lowered = move_linear(cell, arm, low_now, speed=0.06, allowed={held_body})
+            if lowered.cause == "unreachable":
+                lowered = None
+        elif moved.cause != "unreachable":
             return outcome(
                 False, f"could not carry {target.name}: {moved.message}", moved.cause, **details
             )
-        start = cell.robot.chains[arm].tcp(q_high)
-        per = max(
-            float(np.linalg.norm(start[:3, 3] - cell.robot.chains[arm].tcp(path[-1])[:3, 3]))
-            / len(path)
-            / 0.06,
-            0.001,
-        )
-        lowered = follow(cell, arm, path, [per] * len(path), allowed={held_body})
+        if lowered is None:  # the planned way: a joint motion above the spot, then down
+            moved = move_joints(cell, arm, q_high, allowed={held_body})
+            if not moved.ok:
+                return outcome(
+                    False, f"could not carry {target.name}: {moved.message}", moved.cause, **details
+                )
+            lowered = follow_line(cell, arm, path, speed=0.06, allowed={held_body})
         if not lowered.ok:
             release(cell, arm, params.open_width, params.grasp_force)
             retreat(cell, arm)
@@ -307,5 +317,5 @@ def _arrived(
     offset = position - dest_position
     on_side = float(offset @ direction) > _footprint_radius(dest.model.extents)
     near = float(np.linalg.norm(position[:2] - spot[:2])) < SIDE_TOLERANCE
-    on_table = position[2] < part.model.extents[2]
+    on_table = cell.lowest_point(part.key) < 0.003  # resting on the table, in any attitude
     return bool(on_side and near and on_table)

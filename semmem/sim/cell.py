@@ -235,6 +235,13 @@ class SimCell:
         )
         return np.asarray(position), tuple(quat)
 
+    def lowest_point(self, key: str) -> float:
+        """The height of a scene object's lowest point (its axis-aligned bounding box)."""
+        import pybullet as p
+
+        low, _ = p.getAABB(self.objects[key].body, physicsClientId=self.client_id)
+        return float(low[2])
+
     def object_of_body(self, body: int) -> CellObject | None:
         """The scene object of a body id, or None (table, bin, robot)."""
         return next((o for o in self.objects.values() if o.body == body), None)

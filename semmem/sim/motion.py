@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semmem.sim.geometry import rot_x, rot_z, transform
-from semmem.sim.kinematics import solve_ik
+from semmem.sim.kinematics import rotation_error, solve_ik
 from semmem.sim.robot import READY
 
 if TYPE_CHECKING:
@@ -33,6 +33,8 @@ JOINT_SPEED_SCALE = 0.5
 """Fraction of each joint's top speed used for joint motions."""
 LINEAR_STEP = 0.005
 """Distance between the planned waypoints of a straight-line motion, metres."""
+LINEAR_TURN = 0.05
+"""Largest turn between two planned waypoints of a straight-line motion, radians."""
 WATCH_EVERY = 5
 """Physics steps between two collision checks."""
 FINGER_PUSH_LIMIT = 15.0
@@ -150,20 +152,37 @@ def move_to_pose(
     return move_joints(cell, arm, q, allowed=allowed)
 
 
+def _rotation(rotvec: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The rotation matrix of a rotation vector (Rodrigues)."""
+    angle = float(np.linalg.norm(rotvec))
+    if angle < 1e-12:
+        return np.eye(3)
+    k = rotvec / angle
+    cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * cross + (1.0 - math.cos(angle)) * cross @ cross
+
+
 def plan_linear(
     cell: SimCell, arm: str, goal: Pose, start_q: NDArray[np.float64] | None = None
 ) -> list[NDArray[np.float64]] | None:
-    """Joint waypoints of a straight fingertip line to ``goal`` (from now, or ``start_q``)."""
+    """Joint waypoints of a straight fingertip line to ``goal`` (from now, or ``start_q``).
+
+    The orientation turns evenly from the start's to the goal's along the way.
+    """
     chain = cell.robot.chains[arm]
     q = cell.robot.arm_q(arm) if start_q is None else start_q
     start = chain.tcp(q)
     distance = float(np.linalg.norm(goal[:3, 3] - start[:3, 3]))
-    n = max(1, math.ceil(distance / LINEAR_STEP))
+    turn = rotation_error(start[:3, :3], goal[:3, :3])
+    n = max(
+        1, math.ceil(distance / LINEAR_STEP), math.ceil(float(np.linalg.norm(turn)) / LINEAR_TURN)
+    )
     waypoints = []
     for k in range(1, n + 1):
         s = k / n
         pose = goal.copy()
         pose[:3, 3] = start[:3, 3] + s * (goal[:3, 3] - start[:3, 3])
+        pose[:3, :3] = _rotation(s * turn) @ start[:3, :3]
         q_next = solve_ik(arm, pose, q, iterations=60)
         if q_next is None or np.max(np.abs(q_next - q)) > 0.5:
             return None

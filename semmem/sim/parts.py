@@ -141,6 +141,8 @@ class PartModel:
         grip_width: width across the body's y axis where the fingers close.
         container: the inside, for boxes, trays and bins; None for parts.
         ring_hole: inner radius of a washer's hole, for its visual shape only.
+        grasp_point: where the fingers should close, x and y in the body frame (a screw's or
+            a bolt's is the middle of its shank, clear of the head).
         spinning_friction: PyBullet spinning friction (small parts that turn in a grasp).
         rolling_friction: PyBullet rolling friction (fasteners that would roll away).
         shape: the ontology shape term of the model.
@@ -154,6 +156,7 @@ class PartModel:
     shape: str
     container: ContainerSpec | None = None
     ring_hole: float | None = None
+    grasp_point: tuple[float, float] = (0.0, 0.0)
     spinning_friction: float = 0.0
     rolling_friction: float = 0.0
     extents: tuple[float, float, float] = field(init=False)
@@ -248,6 +251,7 @@ def _screw(length: float) -> PartModel:
         grip_width=2 * shank_r,
         shape="cylindrical",
         rolling_friction=FASTENER_ROLLING_FRICTION,
+        grasp_point=(pieces[1].position[0], 0.0),
     )
 
 
@@ -270,6 +274,7 @@ def _bolt(length: float) -> PartModel:
         grip_width=2 * shank_r,
         shape="cylindrical",
         rolling_friction=FASTENER_ROLLING_FRICTION,
+        grasp_point=(pieces[1].position[0], 0.0),
     )
 
 

@@ -6,7 +6,11 @@ angles, fingertip poses and finger contacts, and sets motor targets; it never st
 simulation (the cell does, see ``semmem.sim.motion``).
 
 Fingers: the two finger joints of a gripper are driven together, each by its own position
-motor with the same target (half the opening) and the same force limit, the grip force.
+motor with the same target (half the opening) and the same force limit, the grip force, and
+they are geared to each other (a PyBullet gear constraint, ratio -1, like the real gripper's
+single drive): without it the two force-limited motors let the finger pair, with the part
+between them, drift sideways until one finger stops at its limit and the part twists out.
+The gear is a joint-to-joint coupling inside the robot; it never touches a part.
 """
 
 from __future__ import annotations
@@ -32,6 +36,8 @@ from semmem.sim.yumi_model import (
 )
 
 FINGER_FRICTION = 1.0
+FINGER_GEAR_FORCE = 200.0
+"""Newtons the gear between the two fingers of a gripper may exert to keep them together."""
 FINGER_SPEED = 0.03
 """Finger closing speed, m/s per finger (ENVIRONMENT.md: 0.2 m/s kicks small parts away)."""
 ARM_POSITION_GAIN = 0.3
@@ -88,11 +94,28 @@ class YuMi:
         self.chains = {arm: ArmChain.of(arm) for arm in ARMS}
         self.arm_target: dict[str, tuple[float, ...]] = {arm: READY[arm] for arm in ARMS}
         self.finger_command: dict[str, tuple[float, float]] = {arm: (0.0, 10.0) for arm in ARMS}
+        self.finger_gears: dict[str, int] = {}
         for arm in ARMS:
             for joint in self.finger_joints[arm]:
                 p.changeDynamics(
                     body, joint, lateralFriction=FINGER_FRICTION, physicsClientId=client_id
                 )
+            first, second = self.finger_joints[arm]
+            gear = p.createConstraint(
+                body,
+                first,
+                body,
+                second,
+                jointType=p.JOINT_GEAR,
+                jointAxis=[1.0, 0.0, 0.0],
+                parentFramePosition=[0.0, 0.0, 0.0],
+                childFramePosition=[0.0, 0.0, 0.0],
+                physicsClientId=client_id,
+            )
+            p.changeConstraint(
+                gear, gearRatio=-1.0, maxForce=FINGER_GEAR_FORCE, erp=0.2, physicsClientId=client_id
+            )
+            self.finger_gears[arm] = int(gear)
 
     @classmethod
     def load(cls, client_id: int) -> YuMi:

@@ -11,8 +11,8 @@ per gripper, 0.5 kg payload per arm).
 Each gripper has two prismatic fingers (``gripper_r_joint`` and ``gripper_r_joint_m``, 0 …
 0.025 m each, closing along the gripper base's x axis). They are two independent joints, not a
 mimic pair (which PyBullet ignores): the robot controller drives them together to the same
-target with the same force. Finger 0 means closed; the opening between the pads is the sum of
-the two joint values.
+target with the same force and gears them to each other (``semmem.sim.robot``). Finger 0
+means closed; the opening between the pads is the sum of the two joint values.
 
 Two fixed frames are added for the skills: ``gripper_r_tcp`` (the fingertips' centre, where a
 grasp is planned; z points out of the gripper, x is the closing direction) and the same for
