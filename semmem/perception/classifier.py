@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from semmem.errors import BadInputError, MissingDependencyError
+from semmem.perception.deps import require
 from semmem.perception.descriptor import Description, describe
 from semmem.perception.frame import FloatArray
 
@@ -200,7 +201,7 @@ def render_training_set(knowledge: PerceptionKnowledge, camera: CellCamera, *, s
     Returns:
         The training set.
     """
-    import pybullet as p
+    p = require("pybullet")
 
     from semmem.perception.noise import CameraNoise
     from semmem.perception.segmentation import SegmentationConfig, segment

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from semmem.perception.deps import require
 from semmem.perception.frame import FloatArray
 
 HIST_BINS = 45
@@ -63,7 +64,7 @@ def estimate_normals(points: FloatArray, viewpoint: FloatArray, radius: float = 
     Returns:
         ``(N, 3)`` unit normals.
     """
-    import open3d as o3d
+    o3d = require("open3d")
 
     cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(points, np.float64)))
     cloud.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=radius, max_nn=max_nn))
@@ -75,7 +76,7 @@ def estimate_normals(points: FloatArray, viewpoint: FloatArray, radius: float = 
 
 def footprint(points: FloatArray, heights: FloatArray) -> Footprint:
     """The minimum-area rectangle of the points projected on the table (cv2)."""
-    import cv2
+    cv2 = require("cv2")
 
     xy = np.ascontiguousarray(points[:, :2], dtype=np.float32)
     (cx, cy), (w, h), deg = cv2.minAreaRect(xy)

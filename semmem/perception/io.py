@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from semmem.errors import BadInputError
+from semmem.perception.deps import require
 from semmem.perception.frame import CameraIntrinsics, FloatArray, RGBDFrame
 
 if TYPE_CHECKING:
@@ -40,7 +41,7 @@ def write_rgbd(frame: RGBDFrame, stem: str | Path, depth_scale: float = 0.0001) 
     Returns:
         The JSON file's path.
     """
-    import cv2
+    cv2 = require("cv2")
 
     base = Path(stem)
     base.parent.mkdir(parents=True, exist_ok=True)
@@ -103,7 +104,7 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None) -> 
     Raises:
         BadInputError: a file is missing, unreadable or of the wrong kind.
     """
-    import cv2
+    cv2 = require("cv2")
 
     paths = [Path(f) for f in files]
     metas = [p for p in paths if p.suffix.lower() == ".json"]
@@ -159,12 +160,12 @@ def read_point_cloud(path: str | Path) -> tuple[FloatArray, FloatArray | None]:
     Raises:
         BadInputError: the file is missing or holds no points.
     """
-    import open3d as o3d
+    o3d = require("open3d")
 
     target = Path(path)
     if not target.exists():
         raise BadInputError(f"expected a point cloud file at {target}, found none")
-    cloud = o3d.io.read_point_cloud(str(target))  # type: ignore[arg-type]
+    cloud = o3d.io.read_point_cloud(str(target))
     points = np.asarray(cloud.points, dtype=np.float64)
     if len(points) == 0:
         raise BadInputError(f"expected points in {target} (PLY/PCD), got none")
@@ -174,12 +175,12 @@ def read_point_cloud(path: str | Path) -> tuple[FloatArray, FloatArray | None]:
 
 def write_point_cloud(path: str | Path, points: FloatArray, colours: FloatArray | None) -> None:
     """Write points (base frame) and sRGB colours 0..255 as PLY or PCD (by suffix)."""
-    import open3d as o3d
+    o3d = require("open3d")
 
     cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(points, np.float64)))
     if colours is not None:
         cloud.colors = o3d.utility.Vector3dVector(np.asarray(colours, np.float64) / 255.0)
-    if not o3d.io.write_point_cloud(str(path), cloud):  # type: ignore[arg-type]
+    if not o3d.io.write_point_cloud(str(path), cloud):
         raise BadInputError(f"expected to write a point cloud to {path}, open3d refused")
 
 
@@ -199,7 +200,7 @@ def frame_from_points(
     Returns:
         The frame.
     """
-    import cv2
+    cv2 = require("cv2")
 
     k = camera.intrinsics()
     pose = camera.camera_to_base()

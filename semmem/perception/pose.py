@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from semmem.perception.deps import require
 from semmem.perception.frame import FloatArray
 
 
@@ -66,7 +67,7 @@ def icp_planar(source: FloatArray, target: FloatArray, angle: float,
     Returns:
         The refined transform and its fit.
     """
-    from scipy.spatial import cKDTree
+    cKDTree = require("scipy.spatial").cKDTree
 
     tree = target_tree if target_tree is not None else cKDTree(target)
     a, t = angle, np.asarray(translation, dtype=np.float64)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from semmem.perception.deps import require
 from semmem.perception.descriptor import Description, footprint, roll_candidates
 from semmem.perception.pose import PlanarFit, icp_planar, wrap_angle
 from semmem.perception.templates import TemplateDB
@@ -144,7 +145,7 @@ class TemplateMatcher:
         Returns:
             The best ICP fit over the nearest templates of the type and their CRH rolls.
         """
-        from scipy.spatial import cKDTree
+        cKDTree = require("scipy.spatial").cKDTree
 
         cfg = self.config
         d = self.distances(desc) if distances is None else distances

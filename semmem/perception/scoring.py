@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from semmem.perception.deps import require
 from semmem.perception.pose import yaw_error
 from semmem.records import PerceivedObject
 
@@ -58,7 +59,7 @@ def pair(truth: Sequence[PerceivedObject], perceived: Sequence[PerceivedObject],
         The pairing of every true record, and the perceived records left over (false
         detections).
     """
-    from scipy.optimize import linear_sum_assignment
+    linear_sum_assignment = require("scipy.optimize").linear_sum_assignment
 
     if not truth or not perceived:
         return [Pairing(t, None) for t in truth], list(perceived)

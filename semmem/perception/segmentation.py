@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 
 from semmem.errors import BadInputError
 from semmem.perception.colour import srgb255_to_lab
+from semmem.perception.deps import require
 from semmem.perception.frame import FloatArray, RGBDFrame
 
 
@@ -119,7 +120,7 @@ def fit_table(frame: RGBDFrame, config: SegmentationConfig,
     Raises:
         BadInputError: fewer than 100 pixels have depth, or no plane faces the camera.
     """
-    import open3d as o3d
+    o3d = require("open3d")
 
     valid = frame.valid_mask()
     rows, cols = np.nonzero(valid)
@@ -156,7 +157,7 @@ def fit_table(frame: RGBDFrame, config: SegmentationConfig,
 def workspace_mask(frame: RGBDFrame, plane: TablePlane,
                    area: tuple[float, float, float, float]) -> NDArray[np.bool_]:
     """Pixels whose ray meets the table inside ``area`` (x_min, x_max, y_min, y_max)."""
-    import cv2
+    cv2 = require("cv2")
 
     x0, x1, y0, y1 = area
     corners = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=np.float64)
@@ -170,7 +171,7 @@ def workspace_mask(frame: RGBDFrame, plane: TablePlane,
 
 def smooth_depth(frame: RGBDFrame) -> RGBDFrame:
     """The frame with its depth median-filtered (5 x 5); pixels without depth stay so."""
-    import cv2
+    cv2 = require("cv2")
 
     depth = np.where(frame.valid_mask(), frame.depth, 0.0).astype(np.float32)
     filtered = np.asarray(cv2.medianBlur(depth, 5), dtype=np.float32)
@@ -191,7 +192,7 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
         The table plane, the candidates that pass the size thresholds (largest first) and
         the frame they were cut from (depth-smoothed when the sensor is noisy).
     """
-    import cv2
+    cv2 = require("cv2")
 
     plane = fit_table(frame, config, rng)
     if plane.residual > config.smooth_residual:

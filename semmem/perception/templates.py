@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semmem.errors import BadInputError
+from semmem.perception.deps import require
 from semmem.perception.descriptor import DESCRIPTOR_VERSION, Description, describe
 from semmem.perception.frame import FloatArray, RGBDFrame
 from semmem.perception.noise import CameraNoise
@@ -234,7 +235,7 @@ def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int
     Returns:
         The database.
     """
-    import pybullet as p
+    p = require("pybullet")
 
     from semmem.sim import parts
 

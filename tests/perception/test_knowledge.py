@@ -43,3 +43,12 @@ def test_an_ontology_without_colours_is_refused(tmp_path: Path) -> None:
 def test_bad_hex_colours_are_refused(text: str) -> None:
     with pytest.raises(OntologyError, match="#RRGGBB"):
         parse_hex(text)
+
+
+def test_a_missing_heavy_package_names_the_extra() -> None:
+    from semmem.errors import MissingDependencyError
+    from semmem.perception.deps import require
+
+    assert require("numpy").__name__ == "numpy"
+    with pytest.raises(MissingDependencyError, match=r"\.\[perception\]"):
+        require("no_such_package_semmem")
