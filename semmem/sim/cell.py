@@ -28,7 +28,6 @@ from pathlib import Path
 
 import numpy as np
 
-from semmem.errors import SimulationError
 from semmem.records import PerceivedObject, SceneSpec
 from semmem.sim.colors import RGBA, ontology_colors, rgba_of
 from semmem.sim.geometry import quat_to_rpy, rpy_to_quat
@@ -329,17 +328,6 @@ class SimCell:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
-
-    def require_object(self, key: str) -> CellObject:
-        """The scene object ``key``.
-
-        Raises:
-            SimulationError: there is none of that name.
-        """
-        try:
-            return self.objects[key]
-        except KeyError:
-            raise SimulationError(f"expected a scene object of the cell, got {key!r}") from None
 
 
 def _output_bin_model() -> PartModel:

@@ -22,7 +22,6 @@ from numpy.typing import NDArray
 
 from semmem.sim.geometry import rot_x, rot_z, transform
 from semmem.sim.kinematics import rotation_error, solve_ik
-from semmem.sim.robot import READY
 
 if TYPE_CHECKING:
     from semmem.sim.cell import SimCell
@@ -60,14 +59,6 @@ class MotionResult:
 def grasp_pose(position: Sequence[float] | NDArray[np.float64], yaw: float) -> Pose:
     """The fingertip frame pointing down at ``position``, closing along the yaw-turned y axis."""
     return transform(position, rot_z(yaw + math.pi / 2.0) @ rot_x(math.pi))
-
-
-def solve(
-    cell: SimCell, arm: str, pose: Pose, seed: NDArray[np.float64] | None = None
-) -> NDArray[np.float64] | None:
-    """Joint angles of ``arm`` for a fingertip pose (from the current angles, then ready)."""
-    start = cell.robot.arm_q(arm) if seed is None else seed
-    return solve_ik(arm, pose, start, extra_seeds=(READY[arm],))
 
 
 def _collision(cell: SimCell, arm: str, allowed: Collection[int]) -> str | None:
@@ -138,18 +129,6 @@ def move_joints(
     shares = [(1 - math.cos(math.pi * k / n)) / 2 for k in range(1, n + 1)]
     waypoints = [q_start + s * (q_goal - q_start) for s in shares]
     return follow(cell, arm, waypoints, [duration / n] * n, allowed=allowed, watch=watch)
-
-
-def move_to_pose(
-    cell: SimCell, arm: str, pose: Pose, *, allowed: Collection[int] = ()
-) -> MotionResult:
-    """Plan a fingertip pose and move there with a joint motion."""
-    q = solve(cell, arm, pose)
-    if q is None:
-        return MotionResult(
-            False, "unreachable", f"arm {arm} cannot reach {np.round(pose[:3, 3], 3).tolist()}"
-        )
-    return move_joints(cell, arm, q, allowed=allowed)
 
 
 def _rotation(rotvec: NDArray[np.float64]) -> NDArray[np.float64]:
