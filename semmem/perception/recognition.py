@@ -37,6 +37,8 @@ class MatchConfig:
         coarse_starts: how many starts (template, roll), ranked by their fit before any
             iteration, get ``coarse_iterations``.
         fine_iterations: ICP iterations of the best start.
+        half_turn_check: settle the half-turn of a part without symmetry (clip, screw,
+            bolt) by its profile along the long axis (``_half_turn``).
         score_points: observed points used to score a fit from the observation's side.
         start_separation: starts closer than this (radians, modulo the part's symmetry) to
             one already tried are skipped.
@@ -54,6 +56,7 @@ class MatchConfig:
     score_points: int = 250
     start_separation: float = 0.15
     fine_iterations: int = 12
+    half_turn_check: bool = True
 
 
 @dataclass(frozen=True)
@@ -197,10 +200,51 @@ class TemplateMatcher:
         _, index, angle, trans = min(coarse_fits)
         fit = icp_planar(sources[index], target, angle, trans, iterations=cfg.fine_iterations,
                          target_tree=tree, score_points=check)
-        best = PoseEstimate(x=fit.translation[0], y=fit.translation[1],
-                            yaw=wrap_angle(float(self.db.yaws[index]) + fit.angle),
+        yaw = wrap_angle(float(self.db.yaws[index]) + fit.angle)
+        if int(self.db.symmetry[index]) == 1 and cfg.half_turn_check:
+            yaw = self._half_turn(desc, index, fit.translation, yaw)
+        return PoseEstimate(x=fit.translation[0], y=fit.translation[1], yaw=yaw,
                             template=index, fit=fit)
-        return best
+
+    def _half_turn(self, desc: Description, index: int, centre: tuple[float, float],
+                   yaw: float) -> float:
+        """``yaw`` or ``yaw + pi``: whichever makes the points along the part's long axis
+        look like the template's.
+
+        A clip's closed end or a screw's head is a few points of the outline, too few to
+        steer ICP; the share of points in a band around the long axis, binned along it,
+        tells the two ends apart.
+        """
+        ext = self.db.extents[index]
+        along_x = ext[0] >= ext[1]
+        length, width = (ext[0], ext[1]) if along_x else (ext[1], ext[0])
+        tpl = _axis_profile(self.db.template_points(index), (0.0, 0.0),
+                            float(self.db.yaws[index]), along_x, length, width)
+        keep = _axis_profile(desc.points, centre, yaw, along_x, length, width)
+        turn = _axis_profile(desc.points, centre, yaw + math.pi, along_x, length, width)
+        if np.abs(turn - tpl).sum() < np.abs(keep - tpl).sum():
+            return wrap_angle(yaw + math.pi)
+        return yaw
+
+
+def _axis_profile(points: np.ndarray, centre: tuple[float, float], yaw: float, along_x: bool,
+                  length: float, width: float, bins: int = 8) -> np.ndarray:
+    """A part's profile along its long axis: in each of ``bins`` bins, the share of the
+    points near the axis and the mean height of all points (over the highest)."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    rel = points[:, :2] - np.asarray(centre)
+    u = rel @ np.array([c, s])
+    v = rel @ np.array([-s, c])
+    if not along_x:
+        u, v = v, -u
+    band = np.abs(v) < 0.25 * width
+    span = (-length / 2, length / 2)
+    counts, _ = np.histogram(u[band], bins=bins, range=span)
+    n_all, _ = np.histogram(u, bins=bins, range=span)
+    z_sum, _ = np.histogram(u, bins=bins, range=span, weights=points[:, 2])
+    top = max(float(points[:, 2].max()), 1e-6)
+    heights = np.where(n_all > 0, z_sum / np.maximum(n_all, 1), 0.0) / top
+    return np.concatenate([counts / max(1, int(counts.sum())), heights])
 
 
 def _periodic_gap(a: float, b: float, period: float) -> float:
