@@ -295,6 +295,34 @@ def show(output: Path, **kw: Any) -> None:
     click.echo(f"wrote {output}")
 
 
+# ---------------------------------------------------------------------- teach
+@main.command()
+@click.argument("object_type")
+@click.option("--task", default="pick", show_default=True,
+              help="The task demonstrated: an existing action (pick, place) or a new verb.")
+@click.option("--synonym", "synonyms", multiple=True,
+              help="Another verb for a new task (repeatable).")
+@click.option("--demonstration", "demo_file",
+              type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="A recorded demonstration (JSON). Without it, a scripted demonstration is "
+                   "run in the simulated cell on an object of OBJECT_TYPE.")
+@click.option("--save", "save_file", type=click.Path(dir_okay=False, path_type=Path),
+              help="Also write the demonstration to this JSON file.")
+@memory_options
+@click.option("--seed", type=int, default=0, show_default=True)
+@handle_errors
+def teach(object_type: str, task: str, synonyms: tuple[str, ...], demo_file: Path | None,
+          save_file: Path | None, seed: int, **kw: Any) -> None:
+    """Teach a task for OBJECT_TYPE by demonstration; it is stored in the ontology as data."""
+    from semmem.runner import teach_by_demonstration
+
+    facts = teach_by_demonstration(_options(kw), object_type=object_type, task=task,
+                                   synonyms=synonyms, demo_file=demo_file,
+                                   save_file=save_file, seed=seed)
+    for fact in facts:
+        click.echo(f"learned: {fact}")
+
+
 # ---------------------------------------------------------------------- shell
 @main.command()
 @memory_options
@@ -325,8 +353,7 @@ def _register_optional_commands() -> None:
     """Commands whose modules live with their feature (perception, teaching)."""
     import importlib
 
-    for module, names in (("semmem.perception.commands", ("perceive", "perception")),
-                          ("semmem.actions.commands", ("teach",))):
+    for module, names in (("semmem.perception.commands", ("perceive", "perception")),):
         try:
             mod = importlib.import_module(module)
         except ImportError:

@@ -16,6 +16,7 @@ from typing import Any
 from semmem.actions.registry import SkillRegistry
 from semmem.app import MemoryOptions, make_dialogue, open_store, reset_sim_state, validator
 from semmem.dialogue.channels import Dialogue
+from semmem.errors import BadInputError
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
@@ -144,3 +145,53 @@ class InteractiveRunner:
             self.executor.save()
             self.executor.close()
         self.store.close()
+
+
+def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str,
+                           synonyms: tuple[str, ...] = (), demo_file: Path | None = None,
+                           save_file: Path | None = None, seed: int = 0) -> list[str]:
+    """``semmem teach``: record (or read) a demonstration and store it as a taught action.
+
+    Without ``demo_file`` a scripted demonstration runs in the simulated cell (continued from
+    the state beside the memory) on the first object of the type in the scene graph.
+    """
+    from semmem.learning.learner import Learner
+    from semmem.learning.teaching import Lesson, lesson_learning
+
+    registry = SkillRegistry.from_entry_points()
+    check = validator()
+    with open_store(memory, registry) as store:
+        if demo_file is not None:
+            try:
+                text = demo_file.read_text(encoding="utf-8")
+            except (OSError, UnicodeDecodeError) as exc:
+                raise BadInputError(f"cannot read demonstration {str(demo_file)!r}: {exc}"
+                                    ) from None
+        else:
+            text = _scripted_demonstration(memory, store, registry, object_type, seed)
+        if save_file is not None:
+            save_file.write_text(text + "\n", encoding="utf-8")
+        learning = lesson_learning(store, Lesson(object_type=object_type, task=task,
+                                                 demonstration=text, synonyms=synonyms))
+        return Learner(store, check).commit(learning)
+
+
+def _scripted_demonstration(memory: MemoryOptions, store: KnowledgeStore,
+                            registry: SkillRegistry, object_type: str, seed: int) -> str:
+    from semmem.actions.demonstration import scripted_shift
+
+    vocab = store.vocabulary()
+    wanted = vocab.resolve_type(object_type)
+    if scene_of_memory(store) is None:
+        load_scene(store, demo_scene(), validator())
+    target = next((o for o in store.scene_objects() if vocab.is_a(o.type, wanted)), None)
+    if target is None:
+        raise BadInputError(f"there is no {wanted} in the scene to demonstrate on; load a "
+                            "scene with one, or give --demonstration FILE")
+    executor = _executor(RunOptions(memory=memory, instructions=[], seed=seed,
+                                    ground_truth=True), store, registry, fresh=False)
+    try:
+        demo = scripted_shift(executor.cell, target)
+    finally:
+        executor.close()  # the demonstration's moves are not kept: the cell is as before
+    return demo.to_json()

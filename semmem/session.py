@@ -223,7 +223,8 @@ class Session:
                     status = "failed"
                     break
             observed = self.executor.observe()
-            change = load_scene(self.store, observed, self.validator)
+            acted_on = frozenset(r.step.target.name for r in results if r.executed)
+            change = load_scene(self.store, observed, self.validator, moved=acted_on)
             explanation.append(f"re-perceived ({self.executor.description}): "
                                + _describe_change(change))
         targets = [r.step.target.name for r in results]

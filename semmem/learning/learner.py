@@ -127,7 +127,8 @@ class Learner:
 
 def describe(learning: Learning) -> list[str]:
     """What a learning step adds, in words."""
-    out = [f"new type {c.name} ('{c.label}'), a kind of {c.parent}" for c in learning.classes]
+    out = [f"new {'task' if c.parent == 'Action' else 'type'} {c.name} ('{c.label}'), "
+           f"a kind of {c.parent}" for c in learning.classes]
     out += [f"'{word}' now means {cls}" for cls, word in learning.synonyms]
     out += [f"new action {a.name}: {a.actor_type} {a.action_class.lower()} {a.object_type} "
             f"with skill {a.skill}" for a in learning.actions]

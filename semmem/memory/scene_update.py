@@ -33,6 +33,7 @@ def plan_scene_load(
     *,
     match_distance: float = MATCH_DISTANCE,
     keep_unseen: bool = False,
+    moved: frozenset[str] = frozenset(),
 ) -> SceneChange:
     """Decide how a perceived scene changes the scene graph.
 
@@ -44,6 +45,8 @@ def plan_scene_load(
         vocab: the prior knowledge.
         match_distance: how close a record must be to an individual to be the same object.
         keep_unseen: keep individuals that no record matches (default: remove them).
+        moved: individuals the robot has just moved: each keeps its name for the nearest
+            record of its type left unmatched, at any distance.
 
     Returns:
         The change: kept individuals updated, unseen ones removed, new ones named.
@@ -62,6 +65,18 @@ def plan_scene_load(
     matched_r: dict[int, int] = {}
     matched_e: set[int] = set()
     for _, _, ri, ei in pairs:
+        if ri in matched_r or ei in matched_e:
+            continue
+        matched_r[ri] = ei
+        matched_e.add(ei)
+    # what the robot moved is followed to where it went (the nearest record of its type)
+    far = sorted(
+        (math.dist(obj.position, old.position), ri, ei)
+        for ei, old in enumerate(existing) if old.name in moved and ei not in matched_e
+        for ri, obj in enumerate(resolved)
+        if ri not in matched_r and (obj.type == old.type or obj.type == UNKNOWN_TYPE)
+    )
+    for _, ri, ei in far:
         if ri in matched_r or ei in matched_e:
             continue
         matched_r[ri] = ei
@@ -117,7 +132,7 @@ def validate_scene(spec: SceneSpec, vocab: Vocabulary, validator: Validator) -> 
 
 
 def load_scene(store: KnowledgeStore, spec: SceneSpec, validator: Validator, *,
-               keep_unseen: bool = False) -> SceneChange:
+               keep_unseen: bool = False, moved: frozenset[str] = frozenset()) -> SceneChange:
     """Validate a perceived scene and merge it into the store's scene graph (one transaction).
 
     Returns:
@@ -126,7 +141,7 @@ def load_scene(store: KnowledgeStore, spec: SceneSpec, validator: Validator, *,
     vocab = store.vocabulary()
     validate_scene(spec, vocab, validator)
     change = plan_scene_load(spec, store.scene_objects(), store.counters(), store.robots(),
-                             vocab, keep_unseen=keep_unseen)
+                             vocab, keep_unseen=keep_unseen, moved=moved)
     store.apply_scene_change(change)
     return change
 

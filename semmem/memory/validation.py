@@ -1,10 +1,10 @@
 """SHACL validation (pyshacl) of what enters memory, with violations in plain words.
 
 Perceived records are turned into small RDF graphs of ``rec:PerceivedRecord`` nodes and checked
-against the record shapes (one per field, each targeting every record); learned types and action individuals against
-``shapes:LearnedClassShape`` and ``shapes:ActionShape``. Only the nodes being added are
-validated (focus nodes), never the whole memory. Each problem names the record, the field and
-what was expected.
+against the record shapes (one per field, each targeting every record); learned types, taught
+tasks and action individuals against ``shapes:LearnedClassShape``, ``shapes:LearnedTaskShape``
+and ``shapes:ActionShape``. Only the nodes being added are validated (focus nodes), never the
+whole memory. Each problem names the record, the field and what was expected.
 """
 
 from __future__ import annotations
@@ -140,6 +140,7 @@ class Validator:
         for c in learning.classes:
             node = SEMMEM[c.name]
             data.add((node, RDF.type, OWL_CLASS))
+            data.add((node, RDF.type, REC.LearnedTask if c.parent == "Action" else REC.LearnedType))
             data.add((node, RDFS.label, Literal(c.label)))
             data.add((node, RDFS.subClassOf, SEMMEM[c.parent]))
         for a in learning.actions:
@@ -152,7 +153,7 @@ class Validator:
                 literal = (Literal(value, datatype=XSD.string) if isinstance(value, str)
                            else _double(value))
                 data.add((node, SEMMEM[key], literal))
-        problems = self._run(data, ("LearnedClassShape", "ActionShape"),
+        problems = self._run(data, ("LearnedClassShape", "LearnedTaskShape", "ActionShape"),
                              lambda n: f"learned term {str(n).rsplit('#', 1)[-1]!r}",
                              only={SEMMEM[c.name] for c in learning.classes}
                              | {SEMMEM[a.name] for a in learning.actions})

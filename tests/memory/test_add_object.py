@@ -106,3 +106,17 @@ def test_loading_the_same_scene_twice_changes_no_name(store: EmbeddedStore,
     change = load_scene(store, scene, validator)
     assert [o.name for o in store.scene_objects()] == first
     assert change.add == () and change.remove == ()
+
+
+def test_an_object_the_robot_moved_keeps_its_name(store: EmbeddedStore,
+                                                  validator: Validator) -> None:
+    load_scene(store, spec(PerceivedObject(position=(0.40, 0.00, 0.003), type="Nut"),
+                           PerceivedObject(position=(0.30, 0.20, 0.003), type="Nut")), validator)
+    moved_away = spec(PerceivedObject(position=(0.40, 0.12, 0.003), type="Nut"),
+                      PerceivedObject(position=(0.30, 0.20, 0.003), type="Nut"))
+    plain = plan_scene_load(moved_away, store.scene_objects(), store.counters(), store.robots(),
+                            store.vocabulary())
+    assert [o.name for o in plain.add] == ["nut_3"] and plain.remove == ("nut_1",)
+    load_scene(store, moved_away, validator, moved=frozenset({"nut_1"}))
+    assert {o.name: o.position[1] for o in store.scene_objects()} == {"nut_1": 0.12,
+                                                                      "nut_2": 0.20}

@@ -1,0 +1,87 @@
+"""Teaching by demonstration (the paper's Experiment 3: "train a new task by demonstration").
+
+A demonstration (gripper poses relative to the object and gripper events, as JSON data) is
+stored in the ontology as a data-only action individual for one object type, whose skill is
+``replay``: the replay skill plays it back for any object of that type at any pose. The
+demonstrated task is an existing action (``pick``, ``place``) or a new one named by its verb
+("shift"): then a new action class is learned too, with the verb (and synonyms) as its labels,
+so that "YuMi, shift the sprocket" is understood at once. No code is ever stored.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+import re
+from dataclasses import dataclass
+
+from semmem.errors import BadInputError
+from semmem.memory.changes import Learning, NewAction, NewClass
+from semmem.memory.store import KnowledgeStore
+
+REPLAY_SKILL = "replay"
+_VERB = re.compile(r"^[a-z][a-z-]{1,29}$")
+
+
+@dataclass(frozen=True)
+class Lesson:
+    """What to teach: a demonstration of a task for objects of one type."""
+
+    object_type: str
+    task: str
+    demonstration: str
+    synonyms: tuple[str, ...] = ()
+    actor_type: str = "YuMi"
+
+
+def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
+    """The learning step that stores a demonstration as a taught action individual.
+
+    Raises:
+        BadInputError: the type is unknown, the task is not a verb, or the demonstration is not
+            JSON data for that type.
+    """
+    vocab = store.vocabulary()
+    object_type = vocab.resolve_type(lesson.object_type)
+    task = " ".join(lesson.task.lower().split())
+    if not _VERB.match(task):
+        raise BadInputError(f"the task {lesson.task!r} must be one verb (lowercase letters), "
+                            "e.g. 'pick' or 'shift'")
+    try:
+        data = json.loads(lesson.demonstration)
+    except ValueError as exc:
+        raise BadInputError(f"the demonstration is not JSON: {exc}") from None
+    if not isinstance(data, dict) or not isinstance(data.get("steps"), list):
+        raise BadInputError("a demonstration is a JSON object with a list of 'steps'")
+    demo_type = data.get("object_type")
+    if demo_type not in (None, object_type):
+        raise BadInputError(f"the demonstration was recorded on a {demo_type}, "
+                            f"not on a {object_type}")
+    action_class = next((c for c in vocab.parents
+                         if c.lower() == task and vocab.is_a(c, "Action")), None)
+    classes: tuple[NewClass, ...] = ()
+    stamp = dt.datetime.now(dt.UTC).replace(microsecond=0).isoformat()
+    if action_class is None:
+        action_class = task.replace("-", " ").title().replace(" ", "")
+        if action_class in vocab.parents:
+            raise BadInputError(f"{action_class!r} is already a term of the ontology, "
+                                "not an action")
+        classes = (NewClass(name=action_class, label=task, parent="Action",
+                            synonyms=tuple(s.lower() for s in lesson.synonyms),
+                            note=f"learned {stamp}: a task taught by demonstration"),)
+    base_name = f"{task.replace('-', '_')}_{_snake(object_type)}_taught"
+    taken = {a.name for a in vocab.actions}
+    name, n = base_name, 2
+    while name in taken:
+        name, n = f"{base_name}_{n}", n + 1
+    action = NewAction(
+        name=name, action_class=action_class, actor_type=vocab.resolve_robot(lesson.actor_type),
+        object_type=object_type, skill=REPLAY_SKILL,
+        parameters={"demonstration": lesson.demonstration},
+        note=f"learned {stamp}: taught by demonstration ({len(data['steps'])} poses)",
+    )
+    return Learning(classes=classes, actions=(action,))
+
+
+def _snake(name: str) -> str:
+    return re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()

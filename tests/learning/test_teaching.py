@@ -1,0 +1,110 @@
+"""Teaching by demonstration: a demonstration stored as data, a new task understood at once,
+and replayed in the simulated cell."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from cli import main
+from semmem.dialogue.channels import NoInput
+from semmem.errors import BadInputError
+from semmem.learning.learner import Learner
+from semmem.learning.teaching import Lesson, lesson_learning
+from semmem.memory.embedded import EmbeddedStore
+from semmem.memory.validation import Validator
+from semmem.session import Session
+from tests.conftest import SCENES
+
+DEMO = json.dumps({"format": "semmem-demonstration", "version": 1, "object_type": "Nut",
+                   "steps": [
+                       {"pose": [0, 0, 0.083, 0], "motion": "joint", "gripper": "open",
+                        "width": 0.03},
+                       {"pose": [0, 0, 0.003, 0], "motion": "linear", "gripper": "close",
+                        "force": 10.0},
+                       {"pose": [0, 0, 0.063, 0], "motion": "linear"},
+                       {"pose": [0, 0.08, 0.063, 0], "motion": "linear"},
+                       {"pose": [0, 0.08, 0.007, 0], "motion": "linear", "gripper": "open",
+                        "width": 0.03},
+                       {"pose": [0, 0.08, 0.083, 0], "motion": "linear"}]})
+
+
+def test_a_new_task_is_stored_as_data_and_understood_at_once(demo_store: EmbeddedStore,
+                                                             validator: Validator) -> None:
+    learning = lesson_learning(demo_store, Lesson(object_type="nut", task="shift",
+                                                  demonstration=DEMO, synonyms=("slide",)))
+    facts = Learner(demo_store, validator).commit(learning)
+    assert facts == ["new task Shift ('shift'), a kind of Action",
+                     "new action shift_nut_taught: YuMi shift Nut with skill replay"]
+    assert demo_store.action_parameters("shift_nut_taught")["demonstration"] == DEMO
+    result = Session(demo_store, validator, NoInput()).run("YuMi, slide the green nut!")
+    assert result.status == "done", result.to_json()
+    step = result.steps[0].step
+    assert (step.action, step.action_individual, step.skill) == ("shift", "shift_nut_taught",
+                                                                  "replay")
+    assert step.parameters["demonstration"] == DEMO
+
+
+def test_a_demonstration_for_an_existing_action(demo_store: EmbeddedStore,
+                                                validator: Validator) -> None:
+    learning = lesson_learning(demo_store, Lesson(object_type="Nut", task="pick",
+                                                  demonstration=DEMO))
+    assert learning.classes == () and learning.actions[0].action_class == "Pick"
+    Learner(demo_store, validator).commit(learning)
+    assert {a.name for a in demo_store.vocabulary().actions} >= {"pick_nut", "pick_nut_taught"}
+
+
+@pytest.mark.parametrize(("lesson", "fragment"), [
+    (Lesson("Nut", "shift", "not json"), "not JSON"),
+    (Lesson("Nut", "shift", json.dumps({"steps": "x"})), "list of 'steps'"),
+    (Lesson("Screw", "shift", DEMO), "recorded on a Nut"),
+    (Lesson("Nut", "shift it", DEMO), "one verb"),
+    (Lesson("Nut", "Nut", DEMO), "already a term"),
+])
+def test_bad_lessons_are_refused(demo_store: EmbeddedStore, lesson: Lesson,
+                                 fragment: str) -> None:
+    with pytest.raises(BadInputError, match=fragment):
+        lesson_learning(demo_store, lesson)
+
+
+def test_teach_command_refuses_a_bad_file_and_changes_nothing(tmp_path: Path) -> None:
+    memory = tmp_path / "m.sqlite3"
+    runner = CliRunner()
+    assert runner.invoke(main, ["scene", "load", str(SCENES / "experiment1.yaml"),
+                                "--memory", str(memory)]).exit_code == 0
+    onto = memory.with_suffix(".owl")
+    before = onto.read_bytes()
+    bad = tmp_path / "bad.json"
+    bad.write_text("{nope")
+    result = runner.invoke(main, ["teach", "Nut", "--task", "shift", "--demonstration", str(bad),
+                                  "--memory", str(memory)])
+    assert result.exit_code == 2 and "not JSON" in result.stderr
+    assert onto.read_bytes() == before
+
+
+@pytest.mark.slow
+def test_scripted_demonstration_then_replay_in_the_simulated_cell(tmp_path: Path) -> None:
+    memory = tmp_path / "m.sqlite3"
+    runner = CliRunner()
+    assert runner.invoke(main, ["scene", "load", str(SCENES / "experiment1.yaml"),
+                                "--memory", str(memory)]).exit_code == 0
+    saved = tmp_path / "demo.json"
+    taught = runner.invoke(main, ["teach", "Nut", "--task", "shift", "--save", str(saved),
+                                  "--memory", str(memory)])
+    assert taught.exit_code == 0, taught.output
+    assert "new action shift_nut_taught" in taught.stdout
+    assert json.loads(saved.read_text())["object_type"] == "Nut"
+    run = runner.invoke(main, ["run", "YuMi, shift the green nut!", "--json", "--no-input",
+                               "--memory", str(memory)])
+    data = json.loads(run.stdout.strip().splitlines()[-1])
+    assert data["status"] == "done", data
+    assert data["steps"][0]["skill"] == "replay" and data["steps"][0]["success"] is True
+    nut = next(o for o in data["scene"] if o["name"] == "nut_1")   # identity kept after moving
+    # the demonstration moved the nut 8 cm in its own frame (a hexagonal nut's frame is only
+    # defined up to its symmetry, so the direction may turn with it; the distance may not)
+    moved = math.dist(nut["position"][:2], (0.36, 0.10))
+    assert 0.06 < moved < 0.10, nut
