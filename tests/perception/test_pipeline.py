@@ -86,3 +86,26 @@ def test_an_empty_table_gives_no_objects(perceiver: Perceiver, client: int) -> N
 
     spawn_table(client)
     assert perceiver.perceive_frame(perceiver.camera.render(client)) == []
+
+
+def test_regression_a_clip_is_not_turned_half_around(perceiver: Perceiver, client: int) -> None:
+    """A clip's closed end is a few points of its outline; ICP alone took it for its open
+    end in about one view of four (yaw p95 of 179 degrees before the half-turn check)."""
+    from semmem.perception.pose import yaw_error
+    from semmem.sim.parts import spawn_part, spawn_table
+
+    spawn_table(client)
+    rng = np.random.default_rng(21)
+    truth = []
+    for i in range(8):
+        x, y = 0.33 + 0.09 * (i % 4), -0.12 + 0.24 * (i // 4)
+        yaw = float(rng.uniform(-math.pi, math.pi))
+        spawn_part(client, "Clip", (0.9, 0.9, 0.9, 1.0), (x, y), yaw,
+                   size="big" if i % 2 else None)
+        truth.append((x, y, yaw))
+    records = perceiver.perceive_frame(perceiver.camera.render(client))
+    assert len(records) == 8
+    for r in records:
+        x, y, yaw = min(truth, key=lambda t: math.hypot(t[0] - r.position[0],
+                                                         t[1] - r.position[1]))
+        assert math.degrees(yaw_error(r.orientation[2], yaw, 1)) < 10.0
