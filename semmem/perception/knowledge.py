@@ -95,6 +95,42 @@ class PerceptionKnowledge:
                 types.add(name)
         return cls(colors=colors, sizes=tuple(sizes), part_types=tuple(sorted(types)))
 
+    @classmethod
+    def from_vocabulary(cls, vocab: Any) -> PerceptionKnowledge:
+        """Read the knowledge from memory's vocabulary (``KnowledgeStore.vocabulary()``), so
+        that colours and sizes learned in dialogue are used.
+
+        Args:
+            vocab: an object with ``colors`` (term -> ``"#RRGGBB"`` or ``""``), ``sizes``
+                (term -> ``(min, max)``) and ``parents`` (class -> direct superclasses).
+
+        Raises:
+            OntologyError: no colour has a reference sRGB value.
+        """
+        colors = {str(t).lower(): parse_hex(h) for t, h in vocab.colors.items() if h}
+        if not colors:
+            raise OntologyError(
+                "expected colour terms with a reference sRGB value in memory, found none")
+        sizes = sorted((SizeBound(str(t).lower(), float(lo), float(hi))
+                        for t, (lo, hi) in vocab.sizes.items()), key=lambda b: b.min_extent)
+        parents: dict[str, tuple[str, ...]] = {k: tuple(v) for k, v in vocab.parents.items()}
+        has_child = {p for ps in parents.values() for p in ps}
+
+        def under(name: str) -> bool:
+            seen, todo = set(), [name]
+            while todo:
+                c = todo.pop()
+                if c in ("Part", "Container"):
+                    return True
+                if c not in seen:
+                    seen.add(c)
+                    todo.extend(parents.get(c, ()))
+            return False
+
+        types = sorted(c for c in parents
+                       if c not in has_child and c not in _SKIP_TYPES and under(c))
+        return cls(colors=colors, sizes=tuple(sizes), part_types=tuple(types))
+
     def size_term(self, largest_extent: float) -> str | None:
         """The size term whose bounds hold ``largest_extent`` (metres), or None."""
         for bound in self.sizes:

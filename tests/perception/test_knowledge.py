@@ -52,3 +52,11 @@ def test_a_missing_heavy_package_names_the_extra() -> None:
     assert require("numpy").__name__ == "numpy"
     with pytest.raises(MissingDependencyError, match=r"\.\[perception\]"):
         require("no_such_package_semmem")
+
+
+def test_memorys_vocabulary_gives_the_same_knowledge(knowledge: PerceptionKnowledge,
+                                                     store: object) -> None:
+    from_memory = PerceptionKnowledge.from_vocabulary(store.vocabulary())  # type: ignore[attr-defined]
+    assert dict(from_memory.colors) == dict(knowledge.colors)
+    assert from_memory.sizes == knowledge.sizes
+    assert set(knowledge.part_types) <= set(from_memory.part_types)
