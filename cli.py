@@ -7,7 +7,6 @@ here, in one place (2: bad usage or bad input; 1: a valid run that did not succe
 
 from __future__ import annotations
 
-import functools
 import json
 import sys
 from collections.abc import Callable
@@ -17,7 +16,7 @@ from typing import Any, TypeVar
 import click
 
 from semmem import __version__
-from semmem.errors import SemmemError
+from semmem.clierrors import handle_errors
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -51,20 +50,6 @@ def _options(kw: dict[str, Any]) -> Any:
     return MemoryOptions(memory=kw.pop("memory"), ontology=kw.pop("ontology"),
                          store_url=kw.pop("store_url"), update_url=kw.pop("update_url"),
                          cell=kw.pop("cell"))
-
-
-def handle_errors(func: F) -> F:
-    """Print a ``SemmemError`` as ``error: …`` and exit with its status."""
-
-    @functools.wraps(func)
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        try:
-            return func(*args, **kwargs)
-        except SemmemError as exc:
-            click.echo(f"error: {exc}", err=True)
-            sys.exit(exc.exit_code)
-
-    return wrapper  # type: ignore[return-value]
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})

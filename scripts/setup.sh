@@ -23,4 +23,7 @@ fi
 # the CPU build of torch (a plain 'torch' would download a CUDA build of several GB)
 .venv/bin/python -c "import torch" 2>/dev/null || .venv/bin/python -m pip install -q "torch==2.13.0"
 .venv/bin/python -m pip install -q -e ".[all,dev]"
+# perception's template database: views rendered from the project's own part models (cached in
+# ~/.cache/semmem, rebuilt by itself when the models change; about 10 s)
+.venv/bin/semmem perception build-templates >/dev/null
 echo "semmem setup: done ($(.venv/bin/semmem --version))"

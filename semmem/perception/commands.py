@@ -7,8 +7,6 @@ saw as a scene file (INTERFACES.md). It never reads the simulator's ground truth
 
 from __future__ import annotations
 
-import functools
-import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -16,23 +14,10 @@ from typing import Any, TypeVar
 
 import click
 
-from semmem.errors import BadInputError, SemmemError
+from semmem.clierrors import handle_errors
+from semmem.errors import BadInputError
 
 F = TypeVar("F", bound=Callable[..., Any])
-
-
-def _errors(func: F) -> F:
-    """Print a ``SemmemError`` as ``error: …`` and exit with its status (as ``cli.py`` does)."""
-
-    @functools.wraps(func)
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        try:
-            return func(*args, **kwargs)
-        except SemmemError as exc:
-            click.echo(f"error: {exc}", err=True)
-            sys.exit(exc.exit_code)
-
-    return wrapper  # type: ignore[return-value]
 
 
 def _knowledge(ontology: str | None) -> Any:
@@ -108,7 +93,7 @@ def _bar(label: str) -> Callable[[int, int], None]:
     "STEM_depth.png, STEM.json).",
 )
 @click.option("--timing", is_flag=True, help="Print per-stage times on standard error.")
-@_errors
+@handle_errors
 def perceive(
     files: tuple[str, ...],
     source: str | None,
@@ -199,7 +184,7 @@ def perception() -> None:
     help="Where to keep the database (default: $SEMMEM_CACHE_DIR or ~/.cache/semmem/perception).",
 )
 @click.option("--force", is_flag=True, help="Rebuild even when a current database exists.")
-@_errors
+@handle_errors
 def build_templates_command(cache_dir: str | None, force: bool) -> None:
     """Render every part model's views and store their descriptors."""
     from semmem.perception.templates import (
@@ -248,7 +233,7 @@ def build_templates_command(cache_dir: str | None, force: bool) -> None:
     type=click.Path(exists=True, dir_okay=False),
     help="Ontology file with the colours (default: the packaged one).",
 )
-@_errors
+@handle_errors
 def train(scenes: int, epochs: int, seed: int, output: str | None, ontology: str | None) -> None:
     """Render seeded synthetic scenes and train the classifier on them."""
     from semmem.perception.classifier import (

@@ -5,6 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 import shutil
+import sqlite3
 import subprocess
 from pathlib import Path
 
@@ -21,7 +22,21 @@ def invoke(*args: str, input: str | None = None) -> tuple[int, str, str]:
 
 
 def digest(*paths: Path) -> list[str | None]:
-    return [hashlib.sha256(p.read_bytes()).hexdigest() if p.exists() else None for p in paths]
+    """What each file holds: a memory file's knowledge (its triples, whatever SQLite keeps
+    beside them, such as planner statistics), any other file's bytes."""
+    return [_content(p) if p.exists() else None for p in paths]
+
+
+def _content(path: Path) -> str:
+    if path.suffix == ".sqlite3" and path.read_bytes()[:6] == b"SQLite":
+        con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+        try:
+            rows = sorted(map(repr, con.execute("SELECT * FROM quads")))
+            rows += sorted(map(repr, con.execute("SELECT * FROM semmem_meta")))
+        finally:
+            con.close()
+        return hashlib.sha256("\n".join(rows).encode()).hexdigest()
+    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 @pytest.fixture

@@ -2,7 +2,7 @@
 # instruction, optionally the objects referred to before ("previous"), and the expected plan
 # (targets, destinations) or the question a person would ask (ask: kind).
 # The table: nut_1 green (0.33, 0.15), nut_2 red (0.33, -0.15), nut_3 blue (0.40, 0.05),
-# screw_1 blue (0.36, -0.05), screw_2 blue (0.30, 0.02), washer_1 gray (0.45, 0.18),
+# screw_1 blue (0.36, -0.05), screw_2 blue (0.30, 0.02), washer_1 gray (0.45, 0.22),
 # box_1 gray (0.46, -0.15), tray_1 black (0.48, 0.12); y is the robot's left.
 scene: workbench.yaml
 cases:
