@@ -73,6 +73,11 @@ class StoreError(SemmemError):
     exit_code = 2
 
 
+class SceneConflictError(StoreError):
+    """A scene change planned on a scene graph that another process changed meanwhile (a name
+    or counter number it gives was taken); nothing was written, and it may be planned again."""
+
+
 class MissingDependencyError(SemmemError):
     """An optional heavy dependency is not installed; the message names the extra."""
 

@@ -26,6 +26,9 @@ class SceneChange:
         robots: robot individuals present: name -> robot class.
         last_referents: the objects the instruction acted on (None: leave as is).
         clear: empty the scene graph first (counters included).
+        basis: the scene version (``KnowledgeStore.scene_version()``) the change was planned
+            on; when set, the store refuses the change (``SceneConflictError``) if the scene
+            changed since. None: no such check.
     """
 
     add: tuple[SceneObject, ...] = ()
@@ -35,6 +38,7 @@ class SceneChange:
     robots: Mapping[str, str] = field(default_factory=dict)
     last_referents: tuple[str, ...] | None = None
     clear: bool = False
+    basis: object = None
 
     def is_empty(self) -> bool:
         return not (self.add or self.update or self.remove or self.counters or self.robots

@@ -34,7 +34,12 @@ from typing import Any
 
 import owlready2
 
-from semmem.errors import MemoryFileError, OntologyError, SemmemError, StoreError
+from semmem.errors import (
+    MemoryFileError,
+    OntologyError,
+    SceneConflictError,
+    SemmemError,
+)
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.files import atomic_write_bytes, packaged_ontology
 from semmem.memory.prior_check import check_prior_graph
@@ -75,6 +80,7 @@ class EmbeddedStore(KnowledgeStore):
             else self.memory_path.with_suffix(".owl")
         )
         self.skill_names = skill_names
+        self._revision_key = f"scene_revision:{cell}"
         self.pending_path = self.ontology_path.with_name(self.ontology_path.name + ".pending")
         self._prepared: dict[str, Any] = {}
         self._writes = 0
@@ -196,9 +202,9 @@ class EmbeddedStore(KnowledgeStore):
         return self._version
 
     def scene_version(self) -> object:
-        # data_version changes when another connection commits; _writes counts our own
-        row = self.world.graph.db.execute("PRAGMA data_version").fetchone()
-        return (row[0], self._writes)
+        # a revision of this cell's scene, replaced by every transaction that changes it (by
+        # any process), so that it can also serve as the basis of a planned change
+        return self._meta(self._revision_key) or "0"
 
     def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
         prepared = self._prepared.get(query)
@@ -264,10 +270,21 @@ class EmbeddedStore(KnowledgeStore):
             self.world.close()
         self._open_world()
 
+    def _bump_scene_revision(self, basis: object = None) -> None:
+        """Refuse a change planned on another revision of the scene; start a new revision."""
+        current = self._meta(self._revision_key) or "0"
+        if basis is not None and basis != current:
+            raise SceneConflictError(
+                f"the scene of cell {self.cell!r} was changed by another process while this "
+                "change was planned; nothing was written", hint="run it again: it is planned "
+                "afresh")
+        self._set_meta(self._revision_key, str(int(current) + 1))
+
     def apply_scene_change(self, change: SceneChange) -> None:
         if change.is_empty():
             return
         with self._transaction():
+            self._bump_scene_revision(change.basis)
             if change.clear:
                 self._clear_scene()
             else:
@@ -306,7 +323,7 @@ class EmbeddedStore(KnowledgeStore):
             if counter is not None and (counter.lastNumber or 0) >= number:
                 taken.append(f"number {number} of {type_name}")
         if taken:
-            raise StoreError(
+            raise SceneConflictError(
                 f"the scene of cell {self.cell!r} was changed by another process while this "
                 f"change was planned ({', '.join(taken)} taken); nothing was written",
                 hint="run it again: it is planned afresh")
@@ -400,6 +417,8 @@ class EmbeddedStore(KnowledgeStore):
                         setattr(act, key, value if isinstance(value, str) else float(value))
                     if a.note:
                         learned[act] = [a.note]
+            if learning.relinks:
+                self._bump_scene_revision()
             for relink in learning.relinks:
                 ind = self.world[scene_iri(self.cell, relink.individual)]
                 if ind is None:

@@ -41,7 +41,7 @@ from collections import OrderedDict
 from collections.abc import Collection, Iterable, Sequence
 from typing import TYPE_CHECKING, Any
 
-from semmem.errors import MemoryFileError, OntologyError, StoreError
+from semmem.errors import MemoryFileError, OntologyError, SceneConflictError, StoreError
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.files import packaged_ontology
 from semmem.memory.prior_check import check_prior_graph
@@ -412,7 +412,8 @@ class RemoteStore(KnowledgeStore):
         return version
 
     def scene_version(self) -> object:
-        return self._revision(self.graph)
+        # "" while the scene graph has no revision yet (a new cell)
+        return self._revision(self.graph) or ""
 
     # ------------------------------------------------------------------ reads
     def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
@@ -509,6 +510,13 @@ class RemoteStore(KnowledgeStore):
         if gone:
             ops.append(_delete(g, "?n ?p ?o", values=("?n", gone)))
             ops.append(_delete(g, "?s ?p ?n", values=("?n", gone)))
+        if change.basis is not None:  # planned on this revision of the scene, or refused
+            meta, rev = iri_term(META_GRAPH), iri_term(REVISION)
+            if change.basis:
+                guards.append((f"GRAPH {meta} {{ {g} {rev} {literal_term(str(change.basis))} }}",
+                               True))
+            else:
+                guards.append((f"GRAPH {meta} {{ {g} {rev} ?r }}", False))
         if change.add and not change.clear:
             added = [_scene_term(self.cell, o.name) for o in change.add]
             guards.append((f"VALUES ?n {{ {' '.join(added)} }} GRAPH {g} {{ ?n ?p ?o }}",
@@ -563,7 +571,7 @@ class RemoteStore(KnowledgeStore):
                 ops.append(f"INSERT {{ GRAPH {g} {{ {scene} {ref} ?n }} }} WHERE {{ %MARK% "
                            f"VALUES ?n {{ {names} }} GRAPH {g} {{ ?n {_s('inScene')} {scene} }} }}")
         if not self._guarded_update(ops, guards, [self.graph]):
-            raise StoreError(
+            raise SceneConflictError(
                 f"the scene of cell {self.cell!r} was changed by another process while this "
                 "change was planned (a name or counter number it gives is taken); nothing "
                 "was written", hint="run it again: it is planned afresh")

@@ -13,7 +13,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import replace
 
-from semmem.errors import ValidationError
+from semmem.errors import SceneConflictError, ValidationError
 from semmem.memory.add_object import UNKNOWN_TYPE, Namer, resolve_record, robot_individuals
 from semmem.memory.changes import SceneChange
 from semmem.memory.store import KnowledgeStore
@@ -22,6 +22,7 @@ from semmem.memory.vocabulary import Vocabulary
 from semmem.records import PerceivedObject, SceneObject, SceneSpec
 
 MATCH_DISTANCE = 0.03  # metres: a record this close to an individual of its type is the same
+LOAD_ATTEMPTS = 3  # a load that lost a race with another process is planned afresh this often
 
 
 def plan_scene_load(
@@ -140,10 +141,17 @@ def load_scene(store: KnowledgeStore, spec: SceneSpec, validator: Validator, *,
     """
     vocab = store.vocabulary()
     validate_scene(spec, vocab, validator)
-    change = plan_scene_load(spec, store.scene_objects(), store.counters(), store.robots(),
-                             vocab, keep_unseen=keep_unseen, moved=moved)
-    store.apply_scene_change(change)
-    return change
+    for attempt in range(LOAD_ATTEMPTS):
+        objects, counters, robots, basis = store.scene_state()
+        change = replace(plan_scene_load(spec, objects, counters, robots, vocab,
+                                         keep_unseen=keep_unseen, moved=moved), basis=basis)
+        try:
+            store.apply_scene_change(change)
+            return change
+        except SceneConflictError:
+            if attempt == LOAD_ATTEMPTS - 1:
+                raise  # another process keeps changing this scene: say so
+    raise AssertionError("unreachable")
 
 
 def records_from_objects(objects: Sequence[SceneObject]) -> list[PerceivedObject]:

@@ -157,6 +157,16 @@ class KnowledgeStore(ABC):
             self._snapshot_version = version
         return self._snapshot
 
+    def scene_state(self) -> tuple[list[SceneObject], dict[str, int], dict[str, str], object]:
+        """Objects, counters and robots of this cell's scene read as one consistent state,
+        with the scene version they belong to (the basis of a change planned on them)."""
+        for _ in range(10):
+            before = self.scene_version()
+            state = (self.scene_objects(), self.counters(), self.robots())
+            if before is None or self.scene_version() == before:
+                return (*state, before)
+        return (*state, before)  # the scene keeps changing: the store's check will tell
+
     def robots(self) -> dict[str, str]:
         """Robot individuals of this cell: name -> most specific robot class (cached until the
         scene graph changes)."""

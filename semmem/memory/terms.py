@@ -40,7 +40,7 @@ def base(name: str) -> IRI:
 
 def check_cell(cell: str) -> str:
     """Return ``cell`` if it is a valid cell name, else raise BadInputError."""
-    if not _CELL_RE.match(cell):
+    if not _CELL_RE.fullmatch(cell):
         raise BadInputError(
             f"invalid cell name {cell!r}: expected 1-64 letters, digits, '_' or '-', "
             "starting with a letter or digit"
@@ -78,7 +78,7 @@ def name_prefix(label: str) -> str:
 
 def check_individual_name(name: str) -> str:
     """Return ``name`` if it can name a scene individual, else raise BadInputError."""
-    if not _NAME_RE.match(name):
+    if not _NAME_RE.fullmatch(name):
         raise BadInputError(
             f"invalid individual name {name!r}: expected lowercase letters, digits and '_'"
         )
