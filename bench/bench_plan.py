@@ -27,13 +27,13 @@ from rdflib import OWL, RDF, RDFS, Literal
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from semmem.grounding.planner import PlanContext, ground  # noqa: E402
-from semmem.language.parser import parse  # noqa: E402
-from semmem.memory.embedded import EmbeddedStore  # noqa: E402
-from semmem.memory.files import packaged_ontology, packaged_shapes  # noqa: E402
-from semmem.memory.scene_update import load_scene, plan_scene_load  # noqa: E402
-from semmem.memory.validation import Validator  # noqa: E402
-from semmem.records import PerceivedObject, SceneSpec  # noqa: E402
+from semmem.grounding.planner import PlanContext, ground
+from semmem.language.parser import parse
+from semmem.memory.embedded import EmbeddedStore
+from semmem.memory.files import packaged_ontology, packaged_shapes
+from semmem.memory.scene_update import load_scene, plan_scene_load
+from semmem.memory.validation import Validator
+from semmem.records import PerceivedObject, SceneSpec
 
 BASE = rdflib.Namespace("https://w3id.org/semmem/base#")
 KNOWN = ["Nut", "Screw", "Bolt", "Washer", "Clip"]

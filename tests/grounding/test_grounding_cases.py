@@ -1,5 +1,6 @@
-"""Grounding cases as data: relational, quantified, multi-step instructions on one table, each
-planned exactly or met with the question a person would ask (``tests/data/grounding_cases.yaml``)."""
+"""Grounding cases as data: relational, quantified, multi-step instructions on one table,
+each planned exactly or met with the question a person would ask
+(``tests/data/grounding_cases.yaml``)."""
 
 from __future__ import annotations
 
