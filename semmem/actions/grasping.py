@@ -73,6 +73,10 @@ class GraspParameters:
     lift_height: float
     release_height: float
 
+    def opening_for(self, dimensions: Sequence[float]) -> float:
+        """The gripper opening for approaching and letting go of a part this wide."""
+        return min(MAX_OPENING, max(self.open_width, float(dimensions[1]) + 0.006))
+
     @classmethod
     def from_parameters(
         cls, parameters: Mapping[str, ParameterValue], dimensions: tuple[float, float, float]
@@ -301,7 +305,7 @@ def grasp(
         )
     arm, grasp_at = plan.arm, plan.grasp
     allowed = {cell.table}
-    opening = min(MAX_OPENING, max(params.open_width, dims[1] + 0.006))
+    opening = params.opening_for(dims)
     set_gripper(cell, arm, opening, params.grasp_force, timeout=1.0)
     result = move_joints(cell, arm, plan.q_pre, allowed=allowed)
     if result.ok:

@@ -91,7 +91,7 @@ class PickSkill:
                 "slipped",
                 **result.details,
             )
-        release(cell, arm, params.open_width, params.grasp_force)
+        release(cell, arm, params.opening_for(dims), params.grasp_force)
         retreat(cell, arm)
         cell.run(0.3)
         if not cell.in_output_bin(key):

@@ -242,7 +242,7 @@ class PlaceSkill:
                 )
             lowered = follow_line(cell, arm, path, speed=0.06, allowed={held_body})
         if not lowered.ok:
-            release(cell, arm, params.open_width, params.grasp_force)
+            release(cell, arm, params.opening_for(dims), params.grasp_force)
             retreat(cell, arm)
             return outcome(
                 False, f"could not lower {target.name}: {lowered.message}", lowered.cause, **details
@@ -252,7 +252,7 @@ class PlaceSkill:
             return outcome(
                 False, f"{target.name} slipped out of the gripper on the way", "slipped", **details
             )
-        release(cell, arm, params.open_width, params.grasp_force)
+        release(cell, arm, params.opening_for(dims), params.grasp_force)
         retreat(cell, arm)
         cell.run(0.3)
         if not _arrived(cell, cell.objects[key], request.destination, side, spot):
