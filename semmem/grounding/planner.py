@@ -112,7 +112,8 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             out.steps.append(PlannedStep(
                 action=term, actor=robot_name, target=target,
                 action_individual=choice.action.name, skill=choice.action.skill,
-                parameters=store.action_parameters(choice.action.name),
+                parameters=_parameters(store, vocab, choice.action.name, term, robot_type,
+                                       target.type),
                 destination=destination, relation=relation,
             ))
             _apply_effect(view, term, target, destination)
@@ -180,6 +181,23 @@ def _take(resolved: Resolved, out: Grounding) -> list[SceneObject] | None:
         out.question = resolved.question
         return None
     return resolved.objects
+
+
+def _parameters(store: KnowledgeStore, vocab: Vocabulary, action: str, term: str,
+                robot_type: str, object_type: str) -> dict[str, float | int | str]:
+    """The parameters of a step's action individual. A place picks the object first when the
+    robot does not hold it: the grasp parameters of the object's own pick action lie under
+    the place action's (which win where both give one)."""
+    params = store.action_parameters(action)
+    if term == "pick":
+        return params
+    pick = choose_action(store, vocab, term="pick", robot_type=robot_type,
+                         object_type=object_type).action
+    if pick is None:
+        return params
+    base = {k: v for k, v in store.action_parameters(pick.name).items()
+            if k != "demonstration"}
+    return {**base, **params}
 
 
 def _apply_effect(view: SceneView, term: str, target: SceneObject,

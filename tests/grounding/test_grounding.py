@@ -64,3 +64,22 @@ def test_no_action_gives_the_closest_ones(store: EmbeddedStore) -> None:
     ranked = closest_actions(vocab, "Pick", "Box", "YuMi")
     assert {p.answer for p in ranked} <= {a.name for a in vocab.actions if a.action_class == "Pick"}
     assert ranked == sorted(ranked, key=lambda p: (p.score, p.answer))
+
+
+def test_a_place_takes_the_grasp_of_the_objects_pick_action(store: EmbeddedStore) -> None:
+    from semmem.grounding.planner import ground
+    from semmem.language.parser import parse
+    from semmem.memory.files import packaged_shapes
+    from semmem.memory.scene_update import load_scene
+    from semmem.memory.scenefile import read_scene_file
+    from semmem.memory.validation import Validator
+    from tests.conftest import SCENES
+
+    load_scene(store, read_scene_file(SCENES / "workbench.yaml"), Validator(packaged_shapes()))
+    plan = ground(parse("put the washer on the tray", store.lexicon()), store)
+    (step,) = plan.steps
+    washer = store.action_parameters("pick_washer")
+    assert step.action_individual == "place_in_container"
+    assert step.parameters["graspForce"] == washer["graspForce"] == 5.0  # the washer's grip
+    assert step.parameters["openWidth"] == washer["openWidth"]
+    assert step.parameters["releaseHeight"] == 0.03                     # the place's own
