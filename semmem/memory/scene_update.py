@@ -19,7 +19,7 @@ from semmem.memory.changes import SceneChange
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.validation import Validator
 from semmem.memory.vocabulary import Vocabulary
-from semmem.records import PerceivedObject, SceneObject, SceneSpec
+from semmem.records import SceneObject, SceneSpec
 
 MATCH_DISTANCE = 0.03  # metres: a record this close to an individual of its type is the same
 LOAD_ATTEMPTS = 3  # a load that lost a race with another process is planned afresh this often
@@ -152,8 +152,3 @@ def load_scene(store: KnowledgeStore, spec: SceneSpec, validator: Validator, *,
             if attempt == LOAD_ATTEMPTS - 1:
                 raise  # another process keeps changing this scene: say so
     raise AssertionError("unreachable")
-
-
-def records_from_objects(objects: Sequence[SceneObject]) -> list[PerceivedObject]:
-    """Records that would reproduce the given individuals (for tools and tests)."""
-    return [o.to_perceived() for o in objects]

@@ -6,7 +6,6 @@ colour?) is checked by the SHACL shapes (``validation.py``) before anything is w
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -156,8 +155,3 @@ def _clean(record: dict[str, Any]) -> dict[str, Any]:
         else:
             out[key] = value
     return out
-
-
-def scene_to_json(spec: SceneSpec) -> str:
-    """The scene as JSON text."""
-    return json.dumps({"robot": spec.robot, "objects": [r.to_dict() for r in spec.objects]})
