@@ -19,14 +19,15 @@ starts), ``graspOffset`` (the fingertips' height as a fraction of the part's hei
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Mapping, Sequence
+import time
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from semmem.actions.base import ParameterValue
+from semmem.actions.base import ParameterValue, SkillOutcome
 from semmem.errors import SimulationError, SkillError
 from semmem.records import SceneObject
 from semmem.sim.geometry import rot_z
@@ -449,3 +450,16 @@ def holding_arm(cell: SimCell, key: str | None = None) -> str | None:
             return arm
         cell.held[arm] = None
     return None
+
+
+def outcome_reporter(cell: SimCell) -> Callable[..., SkillOutcome]:
+    """A function that reports a skill's outcome with the wall and simulated time since now."""
+    started_wall, started_sim = time.perf_counter(), cell.sim_time
+
+    def outcome(success: bool, message: str, cause: str | None = None,
+                **details: object) -> SkillOutcome:
+        return SkillOutcome(success=success, message=message, cause=cause,
+                            sim_time=cell.sim_time - started_sim,
+                            wall_time=time.perf_counter() - started_wall, details=details)
+
+    return outcome

@@ -16,7 +16,6 @@ did not end up in the output bin).
 
 from __future__ import annotations
 
-import time
 from typing import TYPE_CHECKING, ClassVar
 
 from semmem.actions.base import SkillOutcome, SkillRequest
@@ -26,6 +25,7 @@ from semmem.actions.grasping import (
     carry,
     grasp,
     held_contact,
+    outcome_reporter,
     release,
     retreat,
     target_dimensions,
@@ -45,19 +45,8 @@ class PickSkill:
 
     def run(self, cell: SimCell, request: SkillRequest) -> SkillOutcome:
         """Execute the pick in the cell and report what happened."""
-        started_wall, started_sim = time.perf_counter(), cell.sim_time
 
-        def outcome(
-            success: bool, message: str, cause: str | None = None, **details: object
-        ) -> SkillOutcome:
-            return SkillOutcome(
-                success=success,
-                message=message,
-                cause=cause,
-                sim_time=cell.sim_time - started_sim,
-                wall_time=time.perf_counter() - started_wall,
-                details=details,
-            )
+        outcome = outcome_reporter(cell)
 
         dims = target_dimensions(request.target)
         params = GraspParameters.from_parameters(request.parameters, dims)

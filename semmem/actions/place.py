@@ -18,7 +18,6 @@ failure (``missed_destination``); other causes are those of the grasp (``unreach
 from __future__ import annotations
 
 import math
-import time
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
@@ -32,6 +31,7 @@ from semmem.actions.grasping import (
     grasp,
     holding_arm,
     ik_seeds,
+    outcome_reporter,
     release,
     retreat,
     target_dimensions,
@@ -124,22 +124,11 @@ class PlaceSkill:
         Raises:
             SkillError: the request has no destination or an unknown relation.
         """
-        started_wall, started_sim = time.perf_counter(), cell.sim_time
         if request.destination is None:
             raise SkillError("expected a destination for 'place', got none")
         relation = _resolve_relation(request)
 
-        def outcome(
-            success: bool, message: str, cause: str | None = None, **details: object
-        ) -> SkillOutcome:
-            return SkillOutcome(
-                success=success,
-                message=message,
-                cause=cause,
-                sim_time=cell.sim_time - started_sim,
-                wall_time=time.perf_counter() - started_wall,
-                details=details,
-            )
+        outcome = outcome_reporter(cell)
 
         target = request.target
         dims = target_dimensions(target)

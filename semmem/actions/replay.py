@@ -14,14 +14,13 @@ held when they opened again. Causes: ``unreachable`` (no arm can follow the whol
 
 from __future__ import annotations
 
-import time
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
 from semmem.actions.base import SkillOutcome, SkillRequest
 from semmem.actions.demonstration import Demonstration, object_frame, to_world
-from semmem.actions.grasping import arm_order, held_contact, ik_seeds, retreat
+from semmem.actions.grasping import arm_order, held_contact, ik_seeds, outcome_reporter, retreat
 from semmem.errors import SkillError
 from semmem.sim.kinematics import solve_ik
 from semmem.sim.motion import follow_line, grasp_pose, move_joints, plan_linear, set_gripper
@@ -50,19 +49,8 @@ class ReplaySkill:
                 f"'{request.action_individual}', got {raw!r}"
             )
         demo = Demonstration.from_json(raw)
-        started_wall, started_sim = time.perf_counter(), cell.sim_time
 
-        def outcome(
-            success: bool, message: str, cause: str | None = None, **details: object
-        ) -> SkillOutcome:
-            return SkillOutcome(
-                success=success,
-                message=message,
-                cause=cause,
-                sim_time=cell.sim_time - started_sim,
-                wall_time=time.perf_counter() - started_wall,
-                details=details,
-            )
+        outcome = outcome_reporter(cell)
 
         origin, yaw = object_frame(request.target)
         poses = []
