@@ -31,8 +31,14 @@ def action_class_for(term: str, vocab: Vocabulary) -> str:
 
 def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_type: str,
                   object_type: str, destination_type: str | None = None, step: int = 0,
-                  subject: str = "") -> ActionChoice:
+                  subject: str = "", object_types: frozenset[str] | None = None
+                  ) -> ActionChoice:
     """The most specific action individual of kind ``term`` for robot, object and destination.
+
+    An action applies when the robot's type and the object's type are (told or inferred)
+    subclasses of its actor and object types, or the object is entailed to be an instance of
+    its object type (``object_types``: the object's entailed types, a defined class among
+    them).
 
     Specificity: fewest 'is' steps from the object's type to the action's object type, then
     from the destination's type to the action's destination type, then from the robot's type
@@ -42,9 +48,12 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
     rows = store.select("applicable_actions",
                         [base(action_class), base(robot_type), base(object_type)])
     by_name = {a.name: a for a in vocab.actions}
+    told = {(local_name(a), local_name(actor), local_name(obj)) for a, actor, obj, *_ in rows}
+    rows_named = sorted(told | _entailed_rows(vocab, action_class, robot_type, object_type,
+                                               object_types or frozenset()))
     ranked = []
-    for action_iri, actor, obj, _dest, _skill in rows:
-        info = by_name.get(local_name(action_iri))
+    for action_name, actor, obj in rows_named:
+        info = by_name.get(action_name)
         if info is None:
             continue
         dest_cost = 0
@@ -54,8 +63,8 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
             if not fitting:
                 continue
             dest_cost = min(fitting)
-        ranked.append(((vocab.distance(object_type, local_name(obj)) or 0, dest_cost,
-                        vocab.distance(robot_type, local_name(actor)) or 0, info.name), info))
+        ranked.append(((vocab.distance(object_type, obj) or 0, dest_cost,
+                        vocab.distance(robot_type, actor) or 0, info.name), info))
     if ranked:
         ranked.sort(key=lambda r: r[0])
         best = ranked[0][1]
@@ -75,6 +84,22 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
                                  context={"object_type": object_type,
                                           "action_class": action_class,
                                           "robot_type": robot_type}))
+
+
+def _entailed_rows(vocab: Vocabulary, action_class: str, robot_type: str, object_type: str,
+                   object_types: frozenset[str]) -> set[tuple[str, str, str]]:
+    """(action, actor type, object type) of the actions that apply by the inferred
+    hierarchy or the object's entailed types, beyond the told 'is' closure of SPARQL."""
+    out = set()
+    for info in vocab.actions:
+        if not vocab.is_a(info.action_class, action_class):
+            continue
+        if not (vocab.is_a(object_type, info.object_type) or info.object_type in object_types):
+            continue
+        for actor in info.actor_types:
+            if vocab.is_a(robot_type, actor):
+                out.add((info.name, actor, info.object_type))
+    return out
 
 
 def closest_actions(vocab: Vocabulary, action_class: str, object_type: str, robot_type: str,

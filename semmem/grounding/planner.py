@@ -131,7 +131,8 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             choice = choose_action(store, vocab, term=term, robot_type=robot_type,
                                    object_type=target.type,
                                    destination_type=destination.type if destination else None,
-                                   step=index, subject=target.name)
+                                   step=index, subject=target.name,
+                                   object_types=vocab.entailed_types(target))
             out.explanation.append(choice.explanation)
             if choice.action is None:
                 out.question = choice.question

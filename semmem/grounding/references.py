@@ -9,7 +9,7 @@ the question lists them and how they differ. Nothing is chosen on a guess.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 
 from semmem.grounding import geometry
@@ -234,6 +234,9 @@ class ReferenceResolver:
         params = [self.store.scene_node, base(type_name)]
         params.extend(base(v) if v else ANY for v in (np.color, np.size, np.shape))
         names = [local_name(row[0]) for row in self.store.select("candidates", params)]
+        if self.vocab.hides_members(type_name):  # instances only the reasoner entails
+            names.extend(entailed_members(self.vocab, self.view.objects.values(), type_name,
+                                          np, exclude=set(names)))
         objects = self.view.visible(names)
         if type_name == "PhysicalObject":  # "the green one": parts and containers, not robots
             objects = [o for o in objects if self.vocab.is_a(o.type, "PhysicalObject")]
@@ -250,9 +253,10 @@ class ReferenceResolver:
             if key == "pronoun":  # "the other nut", "another screw": not the one meant before
                 kept = [o for o in kept if o.name not in referents]
             elif key == "type":
-                kept = [o for o in kept if not self.vocab.is_a(o.type, value)]
+                kept = [o for o in kept if value not in self.vocab.entailed_types(o)]
             elif key == "types":
-                kept = [o for o in kept if not any(self.vocab.is_a(o.type, t) for t in value)]
+                kept = [o for o in kept
+                        if not any(t in self.vocab.entailed_types(o) for t in value)]
             elif key == "colors":
                 kept = [o for o in kept if o.color not in value]
             elif key == "relation":
@@ -439,6 +443,18 @@ class ReferenceResolver:
     def _noun(self, np: NounPhrase, plural: bool = False) -> str:
         noun = self.vocab.labels.get(np.type or "PhysicalObject", "object")
         return noun + ("s" if plural and not noun.endswith("s") else "")
+
+
+def entailed_members(vocab: Vocabulary, objects: Iterable[SceneObject], type_name: str,
+                     np: NounPhrase, exclude: set[str]) -> list[str]:
+    """The objects with the colour, size and shape asked for that the ontology entails to
+    be instances of ``type_name`` (inferred subclasses, defined classes) beyond the told
+    'is' closure that ``candidates.rq`` follows."""
+    wanted = {"color": np.color, "size": np.size, "shape": np.shape}
+    return [o.name for o in objects
+            if o.name not in exclude
+            and all(v is None or getattr(o, k) == v for k, v in wanted.items())
+            and type_name in vocab.entailed_types(o)]
 
 
 def _ordinal_word(rank: int) -> str:

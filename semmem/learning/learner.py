@@ -19,7 +19,8 @@ from semmem.memory.changes import Learning, NewAction, NewClass, Relink
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import BASE, scene_iri
 from semmem.memory.validation import Validator
-from semmem.reasoner.hermit import ConsistencyReport, check_bytes
+from semmem.reasoner.checks import consistency_report
+from semmem.reasoner.hermit import ConsistencyReport
 
 SEMMEM = Namespace(BASE)
 OWL = Namespace("http://www.w3.org/2002/07/owl#")
@@ -68,14 +69,15 @@ class Learner:
     Args:
         store: where knowledge is kept.
         validator: the SHACL validator.
-        consistency: the reasoner check (default: HermiT through the OWL API).
+        consistency: the reasoner check (default: HermiT through the OWL API: consistent,
+            and every named class satisfiable, with the axioms why when not).
     """
 
     def __init__(self, store: KnowledgeStore, validator: Validator,
                  consistency: ConsistencyCheck | None = None) -> None:
         self.store = store
         self.validator = validator
-        self.consistency = consistency or (lambda data: check_bytes(data, ".nt"))
+        self.consistency = consistency or consistency_report
 
     def commit(self, learning: Learning) -> list[str]:
         """Validate, check and apply one learning step; returns what was learned, in words.

@@ -42,9 +42,11 @@ from semmem.errors import (
 )
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.files import atomic_write_bytes, packaged_ontology
-from semmem.memory.prior_check import check_prior_graph
+from semmem.memory.prior_check import check_prior_source
 from semmem.memory.store import KnowledgeStore, Param, Row
 from semmem.memory.terms import BASE, IRI, SKOS_ALT, scene_graph, scene_iri
+from semmem.reasoner.classification import Classification, classify_cached
+from semmem.reasoner.owl_files import read_ontology
 from semmem.reasoner.queries import load_query
 from semmem.records import SceneObject
 
@@ -154,17 +156,22 @@ class EmbeddedStore(KnowledgeStore):
         except OSError as exc:
             raise OntologyError(
                 f"cannot read ontology file {str(self.ontology_path)!r}: {exc}") from None
-        digest = hashlib.sha256(data).hexdigest()
+        origin = str(self.ontology_path)
+        source = read_ontology(data, origin, self.ontology_path.parent)
+        digest = hashlib.sha256(b"".join([data, *source.imported_bytes])).hexdigest()
         if self._meta("ontology_sha256") == digest and self._prior() is not None:
             self._version = digest
             return
-        check_prior_graph(data, str(self.ontology_path), self.skill_names)
+        check_prior_source(source, origin, self.skill_names, key=digest)
         try:
             old = self._prior()
             if old is not None:
                 old.destroy()
             onto = self.world.get_ontology(self.ontology_path.as_uri())
-            onto.load(fileobj=io.BytesIO(data), reload=True)
+            # owlready2 reads N-Triples of what semmem parsed (Turtle and OWL/XML too), with
+            # the imports merged in and no owl:imports left for it to fetch
+            triples = source.graph.serialize(format="nt", encoding="utf-8")
+            onto.load(fileobj=io.BytesIO(triples), format="ntriples", reload=True)
             self._set_meta("ontology_sha256", digest)
             self.world.save()
         except SemmemError:
@@ -173,7 +180,7 @@ class EmbeddedStore(KnowledgeStore):
         except Exception as exc:  # owlready2 raises many kinds on a bad file
             self._rollback()
             raise OntologyError(
-                f"ontology file {str(self.ontology_path)!r} could not be loaded: {exc}"
+                f"ontology file {origin!r} could not be loaded: {exc}"
             ) from None
         # Python-side caches of owlready2 may hold the old classes: start afresh.
         self.world.close()
@@ -200,6 +207,12 @@ class EmbeddedStore(KnowledgeStore):
                 self._refresh()
                 self._version = self._meta("ontology_sha256") or self._version
         return self._version
+
+    def classification(self, graph: Any, version: str) -> Classification:
+        # the version is the SHA-256 of the ontology file (and its imports) the prior was
+        # loaded from or saved to: a content key, checked at entry under the same key
+        return classify_cached(graph, version) if version else super().classification(
+            graph, version)
 
     def scene_version(self) -> object:
         # a revision of this cell's scene, replaced by every transaction that changes it (by

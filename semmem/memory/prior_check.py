@@ -1,13 +1,16 @@
 """Checks of an ontology file before it becomes the prior knowledge of a memory.
 
-The file must parse (RDF/XML or Turtle), declare the semmem base ontology, keep the terms the
-code relies on, and its action individuals must conform to ``shapes:ActionShape`` and name only
-registered skills (an ontology names skills; it never names code to import).
+The file must parse (RDF/XML, Turtle or OWL/XML; its imports local files only, merged in),
+declare the semmem base ontology, keep the terms the code relies on, use only valid IRIs, its
+action individuals (imported ones too) must conform to ``shapes:ActionShape`` and name only
+registered skills (an ontology names skills; it never names code to import), and HermiT must
+find it consistent with every named class satisfiable.
 """
 
 from __future__ import annotations
 
 from collections.abc import Collection
+from pathlib import Path
 
 import rdflib
 from rdflib import OWL, RDF, URIRef
@@ -16,6 +19,9 @@ from semmem.errors import OntologyError, did_you_mean
 from semmem.memory.files import packaged_shapes
 from semmem.memory.terms import BASE, BASE_ONTOLOGY
 from semmem.memory.validation import Validator
+from semmem.reasoner.checks import check_entailments
+from semmem.reasoner.classification import Classification
+from semmem.reasoner.owl_files import OntologySource, invalid_iris, parse_bytes, read_ontology
 
 REQUIRED_TERMS = ("PhysicalObject", "Part", "Container", "Robot", "Action", "Pick", "Place",
                   "Color", "Size", "Shape", "Pose", "Dimensions", "NewObject", "Scene",
@@ -24,43 +30,44 @@ REQUIRED_TERMS = ("PhysicalObject", "Part", "Container", "Robot", "Action", "Pic
 
 
 def parse_ontology(data: bytes, origin: str) -> rdflib.Graph:
-    """Parse an ontology file's bytes (RDF/XML, else Turtle).
+    """Parse an ontology file's bytes (RDF/XML, Turtle, N-Triples or OWL/XML; imports are
+    not followed).
 
     Raises:
-        OntologyError: it parses as neither.
+        OntologyError: it does not parse, or is in a syntax semmem does not read.
     """
-    graph = rdflib.Graph()
-    head = data.lstrip()[:200]
-    formats = ("xml", "turtle") if head.startswith(b"<") else ("turtle", "xml")
-    errors = []
-    for fmt in formats:
-        try:
-            graph.parse(data=data, format=fmt)
-            return graph
-        except Exception as exc:  # rdflib raises parser-specific exceptions
-            errors.append(f"{fmt}: {exc}")
-            graph = rdflib.Graph()
-    raise OntologyError(
-        f"ontology file {origin!r} does not parse as RDF/XML or Turtle ({errors[0]})",
-        hint="open it in Protégé or check it with `rapper -c`",
-    )
+    return parse_bytes(data, origin)[0]
 
 
 def check_prior_graph(data: bytes, origin: str, skill_names: Collection[str] | None,
-                      validator: Validator | None = None) -> rdflib.Graph:
-    """Parse and check an ontology file; returns its graph.
+                      validator: Validator | None = None, folder: Path | None = None,
+                      ) -> rdflib.Graph:
+    """Parse and check an ontology file; returns its graph, merged with its imports.
 
     Args:
         data: the file's bytes.
         origin: the file's name, for messages.
         skill_names: the registered skills (None: do not check skill names).
         validator: the SHACL validator (default: the packaged shapes).
+        folder: the folder that imported files may come from (None: no imports).
 
     Raises:
-        OntologyError: the file does not parse, is not a semmem ontology, or an action
-            individual is malformed or names an unregistered skill.
+        OntologyError: the file does not parse, imports what is not a local file, is not a
+            semmem ontology, an action individual is malformed or names an unregistered
+            skill, or the reasoner finds it inconsistent or a class unsatisfiable.
     """
-    graph = parse_ontology(data, origin)
+    source = read_ontology(data, origin, folder)
+    check_prior_source(source, origin, skill_names, validator)
+    return source.graph
+
+
+def check_prior_source(source: OntologySource, origin: str,
+                       skill_names: Collection[str] | None,
+                       validator: Validator | None = None, key: str | None = None
+                       ) -> Classification:
+    """The checks of ``check_prior_graph`` on a file already read; returns what the reasoner
+    entails (cached under ``key``, by default the graph's content key)."""
+    graph = source.graph
     if (URIRef(BASE_ONTOLOGY), RDF.type, OWL.Ontology) not in graph:
         raise OntologyError(
             f"ontology file {origin!r} is not the semmem prior knowledge: it does not declare "
@@ -72,6 +79,11 @@ def check_prior_graph(data: bytes, origin: str, skill_names: Collection[str] | N
         raise OntologyError(
             f"ontology file {origin!r} lacks terms semmem relies on: {', '.join(missing)}"
         )
+    bad = invalid_iris(graph)
+    if bad:
+        raise OntologyError(
+            f"ontology file {origin!r} has invalid IRIs: {', '.join(repr(b) for b in bad[:5])}",
+            hint="an IRI has a scheme (https:) and no spaces, quotes, <, >, {, }, | or ^")
     validator = validator or Validator(packaged_shapes())
     problems = validator.check_action_graph(graph)
     if problems:
@@ -89,4 +101,4 @@ def check_prior_graph(data: bytes, origin: str, skill_names: Collection[str] | N
                     f"(registered: {', '.join(sorted(skill_names))})",
                     hint=hint or "register it under the entry-point group semmem.skills",
                 )
-    return graph
+    return check_entailments(graph, origin, key)

@@ -11,12 +11,15 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 from semmem.language.lexicon import Lexicon
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.terms import IRI, base, local_name, scene_iri
 from semmem.memory.vocabulary import Vocabulary
+from semmem.reasoner.classification import Classification, classify_cached, content_key
+from semmem.reasoner.realise import definitions
 from semmem.records import SceneObject
 
 if TYPE_CHECKING:
@@ -101,19 +104,30 @@ class KnowledgeStore(ABC):
         return self.vocabulary().lexicon
 
     def _build_vocabulary(self, version: str) -> Vocabulary:
-        lexicon = Lexicon.from_rows(
-            (str(kind), local_name(term), str(word))
-            for query in ("lexicon", "lexicon_extra")
-            for kind, term, word in self.select(query)
-        )
-        return Vocabulary.from_rows(
+        graph = self.export("prior")
+        classification = self.classification(graph, version)
+        rows = [(str(kind), local_name(term), str(word))
+                for query in ("lexicon", "lexicon_extra")
+                for kind, term, word in self.select(query)]
+        vocab = Vocabulary.from_rows(
             class_rows=self.select("class_tree"),
             quality_rows=self.select("qualities"),
             restriction_rows=self.select("type_values"),
             action_rows=self.select("actions"),
-            lexicon=lexicon,
+            lexicon=Lexicon.from_rows(rows),
             version=version,
+            classification=classification,
+            definitions=definitions(graph),
         )
+        inferred = inferred_class_words(vocab, self.select("class_words"), rows)
+        if not inferred:
+            return vocab
+        return replace(vocab, lexicon=Lexicon.from_rows([*rows, *inferred]))
+
+    def classification(self, graph: rdflib.Graph, version: str) -> Classification:
+        """What HermiT entails about the prior ``graph`` (of prior version ``version``),
+        cached by content."""
+        return classify_cached(graph, content_key(graph))
 
     def scene_objects(self) -> list[SceneObject]:
         """Every object of this cell's scene graph, sorted by name."""
@@ -137,7 +151,8 @@ class KnowledgeStore(ABC):
         objects = []
         for name, e in by_name.items():
             types = e["types"]
-            specific = [t for t in types if not any(o != t and vocab.is_a(o, t) for o in types)]
+            specific = [t for t in types if not any(
+                o != t and vocab.is_a(o, t) and not vocab.is_a(t, o) for o in types)]
             objects.append(SceneObject(
                 name=name,
                 type=sorted(specific)[0],
@@ -183,7 +198,8 @@ class KnowledgeStore(ABC):
             found.setdefault(local_name(robot), set()).add(local_name(typ))
         out = {}
         for name, types in found.items():
-            specific = [t for t in types if not any(o != t and vocab.is_a(o, t) for o in types)]
+            specific = [t for t in types if not any(
+                o != t and vocab.is_a(o, t) and not vocab.is_a(t, o) for o in types)]
             out[name] = sorted(specific)[0]
         return out
 
@@ -201,6 +217,28 @@ class KnowledgeStore(ABC):
         for param, value in self.select("action_parameters", [base(action)]):
             out[local_name(param)] = value
         return out
+
+
+def inferred_class_words(vocab: Vocabulary, class_rows: Sequence[Row],
+                         told_rows: Sequence[tuple[str, str, str]]) -> list[tuple[str, str, str]]:
+    """Lexicon rows for the classes that are types, robots or actions only by inference
+    (``Fastener ≡ Screw ⊔ Bolt`` is a kind of Part by HermiT, not by a told subClassOf)."""
+    told = set(told_rows)
+    out = []
+    for term_iri, word in class_rows:
+        term = local_name(term_iri)
+        if vocab.is_a(term, "PhysicalObject"):
+            kind = "type"
+        elif vocab.is_a(term, "Robot"):
+            kind = "robot"
+        elif "Action" in vocab.parents.get(term, ()):
+            kind = "action"
+        else:
+            continue
+        row = (kind, term, str(word))
+        if row not in told:
+            out.append(row)
+    return out
 
 
 def _term(value: object) -> str | None:

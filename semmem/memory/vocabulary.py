@@ -9,10 +9,16 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from semmem.errors import UnknownTermError, did_you_mean
 from semmem.language.lexicon import Lexicon
 from semmem.memory.terms import local_name, name_prefix
+from semmem.reasoner.realise import ClassExpr, Realiser, Value
+
+if TYPE_CHECKING:
+    from semmem.reasoner.classification import Classification
+    from semmem.records import SceneObject
 
 QUALITY_PROPERTIES = {"hasColor": "color", "hasSize": "size", "hasShape": "shape"}
 
@@ -34,7 +40,8 @@ class Vocabulary:
     """What memory knows about types and terms, by local name.
 
     Attributes:
-        parents: class -> its direct named superclasses.
+        parents: class -> its direct named superclasses: the told ones and those HermiT
+            entails (a named equivalent class is a parent both ways).
         labels: class -> its label.
         prefixes: class -> the prefix of its scene individuals' names.
         colors: colour term -> reference sRGB ``#RRGGBB``.
@@ -43,6 +50,10 @@ class Vocabulary:
         fixed_values: class -> {"shape": "hexagonal", …} from hasValue restrictions (inherited).
         actions: the action individuals.
         lexicon: the words for all of it.
+        told_parents: class -> its direct named superclasses as the ontology states them.
+        definitions: defined class -> the class expressions it is equivalent to.
+        property_parents: object property -> its told and inferred super-properties.
+        individual_types: individual of the prior (a colour …) -> its types.
     """
 
     parents: Mapping[str, tuple[str, ...]]
@@ -55,7 +66,14 @@ class Vocabulary:
     actions: tuple[ActionInfo, ...]
     lexicon: Lexicon
     version: str = ""
+    told_parents: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    definitions: Mapping[str, tuple[ClassExpr, ...]] = field(default_factory=dict)
+    property_parents: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    individual_types: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     _ancestors: dict[str, tuple[str, ...]] = field(default_factory=dict, compare=False, repr=False)
+    _realised: dict[tuple[object, ...], frozenset[str]] = field(
+        default_factory=dict, compare=False, repr=False)
+    _hidden: dict[str, bool] = field(default_factory=dict, compare=False, repr=False)
 
     # ------------------------------------------------------------------ the class tree
     def ancestors(self, cls: str) -> tuple[str, ...]:
@@ -200,6 +218,66 @@ class Vocabulary:
             out.update(self.fixed_values.get(c, {}))
         return out
 
+    # ------------------------------------------------------------------ what the reasoner adds
+    def property_ancestors(self, prop: str) -> tuple[str, ...]:
+        """``prop`` and its super-properties (told and inferred)."""
+        order, frontier = [prop], [prop]
+        while frontier:
+            nxt = []
+            for p in frontier:
+                for q in self.property_parents.get(p, ()):
+                    if q not in order:
+                        order.append(q)
+                        nxt.append(q)
+            frontier = nxt
+        return tuple(order)
+
+    def entailed_types(self, obj: SceneObject) -> frozenset[str]:
+        """Every class the ontology entails for a scene object: its told types, their
+        inferred superclasses and the defined classes its types and has-values satisfy."""
+        told = tuple(obj.types) or (obj.type,)
+        key = (told, obj.color, obj.size, obj.shape, obj.dimensions is not None)
+        cached = self._realised.get(key)
+        if cached is not None:
+            return cached
+        said = {"color": obj.color, "size": obj.size, "shape": obj.shape}
+        for t in told:
+            for attr, value in self.fixed(t).items():
+                said[attr] = said.get(attr) or value
+        values: dict[str, tuple[Value, ...]] = {
+            "hasPose": (("", frozenset({"Pose"})),)}
+        if obj.dimensions is not None:
+            values["hasDimensions"] = (("", frozenset({"Dimensions"})),)
+        for prop, attr in QUALITY_PROPERTIES.items():
+            term = said.get(attr)
+            if term:
+                values[prop] = ((term, frozenset(self.individual_types.get(term, ()))),)
+        realiser = Realiser(self.definitions, self.ancestors, self.property_ancestors)
+        result = realiser.types(set(told), values)
+        self._realised[key] = result
+        return result
+
+    def hides_members(self, cls: str) -> bool:
+        """True when the ontology entails instances of ``cls`` that the told 'is' closure
+        misses: a class below it only by inference, or a defined class below it."""
+        cached = self._hidden.get(cls)
+        if cached is not None:
+            return cached
+        hidden = any(self.is_a(c, cls) and not self._told_is_a(c, cls) for c in self.parents)
+        hidden = hidden or any(self.is_a(d, cls) for d in self.definitions)
+        self._hidden[cls] = hidden
+        return hidden
+
+    def _told_is_a(self, cls: str, ancestor: str) -> bool:
+        seen, frontier = {cls}, [cls]
+        while frontier:
+            if ancestor in frontier:
+                return True
+            nxt = [p for c in frontier for p in self.told_parents.get(c, ()) if p not in seen]
+            seen.update(nxt)
+            frontier = nxt
+        return False
+
     # ------------------------------------------------------------------ building
     @classmethod
     def from_rows(
@@ -211,8 +289,12 @@ class Vocabulary:
         action_rows: Iterable[tuple[str, str, str, str, str | None, str]],
         lexicon: Lexicon,
         version: str = "",
+        classification: Classification | None = None,
+        definitions: Mapping[str, tuple[ClassExpr, ...]] | None = None,
+        property_rows: Iterable[tuple[str, str]] = (),
     ) -> Vocabulary:
-        """Build the vocabulary from the rows of the store's vocabulary queries (IRIs)."""
+        """Build the vocabulary from the rows of the store's vocabulary queries (IRIs) and
+        what the reasoner entails (``classification``; None: the told hierarchy only)."""
         parents: dict[str, list[str]] = {}
         labels: dict[str, str] = {}
         prefixes: dict[str, str] = {}
@@ -230,7 +312,8 @@ class Vocabulary:
         colors: dict[str, str] = {}
         sizes: dict[str, tuple[float, float]] = {}
         shapes: set[str] = set()
-        for t_iri, kind_iri, srgb, low, high in quality_rows:
+        quality_rows_list = list(quality_rows)
+        for t_iri, kind_iri, srgb, low, high in quality_rows_list:
             term, kind = local_name(t_iri).lower(), local_name(kind_iri)
             if kind == "Color":
                 colors[term] = str(srgb) if srgb is not None else ""
@@ -263,9 +346,46 @@ class Vocabulary:
                        skill=str(e["skill"]))
             for name, e in sorted(grouped.items())
         )
+        told = {c: tuple(ps) for c, ps in parents.items()}
+        individual_types: dict[str, set[str]] = {}
+        for t_iri, kind_iri, *_ in quality_rows_list:
+            individual_types.setdefault(local_name(t_iri).lower(), set()).add(
+                local_name(kind_iri))
+        property_parents: dict[str, set[str]] = {}
+        for p_iri, q_iri in property_rows:
+            property_parents.setdefault(local_name(p_iri), set()).add(local_name(q_iri))
+        if classification is not None:
+            _add_inferred(parents, classification)
+            for p_iri, supers in classification.superproperties.items():
+                property_parents.setdefault(local_name(p_iri), set()).update(
+                    local_name(q) for q in supers)
+            for i_iri, i_types in classification.instance_types.items():
+                individual_types.setdefault(local_name(i_iri).lower(), set()).update(
+                    local_name(t) for t in i_types)
         return cls(
             parents={c: tuple(ps) for c, ps in parents.items()},
             labels=labels, prefixes=prefixes, colors=colors, sizes=sizes,
             shapes=frozenset(shapes), fixed_values=fixed, actions=actions,
-            lexicon=lexicon, version=version,
+            lexicon=lexicon, version=version, told_parents=told,
+            definitions=dict(definitions or {}),
+            property_parents={p: tuple(sorted(q - {p})) for p, q in property_parents.items()},
+            individual_types={i: tuple(sorted(t)) for i, t in individual_types.items()},
         )
+
+
+def _add_inferred(parents: dict[str, list[str]], classification: Classification) -> None:
+    """Add HermiT's direct superclasses and equivalences to the told parents (in place)."""
+    for c_iri, supers in classification.superclasses.items():
+        c = local_name(c_iri)
+        own = parents.setdefault(c, [])
+        for s_iri in supers:
+            p = local_name(s_iri)
+            if p != c and p not in own:
+                own.append(p)
+    for c_iri, same in classification.equivalents.items():
+        c = local_name(c_iri)
+        own = parents.setdefault(c, [])
+        for s_iri in same:
+            p = local_name(s_iri)
+            if p != c and p not in own:
+                own.append(p)

@@ -1,0 +1,61 @@
+"""The reasoner's checks of an ontology before it becomes a memory's prior knowledge: it must
+be consistent and every named class satisfiable, else it is refused with the axioms why."""
+
+from __future__ import annotations
+
+import rdflib
+
+from semmem.errors import OntologyError
+from semmem.memory.terms import local_name
+from semmem.reasoner.classification import Classification, classify_cached, content_key
+from semmem.reasoner.explain import explain_inconsistent, explain_unsatisfiable
+from semmem.reasoner.hermit import ConsistencyReport
+
+REFUSED_HINT = ("change or remove one of the axioms named (in Protégé), then try again; "
+                "nothing was changed")
+
+
+def problems(graph: rdflib.Graph, result: Classification) -> list[str]:
+    """What makes the classified ontology unusable, each with the axioms involved."""
+    if not result.consistent:
+        found = explain_inconsistent(graph)
+        if found is None:
+            return ["HermiT finds it inconsistent (it has no model); no individual is "
+                    "an instance of two disjoint classes through told axioms, so the cause "
+                    "is elsewhere (cardinality, a functional property, different individuals "
+                    "made the same, a data value outside its property's range)"]
+        individual, axioms = found
+        return [f"inconsistent: {individual} would be an instance of disjoint classes, by "
+                + "; ".join(axioms)]
+    out = []
+    for cls in result.unsatisfiable:
+        axioms = explain_unsatisfiable(graph, cls)
+        why = ("by " + "; ".join(axioms)) if axioms else "(HermiT gives no told axioms why)"
+        out.append(f"class {local_name(cls)} can have no instances, {why}")
+    return out
+
+
+def check_entailments(graph: rdflib.Graph, origin: str, key: str | None = None
+                      ) -> Classification:
+    """Classify ``graph`` (cached under ``key``, by default its content key) and refuse it
+    when it is inconsistent or has an unsatisfiable class.
+
+    Raises:
+        OntologyError: with the reasoner's findings and the axioms behind them.
+    """
+    result = classify_cached(graph, key or content_key(graph))
+    found = problems(graph, result)
+    if found:
+        raise OntologyError(f"ontology {origin!r} is refused by the reasoner (HermiT): "
+                            + "; ".join(found), hint=REFUSED_HINT)
+    return result
+
+
+def consistency_report(data: bytes) -> ConsistencyReport:
+    """The learner's check: N-Triples of the prior plus what is to be learned, classified."""
+    graph = rdflib.Graph().parse(data=data, format="nt")
+    result = classify_cached(graph, content_key(graph))
+    found = problems(graph, result)
+    if found:
+        return ConsistencyReport(False, "; ".join(found))
+    return ConsistencyReport(True, "consistent, every class satisfiable (HermiT)")

@@ -1,0 +1,196 @@
+"""Classification of the prior knowledge by HermiT: the inferred class and property
+hierarchies, equivalences, unsatisfiable classes and the types of the prior's individuals.
+
+The prior is classified once per version (when it changes: at open, on a Protégé edit, after
+learning) and the result is cached on disk by a content key, so a memory reopened on the same
+ontology pays nothing. Grounding, the lexicon and action choice read the result through the
+``Vocabulary``; nothing here runs per instruction.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import rdflib
+from rdflib import OWL
+
+from semmem.errors import OntologyError
+from semmem.reasoner.hermit import TIMEOUT_S, hermit_classpath, java_executable
+
+CACHE_FORMAT = "1"
+_AXIOM = re.compile(r"^(SubClassOf|EquivalentClasses|SubObjectPropertyOf|"
+                    r"EquivalentObjectProperties|ClassAssertion|Type)\(\s*(.*?)\s*\)\s*$")
+_IRI = re.compile(r"<([^>]*)>")
+OWL_THING = str(OWL.Thing)
+OWL_NOTHING = str(OWL.Nothing)
+
+
+@dataclass(frozen=True)
+class Classification:
+    """What HermiT entails about the prior's named classes and properties (full IRIs).
+
+    Attributes:
+        consistent: False when the ontology has no model (nothing else is then filled).
+        superclasses: class -> its direct inferred named superclasses (owl:Thing left out).
+        equivalents: class -> the other named classes equivalent to it.
+        unsatisfiable: the named classes equivalent to owl:Nothing.
+        superproperties: object property -> its direct inferred super-properties.
+        instance_types: individual of the prior -> its direct inferred types.
+    """
+
+    consistent: bool
+    superclasses: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    equivalents: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    unsatisfiable: tuple[str, ...] = ()
+    superproperties: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    instance_types: dict[str, tuple[str, ...]] = field(default_factory=dict)
+
+    def to_json(self) -> str:
+        return json.dumps({"format": CACHE_FORMAT, "consistent": self.consistent,
+                           "superclasses": self.superclasses, "equivalents": self.equivalents,
+                           "unsatisfiable": list(self.unsatisfiable),
+                           "superproperties": self.superproperties,
+                           "instance_types": self.instance_types}, sort_keys=True)
+
+    @classmethod
+    def from_json(cls, text: str) -> Classification | None:
+        """The classification written by ``to_json``; None for another cache format."""
+        data = json.loads(text)
+        if data.get("format") != CACHE_FORMAT:
+            return None
+
+        def table(key: str) -> dict[str, tuple[str, ...]]:
+            return {k: tuple(v) for k, v in data[key].items()}
+
+        return cls(consistent=bool(data["consistent"]), superclasses=table("superclasses"),
+                   equivalents=table("equivalents"),
+                   unsatisfiable=tuple(data["unsatisfiable"]),
+                   superproperties=table("superproperties"),
+                   instance_types=table("instance_types"))
+
+
+def reasoner_input(graph: rdflib.Graph) -> bytes:
+    """The graph as N-Triples for HermiT, without ``owl:imports`` (imports are resolved by
+    semmem beforehand, locally; the OWL API would fetch them from the network)."""
+    out = rdflib.Graph()
+    for triple in graph:
+        if triple[1] != OWL.imports:
+            out.add(triple)
+    return out.serialize(format="nt", encoding="utf-8")
+
+
+def classify(graph: rdflib.Graph) -> Classification:
+    """Classify ``graph`` with HermiT (one Java process, ~1.5 s for the shipped prior).
+
+    Raises:
+        OntologyError: HermiT cannot load the ontology, or takes too long.
+    """
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "prior.nt"
+        path.write_bytes(reasoner_input(graph))
+        cmd = [java_executable(), "-Xmx1g", "-cp", hermit_classpath(),
+               "org.semanticweb.HermiT.cli.CommandLine", "-c", "-O", "-I", path.as_uri()]
+        try:
+            done = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S,
+                                  check=False)
+        except subprocess.TimeoutExpired:
+            raise OntologyError(f"HermiT took more than {TIMEOUT_S} s to classify the "
+                                "ontology") from None
+    if "InconsistentOntologyException" in done.stderr:
+        return Classification(consistent=False)
+    if done.returncode != 0:
+        lines = [x.strip() for x in (done.stderr or done.stdout).splitlines() if x.strip()]
+        raise OntologyError(f"HermiT could not classify the ontology: "
+                            f"{lines[0] if lines else done.returncode}")
+    return parse_hermit_output(done.stdout)
+
+
+def parse_hermit_output(text: str) -> Classification:
+    """Read the axioms HermiT's command line prints for ``-c -O -I``."""
+    supers: dict[str, list[str]] = {}
+    equivs: dict[str, list[str]] = {}
+    unsat: set[str] = set()
+    props: dict[str, list[str]] = {}
+    types: dict[str, list[str]] = {}
+    for line in text.splitlines():
+        match = _AXIOM.match(line.strip())
+        if match is None:
+            continue
+        kind, iris = match.group(1), _IRI.findall(match.group(2))
+        if len(iris) < 2:
+            continue
+        if kind == "SubClassOf":
+            if iris[1] != OWL_THING and not iris[0].startswith(str(OWL)):
+                supers.setdefault(iris[0], []).append(iris[1])
+        elif kind == "EquivalentClasses":
+            named = [i for i in iris if not i.startswith(str(OWL))]
+            if OWL_NOTHING in iris:
+                unsat.update(named)
+            elif OWL_THING not in iris:
+                for a in named:
+                    equivs.setdefault(a, []).extend(b for b in named if b != a)
+        elif kind == "SubObjectPropertyOf":
+            if not iris[1].startswith(str(OWL)):
+                props.setdefault(iris[0], []).append(iris[1])
+        elif kind == "EquivalentObjectProperties":
+            for a in iris:
+                props.setdefault(a, []).extend(b for b in iris if b != a)
+        else:  # Type(individual class) / ClassAssertion(class individual)
+            ind, cls = (iris[0], iris[1]) if kind == "Type" else (iris[1], iris[0])
+            if cls != OWL_THING:
+                types.setdefault(ind, []).append(cls)
+
+    def frozen(table: dict[str, list[str]]) -> dict[str, tuple[str, ...]]:
+        return {k: tuple(sorted(set(v))) for k, v in table.items()}
+
+    return Classification(consistent=True, superclasses=frozen(supers),
+                          equivalents=frozen(equivs), unsatisfiable=tuple(sorted(unsat)),
+                          superproperties=frozen(props), instance_types=frozen(types))
+
+
+def cache_dir() -> Path:
+    """``$SEMMEM_CACHE_DIR/reasoner`` or ``~/.cache/semmem/reasoner``."""
+    env = os.environ.get("SEMMEM_CACHE_DIR")
+    root = Path(env) if env else Path.home() / ".cache" / "semmem"
+    return root / "reasoner"
+
+
+def content_key(graph: rdflib.Graph) -> str:
+    """A key that is the same for the same triples, whatever their blank-node labels."""
+    import hashlib
+
+    from rdflib.compare import to_canonical_graph
+
+    canonical = to_canonical_graph(graph)
+    lines = sorted(canonical.serialize(format="nt", encoding="utf-8").splitlines())
+    return hashlib.sha256(b"\n".join(lines)).hexdigest()
+
+
+def classify_cached(graph: rdflib.Graph, key: str, folder: Path | None = None
+                    ) -> Classification:
+    """``classify(graph)``, read from / written to the cache under ``key`` (a content key of
+    the ontology: the same key must mean the same triples)."""
+    folder = folder or cache_dir()
+    path = folder / f"{key}.json"
+    try:
+        cached = Classification.from_json(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError, KeyError):
+        cached = None
+    if cached is not None:
+        return cached
+    result = classify(graph)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile("w", dir=folder, delete=False, suffix=".tmp",
+                                         encoding="utf-8") as handle:
+            handle.write(result.to_json())
+        os.replace(handle.name, path)
+    except OSError:
+        pass  # a read-only cache costs a classification per open, nothing else
+    return result
