@@ -13,6 +13,7 @@ from __future__ import annotations
 import click
 
 from semmem import __version__
+from semmem.cli.check import check
 from semmem.cli.conventions import EXIT_STATUSES, configure_logging, verbosity_options
 from semmem.cli.errors import SemmemGroup
 from semmem.cli.export import export, show
@@ -39,7 +40,7 @@ def main() -> None:
 
 
 for _command in (run, shell, parse_cmd, scene, validate, export, show, teach, perceive,
-                 perception):
+                 perception, check):
     main.add_command(_command)
 
 __all__ = ["main"]

@@ -40,9 +40,10 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
     its object type (``object_types``: the object's entailed types, a defined class among
     them).
 
-    Specificity: fewest 'is' steps from the object's type to the action's object type, then
-    from the destination's type to the action's destination type, then from the robot's type
-    to the action's actor type; ties broken by name.
+    Specificity: an action for the object's type before one for a defined class the object
+    is an instance of, then fewest 'is' steps from the object's type to the action's object
+    type, then from the destination's type to the action's destination type, then from the
+    robot's type to the action's actor type; ties broken by name.
     """
     action_class = action_class_for(term, vocab)
     rows = store.select("applicable_actions",
@@ -63,7 +64,10 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
             if not fitting:
                 continue
             dest_cost = min(fitting)
-        ranked.append(((vocab.distance(object_type, obj) or 0, dest_cost,
+        # an action for the object's type (or a superclass) before one that applies only
+        # because the object is an instance of a defined class (a red part: WarningPart)
+        by_realisation = 0 if vocab.is_a(object_type, obj) else 1
+        ranked.append(((by_realisation, vocab.distance(object_type, obj) or 0, dest_cost,
                         vocab.distance(robot_type, actor) or 0, info.name), info))
     if ranked:
         ranked.sort(key=lambda r: r[0])

@@ -10,6 +10,7 @@ find it consistent with every named class satisfiable.
 from __future__ import annotations
 
 from collections.abc import Collection
+from dataclasses import dataclass
 from pathlib import Path
 
 import rdflib
@@ -20,7 +21,7 @@ from semmem.memory.files import packaged_shapes
 from semmem.memory.terms import BASE, BASE_ONTOLOGY
 from semmem.memory.validation import Validator
 from semmem.reasoner.checks import check_entailments
-from semmem.reasoner.classification import Classification
+from semmem.reasoner.classification import Classification, with_inferred_hierarchy
 from semmem.reasoner.owl_files import OntologySource, invalid_iris, parse_bytes, read_ontology
 
 REQUIRED_TERMS = ("PhysicalObject", "Part", "Container", "Robot", "Action", "Pick", "Place",
@@ -66,39 +67,86 @@ def check_prior_source(source: OntologySource, origin: str,
                        validator: Validator | None = None, key: str | None = None
                        ) -> Classification:
     """The checks of ``check_prior_graph`` on a file already read; returns what the reasoner
-    entails (cached under ``key``, by default the graph's content key)."""
-    graph = source.graph
+    entails (cached under ``key``, by default the graph's content key).
+
+    Raises:
+        OntologyError: the first problem found (the reasoner runs only on a file that
+            passes the other checks).
+    """
+    found = structural_problems(source.graph, origin, skill_names, validator, shapes=False)
+    if found:
+        raise OntologyError(found[0].message, hint=found[0].hint)
+    result = check_entailments(source.graph, origin, key)
+    # the shapes see the hierarchy HermiT entails: an action for a defined class
+    # (WarningPart ≡ Part ⊓ …) is an action for a kind of PhysicalObject
+    found = structural_problems(with_inferred_hierarchy(source.graph, result), origin,
+                                skill_names, validator, header=False)
+    if found:
+        raise OntologyError(found[0].message, hint=found[0].hint)
+    return result
+
+
+@dataclass(frozen=True)
+class PriorProblem:
+    """One reason an ontology file cannot be a memory's prior knowledge."""
+
+    kind: str  # not-semmem | missing-terms | invalid-iri | shapes | unknown-skill
+    message: str
+    hint: str = ""
+
+
+def structural_problems(graph: rdflib.Graph, origin: str, skill_names: Collection[str] | None,
+                        validator: Validator | None = None, *, header: bool = True,
+                        shapes: bool = True) -> list[PriorProblem]:
+    """Every problem of the file but the reasoner's: ontology IRI, required terms, IRIs
+    (``header``), SHACL on the action individuals and skill names (``shapes``)."""
+    out: list[PriorProblem] = []
+    if header:
+        out.extend(_header_problems(graph, origin))
+    if out or not shapes:
+        return out
+    return _action_problems(graph, origin, skill_names, validator)
+
+
+def _header_problems(graph: rdflib.Graph, origin: str) -> list[PriorProblem]:
+    out = []
     if (URIRef(BASE_ONTOLOGY), RDF.type, OWL.Ontology) not in graph:
-        raise OntologyError(
-            f"ontology file {origin!r} is not the semmem prior knowledge: it does not declare "
-            f"the ontology <{BASE_ONTOLOGY}>"
-        )
+        out.append(PriorProblem(
+            "not-semmem", f"ontology file {origin!r} is not the semmem prior knowledge: it "
+            f"does not declare the ontology <{BASE_ONTOLOGY}>"))
+        return out
     subjects = {s for s in graph.subjects() if isinstance(s, URIRef)}
     missing = [t for t in REQUIRED_TERMS if URIRef(BASE + t) not in subjects]
     if missing:
-        raise OntologyError(
-            f"ontology file {origin!r} lacks terms semmem relies on: {', '.join(missing)}"
-        )
+        out.append(PriorProblem(
+            "missing-terms",
+            f"ontology file {origin!r} lacks terms semmem relies on: {', '.join(missing)}"))
     bad = invalid_iris(graph)
     if bad:
-        raise OntologyError(
+        out.append(PriorProblem(
+            "invalid-iri",
             f"ontology file {origin!r} has invalid IRIs: {', '.join(repr(b) for b in bad[:5])}",
-            hint="an IRI has a scheme (https:) and no spaces, quotes, <, >, {, }, | or ^")
+            "an IRI has a scheme (https:) and no spaces, quotes, <, >, {, }, | or ^"))
+    return out
+
+
+def _action_problems(graph: rdflib.Graph, origin: str, skill_names: Collection[str] | None,
+                     validator: Validator | None) -> list[PriorProblem]:
+    out = []
     validator = validator or Validator(packaged_shapes())
-    problems = validator.check_action_graph(graph)
-    if problems:
-        raise OntologyError(
-            f"ontology file {origin!r} has malformed action individuals: "
-            + "; ".join(str(p) for p in problems)
-        )
+    shapes = validator.check_action_graph(graph)
+    if shapes:
+        out.append(PriorProblem(
+            "shapes", f"ontology file {origin!r} has malformed action individuals: "
+            + "; ".join(str(p) for p in shapes)))
     if skill_names is not None:
-        for action, skill in graph.subject_objects(URIRef(BASE + "skillName")):
+        for action, skill in sorted(graph.subject_objects(URIRef(BASE + "skillName"))):
             if str(skill) not in skill_names:
                 hint = did_you_mean(str(skill), skill_names)
-                raise OntologyError(
+                out.append(PriorProblem(
+                    "unknown-skill",
                     f"ontology file {origin!r}: action {str(action).rsplit('#', 1)[-1]!r} "
                     f"names the skill {str(skill)!r}, which is not registered "
                     f"(registered: {', '.join(sorted(skill_names))})",
-                    hint=hint or "register it under the entry-point group semmem.skills",
-                )
-    return check_entailments(graph, origin, key)
+                    hint or "register it under the entry-point group semmem.skills"))
+    return out

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import rdflib
-from rdflib import OWL
+from rdflib import OWL, RDFS, URIRef
 
 from semmem.errors import OntologyError
 from semmem.reasoner.hermit import TIMEOUT_S, hermit_classpath, java_executable
@@ -194,3 +194,16 @@ def classify_cached(graph: rdflib.Graph, key: str, folder: Path | None = None
     except OSError:
         pass  # a read-only cache costs a classification per open, nothing else
     return result
+
+
+def with_inferred_hierarchy(graph: rdflib.Graph, result: Classification) -> rdflib.Graph:
+    """A copy of ``graph`` with the subclass links HermiT entails between named classes
+    (equivalent classes both ways), for checks written against told ``rdfs:subClassOf``."""
+    out = rdflib.Graph()
+    for triple in graph:
+        out.add(triple)
+    for table in (result.superclasses, result.equivalents):
+        for cls, supers in table.items():
+            for sup in supers:
+                out.add((URIRef(cls), RDFS.subClassOf, URIRef(sup)))
+    return out
