@@ -3,8 +3,9 @@
 Formats: RDF/XML, Turtle and N-Triples are parsed by rdflib; OWL/XML is converted by owlready2;
 Manchester syntax, functional syntax, OBO and JSON-LD are refused up front with the format
 named (save as RDF/XML or Turtle). ``owl:imports`` are resolved only to files in the ontology's
-own folder (through Protégé's ``catalog-v001.xml``, a ``file:`` IRI or a relative IRI) and
-merged into the graph; an http(s) import without a local copy is refused, never fetched.
+own folder (through Protégé's ``catalog-v001.xml``, a file there that declares the imported
+ontology's IRI, a ``file:`` IRI or a relative IRI) and merged into the graph; an http(s)
+import without a local copy is refused, never fetched.
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ _FIRST_ELEMENT = re.compile(rb"<([A-Za-z_][\w.:-]*)[\s>/]")
 _COMMENT_OR_PI = re.compile(rb"<\?.*?\?>|<!--.*?-->|<!DOCTYPE[^>]*>", re.S)
 _OWL_NS = "http://www.w3.org/2002/07/owl#"
 MAX_IMPORTS = 50
+FOLDER_SUFFIXES = (".owl", ".rdf", ".ttl", ".owx", ".nt")
+FOLDER_FILE_LIMIT = 20_000_000  # bytes: a file larger than this is not looked into
 
 
 class OntologyFormat(StrEnum):
@@ -126,7 +129,9 @@ def _parse_owlxml(data: bytes, origin: str) -> rdflib.Graph:
         raise OntologyError(f"ontology file {origin!r} does not parse as OWL/XML: {exc}") from None
     finally:
         world.close()
-    return rdflib.Graph().parse(data=buffer.getvalue(), format="nt")
+    graph = rdflib.Graph().parse(data=buffer.getvalue(), format="nt")
+    graph.remove((URIRef("http://anonymous"), None, None))  # owlready2's placeholder
+    return graph
 
 
 def read_ontology(data: bytes, origin: str, folder: Path | None) -> OntologySource:
@@ -185,7 +190,7 @@ def resolve_import(iri: str, origin: str, folder: Path | None) -> Path:
             f"ontology {origin!r} imports <{iri}>; imports are read only from the folder of "
             "an ontology file, and this ontology has none", hint="merge the imported axioms")
     folder = folder.resolve()
-    target: Path | None = catalog_entry(folder, iri)
+    target: Path | None = catalog_entry(folder, iri) or folder_entry(folder, iri)
     parsed = urlparse(iri)
     if target is None and parsed.scheme == "file":
         target = Path(unquote(parsed.path))
@@ -226,6 +231,24 @@ def catalog_entry(folder: Path, iri: str) -> Path | None:
                 return folder / unquote(uri)
             raise OntologyError(f"{str(catalog)!r} maps <{iri}> to <{uri}>, which is no "
                                 "local file")
+    return None
+
+
+def folder_entry(folder: Path, iri: str) -> Path | None:
+    """A file in ``folder`` that declares the ontology ``iri`` (as Protégé maps an import
+    to a file of the same folder when no catalog entry names one)."""
+    for path in sorted(folder.iterdir()):
+        if path.suffix.lower() not in FOLDER_SUFFIXES or not path.is_file():
+            continue
+        try:
+            if path.stat().st_size > FOLDER_FILE_LIMIT:
+                continue
+            graph, _ = parse_bytes(path.read_bytes(), str(path))
+        except (OSError, OntologyError):
+            continue
+        for header in graph.subjects(RDF.type, OWL.Ontology):
+            if str(header) == iri or (header, OWL.versionIRI, URIRef(iri)) in graph:
+                return path
     return None
 
 
