@@ -7,6 +7,11 @@ Prints a table of
 - the time to add 100 validated objects (SHACL + add-object + one transaction);
 - the size of the memory file.
 
+``--defined N`` adds N defined classes to the ontology (``Fastener ≡ Screw ⊔ Bolt``,
+``WarningPart ≡ Part ⊓ (hasColor value red)`` and others of union, intersection, hasValue,
+someValuesFrom and min cardinality), classified by HermiT and realised on the scene, and two
+instructions that refer to them.
+
 Run: ``.venv/bin/python bench/bench_plan.py`` (``--quick`` for a short run).
 The latency is measured in a warm session (as in ``semmem shell``): the scene snapshot and the
 vocabulary are cached between instructions; the first instruction's time is reported apart.
@@ -23,7 +28,8 @@ from pathlib import Path
 
 import numpy as np
 import rdflib
-from rdflib import OWL, RDF, RDFS, Literal
+from rdflib import OWL, RDF, RDFS, XSD, BNode, Literal
+from rdflib.collection import Collection
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -50,9 +56,66 @@ INSTRUCTIONS = [
 SKILLS = {"pick", "place", "replay"}
 
 
-def ontology_with_types(n_types: int, folder: Path) -> Path:
-    """base.owl plus synthetic part types, so that the ontology has ``n_types`` part types."""
+DEFINED_INSTRUCTIONS = ["pick the biggest fastener", "pick the smallest hazard"]
+
+
+def _list(g: rdflib.Graph, items: list[object]) -> BNode:
+    head = BNode()
+    Collection(g, head, items)  # type: ignore[arg-type]
+    return head
+
+
+def _restriction(g: rdflib.Graph, prop: str, **kind: object) -> BNode:
+    node = BNode()
+    g.add((node, RDF.type, OWL.Restriction))
+    g.add((node, OWL.onProperty, BASE[prop]))
+    for key, value in kind.items():
+        g.add((node, OWL[key], value))  # type: ignore[arg-type]
+    return node
+
+
+def add_defined_classes(g: rdflib.Graph, n: int) -> None:
+    """``n`` defined classes (equivalentClass to union, intersection, hasValue,
+    someValuesFrom of a nominal, min cardinality on the has-properties)."""
+    for i in range(n):
+        if i == 0:
+            name, label = "Fastener", "fastener"
+        elif i == 1:
+            name, label = "WarningPart", "hazard"
+        else:
+            name, label = f"Defined{i:02d}", f"defined kind {i:02d}"
+        colour = BASE[COLOURS[i % len(COLOURS)]]
+        kind = i % 4
+        expr = BNode()
+        g.add((expr, RDF.type, OWL.Class))
+        if i == 0:
+            g.add((expr, OWL.unionOf, _list(g, [BASE.Screw, BASE.Bolt])))
+        elif kind == 0:
+            g.add((expr, OWL.unionOf, _list(g, [BASE[KNOWN[i % 5]], BASE[KNOWN[(i + 1) % 5]]])))
+        elif kind == 1:
+            g.add((expr, OWL.intersectionOf, _list(g, [
+                BASE.Part, _restriction(g, "hasColor", hasValue=colour)])))
+        elif kind == 2:
+            nominal = BNode()
+            g.add((nominal, RDF.type, OWL.Class))
+            g.add((nominal, OWL.oneOf, _list(g, [colour, BASE[COLOURS[(i + 1) % 8]]])))
+            g.add((expr, OWL.intersectionOf, _list(g, [
+                BASE[KNOWN[i % 5]], _restriction(g, "hasColor", someValuesFrom=nominal)])))
+        else:
+            g.add((expr, OWL.intersectionOf, _list(g, [
+                BASE.Part, _restriction(g, "has", minQualifiedCardinality=Literal(
+                    1, datatype=XSD.nonNegativeInteger), onClass=BASE.Color)])))
+        cls = BASE[name]
+        g.add((cls, RDF.type, OWL.Class))
+        g.add((cls, OWL.equivalentClass, expr))
+        g.add((cls, RDFS.label, Literal(label, lang="en")))
+
+
+def ontology_with_types(n_types: int, folder: Path, n_defined: int = 0) -> Path:
+    """base.owl plus synthetic part types, so that the ontology has ``n_types`` part types,
+    and ``n_defined`` defined classes."""
     g = rdflib.Graph().parse(packaged_ontology())
+    add_defined_classes(g, n_defined)
     extra = max(0, n_types - len(KNOWN))
     for i in range(extra):
         cls = BASE[f"Part{i:04d}"]
@@ -60,7 +123,7 @@ def ontology_with_types(n_types: int, folder: Path) -> Path:
         g.add((cls, RDF.type, OWL.Class))
         g.add((cls, RDFS.subClassOf, parent))
         g.add((cls, RDFS.label, Literal(f"part {i:04d}", lang="en")))
-    path = folder / f"onto-{n_types}.owl"
+    path = folder / f"onto-{n_types}-{n_defined}.owl"
     g.serialize(path, format="xml")
     return path
 
@@ -77,10 +140,12 @@ def scene(n_objects: int, types: list[str], rng: np.random.Generator) -> SceneSp
     return SceneSpec(objects=tuple(records), origin="bench")
 
 
-def measure(n_objects: int, n_types: int, folder: Path, repeats: int) -> dict[str, float]:
+def measure(n_objects: int, n_types: int, folder: Path, repeats: int,
+            n_defined: int = 0) -> dict[str, float]:
     rng = np.random.default_rng(n_objects * 7 + n_types)
-    onto = ontology_with_types(n_types, folder)
-    memory = folder / f"mem-{n_objects}-{n_types}.sqlite3"
+    onto = ontology_with_types(n_types, folder, n_defined)
+    memory = folder / f"mem-{n_objects}-{n_types}-{n_defined}.sqlite3"
+    instructions = INSTRUCTIONS + (DEFINED_INSTRUCTIONS if n_defined else [])
     store = EmbeddedStore(memory, onto, skill_names=SKILLS)
     vocab = store.vocabulary()
     types = [*KNOWN, *[c for c in vocab.parents if c.startswith("Part0")]]
@@ -92,13 +157,14 @@ def measure(n_objects: int, n_types: int, folder: Path, repeats: int) -> dict[st
     first = time.perf_counter() - started
     times = []
     for _ in range(repeats):
-        for text in INSTRUCTIONS:
+        for text in instructions:
             t0 = time.perf_counter()
             frame = parse(text, store.lexicon())
             ground(frame, store, PlanContext())
             times.append(time.perf_counter() - t0)
     store.close()
-    return {"objects": n_objects, "types": n_types, "first_ms": first * 1000,
+    return {"objects": n_objects, "types": n_types, "defined": n_defined,
+            "first_ms": first * 1000,
             "median_ms": statistics.median(times) * 1000,
             "p95_ms": float(np.percentile(times, 95)) * 1000,
             "file_mb": memory.stat().st_size / 1e6}
@@ -123,20 +189,22 @@ def add_100(folder: Path, runs: int) -> tuple[float, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--quick", action="store_true", help="fewer sizes and repeats")
+    parser.add_argument("--defined", type=int, default=20, metavar="N",
+                        help="defined classes in the ontology (default 20; 0 for none)")
     args = parser.parse_args()
     repeats = 3 if args.quick else 10
     sizes = [(10, 20), (100, 20), (1000, 20)] if args.quick else [
         (10, 20), (100, 20), (1000, 20), (10000, 20), (1000, 200), (1000, 2000)]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        rows = [measure(n, t, folder, repeats) for n, t in sizes]
+        rows = [measure(n, t, folder, repeats, args.defined) for n, t in sizes]
         add_median, add_max = add_100(folder, 3 if args.quick else 5)
     print("instruction-to-plan latency (parse + grounding + action lookup), embedded store")
-    print(f"{'objects':>8} {'types':>6} {'first ms':>9} {'median ms':>10} {'p95 ms':>8} "
-          f"{'file MB':>8}")
+    print(f"{'objects':>8} {'types':>6} {'defined':>8} {'first ms':>9} {'median ms':>10} "
+          f"{'p95 ms':>8} {'file MB':>8}")
     for r in rows:
-        print(f"{r['objects']:>8} {r['types']:>6} {r['first_ms']:>9.1f} {r['median_ms']:>10.2f} "
-              f"{r['p95_ms']:>8.2f} {r['file_mb']:>8.2f}")
+        print(f"{r['objects']:>8} {r['types']:>6} {r['defined']:>8} {r['first_ms']:>9.1f} "
+              f"{r['median_ms']:>10.2f} {r['p95_ms']:>8.2f} {r['file_mb']:>8.2f}")
     print(f"add 100 validated objects (SHACL + add-object + commit): median {add_median:.0f} ms, "
           f"max {add_max:.0f} ms")
     print("targets: p95 <= 10 ms at 1,000 objects, <= 50 ms at 10,000; 100 objects <= 100 ms")

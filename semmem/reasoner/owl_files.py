@@ -27,6 +27,7 @@ CATALOG = "catalog-v001.xml"
 _FIRST_ELEMENT = re.compile(rb"<([A-Za-z_][\w.:-]*)[\s>/]")
 _COMMENT_OR_PI = re.compile(rb"<\?.*?\?>|<!--.*?-->|<!DOCTYPE[^>]*>", re.S)
 _OWL_NS = "http://www.w3.org/2002/07/owl#"
+_TRIPLE_START = re.compile(rb"<[^<>\s\"]+>\s+(<|[A-Za-z_][\w.-]*:|a\s)")
 MAX_IMPORTS = 50
 FOLDER_SUFFIXES = (".owl", ".rdf", ".ttl", ".owx", ".nt")
 FOLDER_FILE_LIMIT = 20_000_000  # bytes: a file larger than this is not looked into
@@ -65,6 +66,8 @@ class OntologySource:
 def detect_format(data: bytes) -> OntologyFormat:
     """The syntax of an ontology file, from its first characters."""
     text = data.lstrip(b"\xef\xbb\xbf \t\r\n")
+    if _TRIPLE_START.match(text):  # N-Triples (or Turtle) whose first subject is an IRI
+        return OntologyFormat.TURTLE
     if text.startswith(b"<"):
         body = _COMMENT_OR_PI.sub(b"", text[:4096])
         match = _FIRST_ELEMENT.search(body)

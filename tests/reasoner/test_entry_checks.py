@@ -250,6 +250,9 @@ def test_protege_formats_are_told_apart() -> None:
     assert detect_format(OWLXML) is OntologyFormat.OWLXML
     ttl = (Path(__file__).parents[1] / "data" / "protege" / "base-protege.ttl").read_bytes()
     assert detect_format(ttl) is OntologyFormat.TURTLE
+    nt = b"<https://w3id.org/semmem/base> <http://www.w3.org/1999/02/22-rdf-syntax-ns#type> " \
+         b"<http://www.w3.org/2002/07/owl#Ontology> .\n"
+    assert detect_format(nt) is OntologyFormat.TURTLE  # N-Triples, as a SPARQL server sends
 
 
 def test_owlxml_is_read() -> None:
