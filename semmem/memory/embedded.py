@@ -51,6 +51,7 @@ from semmem.reasoner.queries import load_query
 from semmem.records import SceneObject
 
 FORMAT_VERSION = "1"
+TURTLE_SUFFIXES = (".ttl", ".turtle")
 _META_DDL = "CREATE TABLE IF NOT EXISTS semmem_meta (key TEXT PRIMARY KEY, value TEXT)"
 _SQLITE_MAGIC = b"SQLite format 3\x00"
 
@@ -447,6 +448,13 @@ class EmbeddedStore(KnowledgeStore):
         buffer = io.BytesIO()
         prior.save(file=buffer, format="rdfxml")
         data = _tidy_rdfxml(buffer.getvalue())
+        if self.ontology_path.suffix.lower() in TURTLE_SUFFIXES:  # keep the file's syntax
+            import rdflib
+
+            graph = rdflib.Graph().parse(data=data, format="xml")
+            graph.bind("", BASE)
+            graph.bind("skos", "http://www.w3.org/2004/02/skos/core#")
+            data = graph.serialize(format="turtle", encoding="utf-8")
         atomic_write_bytes(self.pending_path, data)  # renamed over the file once committed
         self._pending = True
         digest = hashlib.sha256(data).hexdigest()

@@ -291,7 +291,6 @@ class Vocabulary:
         version: str = "",
         classification: Classification | None = None,
         definitions: Mapping[str, tuple[ClassExpr, ...]] | None = None,
-        property_rows: Iterable[tuple[str, str]] = (),
     ) -> Vocabulary:
         """Build the vocabulary from the rows of the store's vocabulary queries (IRIs) and
         what the reasoner entails (``classification``; None: the told hierarchy only)."""
@@ -352,8 +351,6 @@ class Vocabulary:
             individual_types.setdefault(local_name(t_iri).lower(), set()).add(
                 local_name(kind_iri))
         property_parents: dict[str, set[str]] = {}
-        for p_iri, q_iri in property_rows:
-            property_parents.setdefault(local_name(p_iri), set()).add(local_name(q_iri))
         if classification is not None:
             _add_inferred(parents, classification)
             for p_iri, supers in classification.superproperties.items():

@@ -155,10 +155,9 @@ def parse_hermit_output(text: str) -> Classification:
 
 
 def cache_dir() -> Path:
-    """``$SEMMEM_CACHE_DIR/reasoner`` or ``~/.cache/semmem/reasoner``."""
-    env = os.environ.get("SEMMEM_CACHE_DIR")
-    root = Path(env) if env else Path.home() / ".cache" / "semmem"
-    return root / "reasoner"
+    """``$SEMMEM_REASONER_CACHE`` or ``~/.cache/semmem/reasoner``."""
+    env = os.environ.get("SEMMEM_REASONER_CACHE")
+    return Path(env) if env else Path.home() / ".cache" / "semmem" / "reasoner"
 
 
 def content_key(graph: rdflib.Graph) -> str:

@@ -328,3 +328,21 @@ def test_semmem_check_reports_the_state(tmp_path: Path) -> None:
     manchester.write_bytes(MANCHESTER)
     code, report = _check("--ontology", str(manchester))
     assert code == 2 and "Manchester syntax" in str(report["problems"])
+
+
+def test_learning_keeps_a_turtle_ontology_file_turtle(tmp_path: Path) -> None:
+    path = tmp_path / "memory.ttl"
+    path.write_bytes((Path(__file__).parents[1] / "data" / "protege" /
+                      "base-protege.ttl").read_bytes())
+    store = EmbeddedStore(tmp_path / "memory.sqlite3", path, skill_names=SKILLS)
+    try:
+        Learner(store, Validator(packaged_shapes())).commit(
+            Learning(synonyms=(("Screw", "fixing"),)))
+    finally:
+        store.close()
+    assert detect_format(path.read_bytes()) is OntologyFormat.TURTLE
+    store = EmbeddedStore(tmp_path / "memory.sqlite3", path, skill_names=SKILLS)
+    try:
+        assert store.lexicon().types.get("fixing") == "Screw"
+    finally:
+        store.close()

@@ -214,9 +214,7 @@ def hermit_instances(store: EmbeddedStore) -> dict[str, set[str]]:
 
 
 def test_the_scene_is_named_as_expected(workshop: EmbeddedStore) -> None:
-    assert [o.name for o in workshop.scene_objects()] == [
-        "box_1", "bolt_1", "clip_1", "nut_1", "nut_2", "part_1", "part_2", "screw_1",
-        "washer_1"] or {o.name for o in workshop.scene_objects()} == {
+    assert {o.name for o in workshop.scene_objects()} == {
         "box_1", "bolt_1", "clip_1", "nut_1", "nut_2", "part_1", "part_2", "screw_1",
         "washer_1"}
 
@@ -310,7 +308,7 @@ def test_the_same_ontology_is_classified_once(tmp_path: Path,
                                               monkeypatch: pytest.MonkeyPatch) -> None:
     import semmem.reasoner.classification as classification
 
-    monkeypatch.setenv("SEMMEM_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setenv("SEMMEM_REASONER_CACHE", str(tmp_path / "cache"))
     runs = []
     real = classification.classify
     monkeypatch.setattr(classification, "classify", lambda g: runs.append(1) or real(g))
