@@ -156,11 +156,69 @@ def explain_unsatisfiable(graph: rdflib.Graph, cls: str) -> list[str]:
 
 
 def explain_inconsistent(graph: rdflib.Graph) -> tuple[str, list[str]] | None:
-    """An individual that is an instance of two disjoint classes and the axioms why, or None."""
+    """An individual that is an instance of two disjoint classes and the axioms why, or None.
+
+    Its classes are those its told types and property values give, and the defined classes
+    (``WarningPart ≡ Part ⊓ (hasColor value red)``) its told values satisfy."""
     view = TheoryView(graph)
+    defined = DefinedClasses(graph)
     individuals = {s for s in graph.subjects(RDF.type, None) if not isinstance(s, BNode)}
     for ind in sorted(individuals, key=str):
-        found = _clash(view, view.closure(view.individual_edges(ind)))
+        reached = view.closure(view.individual_edges(ind))
+        found = _clash(view, reached)
+        if found is None and defined.classes:
+            extra = defined.satisfied(ind, reached)
+            if extra:
+                reached = view.closure([*view.individual_edges(ind), *extra])
+                found = _clash(view, reached)
         if found:
             return _name(ind), found
     return None
+
+
+class DefinedClasses:
+    """The defined classes of a graph, evaluated on its individuals' told values."""
+
+    def __init__(self, graph: rdflib.Graph) -> None:
+        from semmem.reasoner.realise import definitions
+
+        self.graph = graph
+        self.classes = definitions(graph)
+        self.iris = {_name(c): str(c) for c in graph.subjects(RDF.type, OWL.Class)
+                     if isinstance(c, URIRef)}
+        self.view = TheoryView(graph)
+
+    def satisfied(self, ind: Node, reached: dict[str, list[str]]) -> list[Edge]:
+        """(defined class, why) for the defined classes ``ind`` is an instance of."""
+        from semmem.reasoner.realise import Realiser
+
+        values: dict[str, tuple[tuple[str, frozenset[str]], ...]] = {}
+        said = []
+        for prop, value in self.graph.predicate_objects(ind):
+            if prop == RDF.type or not isinstance(value, URIRef):
+                continue
+            types = frozenset(_name(t) for t in self.graph.objects(value, RDF.type))
+            values[_name(prop)] = (*values.get(_name(prop), ()), (_name(value), types))
+            said.append(f"{_name(prop)} {_name(value)}")
+        realiser = Realiser(self.classes, self._ancestors, self._property_ancestors)
+        told = {local_name(c) for c in reached}
+        found = realiser.types(told, values) - told
+        return [(self.iris[c], f"EquivalentClasses({c} …) holds for {_name(ind)} "
+                 f"({', '.join(sorted(said))})")
+                for c in sorted(found) if c in self.classes and c in self.iris]
+
+    def _ancestors(self, cls: str) -> tuple[str, ...]:
+        iri = self.iris.get(cls)
+        if iri is None:
+            return (cls,)
+        return tuple(dict.fromkeys([cls, *(_name(URIRef(c)) for c in
+                                            self.view.closure([(iri, "")]))]))
+
+    def _property_ancestors(self, prop: str) -> tuple[str, ...]:
+        out = [prop]
+        for p in out:
+            for sub in self.graph.subjects(RDF.type, OWL.ObjectProperty):
+                if _name(sub) == p:
+                    out.extend(_name(q) for q in self.graph.objects(sub, RDFS.subPropertyOf)
+                               if _name(q) not in out)
+        return tuple(out)

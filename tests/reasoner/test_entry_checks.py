@@ -298,8 +298,12 @@ def test_learning_that_hermit_finds_inconsistent_changes_nothing(tmp_path: Path)
         load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
         before = (tmp_path / "memory.owl").read_bytes()
         # nut_1 is green, so a WarningPart, which no Washer is
-        with pytest.raises(OntologyError, match="inconsistent"):
+        with pytest.raises(OntologyError, match="inconsistent") as caught:
             Learner(store, validator).commit(Learning(relinks=(relink("nut_1", "Washer"),)))
+        message = str(caught.value)
+        assert "ClassAssertion(Washer nut_1)" in message
+        assert "EquivalentClasses(WarningPart …) holds for nut_1" in message
+        assert "DisjointClasses(WarningPart Washer)" in message
         assert store.scene_snapshot()["nut_1"].type == "Nut"
         assert (tmp_path / "memory.owl").read_bytes() == before
     finally:
