@@ -9,7 +9,7 @@ the question lists them and how they differ. Nothing is chosen on a guess.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 from semmem.grounding import geometry
@@ -235,8 +235,8 @@ class ReferenceResolver:
         params.extend(base(v) if v else ANY for v in (np.color, np.size, np.shape))
         names = [local_name(row[0]) for row in self.store.select("candidates", params)]
         if self.vocab.hides_members(type_name):  # instances only the reasoner entails
-            names.extend(entailed_members(self.vocab, self.view.objects.values(), type_name,
-                                          np, exclude=set(names)))
+            names.extend(entailed_members(self.vocab, self.view.objects, type_name, np,
+                                          exclude=set(names)))
         objects = self.view.visible(names)
         if type_name == "PhysicalObject":  # "the green one": parts and containers, not robots
             objects = [o for o in objects if self.vocab.is_a(o.type, "PhysicalObject")]
@@ -445,16 +445,15 @@ class ReferenceResolver:
         return noun + ("s" if plural and not noun.endswith("s") else "")
 
 
-def entailed_members(vocab: Vocabulary, objects: Iterable[SceneObject], type_name: str,
+def entailed_members(vocab: Vocabulary, objects: Mapping[str, SceneObject], type_name: str,
                      np: NounPhrase, exclude: set[str]) -> list[str]:
     """The objects with the colour, size and shape asked for that the ontology entails to
     be instances of ``type_name`` (inferred subclasses, defined classes) beyond the told
     'is' closure that ``candidates.rq`` follows."""
     wanted = {"color": np.color, "size": np.size, "shape": np.shape}
-    return [o.name for o in objects
-            if o.name not in exclude
-            and all(v is None or getattr(o, k) == v for k, v in wanted.items())
-            and type_name in vocab.entailed_types(o)]
+    return sorted(name for name in vocab.instances(objects, type_name) - exclude
+                  if all(v is None or getattr(objects[name], k) == v
+                         for k, v in wanted.items()))
 
 
 def _ordinal_word(rank: int) -> str:

@@ -74,6 +74,7 @@ class Vocabulary:
     _realised: dict[tuple[object, ...], frozenset[str]] = field(
         default_factory=dict, compare=False, repr=False)
     _hidden: dict[str, bool] = field(default_factory=dict, compare=False, repr=False)
+    _index: list[object] = field(default_factory=list, compare=False, repr=False)
 
     # ------------------------------------------------------------------ the class tree
     def ancestors(self, cls: str) -> tuple[str, ...]:
@@ -256,6 +257,22 @@ class Vocabulary:
         result = realiser.types(set(told), values)
         self._realised[key] = result
         return result
+
+    def instances(self, objects: Mapping[str, SceneObject], cls: str) -> frozenset[str]:
+        """The names of the ``objects`` the ontology entails to be instances of ``cls``.
+
+        The index of every class's instances is built once per snapshot (the store hands out
+        the same mapping until the scene changes): a materialisation of the entailed types.
+        """
+        if not self._index or self._index[0] is not objects:
+            index: dict[str, set[str]] = {}
+            for obj in objects.values():
+                for t in self.entailed_types(obj):
+                    index.setdefault(t, set()).add(obj.name)
+            self._index[:] = [objects, {t: frozenset(n) for t, n in index.items()}]
+        table = self._index[1]
+        assert isinstance(table, dict)
+        return table.get(cls, frozenset())
 
     def hides_members(self, cls: str) -> bool:
         """True when the ontology entails instances of ``cls`` that the told 'is' closure
