@@ -23,11 +23,12 @@ from semmem.language.parser import parse
 from semmem.memory.embedded import EmbeddedStore
 from semmem.memory.files import packaged_ontology, packaged_shapes
 from semmem.memory.scene_update import load_scene
+from semmem.memory.scenefile import read_scene_file
 from semmem.memory.terms import BASE
 from semmem.memory.validation import Validator
 from semmem.reasoner.classification import classify
 from semmem.records import PerceivedObject, SceneSpec
-from tests.conftest import SKILLS
+from tests.conftest import SCENES, SKILLS
 
 PROTEGE = Path(__file__).parents[1] / "data" / "protege"
 
@@ -329,3 +330,36 @@ def test_hermit_parse_of_individual_types() -> None:
     assert (BASE + "Color") in result.instance_types[BASE + "red"]
     assert URIRef(BASE + "Robot") in {URIRef(s) for s in result.superclasses[BASE + "YuMi"]}
     assert (URIRef(BASE + "YuMi"), RDF.type, OWL.Class) in g
+
+
+EQUIVALENT_PROPERTY = """
+<owl:ObjectProperty rdf:about="https://w3id.org/semmem/base#hasColour">
+    <owl:equivalentProperty rdf:resource="https://w3id.org/semmem/base#hasColor"/>
+</owl:ObjectProperty>
+<owl:Class rdf:about="https://w3id.org/semmem/base#Marker">
+    <owl:equivalentClass>
+        <owl:Class>
+            <owl:intersectionOf rdf:parseType="Collection">
+                <rdf:Description rdf:about="https://w3id.org/semmem/base#Part"/>
+                <owl:Restriction>
+                    <owl:onProperty rdf:resource="https://w3id.org/semmem/base#hasColour"/>
+                    <owl:hasValue rdf:resource="https://w3id.org/semmem/base#blue"/>
+                </owl:Restriction>
+            </owl:intersectionOf>
+        </owl:Class>
+    </owl:equivalentClass>
+    <rdfs:label xml:lang="en">marker</rdfs:label>
+</owl:Class>
+"""
+
+
+def test_a_restriction_on_an_equivalent_property(tmp_path: Path) -> None:
+    # gold: the blue screw of Experiment 1 (hasColour ≡ hasColor), and nothing else
+    store = _store_on(tmp_path, "memory.owl", with_fragment(EQUIVALENT_PROPERTY))
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"),
+                   Validator(packaged_shapes()))
+        assert targets(store, "pick the marker") == {"screw_1"}
+        assert hermit_instances(store).get("Marker") == {"screw_1"}
+    finally:
+        store.close()
