@@ -35,7 +35,7 @@ import re
 import urllib.parse
 import uuid
 from collections import OrderedDict
-from collections.abc import Collection, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Sequence
 from typing import TYPE_CHECKING, Any
 
 from semmem.errors import MemoryFileError, OntologyError, SceneConflictError, StoreError
@@ -65,6 +65,7 @@ if TYPE_CHECKING:
 META_GRAPH = "https://w3id.org/semmem/meta"
 REVISION = BASE + "revision"
 APPLIED = BASE + "appliedChange"
+PROBE_HELD = BASE + "basisHeld"
 OWL = "http://www.w3.org/2002/07/owl#"
 XSD = "http://www.w3.org/2001/XMLSchema#"
 DEFAULT_TIMEOUT_S = 30.0
@@ -220,6 +221,7 @@ class RemoteStore(KnowledgeStore):
         self.url, self.update_url = self._query.url, self._update.url
         self._client = f"urn:uuid:{uuid.uuid4()}"
         self._checked_prior: str | None = None
+        self._probe_held = False
         self.cache_size = max(0, int(cache_size))
         self._cache: OrderedDict[str, tuple[tuple[str | None, str | None], tuple[Row, ...]]] = (
             OrderedDict())
@@ -275,7 +277,8 @@ class RemoteStore(KnowledgeStore):
         return None if not rows else str(sorted(str(r[0]) for r in rows)[0])
 
     def _guarded_update(self, operations: Iterable[str], guards: Iterable[tuple[str, bool]],
-                        graphs: Sequence[str]) -> bool:
+                        graphs: Sequence[str], *, probe: tuple[str, str] | None = None
+                        ) -> str | None:
         """Apply ``operations`` in one request if every guard holds; the revision of each of
         ``graphs`` is replaced in the same request.
 
@@ -283,21 +286,32 @@ class RemoteStore(KnowledgeStore):
         tested as a counting sub-query, not with ``FILTER [NOT] EXISTS``, which Oxigraph
         evaluates slowly on large patterns (10 s for 2,000 names on 6,000 objects).
 
+        Args:
+            probe: a graph and a revision: whether that graph was at that revision when the
+                request was applied is recorded (``_probe_held``), without guarding on it.
+
         Returns:
-            True if the change was applied; False if a guard failed (nothing was written).
+            The new revision token if the change was applied; None if a guard failed
+            (nothing was written).
         """
         token = str(uuid.uuid4())
         meta, client, applied = iri_term(META_GRAPH), iri_term(self._client), iri_term(APPLIED)
+        held = iri_term(PROBE_HELD)
         mark = f"GRAPH {meta} {{ {client} {applied} {literal_term(token)} }}"
-        # the old marker goes first, in an operation of its own: Virtuoso 7.2 finds no
+        # the old markers go first, in an operation of their own: Virtuoso 7.2 finds no
         # solution for a WHERE of only an OPTIONAL that matches nothing
-        forget = (f"DELETE {{ GRAPH {meta} {{ {client} {applied} ?old }} }} WHERE {{ "
-                  f"GRAPH {meta} {{ {client} {applied} ?old }} }}")
+        forget = (f"DELETE {{ GRAPH {meta} {{ {client} ?p ?old }} }} WHERE {{ VALUES ?p {{ "
+                  f"{applied} {held} }} GRAPH {meta} {{ {client} ?p ?old }} }}")
         first = (f"INSERT {{ {mark} }}\nWHERE {{ " + "\n".join(
                      f"{{ SELECT (COUNT(*) AS ?guard{k}) WHERE {{ {pattern} }} }} "
                      f"FILTER(?guard{k} {'>' if exists else '='} 0)"
                      for k, (pattern, exists) in enumerate(guards)) + " }")
         ops = [forget, first]
+        if probe is not None:
+            g, rev = iri_term(probe[0]), iri_term(REVISION)
+            ops.append(f"INSERT {{ GRAPH {meta} {{ {client} {held} {literal_term(token)} }} }} "
+                       f"WHERE {{ {mark} GRAPH {meta} {{ {g} {rev} "
+                       f"{literal_term(str(probe[1]))} }} }}")
         for graph in graphs:
             g, rev = iri_term(graph), iri_term(REVISION)
             ops.append(f"DELETE {{ GRAPH {meta} {{ {g} {rev} ?r }} }} INSERT {{ GRAPH {meta} "
@@ -307,9 +321,11 @@ class RemoteStore(KnowledgeStore):
         # one prologue for the whole request: its prefixes hold for every operation after it
         prologue = f"PREFIX sm: <{BASE}>\nPREFIX sc: <{scene_iri(self.cell, '')}>\n"
         self._run_update(prologue + " ;\n".join(ops))
-        rows = self._rows(f"SELECT ?t WHERE {{ GRAPH {meta} {{ {client} {applied} ?t }} }}",
-                          dataset=False)
-        return any(str(r[0]) == token for r in rows)
+        rows = self._rows(f"SELECT ?p ?t WHERE {{ VALUES ?p {{ {applied} {held} }} GRAPH {meta} "
+                          f"{{ {client} ?p ?t }} }}", dataset=False)
+        marks = {(str(p), str(t)) for p, t in rows}
+        self._probe_held = (PROBE_HELD, token) in marks
+        return token if (APPLIED, token) in marks else None
 
     # ------------------------------------------------------------------ prior knowledge
     def _ensure_prior(self) -> None:
@@ -337,6 +353,14 @@ class RemoteStore(KnowledgeStore):
         if version != self._checked_prior:
             self._check_prior(version)
         return version
+
+    def _number_as_read(self, value: float) -> float:
+        # Virtuoso 7.2 answers a double in SPARQL JSON results with six significant digits
+        # (as C's %g; measured on 306 values from 1e-7 to 100): the snapshot holds what a
+        # fresh read would give
+        if sparql_dialects.is_virtuoso(self._query.server):
+            return float(f"{value:g}")
+        return value
 
     def scene_version(self) -> object:
         # "" while the scene graph has no revision yet (a new cell)
@@ -413,10 +437,100 @@ class RemoteStore(KnowledgeStore):
             out.append(f"{ind} {_s('detectorLabel')} {literal_term(str(obj.label))}")
         return out
 
+    def _difference_triples(self, known: Sequence[tuple[SceneObject, SceneObject]],
+                            qualities: set[str]) -> tuple[list[tuple[str, str]], list[str],
+                                                          list[str]]:
+        """What updating objects whose stored form is known changes: the (subject, property)
+        pairs whose values go, the nodes that go whole, and the triples that come."""
+        cleared: list[tuple[str, str]] = []
+        dropped: list[str] = []
+        triples: list[str] = []
+
+        def put(node: str, prop: str, term: str | None) -> None:
+            cleared.append((node, _s(prop)))
+            if term is not None:
+                triples.append(f"{node} {_s(prop)} {term}")
+
+        for obj, old in known:
+            ind = _scene_term(self.cell, obj.name)
+            pose = _scene_term(self.cell, obj.name, "_pose")
+            for key, value, before in zip(("x", "y", "z", "roll", "pitch", "yaw"),
+                                          (*obj.position, *obj.orientation),
+                                          (*old.position, *old.orientation), strict=True):
+                if float(value) != before:
+                    put(pose, key, literal_term(float(value)))
+            for prop, attr in (("hasColor", "color"), ("hasSize", "size"), ("hasShape", "shape")):
+                term = getattr(obj, attr)
+                if term != getattr(old, attr):
+                    if term and term not in qualities:
+                        raise OntologyError(f"the ontology has no term {term!r}")
+                    put(ind, prop, _base_term(term) if term else None)
+            if obj.dimensions != old.dimensions:
+                dims = _scene_term(self.cell, obj.name, "_dims")
+                cleared.append((ind, _s("hasDimensions")))
+                dropped.append(dims)
+                if obj.dimensions is not None:
+                    triples += [f"{ind} {_s('hasDimensions')} {dims}",
+                                *_individual(dims, "Dimensions"),
+                                *(f"{dims} {_s(k)} {literal_term(float(v))}" for k, v in
+                                  zip(("extentX", "extentY", "extentZ"), obj.dimensions,
+                                      strict=True))]
+            confidence = None if obj.confidence is None else float(obj.confidence)
+            if confidence != old.confidence:
+                put(ind, "confidence", None if confidence is None else literal_term(confidence))
+            if obj.label != old.label:
+                put(ind, "detectorLabel",
+                    None if obj.label is None else literal_term(str(obj.label)))
+        return cleared, dropped, triples
+
+    def _update_ops(self, change: SceneChange, cls_term: Callable[[str], str],
+                    qualities: set[str]) -> tuple[list[str], list[str]]:
+        """The operations and the triples to insert that update ``change.update``: only what
+        differs from the snapshot when the change was planned on the snapshot's revision (the
+        guard on that revision makes the snapshot the server's state), else whole."""
+        g, typ = iri_term(self.graph), iri_term(RDF_TYPE)
+        named = iri_term(OWL + "NamedIndividual")
+        ops: list[str] = []
+        insert: list[str] = []
+        snap = self._scene_cache
+        held = (snap.objects if snap is not None and change.basis is not None
+                and snap.version == change.basis else {})
+        known = [(o, held[o.name]) for o in change.update if o.name in held]
+        whole = [o for o in change.update if o.name not in held]
+        retyped = whole + [o for o, old in known if o.type not in old.types]
+        if retyped:
+            pairs = " ".join(f"({_scene_term(self.cell, o.name)} {cls_term(o.type)})"
+                             for o in retyped)
+            # an individual's types are kept if they include the new one (as owlready2 does)
+            ops.append(f"DELETE {{ GRAPH {g} {{ ?n {typ} ?t }} }} WHERE {{ %MARK% VALUES (?n "
+                       f"?c) {{ {pairs} }} GRAPH {g} {{ ?n {typ} ?t FILTER(?t != {named}) }} "
+                       f"OPTIONAL {{ GRAPH {g} {{ ?n {typ} ?c }} BIND(true AS ?has) }} "
+                       f"FILTER(!BOUND(?has)) }}")
+            insert += [f"{_scene_term(self.cell, o.name)} {typ} {cls_term(o.type)}"
+                       for o, old in known if o.type not in old.types]
+        if whole:
+            inds = [_scene_term(self.cell, o.name) for o in whole]
+            ops.append(_delete(g, "?n ?p ?o", f"FILTER(?p != {typ})", values=("?n", inds)))
+            parts = [n for o in whole for n in _nodes(self.cell, o.name)[1:]]
+            ops.append(_delete(g, "?n ?p ?o", values=("?n", parts)))
+        for obj in whole:
+            insert += self._object_triples(obj, cls_term(obj.type), qualities)
+        if known:
+            cleared, dropped, triples = self._difference_triples(known, qualities)
+            if cleared:
+                values = " ".join(f"({s} {p})" for s, p in cleared)
+                ops.append(f"DELETE {{ GRAPH {g} {{ ?s ?p ?o }} }} WHERE {{ %MARK% VALUES (?s "
+                           f"?p) {{ {values} }} GRAPH {g} {{ ?s ?p ?o }} }}")
+            if dropped:
+                ops.append(_delete(g, "?n ?p ?o", values=("?n", dropped)))
+            insert += triples
+        return ops, insert
+
     def apply_scene_change(self, change: SceneChange) -> None:
         if change.is_empty():
+            self._note_seen(change)
             return
-        vocab = self.vocabulary()
+        vocab = self._vocabulary or self.vocabulary()
         classes = set(vocab.parents) | set(vocab.labels)
         qualities = set(vocab.colors) | set(vocab.sizes) | set(vocab.shapes)
 
@@ -450,20 +564,9 @@ class RemoteStore(KnowledgeStore):
                            False))
         for obj in change.add:
             insert += self._object_triples(obj, cls_term(obj.type), qualities)
-        if change.update:
-            pairs = " ".join(f"({_scene_term(self.cell, o.name)} {cls_term(o.type)})"
-                             for o in change.update)
-            # an individual's types are kept if they include the new one (as owlready2 does)
-            ops.append(f"DELETE {{ GRAPH {g} {{ ?n {typ} ?t }} }} WHERE {{ %MARK% VALUES (?n "
-                       f"?c) {{ {pairs} }} GRAPH {g} {{ ?n {typ} ?t FILTER(?t != {named}) }} "
-                       f"OPTIONAL {{ GRAPH {g} {{ ?n {typ} ?c }} BIND(true AS ?has) }} "
-                       f"FILTER(!BOUND(?has)) }}")
-            inds = [_scene_term(self.cell, o.name) for o in change.update]
-            ops.append(_delete(g, "?n ?p ?o", f"FILTER(?p != {typ})", values=("?n", inds)))
-            parts = [n for o in change.update for n in _nodes(self.cell, o.name)[1:]]
-            ops.append(_delete(g, "?n ?p ?o", values=("?n", parts)))
-        for obj in change.update:
-            insert += self._object_triples(obj, cls_term(obj.type), qualities)
+        update_ops, update_triples = self._update_ops(change, cls_term, qualities)
+        ops += update_ops
+        insert += update_triples
         for name, robot_class in change.robots.items():
             robot = _scene_term(self.cell, name)
             pose = _scene_term(self.cell, name, "_pose")
@@ -497,11 +600,20 @@ class RemoteStore(KnowledgeStore):
                 names = " ".join(_scene_term(self.cell, n) for n in change.last_referents)
                 ops.append(f"INSERT {{ GRAPH {g} {{ {scene} {ref} ?n }} }} WHERE {{ %MARK% "
                            f"VALUES ?n {{ {names} }} GRAPH {g} {{ ?n {_s('inScene')} {scene} }} }}")
-        if not self._guarded_update(ops, guards, [self.graph]):
-            raise SceneConflictError(
-                f"the scene of cell {self.cell!r} was changed by another process while this "
-                "change was planned (a name or counter number it gives is taken); nothing "
-                "was written", hint="run it again: it is planned afresh")
+        basis = change.basis
+        probe = None
+        if basis is None and self._scene_cache is not None:
+            probe = (self.graph, str(self._scene_cache.version))
+        token = self._guarded_update(ops, guards, [self.graph], probe=probe)
+        if token is not None:
+            if basis is None and self._probe_held:
+                basis = self._scene_cache.version if self._scene_cache else None
+            self._commit_to_snapshot(change, basis, token)
+            return
+        raise SceneConflictError(
+            f"the scene of cell {self.cell!r} was changed by another process while this "
+            "change was planned (a name or counter number it gives is taken); nothing "
+            "was written", hint="run it again: it is planned afresh")
 
     # ------------------------------------------------------------------ learning
     def apply_learning(self, learning: Learning) -> None:
@@ -579,7 +691,9 @@ class RemoteStore(KnowledgeStore):
             return
         graphs = ([BASE_ONTOLOGY] if learning.touches_prior() else []) + (
             [self.graph] if learning.relinks else [])
-        if not self._guarded_update(ops, guards, graphs):
+        if learning.relinks:
+            self._scene_cache = None
+        if self._guarded_update(ops, guards, graphs) is None:
             raise StoreError("another cell changed the same knowledge while this was learned "
                              "(a term it defines exists now, or an individual it re-links is "
                              "gone); nothing was learned", hint="ask again")
