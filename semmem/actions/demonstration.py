@@ -111,7 +111,7 @@ class Demonstration:
         try:
             data = load_json(text, "the demonstration")
         except BadInputError as err:
-            raise SkillError(f"expected a demonstration as JSON text: {err.message}") from None
+            raise SkillError(err.message) from None
         if not isinstance(data, dict) or data.get("format") != FORMAT:
             raise SkillError(
                 f'expected a JSON object with "format": "{FORMAT}", got {shorten(text, 60)}'

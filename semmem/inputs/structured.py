@@ -51,7 +51,7 @@ def load_json(text: str, origin: str) -> Any:
         data = json.loads(text, object_pairs_hook=pairs, parse_int=_json_int(origin),
                           parse_float=_json_float(origin))
     except json.JSONDecodeError as exc:
-        raise BadInputError(f"{origin} is not valid JSON: {exc.msg} at line {exc.lineno}, "
+        raise BadInputError(f"{origin} is not JSON: {exc.msg} at line {exc.lineno}, "
                             f"column {exc.colno}") from None
     except RecursionError:
         raise _too_deep(origin) from None
@@ -81,8 +81,7 @@ def check_shape(data: Any, origin: str) -> None:
 
 
 def _too_deep(origin: str) -> LimitError:
-    return LimitError(f"{origin}: lists and objects nested deeper than {MAX_DEPTH} levels; a "
-                      "scene file needs 4")
+    return LimitError(f"{origin}: lists and mappings nested deeper than {MAX_DEPTH} levels")
 
 
 def _number_text(text: str, origin: str) -> None:

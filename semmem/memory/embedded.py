@@ -31,6 +31,7 @@ import errno
 import fcntl
 import io
 import sqlite3
+import time
 import types
 from collections.abc import Collection, Iterator, Sequence
 from pathlib import Path
@@ -39,8 +40,10 @@ from typing import Any
 import owlready2
 
 from semmem.errors import (
+    BusyError,
     MemoryFileError,
     OntologyError,
+    ReadOnlyError,
     SceneConflictError,
     SemmemError,
     diagnose_os_error,
@@ -57,6 +60,7 @@ from semmem.reasoner.queries import load_query
 from semmem.records import SceneObject
 
 FORMAT_VERSION = "1"
+LOCK_WAIT_S = 30.0  # how long a command waits for another process's write
 __all__ = ["EmbeddedStore", "default_memory_path"]
 _META_DDL = "CREATE TABLE IF NOT EXISTS semmem_meta (key TEXT PRIMARY KEY, value TEXT)"
 
@@ -95,6 +99,7 @@ class EmbeddedStore(KnowledgeStore):
         self._writes = 0
         self._version = ""
         self._lock_depth = 0
+        self._closed = True
         try:
             self.memory_path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
@@ -133,7 +138,19 @@ class EmbeddedStore(KnowledgeStore):
         except sqlite3.Error as exc:
             with contextlib.suppress(Exception):
                 self.world.close()
-            raise diagnose_sqlite_error(exc, self.memory_path) from None
+            self._closed = True
+            error = diagnose_sqlite_error(exc, self.memory_path)
+            if isinstance(error, ReadOnlyError):  # owlready2 writes at every opening
+                error.message = (f"the memory file {str(self.memory_path)!r} is read-only, and "
+                                 f"semmem opens a memory for writing even to read it ({exc})")
+            raise error from None
+        self._closed = False
+
+    def _ensure_open(self) -> None:
+        """Reopen the World if a failed rollback left it closed (a full disk at that moment):
+        the store stays usable once the cause is gone."""
+        if self._closed:
+            self._open_world()
 
     def _data_version(self) -> int:
         """SQLite's count of commits by other connections, as this connection sees it."""
@@ -142,6 +159,7 @@ class EmbeddedStore(KnowledgeStore):
     def _refresh(self) -> None:
         """Re-read the World if another process committed since we last looked (under the
         lock), so that owlready2's caches hold nothing stale."""
+        self._ensure_open()
         if self._data_version() != self._seen_data_version:
             self.world.close()
             self._open_world()
@@ -193,6 +211,7 @@ class EmbeddedStore(KnowledgeStore):
 
     # ------------------------------------------------------------------ reads
     def prior_version(self) -> str:
+        self._ensure_open()
         committed = self._meta("ontology_sha256")
         if committed is not None and committed != self._version:
             with self._process_lock():  # another process learned: take its prior
@@ -203,9 +222,11 @@ class EmbeddedStore(KnowledgeStore):
     def scene_version(self) -> object:
         # a revision of this cell's scene, replaced by every transaction that changes it (by
         # any process), so that it can also serve as the basis of a planned change
+        self._ensure_open()
         return self._meta(self._revision_key) or "0"
 
     def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
+        self._ensure_open()
         prepared = self._prepared.get(query)
         if prepared is None:
             prepared = self.world.prepare_sparql(load_query(query))
@@ -246,7 +267,7 @@ class EmbeddedStore(KnowledgeStore):
                 self._lock_depth = 0
             return
         with handle:
-            fcntl.flock(handle, fcntl.LOCK_EX)
+            _lock(handle, lock_path)
             self._lock_depth = 1
             try:
                 yield
@@ -279,7 +300,9 @@ class EmbeddedStore(KnowledgeStore):
             self.world.graph.db.rollback()
         with contextlib.suppress(Exception):
             self.world.close()
-        self._open_world()
+        self._closed = True
+        with contextlib.suppress(SemmemError):  # else reopened at the next call
+            self._open_world()
 
     def _bump_scene_revision(self, basis: object = None) -> None:
         """Refuse a change planned on another revision of the scene; start a new revision."""
@@ -402,7 +425,7 @@ class EmbeddedStore(KnowledgeStore):
             prior = self._prior()
             learned = self._entity("learned")
             alt = self.world[SKOS_ALT]
-            with prior:
+            with _namespaces_kept(), prior:
                 for c in learning.classes:
                     if self.world[BASE + c.name] is not None:
                         raise OntologyError(f"the ontology already has a term {c.name!r}")
@@ -453,6 +476,7 @@ class EmbeddedStore(KnowledgeStore):
     def export(self, graph: str) -> Any:
         import rdflib
 
+        self._ensure_open()
         out = rdflib.Graph()
         out.bind("semmem", BASE)
         out.bind("skos", "http://www.w3.org/2004/02/skos/core#")
@@ -483,6 +507,41 @@ def _tidy_rdfxml(data: bytes) -> bytes:
     text = data.decode("utf-8")
     text = text.replace("xmlns:core=", "xmlns:skos=").replace("<core:", "<skos:")
     return text.replace("</core:", "</skos:").encode("utf-8")
+
+
+@contextlib.contextmanager
+def _namespaces_kept() -> Iterator[None]:
+    """Undo what a failed ``with onto:`` leaves in owlready2's stack of current namespaces
+    (its ``__enter__`` writes to the database: on a full disk it fails after pushing, and
+    every later ontology of the process would be refused)."""
+    stack = owlready2.namespace.CURRENT_NAMESPACES
+    depth = len(stack.get() or [])
+    try:
+        yield
+    finally:
+        current = stack.get()
+        if current is not None and len(current) > depth:
+            del current[depth:]
+
+
+def _lock(handle: Any, lock_path: Path) -> None:
+    """Take the memory's process lock, waiting at most ``LOCK_WAIT_S`` for another process.
+
+    Raises:
+        BusyError: another process held it all that time.
+    """
+    deadline = time.monotonic() + LOCK_WAIT_S
+    while True:
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return
+        except BlockingIOError:
+            if time.monotonic() > deadline:
+                raise BusyError(f"the memory is busy: another process has held its lock "
+                                f"({str(lock_path)!r}) for more than {LOCK_WAIT_S:g} s",
+                                hint="wait for the other semmem command to end (or stop it) "
+                                     "and run it again; nothing was changed") from None
+            time.sleep(0.02)
 
 
 def _new_memory(path: Path) -> None:

@@ -34,7 +34,7 @@ def parse_ontology(data: bytes, origin: str) -> rdflib.Graph:
     """
     graph = rdflib.Graph()
     head = data.lstrip()[:200]
-    xml_first = head.startswith((b"<", b"\xef\xbb\xbf<"))
+    xml_first = head.startswith((b"<", b"\xef\xbb\xbf<", b"\xff\xfe<", b"\xfe\xff\x00<"))
     formats = ("xml", "turtle") if xml_first else ("turtle", "xml")
     errors = []
     try:

@@ -116,6 +116,9 @@ def scene_from_data(data: Any, origin: str = "<data>") -> SceneSpec:
 
 
 def _scene(data: Any, origin: str) -> SceneSpec:
+    if data is None:
+        raise SceneFileError(f"{origin} is empty; expected a mapping with 'objects' (and "
+                             "optionally 'robot'), e.g. objects: []")
     if not isinstance(data, Mapping):
         raise SceneFileError(
             f"{origin}: expected a mapping with 'objects' (and optionally 'robot'), "

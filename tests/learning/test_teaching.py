@@ -12,6 +12,7 @@ from click.testing import CliRunner
 
 from semmem.cli import main
 from semmem.dialogue.channels import NoInput
+from semmem.actions.demonstration import Demonstration
 from semmem.errors import BadInputError
 from semmem.learning.learner import Learner
 from semmem.learning.teaching import Lesson, lesson_learning
@@ -40,13 +41,14 @@ def test_a_new_task_is_stored_as_data_and_understood_at_once(demo_store: Embedde
     facts = Learner(demo_store, validator).commit(learning)
     assert facts == ["new task Shift ('shift'), a kind of Action",
                      "new action shift_nut_taught: YuMi shift Nut with skill replay"]
-    assert demo_store.action_parameters("shift_nut_taught")["demonstration"] == DEMO
+    stored = demo_store.action_parameters("shift_nut_taught")["demonstration"]
+    assert Demonstration.from_json(stored) == Demonstration.from_json(DEMO)
     result = Session(demo_store, validator, NoInput()).run("YuMi, slide the green nut!")
     assert result.status == "done", result.to_json()
     step = result.steps[0].step
     assert (step.action, step.action_individual, step.skill) == ("shift", "shift_nut_taught",
                                                                   "replay")
-    assert step.parameters["demonstration"] == DEMO
+    assert step.parameters["demonstration"] == stored
 
 
 def test_a_demonstration_for_an_existing_action(demo_store: EmbeddedStore,
@@ -60,7 +62,7 @@ def test_a_demonstration_for_an_existing_action(demo_store: EmbeddedStore,
 
 @pytest.mark.parametrize(("lesson", "fragment"), [
     (Lesson("Nut", "shift", "not json"), "not JSON"),
-    (Lesson("Nut", "shift", json.dumps({"steps": "x"})), "list of 'steps'"),
+    (Lesson("Nut", "shift", json.dumps({"steps": "x"})), '"format": "semmem-demonstration"'),
     (Lesson("Screw", "shift", DEMO), "recorded on a Nut"),
     (Lesson("Nut", "shift it", DEMO), "one verb"),
     (Lesson("Nut", "Nut", DEMO), "already a term"),

@@ -1,0 +1,2 @@
+objects:
+  - {type: Nut, position: [.inf, 0, 0]}

@@ -1,0 +1,2 @@
+objects:
+  - {type: Nut, position: [0.4, 0, 0], label: 'café'}
