@@ -94,8 +94,9 @@ class OutcomeJournal:
         if settled:
             done = {(s.change.client, s.change.token) for s in settled}
             self._kept = [p for p in self._kept if (p.client, p.token) not in done]
-            with contextlib.suppress(OSError):
-                self._write([p for p in self._read() if (p.client, p.token) not in done])
+            if self.path is not None:
+                with contextlib.suppress(OSError):
+                    self._write([p for p in self._read() if (p.client, p.token) not in done])
         return settled
 
     def _read(self) -> list[Pending]:

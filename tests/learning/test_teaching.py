@@ -10,9 +10,9 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
+from semmem.actions.demonstration import Demonstration
 from semmem.cli import main
 from semmem.dialogue.channels import NoInput
-from semmem.actions.demonstration import Demonstration
 from semmem.errors import BadInputError
 from semmem.learning.learner import Learner
 from semmem.learning.teaching import Lesson, lesson_learning

@@ -74,7 +74,7 @@ def test_a_memory_created_on_a_full_disk_is_refused_then_made_when_there_is_room
         tmp_path: Path) -> None:
     with tmpfs(tmp_path / "disk", "2m") as disk:
         filler = fill(disk)
-        with pytest.raises(NoSpaceError, match="full|no space"):
+        with pytest.raises(NoSpaceError, match=r"full|no space"):
             EmbeddedStore(disk / "m.sqlite3", skill_names=SKILLS)
         assert not (disk / "m.sqlite3").exists()  # nothing half made under its name
         assert sorted(p.name for p in disk.iterdir()) in (["filler.bin"],

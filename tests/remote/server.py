@@ -101,12 +101,14 @@ class OxigraphServer(SparqlServer):
     Args:
         executable: the ``oxigraph`` command.
         location: a folder to persist the data in (None: in memory).
+        port: the port to listen on (None: a free one).
     """
 
     name = "oxigraph"
 
-    def __init__(self, executable: str, location: Path | None = None) -> None:
-        self.port = free_port()
+    def __init__(self, executable: str, location: Path | None = None,
+                 port: int | None = None) -> None:
+        self.port = port or free_port()
         args = [executable, "serve", "--bind", f"127.0.0.1:{self.port}"]
         if location is not None:
             args += ["--location", str(location)]
