@@ -105,7 +105,11 @@ def _check(value: str, what: str, limit: int, bad: re.Pattern[str], expected: st
 
 
 def bad_iri_reason(value: str) -> str | None:
-    """Why ``value`` is not an IRI by RFC 3987's grammar, or None when it is one."""
+    """Why ``value`` is not an IRI by RFC 3987's grammar, or None when it is one (Unicode
+    spaces, such as U+00A0, are refused too: RDF parsers read them as the end of the IRI)."""
+    space = next((i for i, c in enumerate(value) if c.isspace()), None)
+    if space is not None:
+        return f"it holds a space (U+{ord(value[space]):04X}) at position {space + 1}"
     if not _IRI.fullmatch(value):
         match = re.search(r"[\x00-\x20<>\"{}|^`\\\x7f-\x9f\ud800-\udfff\ufffe\uffff]", value)
         if match is not None:
