@@ -209,8 +209,9 @@ def load_yaml(text: str, origin: str) -> Any:
             recursive alias, a tag that is not plain data.
         LimitError: too deep, too many values or aliases, a number too long.
     """
-    loader = _Loader(text, origin)
+    loader = None
     try:
+        loader = _Loader(text, origin)  # (its reader refuses control characters at once)
         return loader.get_single_data()
     except yaml.YAMLError as exc:
         raise BadInputError(f"{origin} is not valid YAML or JSON: {_yaml_message(exc)}"
@@ -218,7 +219,8 @@ def load_yaml(text: str, origin: str) -> Any:
     except RecursionError:
         raise LimitError(f"{origin}: nested deeper than Python can read") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
 
 
 def _yaml_message(exc: yaml.YAMLError) -> str:

@@ -172,13 +172,16 @@ class EmbeddedStore(KnowledgeStore):
         if self._meta("ontology_sha256") == sha and self._prior() is not None:
             self._version = sha
             return
-        check_prior_graph(data, str(self.ontology_path), self.skill_names)
+        checked = check_prior_graph(data, str(self.ontology_path), self.skill_names)
+        # owlready2 loads what was checked, as N-Triples: entities expanded, empty language
+        # tags dropped, nothing its own RDF/XML reader would read otherwise
+        triples = checked.serialize(format="nt", encoding="utf-8")
         try:
             old = self._prior()
             if old is not None:
                 old.destroy()
             onto = self.world.get_ontology(self.ontology_path.as_uri())
-            onto.load(fileobj=io.BytesIO(data), reload=True)
+            onto.load(fileobj=io.BytesIO(triples), reload=True, format="ntriples")
             self._set_meta("ontology_sha256", sha)
             self.world.save()
         except SemmemError:

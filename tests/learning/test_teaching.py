@@ -17,9 +17,12 @@ from semmem.errors import BadInputError
 from semmem.learning.learner import Learner
 from semmem.learning.teaching import Lesson, lesson_learning
 from semmem.memory.embedded import EmbeddedStore
+from semmem.memory.scene_update import load_scene
+from semmem.memory.scenefile import read_scene_file
 from semmem.memory.validation import Validator
+from semmem.reasoner.hermit import ConsistencyReport
 from semmem.session import Session
-from tests.conftest import SCENES
+from tests.conftest import SCENES, StoreOpener
 
 DEMO = json.dumps({"format": "semmem-demonstration", "version": 1, "object_type": "Nut",
                    "steps": [
@@ -110,3 +113,21 @@ def test_scripted_demonstration_then_replay_in_the_simulated_cell(tmp_path: Path
     # defined up to its symmetry, so the direction may turn with it; the distance may not)
     moved = math.dist(nut["position"][:2], (0.36, 0.10))
     assert 0.06 < moved < 0.10, nut
+
+
+def test_a_new_task_is_taught_on_every_store(open_store: StoreOpener,
+                                             validator: Validator) -> None:
+    """Regression (found by the fuzzing campaign): the remote store refused a new task whose
+    action class is defined by the same learning step ("the ontology has no term 'Shift'")."""
+    store = open_store()
+    load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+    learning = lesson_learning(store, Lesson(object_type="nut", task="shift",
+                                             demonstration=DEMO, synonyms=("slide",)))
+    Learner(store, validator, consistency=lambda data: ConsistencyReport(True, "")).commit(
+        learning)
+    vocab = store.vocabulary()
+    assert "Shift" in vocab.parents
+    assert {a.name: a.action_class for a in vocab.actions}["shift_nut_taught"] == "Shift"
+    result = Session(store, validator, NoInput()).run("YuMi, slide the green nut!")
+    assert result.status == "done", result.to_json()
+    store.close()
