@@ -1,5 +1,5 @@
 # The two commands of the README: `make demo` and `make test` (each sets everything up first).
-.PHONY: setup demo test lint bench
+.PHONY: setup demo test lint bench fuzz
 
 setup:
 	./scripts/setup.sh
@@ -17,3 +17,6 @@ lint: setup
 
 bench: setup
 	.venv/bin/python bench/bench_plan.py
+
+fuzz: setup
+	.venv/bin/python bench/fuzz.py --jobs 2
