@@ -8,16 +8,19 @@ it is available (``perceiver``), else through the simulator's object states, nam
 
 from __future__ import annotations
 
+import logging
 import time
 from pathlib import Path
 from typing import Any
 
 from semmem.actions.base import SkillOutcome, SkillRequest
 from semmem.actions.registry import SkillRegistry
-from semmem.errors import MissingDependencyError, SemmemError
+from semmem.errors import MissingDependencyError, SemmemError, SimulationError
 from semmem.grounding.model import PlannedStep
 from semmem.noise import quiet_import
 from semmem.records import SceneSpec
+
+log = logging.getLogger("semmem")
 
 
 class SimExecutor:
@@ -49,10 +52,14 @@ class SimExecutor:
         self.perceiver = perceiver
         self.description = "perception" if perceiver is not None else (
             "simulator object states, standing in for perception")
+        cell = None
         if scene is None and state_path.exists():
-            self.cell = SimCell.load_state(state_path, gui=gui)
-        else:
-            self.cell = SimCell.from_scene(scene or fallback_scene, seed=seed, gui=gui)
+            try:
+                cell = SimCell.load_state(state_path, gui=gui)
+            except SimulationError as exc:  # a damaged state file: memory is the truth
+                log.warning("the saved simulated cell %s cannot be used (%s); the cell is "
+                            "built again from the scene graph", state_path, exc.message)
+        self.cell = cell or SimCell.from_scene(scene or fallback_scene, seed=seed, gui=gui)
         self._shots = 0
         self._run: int | None = None
         self.snapshot("before")

@@ -205,3 +205,50 @@ def _check_literal(literal: rdflib.Literal, origin: str, local_namespace: str) -
             raise BadInputError(f"{where} (xsd:{name}) is not a finite number")
     except (OverflowError, TypeError, ValueError):
         raise BadInputError(f"{where} (xsd:{name}) is out of range") from None
+
+
+def parse_rdf(data: bytes, origin: str, local_namespace: str) -> rdflib.Graph:
+    """Parse an RDF file's bytes safely: RDF/XML (entities checked first) or Turtle (guessed
+    from the first character, the other tried next), then every term checked.
+
+    Args:
+        data: the file's bytes.
+        origin: the file's name, for messages.
+        local_namespace: see ``check_graph_terms``.
+
+    Raises:
+        BadInputError: it does not parse, or holds what ``check_xml_entities`` or
+            ``check_graph_terms`` refuse.
+    """
+    import rdflib
+
+    head = data.lstrip()[:200]
+    xml_first = head.startswith((b"<", b"\xef\xbb\xbf<", b"\xff\xfe<", b"\xfe\xff\x00<"))
+    check_xml_entities(data, origin)
+    errors = []
+    for fmt in ("xml", "turtle") if xml_first else ("turtle", "xml"):
+        graph = rdflib.Graph()
+        try:
+            graph.parse(data=data, format=fmt)
+            break
+        except Exception as exc:  # rdflib raises parser-specific exceptions
+            errors.append(f"{fmt}: {' '.join(str(exc).split())[:300]}")
+    else:
+        raise BadInputError(f"ontology file {origin!r} does not parse as RDF/XML or Turtle "
+                            f"({errors[0]})", hint="open it in Protégé or check it with "
+                            "`rapper -c`")
+    check_graph_terms(graph, origin, local_namespace)
+    return graph
+
+
+def read_rdf_file(path: str, local_namespace: str) -> rdflib.Graph:
+    """``parse_rdf`` of a file (size bounded, FIFOs and folders handled: ``semmem.inputs``).
+
+    Raises:
+        BadInputError: see ``parse_rdf``; or the file cannot be read.
+    """
+    from semmem.inputs.limits import MAX_ONTOLOGY_BYTES
+    from semmem.inputs.reading import read_input
+
+    return parse_rdf(read_input(path, "ontology file", MAX_ONTOLOGY_BYTES), str(path),
+                     local_namespace)

@@ -143,12 +143,11 @@ def lexicon_from_ontology_file(path: str | Path) -> Lexicon:
     For tools and tests that have an ontology file but no memory; the memory builds its
     lexicon with the same query through its store.
     """
-    import rdflib
 
+    from semmem.inputs.rdf import read_rdf_file
     from semmem.reasoner.queries import load_query
 
-    graph = rdflib.Graph()
-    graph.parse(str(path))
+    graph = read_rdf_file(str(path), "https://w3id.org/semmem/base#")  # safely: semmem.inputs
     rows = []
     for query in ("lexicon", "lexicon_extra"):
         for kind, term, word in graph.query(load_query(query)):  # type: ignore[misc]

@@ -33,7 +33,14 @@ def ontology_dir() -> Path:
     """
     override = os.environ.get("SEMMEM_ONTOLOGY_DIR")
     if override:
-        return Path(override)
+        folder = Path(override)
+        missing = [n for n in ("base.owl", "shapes.ttl") if not (folder / n).is_file()]
+        if missing:
+            raise InstallationError(f"SEMMEM_ONTOLOGY_DIR is {override!r}, which holds no "
+                                    f"{' and no '.join(missing)}",
+                                    hint="point it at a folder with base.owl and shapes.ttl, "
+                                         "or unset it to use the packaged ones")
+        return folder
     package = files("semmem")
     packaged = package / "ontology"
     if packaged.joinpath("base.owl").is_file():

@@ -15,7 +15,7 @@ import rdflib
 from rdflib import OWL, RDF, URIRef
 
 from semmem.errors import BadInputError, OntologyError, did_you_mean
-from semmem.inputs.rdf import check_graph_terms, check_xml_entities
+from semmem.inputs.rdf import parse_rdf
 from semmem.memory.files import packaged_shapes
 from semmem.memory.terms import BASE, BASE_ONTOLOGY
 from semmem.memory.validation import Validator
@@ -27,38 +27,15 @@ REQUIRED_TERMS = ("PhysicalObject", "Part", "Container", "Robot", "Action", "Pic
 
 
 def parse_ontology(data: bytes, origin: str) -> rdflib.Graph:
-    """Parse an ontology file's bytes (RDF/XML, else Turtle).
+    """Parse an ontology file's bytes (RDF/XML, else Turtle) safely (``semmem.inputs.rdf``).
 
     Raises:
-        OntologyError: it parses as neither.
+        OntologyError: it parses as neither, or holds what memory cannot keep or export.
     """
-    graph = rdflib.Graph()
-    head = data.lstrip()[:200]
-    xml_first = head.startswith((b"<", b"\xef\xbb\xbf<", b"\xff\xfe<", b"\xfe\xff\x00<"))
-    formats = ("xml", "turtle") if xml_first else ("turtle", "xml")
-    errors = []
     try:
-        check_xml_entities(data, origin)
+        return parse_rdf(data, origin, BASE)
     except BadInputError as exc:
         raise OntologyError(exc.message, hint=exc.hint) from None
-    for fmt in formats:
-        try:
-            graph.parse(data=data, format=fmt)
-            break
-        except Exception as exc:  # rdflib raises parser-specific exceptions
-            errors.append(f"{fmt}: {' '.join(str(exc).split())[:300]}")
-            graph = rdflib.Graph()
-    else:
-        raise OntologyError(
-            f"ontology file {origin!r} does not parse as RDF/XML or Turtle "
-            f"({errors[0]})",
-            hint="open it in Protégé or check it with `rapper -c`",
-        )
-    try:
-        check_graph_terms(graph, origin, BASE)
-    except BadInputError as exc:
-        raise OntologyError(exc.message, hint=exc.hint) from None
-    return graph
 
 
 def check_prior_graph(data: bytes, origin: str, skill_names: Collection[str] | None,

@@ -54,15 +54,17 @@ class PerceptionKnowledge:
         Raises:
             OntologyError: the file does not parse or defines no colours.
         """
-        import rdflib
+        from semmem.errors import BadInputError, FileSystemError
+        from semmem.inputs.rdf import read_rdf_file
+        from semmem.memory.terms import BASE
 
-        graph = rdflib.Graph()
-        fmt = "turtle" if str(path).endswith(".ttl") else "xml"
-        try:
-            graph.parse(str(path), format=fmt)
-        except Exception as exc:
-            raise OntologyError(
-                f"expected an ontology file in {fmt} that parses, got {path}: {exc}") from exc
+        try:  # read safely: entities bounded, terms checked (semmem.inputs.rdf)
+            graph = read_rdf_file(str(path), BASE)
+        except FileSystemError:
+            raise
+        except BadInputError as exc:
+            raise OntologyError(f"expected an ontology file that parses, got {path}: "
+                                f"{exc.message}", hint=exc.hint) from None
         return cls.from_graph(graph)
 
     @classmethod

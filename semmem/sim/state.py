@@ -97,9 +97,14 @@ def load_cell(cls: type[SimCell], path: Path, *, gui: bool = False) -> SimCell:
         raise SimulationError(
             f"expected a saved cell of version {VERSION}, got {data.get('version')}"
         )
-    settings = PhysicsSettings(**data["settings"])
-    colors = {term: tuple(rgba) for term, rgba in data["colors"].items()}
-    cell = cls.empty(seed=int(data["seed"]), gui=gui, colors=colors, settings=settings)
+    try:
+        settings = PhysicsSettings(**data["settings"])
+        colors = {term: tuple(rgba) for term, rgba in data["colors"].items()}
+        seed = int(data["seed"])
+    except (KeyError, TypeError, ValueError, AttributeError) as err:
+        raise SimulationError(f"expected a complete saved cell at {path}, it lacks {err}"
+                              ) from None
+    cell = cls.empty(seed=seed, gui=gui, colors=colors, settings=settings)
     try:
         cell.sim_time = float(data["sim_time"])
         for arm in ARMS:
@@ -136,7 +141,7 @@ def load_cell(cls: type[SimCell], path: Path, *, gui: bool = False) -> SimCell:
                 physicsClientId=cell.client_id,
             )
         cell.held = {arm: data["held"].get(arm) for arm in ARMS}
-    except (KeyError, TypeError, ValueError) as err:
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError) as err:
         cell.close()
         raise SimulationError(f"expected a complete saved cell at {path}, it lacks {err}") from None
     return cell
