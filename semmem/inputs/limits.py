@@ -6,7 +6,9 @@ from __future__ import annotations
 MiB = 1024 * 1024
 
 MAX_SCENE_BYTES = 32 * MiB
-"""A scene file (YAML or JSON): about 200,000 records of JSON."""
+"""A scene file in JSON: about 200,000 records."""
+MAX_YAML_BYTES = 4 * MiB
+"""A scene file in YAML (read about twenty times slower than JSON): about 30,000 records."""
 MAX_ONTOLOGY_BYTES = 64 * MiB
 """An ontology file (RDF/XML or Turtle)."""
 MAX_ANSWERS_BYTES = 1 * MiB

@@ -22,7 +22,6 @@ import re
 from typing import Any
 
 import yaml
-from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from semmem.errors import BadInputError, LimitError
 from semmem.inputs.limits import MAX_ALIASES, MAX_DEPTH, MAX_NODES, MAX_NUMBER_CHARS
@@ -105,122 +104,210 @@ def _json_float(origin: str) -> Any:
 
 
 # ---------------------------------------------------------------------- YAML
-_YAML12_INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
-_YAML12_FLOAT = re.compile(r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
-                           r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$")
-
-
-class _Loader(yaml.SafeLoader):
-    """PyYAML's safe loader with YAML 1.2 core-schema scalars and semmem's limits."""
-
-    yaml_implicit_resolvers = {}  # noqa: RUF012 - filled below: YAML 1.2 only
-
-    def __init__(self, stream: str, origin: str) -> None:
-        super().__init__(stream)
-        self.origin = origin
-        self._depth = 0
-        self._aliases = 0
-        self._sizes: dict[int, int] = {}
-
-    def compose_node(self, parent: Node | None, index: Any) -> Node | None:
-        if self.check_event(yaml.AliasEvent):
-            self._aliases += 1
-            if self._aliases > MAX_ALIASES:
-                raise LimitError(f"{self.origin}: more than {MAX_ALIASES:,} YAML aliases")
-            node = super().compose_node(parent, index)
-            if id(node) not in self._sizes:
-                raise BadInputError(f"{self.origin}: a YAML alias refers to a node that holds "
-                                    "it (a recursive structure); expected plain data")
-            return node
-        self._depth += 1
-        if self._depth > MAX_DEPTH:
-            raise _too_deep(self.origin)
-        try:
-            node = super().compose_node(parent, index)
-        finally:
-            self._depth -= 1
-        size = 1
-        if isinstance(node, SequenceNode):
-            size += sum(self._sizes.get(id(child), 1) for child in node.value)
-        elif isinstance(node, MappingNode):
-            size += sum(self._sizes.get(id(k), 1) + self._sizes.get(id(v), 1)
-                        for k, v in node.value)
-        if size > MAX_NODES:
-            raise LimitError(f"{self.origin}: more than {MAX_NODES:,} values in one document "
-                             "(counting what aliases repeat)")
-        self._sizes[id(node)] = size
-        return node
-
-    def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
-        if isinstance(node, MappingNode):
-            self.flatten_mapping(node)
-            seen: set[Any] = set()
-            for key_node, _ in node.value:
-                key = self.construct_object(key_node, deep=True)
-                if not isinstance(key, str | int | float | bool | None):
-                    raise BadInputError(f"{self.origin}: a mapping key must be text, got "
-                                        f"{shorten(key)} (line {key_node.start_mark.line + 1})")
-                if key in seen:
-                    raise BadInputError(f"{self.origin}: the key {shorten(key)} appears twice "
-                                        f"in one mapping (line {key_node.start_mark.line + 1});"
-                                        " expected each key once")
-                seen.add(key)
-        return super().construct_mapping(node, deep=deep)
-
-    def construct_yaml_int(self, node: ScalarNode) -> int:
-        text = str(node.value)
-        _number_text(text, self.origin)
-        if text.startswith(("0o", "0x")):
-            return int(text[2:], 8 if text[1] == "o" else 16)
-        return int(text)
-
-    def construct_yaml_float(self, node: ScalarNode) -> float:
-        text = str(node.value)
-        _number_text(text, self.origin)
-        low = text.lower()
-        if low == ".nan":
-            return math.nan
-        if low.lstrip("+-") == ".inf":
-            return -math.inf if low.startswith("-") else math.inf
-        return float(text)
-
-    def construct_yaml_str(self, node: ScalarNode) -> str:
-        return join_surrogate_pairs(str(self.construct_scalar(node)))
-
-
-_Loader.add_implicit_resolver("tag:yaml.org,2002:null", re.compile(r"^(?:~|null|Null|NULL|)$"),
-                              ["~", "n", "N", ""])
-_Loader.add_implicit_resolver("tag:yaml.org,2002:bool",
-                              re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
-                              list("tTfF"))
-_Loader.add_implicit_resolver("tag:yaml.org,2002:int", _YAML12_INT, list("-+0123456789"))
-_Loader.add_implicit_resolver("tag:yaml.org,2002:float", _YAML12_FLOAT, list("-+.0123456789"))
-_Loader.add_implicit_resolver("tag:yaml.org,2002:merge", re.compile(r"^(?:<<)$"), ["<"])
-_Loader.add_constructor("tag:yaml.org,2002:int", _Loader.construct_yaml_int)
-_Loader.add_constructor("tag:yaml.org,2002:float", _Loader.construct_yaml_float)
-_Loader.add_constructor("tag:yaml.org,2002:str", _Loader.construct_yaml_str)
+_NULL = re.compile(r"~|null|Null|NULL|")
+_BOOL = {"true": True, "True": True, "TRUE": True, "false": False, "False": False,
+         "FALSE": False}
+_INT = re.compile(r"[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+")
+_FLOAT = re.compile(r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+                    r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN)")
+_CORE = "tag:yaml.org,2002:"
+_EVENTS_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's parser when built
 
 
 def load_yaml(text: str, origin: str) -> Any:
-    """Parse one YAML document with semmem's limits (YAML 1.2 core-schema scalars).
+    """Parse one YAML document with semmem's limits and YAML 1.2 core-schema scalars.
+
+    The document is built straight from the parser's events (libyaml's, when PyYAML has it),
+    so that the limits hold while it is read: nothing of an alias bomb is ever built.
 
     Raises:
         BadInputError: not YAML (with the line), more than one document, a duplicated key, a
-            recursive alias, a tag that is not plain data.
+            recursive alias, a tag that is not plain data (``!!python/…``, ``!!binary`` …).
         LimitError: too deep, too many values or aliases, a number too long.
     """
-    loader = None
     try:
-        loader = _Loader(text, origin)  # (its reader refuses control characters at once)
-        return loader.get_single_data()
+        return _Builder(origin).build(yaml.parse(text, Loader=_EVENTS_LOADER))
     except yaml.YAMLError as exc:
+        if "invalid Unicode character escape" in str(exc) and _EVENTS_LOADER is not (
+                yaml.SafeLoader):  # libyaml refuses escaped UTF-16 halves; PyYAML reads them
+            try:
+                return _Builder(origin).build(yaml.parse(text, Loader=yaml.SafeLoader))
+            except yaml.YAMLError as again:
+                exc = again
         raise BadInputError(f"{origin} is not valid YAML or JSON: {_yaml_message(exc)}"
                             ) from None
-    except RecursionError:
-        raise LimitError(f"{origin}: nested deeper than Python can read") from None
-    finally:
-        if loader is not None:
-            loader.dispose()
+
+
+class _Frame:
+    """A sequence or mapping being built."""
+
+    __slots__ = ("anchor", "key", "merges", "size", "value")
+
+    def __init__(self, value: list[Any] | dict[Any, Any], anchor: str | None) -> None:
+        self.value = value
+        self.anchor = anchor
+        self.size = 1
+        self.key: Any = _NO_KEY
+        self.merges: list[Any] = []
+
+
+_NO_KEY = object()
+
+
+class _Builder:
+    """Builds plain data (dicts, lists, str, int, float, bool, None) from YAML events."""
+
+    def __init__(self, origin: str) -> None:
+        self.origin = origin
+        self.stack: list[_Frame] = []
+        self.anchors: dict[str, tuple[Any, int]] = {}
+        self.open_anchors: set[str] = set()
+        self.aliases = 0
+        self.documents = 0
+        self.result: Any = None
+
+    def build(self, events: Any) -> Any:
+        for event in events:
+            if isinstance(event, yaml.DocumentStartEvent):
+                self.documents += 1
+                if self.documents > 1:
+                    raise BadInputError(f"{self.origin} is not valid YAML or JSON: it holds "
+                                        "more than one document (---); expected one")
+            elif isinstance(event, yaml.ScalarEvent):
+                self._add(self._scalar(event), 1, event)
+            elif isinstance(event, yaml.AliasEvent):
+                self._alias(event)
+            elif isinstance(event, yaml.SequenceStartEvent | yaml.MappingStartEvent):
+                self._open(event)
+            elif isinstance(event, yaml.SequenceEndEvent | yaml.MappingEndEvent):
+                self._close()
+        return self.result
+
+    # ------------------------------------------------------------------ structure
+    def _open(self, event: Any) -> None:
+        self._plain_tag(event, "seq" if isinstance(event, yaml.SequenceStartEvent) else "map")
+        if len(self.stack) >= MAX_DEPTH:
+            raise _too_deep(self.origin)
+        value: list[Any] | dict[Any, Any] = (
+            [] if isinstance(event, yaml.SequenceStartEvent) else {})
+        if event.anchor:
+            self.open_anchors.add(event.anchor)
+        self.stack.append(_Frame(value, event.anchor))
+
+    def _close(self) -> None:
+        frame = self.stack.pop()
+        if isinstance(frame.value, dict):
+            for source in frame.merges:
+                for key, value in source.items():
+                    frame.value.setdefault(key, value)
+        if frame.anchor:
+            self.open_anchors.discard(frame.anchor)
+        self._add(frame.value, frame.size, None, anchor=frame.anchor)
+
+    def _alias(self, event: Any) -> None:
+        self.aliases += 1
+        if self.aliases > MAX_ALIASES:
+            raise LimitError(f"{self.origin}: more than {MAX_ALIASES:,} YAML aliases")
+        if event.anchor in self.open_anchors:
+            raise BadInputError(f"{self.origin}: a YAML alias refers to a node that holds it "
+                                "(a recursive structure); expected plain data")
+        if event.anchor not in self.anchors:
+            raise BadInputError(f"{self.origin} is not valid YAML or JSON: the alias "
+                                f"*{shorten(event.anchor)} names no anchor before it")
+        value, size = self.anchors[event.anchor]
+        self._add(value, size, None, alias=True)
+
+    def _add(self, value: Any, size: int, event: Any, *, anchor: str | None = None,
+             alias: bool = False) -> None:
+        anchor = anchor or (event.anchor if event is not None else None)
+        if anchor:
+            self.anchors[anchor] = (value, size)
+        if not self.stack:
+            self.result = value
+            return
+        frame = self.stack[-1]
+        frame.size += size
+        if frame.size > MAX_NODES or sum(f.size for f in self.stack) > MAX_NODES:
+            raise LimitError(f"{self.origin}: more than {MAX_NODES:,} values in one document "
+                             "(counting what aliases repeat)")
+        if isinstance(frame.value, list):
+            frame.value.append(value)
+        elif frame.key is _NO_KEY:
+            if not isinstance(value, str | int | float | bool) and value is not None:
+                raise BadInputError(f"{self.origin}: a mapping key must be text, got "
+                                    f"{shorten(value)}")
+            if value in frame.value:
+                raise BadInputError(f"{self.origin}: the key {shorten(value)} appears twice "
+                                    "in one mapping; expected each key once")
+            frame.key = value
+        else:
+            key, frame.key = frame.key, _NO_KEY
+            if key == "<<" and event is None and not isinstance(value, str):
+                self._merge(frame, value)
+            else:
+                frame.value[key] = value
+
+    def _merge(self, frame: _Frame, value: Any) -> None:
+        sources = value if isinstance(value, list) else [value]
+        if not all(isinstance(v, dict) for v in sources):
+            raise BadInputError(f"{self.origin}: a merge key (<<) takes a mapping or a list of "
+                                "mappings")
+        frame.merges.extend(sources)
+
+    # ------------------------------------------------------------------ scalars
+    def _scalar(self, event: Any) -> Any:
+        text = str(event.value)
+        tag = event.tag
+        if tag in (None, "!") and event.implicit[0]:
+            return self._plain(text)
+        name = self._plain_tag(event, "str")
+        if name in (None, "!", "str"):
+            return join_surrogate_pairs(text)
+        if name == "null":
+            return None
+        if name == "bool" and text in _BOOL:
+            return _BOOL[text]
+        value = self._plain(text)
+        if name == "int" and isinstance(value, int) and not isinstance(value, bool):
+            return value
+        if name == "float" and isinstance(value, int | float) and not isinstance(value, bool):
+            return float(value)
+        raise BadInputError(f"{self.origin}: {shorten(text)} is not a !!{name}")
+
+    def _plain(self, text: str) -> Any:
+        if _NULL.fullmatch(text):
+            return None
+        if text in _BOOL:
+            return _BOOL[text]
+        if _INT.fullmatch(text):
+            _number_text(text, self.origin)
+            if text.startswith(("0o", "0x")):
+                return int(text[2:], 8 if text[1] == "o" else 16)
+            return int(text)
+        if _FLOAT.fullmatch(text):
+            _number_text(text, self.origin)
+            low = text.lower()
+            if low == ".nan":
+                return math.nan
+            if low.lstrip("+-") == ".inf":
+                return -math.inf if low.startswith("-") else math.inf
+            return float(text)
+        return text
+
+    def _plain_tag(self, event: Any, default: str) -> str | None:
+        """The core-schema name of an explicit tag; refuses any other tag."""
+        tag = event.tag
+        if tag in (None, "!"):
+            return tag
+        if tag.startswith(_CORE) and tag[len(_CORE):] in ("str", "int", "float", "bool", "null",
+                                                          "seq", "map"):
+            name = tag[len(_CORE):]
+            if name in ("seq", "map") and name != default:
+                raise BadInputError(f"{self.origin}: the tag {shorten(tag)} does not fit its "
+                                    "node")
+            return name
+        raise BadInputError(f"{self.origin}: the tag {shorten(tag)} is not plain data; "
+                            "expected text, numbers, lists and mappings")
 
 
 def _yaml_message(exc: yaml.YAMLError) -> str:

@@ -17,7 +17,12 @@ from typing import Any
 import yaml
 
 from semmem.errors import BadInputError, LimitError, SceneFileError
-from semmem.inputs.limits import MAX_LABEL_CHARS, MAX_NAME_CHARS, MAX_SCENE_BYTES
+from semmem.inputs.limits import (
+    MAX_LABEL_CHARS,
+    MAX_NAME_CHARS,
+    MAX_SCENE_BYTES,
+    MAX_YAML_BYTES,
+)
 from semmem.inputs.reading import STDIN, read_input
 from semmem.inputs.structured import check_shape, load_json, load_yaml
 from semmem.inputs.text import check_name, check_text, decode, shorten
@@ -70,7 +75,7 @@ def parse_scene_text(text: str, origin: str = "<text>", fmt: str | None = None) 
         if fmt == "json":
             data = load_json(text, origin)
         elif fmt == "yaml" or not text.lstrip().startswith(("{", "[")):
-            data = load_yaml(text, origin)
+            data = load_yaml(_yaml_sized(text, origin), origin)
         else:
             data = _json_else_yaml(text, origin)
     except SceneFileError:
@@ -78,6 +83,14 @@ def parse_scene_text(text: str, origin: str = "<text>", fmt: str | None = None) 
     except BadInputError as exc:
         raise SceneFileError(exc.message, hint=exc.hint) from None
     return scene_from_data(data, origin=origin)
+
+
+def _yaml_sized(text: str, origin: str) -> str:
+    if len(text) > MAX_YAML_BYTES:
+        raise LimitError(f"{origin} is a YAML file of more than {MAX_YAML_BYTES >> 20} MiB, the "
+                         f"limit for YAML scene files", hint="write a large scene as JSON "
+                         f"(up to {MAX_SCENE_BYTES >> 20} MiB)")
+    return text
 
 
 def _json_else_yaml(text: str, origin: str) -> Any:
@@ -88,7 +101,7 @@ def _json_else_yaml(text: str, origin: str) -> Any:
         json.loads(text)
     except json.JSONDecodeError as exc:
         try:
-            return load_yaml(text, origin)
+            return load_yaml(_yaml_sized(text, origin), origin)
         except LimitError:
             raise
         except BadInputError as yaml_exc:

@@ -96,8 +96,10 @@ def test_duplicate_keys_are_refused(text: str) -> None:
 def test_yaml_refuses_recursive_aliases_and_code_tags() -> None:
     with pytest.raises(BadInputError, match="recursive"):
         load_yaml("a: &a [*a]\n", "f")
-    with pytest.raises(BadInputError, match="not valid YAML"):
+    with pytest.raises(BadInputError, match="not plain data"):
         load_yaml("!!python/object/apply:os.system ['true']\n", "f")
+    with pytest.raises(BadInputError, match="not plain data"):
+        load_yaml("a: !!binary aGk=\n", "f")
 
 
 # ---------------------------------------------------------------------- decoding, lines
@@ -105,7 +107,7 @@ def test_decoding() -> None:
     assert decode(b"\xef\xbb\xbfabc", "f", "f") == "abc"
     with pytest.raises(BadInputError, match="UTF-16"):
         decode("abc".encode("utf-16"), "f", "f")
-    with pytest.raises(BadInputError, match="offset 3 .line 1. is not valid UTF-8"):
+    with pytest.raises(BadInputError, match=r"offset 3 .line 1. is not valid UTF-8"):
         decode(b"caf\xe9", "f", "f")
     with pytest.raises(BadInputError, match="binary"):
         decode(b"ab\x00cd", "f", "f")
