@@ -212,6 +212,9 @@ def diagnose_os_error(exc: OSError, path: str | Path, doing: str) -> SemmemError
                                hint="check SEMMEM_HOME, --memory and --ontology")
     if code == errno.ELOOP:
         return FileSystemError(f"cannot {doing}: {where!r} is a loop of symbolic links")
+    if code == errno.EIO:
+        return FileSystemError(f"cannot {doing}: the disk failed (I/O error) on {where!r}",
+                               hint="check the disk (dmesg); nothing was changed")
     if code == errno.ENAMETOOLONG:
         return FileSystemError(f"cannot {doing}: the name {where[:80]!r}… is too long")
     return FileSystemError(f"cannot {doing} {where!r}: {reason}")

@@ -7,6 +7,7 @@ from __future__ import annotations
 import io
 import json
 import math
+import os
 import re
 
 import pytest
@@ -211,3 +212,45 @@ def test_json_reports_say_where() -> None:
     with pytest.raises(BadInputError, match="line 2, column 10"):
         load_json('{\n    "a": }', "f")
     assert json.loads("[1]") == load_json("[1]", "f")
+
+
+# ---------------------------------------------------------------------- diagnoses
+def test_os_errors_are_diagnosed_as_what_they_are(tmp_path: pytest.TempPathFactory) -> None:
+    import errno
+
+    from semmem.errors import (
+        AccessDeniedError,
+        FileSystemError,
+        NoSpaceError,
+        ReadOnlyError,
+        diagnose_os_error,
+    )
+
+    path = str(tmp_path)
+    cases = [(errno.ENOSPC, NoSpaceError, "no space"), (errno.EROFS, ReadOnlyError, "read-only"),
+             (errno.EACCES, AccessDeniedError, "permission"),
+             (errno.EISDIR, FileSystemError, "folder"), (errno.EIO, FileSystemError, "I/O")]
+    for code, cls, fragment in cases:
+        error = diagnose_os_error(OSError(code, os.strerror(code)), path + "/f", "write it")
+        assert type(error) is cls and fragment in str(error), (code, str(error))
+        assert "corrupt" not in str(error) and error.exit_code == 2
+
+
+def test_an_unreadable_input_is_access_denied(monkeypatch: pytest.MonkeyPatch,
+                                              tmp_path: pytest.TempPathFactory) -> None:
+    import builtins
+
+    from semmem.errors import AccessDeniedError
+
+    path = tmp_path / "scene.yaml"  # type: ignore[operator]
+    path.write_text("objects: []\n")
+    real_open = builtins.open
+
+    def refuse(file: object, *args: object, **kwargs: object) -> object:
+        if str(file) == str(path):
+            raise PermissionError(13, "Permission denied", str(file))
+        return real_open(file, *args, **kwargs)  # type: ignore[call-overload]
+
+    monkeypatch.setattr(builtins, "open", refuse)  # (root reads any file: as a user would)
+    with pytest.raises(AccessDeniedError, match="permission denied"):
+        read_input(path, "scene file", 100)
