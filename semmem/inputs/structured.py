@@ -19,6 +19,7 @@ from __future__ import annotations
 import json
 import math
 import re
+from pathlib import Path
 from typing import Any
 
 import yaml
@@ -56,6 +57,21 @@ def load_json(text: str, origin: str) -> Any:
         raise _too_deep(origin) from None
     check_shape(data, origin)
     return data
+
+
+def read_json_file(path: str | Path, what: str, limit: int = 4 * 1024 * 1024) -> Any:
+    """A JSON file read through the input layer: size bounded (``limit`` bytes), FIFOs and
+    folders handled, UTF-8, and ``load_json``'s limits.
+
+    Raises:
+        BadInputError: it cannot be read or is not JSON within the limits.
+        FileSystemError: permissions or I/O, diagnosed.
+    """
+    from semmem.inputs.reading import read_input
+    from semmem.inputs.text import decode
+
+    name = str(path)
+    return load_json(decode(read_input(path, what, limit), what, name), name)
 
 
 def check_shape(data: Any, origin: str) -> None:

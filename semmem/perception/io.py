@@ -114,12 +114,14 @@ def write_rgbd(frame: RGBDFrame, stem: str | Path, depth_scale: float = 0.0001, 
 
 
 def _read_json(path: Path) -> dict[str, Any]:
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError) as exc:
+    from semmem.inputs.structured import read_json_file
+
+    try:  # through the input layer: size, depth and number limits, FIFOs (semmem.inputs)
+        data = read_json_file(path, "RGB-D file")
+    except BadInputError as exc:
         raise BadInputError(
-            f"expected a readable JSON intrinsics file at {path}, got: {exc}"
-        ) from exc
+            f"expected a readable JSON intrinsics file at {path}, got: {exc.message}"
+        ) from None
     if not isinstance(data, dict):
         raise BadInputError(f"expected a JSON object in {path}, got {type(data).__name__}")
     return data
@@ -251,14 +253,20 @@ def read_pose_file(path: str | Path) -> FloatArray:
     Raises:
         BadInputError: unreadable, or not a 4 x 4 matrix.
     """
+    from semmem.inputs.structured import read_json_file
+
     target = Path(path)
     try:
-        data = json.loads(target.read_text(encoding="utf-8"))
-    except (OSError, ValueError) as exc:
-        raise BadInputError(f"expected a JSON camera pose at {target}, got: {exc}") from exc
+        data = read_json_file(target, "camera pose file")
+    except BadInputError as exc:
+        raise BadInputError(f"expected a JSON camera pose at {target}, got: {exc.message}"
+                            ) from None
     if isinstance(data, dict):
         data = data.get("camera_to_base")
-    matrix = np.asarray(data, dtype=np.float64) if data is not None else np.zeros(0)
+    try:
+        matrix = np.asarray(data, dtype=np.float64) if data is not None else np.zeros(0)
+    except (TypeError, ValueError):  # ragged rows, text
+        matrix = np.zeros(0)
     if matrix.shape != (4, 4):
         raise BadInputError(f"expected a 4 x 4 camera_to_base matrix in {target}, got shape "
                             f"{matrix.shape}")

@@ -115,12 +115,11 @@ def frame_from_files(files: Sequence[str | Path], camera: CellCamera, *,
 
 def _label_image(paths: Sequence[Path], frame: RGBDFrame) -> NDArray[np.int64] | None:
     """The ``labels`` PNG an RGB-D JSON file names, or None."""
-    import json
-
+    from semmem.inputs.structured import read_json_file
     from semmem.perception.deps import require
 
     meta_file = next(p for p in paths if p.suffix.lower() == ".json")
-    meta: Any = json.loads(meta_file.read_text(encoding="utf-8"))
+    meta: Any = read_json_file(meta_file, "RGB-D file")
     name = meta.get("labels") if isinstance(meta, dict) else None
     if not name:
         return None

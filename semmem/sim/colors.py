@@ -1,8 +1,8 @@
 """Colour terms to RGBA for the simulated cell, read from the ontology's ``srgb`` values.
 
 ``ontology_colors()`` reads every colour individual's reference sRGB (``#RRGGBB``) from the
-ontology file with rdflib; ``rgba_of`` looks a term up in such a mapping. A cell can also be
-given a mapping of its own.
+ontology file (read safely: ``semmem.inputs.rdf``); ``rgba_of`` looks a term up in such a
+mapping. A cell can also be given a mapping of its own.
 """
 
 from __future__ import annotations
@@ -54,13 +54,15 @@ def ontology_colors(path: Path | None = None) -> dict[str, RGBA]:
     """
     import rdflib
 
+    from semmem.errors import BadInputError
+    from semmem.inputs.rdf import read_rdf_file
+
     source = path or default_ontology_path()
-    graph = rdflib.Graph()
-    try:
-        graph.parse(source, format="xml")
-    except (OSError, rdflib.exceptions.ParserError, ValueError) as err:
+    try:  # safely (entities bounded, terms checked): semmem.inputs
+        graph = read_rdf_file(str(source), BASE_IRI)
+    except BadInputError as err:
         raise OntologyError(
-            f"expected a readable RDF/XML ontology at {source}, got: {err}"
+            f"expected a readable RDF/XML ontology at {source}, got: {err.message}"
         ) from None
     srgb = rdflib.URIRef(BASE_IRI + "srgb")
     colors = {

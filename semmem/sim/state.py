@@ -89,8 +89,9 @@ def load_cell(cls: type[SimCell], path: Path, *, gui: bool = False) -> SimCell:
 
     try:
         data = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, ValueError) as err:
-        raise SimulationError(f"expected a saved cell (JSON) at {path}, got: {err}") from None
+    except (OSError, ValueError, RecursionError) as err:  # RecursionError: nested too deep
+        raise SimulationError(f"expected a saved cell (JSON) at {path}, got: "
+                              f"{err or type(err).__name__}") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise SimulationError(f"expected a file of format '{FORMAT}' at {path}, got something else")
     if data.get("version") != VERSION:

@@ -77,3 +77,27 @@ def test_a_point_cloud_is_perceived_like_the_frame_it_came_from(
     records = perceiver.perceive_points(points, colours)
     assert sorted((str(r.type), str(r.color)) for r in records) == [("Nut", "green"),
                                                                      ("Screw", "blue")]
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("[" * 5000 + "]" * 5000, "nested"),
+    ('{"camera_to_base": [[1, 0], [0, 1, 0]]}', "4 x 4"),
+    ('{"camera_to_base": "eye"}', "4 x 4"),
+    ("1" * 5000, "5,000 characters"),
+    ("{'single': 'quotes'}", "JSON"),
+])
+def test_a_hostile_pose_file_is_refused_with_a_message(tmp_path: Path, text: str,
+                                                        message: str) -> None:
+    from semmem.perception.io import read_pose_file
+
+    pose = tmp_path / "pose.json"
+    pose.write_text(text)
+    with pytest.raises(BadInputError, match=message):
+        read_pose_file(pose)
+
+
+def test_a_hostile_intrinsics_file_is_refused_with_a_message(tmp_path: Path) -> None:
+    meta = tmp_path / "m.json"
+    meta.write_text('{"width": ' * 3000 + "1" + "}" * 3000)
+    with pytest.raises(BadInputError, match=r"intrinsics file.*nested"):
+        read_rgbd([meta])

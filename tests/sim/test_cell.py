@@ -86,6 +86,22 @@ def test_load_state_rejects_other_files(tmp_path: Path) -> None:
         SimCell.load_state(path)
 
 
+def test_load_state_refuses_json_nested_too_deep(tmp_path: Path) -> None:
+    path = tmp_path / "cell.json"
+    path.write_text("[" * 100_000 + "]" * 100_000)
+    with pytest.raises(SimulationError, match="saved cell"):
+        SimCell.load_state(path)
+
+
+@pytest.mark.parametrize("name", ["billion_laughs.owl", "xxe_file.owl", "truncated.owl"])
+def test_colours_are_read_from_a_hostile_ontology_safely(name: str) -> None:
+    from semmem.errors import OntologyError
+
+    corpus = Path(__file__).parents[1] / "data" / "fuzz" / "ontology"
+    with pytest.raises(OntologyError, match="expected a readable RDF/XML ontology"):
+        ontology_colors(corpus / name)
+
+
 def test_snapshot_is_a_png(tmp_path: Path) -> None:
     with SimCell.from_scene(demo_scene(), colors=COLORS) as cell:
         cell.snapshot(tmp_path / "cell.png", width=160, height=120)
