@@ -270,7 +270,7 @@ class RemoteStore(KnowledgeStore):
             doc = json.loads(raw)
             names = doc["head"]["vars"]
             return [tuple(_value(b.get(n)) for n in names) for b in doc["results"]["bindings"]]
-        except (ValueError, KeyError, TypeError) as exc:
+        except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as exc:
             raise StoreError(f"the SPARQL server at {self.url} sent results that are not "
                              f"SPARQL JSON: {exc}") from None
 
@@ -283,7 +283,7 @@ class RemoteStore(KnowledgeStore):
                 return any(_value(v) not in (0, False, "0", "false")
                            for row in rows for v in row.values())
             return bool(doc["boolean"])
-        except (ValueError, KeyError, TypeError) as exc:
+        except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as exc:
             raise StoreError(f"the SPARQL server at {self.url} sent an ASK result that is not "
                              f"SPARQL JSON: {exc}") from None
 

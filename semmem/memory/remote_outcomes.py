@@ -108,7 +108,7 @@ class OutcomeJournal:
             return []
         out = []
         for line in lines:
-            with contextlib.suppress(ValueError, TypeError):
+            with contextlib.suppress(ValueError, TypeError, RecursionError):
                 out.append(Pending(**json.loads(line)))
         return out
 

@@ -11,8 +11,10 @@ from typing import Any
 
 
 @contextmanager
-def stub_server(status: int = 401, delay_s: float = 0.0) -> Iterator[dict[str, Any]]:
-    """A loopback HTTP server answering every POST with ``status`` after ``delay_s``.
+def stub_server(status: int = 401, delay_s: float = 0.0,
+                body: bytes = b"no") -> Iterator[dict[str, Any]]:
+    """A loopback HTTP server answering every POST with ``status`` and ``body`` after
+    ``delay_s``.
 
     Yields a dict with ``url`` (a ``…/query`` URL) and ``headers`` (the headers received).
     """
@@ -24,7 +26,6 @@ def stub_server(status: int = 401, delay_s: float = 0.0) -> Iterator[dict[str, A
             length = int(self.headers.get("Content-Length", "0"))
             self.rfile.read(length)
             time.sleep(delay_s)
-            body = b"no"
             try:
                 self.send_response(status)
                 self.send_header("Content-Length", str(len(body)))

@@ -149,6 +149,20 @@ def test_digest_only_refuses_to_send_basic() -> None:
     assert all("Authorization" not in h for h in stub["headers"])
 
 
+@pytest.mark.parametrize("body", [
+    b"[" * 100_000 + b"]" * 100_000,
+    b'{"head": {"vars": ["x"]}, "results": {"bindings": [[1]]}, "boolean": [[]]}',
+    b'{"results": {"bindings": [[1]]}}',
+    b'"just text"',
+    b"\xff\xfe not json",
+], ids=["nested", "bindings-lists", "ask-lists", "string", "binary"])
+def test_a_server_answering_nonsense_is_a_store_error(body: bytes) -> None:
+    from tests.remote.stubs import stub_server
+
+    with stub_server(status=200, body=body) as stub, pytest.raises(StoreError, match="server"):
+        RemoteStore(stub["url"], outcomes=None)
+
+
 def test_an_unknown_scheme_is_refused() -> None:
     with pytest.raises(StoreError, match="auto, basic or digest"):
         SparqlEndpoint("http://127.0.0.1:1/sparql", None, timeout=1, auth_scheme="ntlm")
