@@ -38,11 +38,14 @@ class SimExecutor:
         gui: open a PyBullet window (needs a display).
         snapshot_dir: write before/after PNG images of the cell there.
         perceiver: perception to observe with (None: the simulator's object states).
+        faults: faults to inject while skills run (``semmem.sim.faults.FaultPlan``; tests and
+            benchmarks only); None: none.
     """
 
     def __init__(self, state_path: Path, *, scene: SceneSpec | None, fallback_scene: SceneSpec,
                  registry: SkillRegistry, seed: int = 0, gui: bool = False,
-                 snapshot_dir: Path | None = None, perceiver: Any = None) -> None:
+                 snapshot_dir: Path | None = None, perceiver: Any = None,
+                 faults: Any = None) -> None:
         try:
             quiet_import("pybullet")  # it prints its build time on stdout at import
             from semmem.sim.cell import SimCell
@@ -65,6 +68,7 @@ class SimExecutor:
                 log.warning("the saved simulated cell %s cannot be used (%s); the cell is "
                             "built again from the scene graph", state_path, exc.message)
         self.cell = cell or SimCell.from_scene(built_from, seed=seed, gui=gui)
+        self.cell.faults = faults
         self._shots = 0
         self._run: int | None = None
         self.snapshot("before")
