@@ -11,6 +11,10 @@ MAX_YAML_BYTES = 4 * MiB
 """A scene file in YAML (read about twenty times slower than JSON): about 30,000 records."""
 MAX_ONTOLOGY_BYTES = 64 * MiB
 """An ontology file (RDF/XML or Turtle)."""
+MAX_ONTOLOGY_TRIPLES = 50_000
+"""Triples of one ontology file, counted while it is parsed (rdflib reads some 5,000 to
+8,000 a second on a loaded 2-core machine): the shipped ontology has about 700, a taught task
+adds about 8, so this is some 6,000 taught tasks."""
 MAX_ANSWERS_BYTES = 1 * MiB
 """An answers file (``--answers``)."""
 MAX_DEMONSTRATION_BYTES = 4 * MiB

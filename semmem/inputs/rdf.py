@@ -18,10 +18,11 @@ disk).
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 import xml.parsers.expat
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from semmem.errors import BadInputError, LimitError
 from semmem.inputs.limits import (
@@ -30,6 +31,7 @@ from semmem.inputs.limits import (
     MAX_ENTITY_EXPANSION,
     MAX_LITERAL_CHARS,
     MAX_NUMBER_CHARS,
+    MAX_ONTOLOGY_TRIPLES,
 )
 from semmem.inputs.text import bad_iri_reason, check_text, shorten
 
@@ -227,11 +229,17 @@ def parse_rdf(data: bytes, origin: str, local_namespace: str) -> rdflib.Graph:
     check_xml_entities(data, origin)
     errors = []
     for fmt in ("xml", "turtle") if xml_first else ("turtle", "xml"):
-        graph = rdflib.Graph()
+        store = _counting_store_class()(origin)
+        graph = rdflib.Graph(store=store)
         try:
             graph.parse(data=data, format=fmt)
+            store.limit = None  # the file is read: the graph is the caller's
             break
+        except LimitError:
+            raise
         except Exception as exc:  # rdflib raises parser-specific exceptions
+            if isinstance(exc.__context__, LimitError):  # wrapped by the parser
+                raise exc.__context__ from None
             errors.append(f"{fmt}: {' '.join(str(exc).split())[:300]}")
     else:
         raise BadInputError(f"ontology file {origin!r} does not parse as RDF/XML or Turtle "
@@ -239,6 +247,32 @@ def parse_rdf(data: bytes, origin: str, local_namespace: str) -> rdflib.Graph:
                             "`rapper -c`")
     check_graph_terms(graph, origin, local_namespace)
     return graph
+
+
+@functools.cache  # made on first use: rdflib is imported only when a file is parsed
+def _counting_store_class() -> Any:
+    from rdflib.plugins.stores.memory import Memory
+
+    class CountingStore(Memory):
+        """rdflib's in-memory store, refusing more than ``limit`` additions while a file is
+        parsed into it (so that a huge file is refused after ``MAX_ONTOLOGY_TRIPLES``
+        triples, not after all of them)."""
+
+        def __init__(self, origin: str) -> None:
+            super().__init__()
+            self.origin = origin
+            self.limit: int | None = MAX_ONTOLOGY_TRIPLES
+            self.added = 0
+
+        def add(self, triple: Any, context: Any, quoted: bool = False) -> None:
+            self.added += 1
+            if self.limit is not None and self.added > self.limit:
+                raise LimitError(f"ontology file {self.origin!r} holds more than "
+                                 f"{self.limit:,} triples, the limit for an ontology file "
+                                 "(semmem's has about 700)")
+            super().add(triple, context, quoted)
+
+    return CountingStore
 
 
 def read_rdf_file(path: str, local_namespace: str) -> rdflib.Graph:

@@ -173,6 +173,25 @@ def test_protege_entities_pass_and_expansion_is_bounded() -> None:
     check_xml_entities(fits, "f")
 
 
+@pytest.mark.parametrize("fmt", ["nt", "xml"])
+def test_triples_of_an_ontology_file_are_counted_while_it_is_parsed(
+        monkeypatch: pytest.MonkeyPatch, fmt: str) -> None:
+    from semmem.inputs import rdf
+
+    monkeypatch.setattr(rdf, "MAX_ONTOLOGY_TRIPLES", 100)
+
+    def document(n: int) -> bytes:
+        graph = rdflib.Graph()
+        for i in range(n):
+            graph.add((rdflib.URIRef(f"http://e.org/s{i}"), rdflib.URIRef("http://e.org/p"),
+                       rdflib.Literal(i)))
+        return graph.serialize(format=fmt, encoding="utf-8")
+
+    assert len(rdf.parse_rdf(document(100), "f", "http://e.org/")) == 100
+    with pytest.raises(LimitError, match="more than 100 triples"):
+        rdf.parse_rdf(document(101), "f", "http://e.org/")
+
+
 # ---------------------------------------------------------------------- the property
 @settings(max_examples=300, deadline=None)
 @given(st.text(max_size=60))
