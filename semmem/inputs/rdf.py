@@ -33,7 +33,7 @@ from semmem.inputs.limits import (
     MAX_NUMBER_CHARS,
     MAX_ONTOLOGY_TRIPLES,
 )
-from semmem.inputs.text import bad_iri_reason, check_text, shorten
+from semmem.inputs.text import bad_iri_reason, check_text, decode, shorten
 
 if TYPE_CHECKING:
     import rdflib
@@ -219,12 +219,13 @@ def parse_rdf(data: bytes, origin: str, local_namespace: str) -> rdflib.Graph:
         local_namespace: see ``check_graph_terms``.
 
     Raises:
-        BadInputError: it does not parse, or holds what ``check_xml_entities`` or
-            ``check_graph_terms`` refuse.
+        BadInputError: it is not UTF-8 text, does not parse, or holds what
+            ``check_xml_entities`` or ``check_graph_terms`` refuse.
     """
     import rdflib
 
-    head = data.lstrip()[:200]
+    decode(data, "ontology file", origin)  # rdflib reads bytes as UTF-8, whatever the XML
+    head = data.lstrip()[:200]  # declaration says: anything else is refused here, clearly
     xml_first = head.startswith((b"<", b"\xef\xbb\xbf<", b"\xff\xfe<", b"\xfe\xff\x00<"))
     check_xml_entities(data, origin)
     errors = []

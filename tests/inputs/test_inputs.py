@@ -273,3 +273,16 @@ def test_an_unreadable_input_is_access_denied(monkeypatch: pytest.MonkeyPatch,
     monkeypatch.setattr(builtins, "open", refuse)  # (root reads any file: as a user would)
     with pytest.raises(AccessDeniedError, match="permission denied"):
         read_input(path, "scene file", 100)
+
+
+@pytest.mark.parametrize(("encoding", "says"), [("utf-16", "byte order mark of UTF-16"),
+                                                ("latin-1", "not valid UTF-8")])
+def test_an_ontology_file_that_is_not_utf8_is_refused_as_such(encoding: str, says: str) -> None:
+    from semmem.inputs.rdf import parse_rdf
+
+    doc = (f'<?xml version="1.0" encoding="{encoding}"?>\n<rdf:RDF xmlns:rdf='
+           '"http://www.w3.org/1999/02/22-rdf-syntax-ns#" xmlns:rdfs='
+           '"http://www.w3.org/2000/01/rdf-schema#"><rdf:Description rdf:about="http://e.org/#x">'
+           "<rdfs:label>caf\xe9</rdfs:label></rdf:Description></rdf:RDF>")
+    with pytest.raises(BadInputError, match=says):
+        parse_rdf(doc.encode(encoding), "f.owl", "http://e.org/")
