@@ -389,7 +389,7 @@ class RemoteStore(KnowledgeStore):
     def _check_prior(self, version: str) -> None:
         data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(BASE_ONTOLOGY)} "
                             f"{{ ?s ?p ?o }} }}", accept="application/n-triples", dataset=False)
-        text = _normalised(data).serialize(format="nt", encoding="utf-8")
+        text = _normalised(data, self.url).serialize(format="nt", encoding="utf-8")
         check_prior_graph(text, f"{BASE_ONTOLOGY} on {self.url}", self.skill_names)
         self._checked_prior = version
 
@@ -442,7 +442,7 @@ class RemoteStore(KnowledgeStore):
             data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(name)} "
                                 f"{{ ?s ?p ?o }} }}", accept="application/n-triples",
                                 dataset=False)
-            out += _normalised(data)
+            out += _normalised(data, self.url)
         return out
 
     # ------------------------------------------------------------------ scene writes
@@ -670,13 +670,21 @@ class RemoteStore(KnowledgeStore):
         self._update.close_connection()
 
 
-def _normalised(ntriples: bytes) -> rdflib.Graph:
+def _normalised(ntriples: bytes, url: str) -> rdflib.Graph:
     """Parse N-Triples; a literal without datatype or language becomes ``xsd:string`` (RDF 1.1
-    makes them one, rdflib does not; owlready2 and the ontology file write ``xsd:string``)."""
+    makes them one, rdflib does not; owlready2 and the ontology file write ``xsd:string``).
+
+    Raises:
+        StoreError: the server at ``url`` sent something else.
+    """
     import rdflib
 
     graph = rdflib.Graph()
-    graph.parse(data=ntriples.decode("utf-8"), format="nt")
+    try:
+        graph.parse(data=ntriples.decode("utf-8"), format="nt")
+    except Exception as exc:  # rdflib's parser errors, or bytes that are not UTF-8
+        raise StoreError(f"the SPARQL server at {url} sent a graph that is not N-Triples: "
+                         f"{' '.join(str(exc).split())[:300]}") from None
     plain = [(s, p, o) for s, p, o in graph
              if isinstance(o, rdflib.Literal) and o.datatype is None and o.language is None]
     for s, p, o in plain:

@@ -184,3 +184,11 @@ def test_virtuoso_sparql_auth_with_digest(virtuoso_server: VirtuosoServer,
         store.close()
     with pytest.raises(StoreError, match="refused the request: 401"):
         RemoteStore(url, auth=(VIRTUOSO_USER, "not the password"), skill_names=SKILLS)
+
+
+@pytest.mark.parametrize("body", [b"<a> <b> .", b"\xff\xfe<\x00", b'{"head": {}}'])
+def test_a_construct_answer_that_is_not_n_triples_is_a_store_error(body: bytes) -> None:
+    from semmem.memory.remote import _normalised
+
+    with pytest.raises(StoreError, match="not N-Triples"):
+        _normalised(body, "http://127.0.0.1:1/query")
