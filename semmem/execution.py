@@ -8,6 +8,7 @@ it is available (``perceiver``), else through the simulator's object states, nam
 
 from __future__ import annotations
 
+import logging
 import sys
 import time
 from collections.abc import Mapping
@@ -16,10 +17,12 @@ from typing import Any
 
 from semmem.actions.base import SkillOutcome, SkillRequest
 from semmem.actions.registry import SkillRegistry
-from semmem.errors import MissingDependencyError, SemmemError
+from semmem.errors import MissingDependencyError, SemmemError, SimulationError
 from semmem.grounding.model import PlannedStep
 from semmem.noise import quiet_import
 from semmem.records import PerceivedObject, SceneSpec
+
+log = logging.getLogger("semmem")
 
 
 class SimExecutor:
@@ -57,10 +60,14 @@ class SimExecutor:
         built_from = scene or fallback_scene
         self._first_expected: list[PerceivedObject] | None = list(built_from.objects)
         self.unseen_notes: list[str] = []
+        cell = None
         if scene is None and state_path.exists():
-            self.cell = SimCell.load_state(state_path, gui=gui)
-        else:
-            self.cell = SimCell.from_scene(built_from, seed=seed, gui=gui)
+            try:
+                cell = SimCell.load_state(state_path, gui=gui)
+            except SimulationError as exc:  # a damaged state file: memory is the truth
+                log.warning("the saved simulated cell %s cannot be used (%s); the cell is "
+                            "built again from the scene graph", state_path, exc.message)
+        self.cell = cell or SimCell.from_scene(built_from, seed=seed, gui=gui)
         self.cell.faults = faults
         self._shots = 0
         self._run: int | None = None

@@ -22,9 +22,14 @@ request checks them), so a cell re-planning on an unchanged scene does not re-ru
 work; any change through semmem replaces a token and so invalidates what depends on it.
 
 Every change (one scene load, one learning step) is one update request, which a server
-applies as one transaction. Changes are guarded: a scene change that would give a name or a
-counter number that another process gave meanwhile, or a learning step that defines a term
-that another cell defined meanwhile, is applied not at all and raises ``StoreError``.
+applies as one transaction; it is sent on a new connection, never twice. When the connection
+breaks or times out before the answer, the outcome is unknown: the store asks at once whether
+the change's marker is there, else raises ``OutcomeUnknownError`` and notes the change, which
+the next call on this server settles and reports (``semmem.memory.remote_outcomes``).
+
+Changes are guarded: a scene change that would give a name or a counter number that another
+process gave meanwhile, or a learning step that defines a term that another cell defined
+meanwhile, is applied not at all and raises ``StoreError``.
 """
 
 from __future__ import annotations
@@ -36,13 +41,21 @@ import urllib.parse
 import uuid
 from collections import OrderedDict
 from collections.abc import Callable, Collection, Iterable, Sequence
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from semmem.errors import MemoryFileError, OntologyError, SceneConflictError, StoreError
+from semmem.errors import (
+    MemoryFileError,
+    OntologyError,
+    OutcomeUnknownError,
+    SceneConflictError,
+    StoreError,
+)
 from semmem.memory import sparql_dialects
 from semmem.memory.changes import Learning, SceneChange
-from semmem.memory.files import packaged_ontology
+from semmem.memory.files import default_memory_path, packaged_ontology
 from semmem.memory.prior_check import check_prior_graph
+from semmem.memory.remote_outcomes import JOURNAL_NAME, OutcomeJournal, Pending, Settled, now
 from semmem.memory.sparql_http import AuthScheme, SparqlEndpoint
 from semmem.memory.store import KnowledgeStore, Param, Row
 from semmem.memory.terms import (
@@ -190,6 +203,8 @@ class RemoteStore(KnowledgeStore):
             prior graph and this cell's scene graph stay the same (checked with one small
             request per query); 0 turns the cache off. A tool that edits the graphs without
             semmem must replace their revision tokens (graph ``…/semmem/meta``) too.
+        outcomes: the journal of changes whose outcome is unknown (default:
+            ``$SEMMEM_HOME/remote-outcomes.jsonl``; None: kept in this object only).
 
     Raises:
         StoreError: the server cannot be reached or refuses.
@@ -208,6 +223,7 @@ class RemoteStore(KnowledgeStore):
         timeout: float = DEFAULT_TIMEOUT_S,
         cache_size: int = DEFAULT_CACHE_SIZE,
         auth_scheme: str | None = None,
+        outcomes: Path | str | None = "default",
     ) -> None:
         super().__init__(cell)
         self.graph = scene_graph(cell)  # validates the cell name
@@ -225,6 +241,11 @@ class RemoteStore(KnowledgeStore):
         self.cache_size = max(0, int(cache_size))
         self._cache: OrderedDict[str, tuple[tuple[str | None, str | None], tuple[Row, ...]]] = (
             OrderedDict())
+        self._outcomes = OutcomeJournal(
+            default_memory_path().parent / JOURNAL_NAME if outcomes == "default"
+            else None if outcomes is None else Path(outcomes))
+        self.settled: list[Settled] = []  # what the last settling found out
+        self._settle_outcomes()
         self._ensure_prior()
         self.prior_version()
 
@@ -251,7 +272,7 @@ class RemoteStore(KnowledgeStore):
             doc = json.loads(raw)
             names = doc["head"]["vars"]
             return [tuple(_value(b.get(n)) for n in names) for b in doc["results"]["bindings"]]
-        except (ValueError, KeyError, TypeError) as exc:
+        except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as exc:
             raise StoreError(f"the SPARQL server at {self.url} sent results that are not "
                              f"SPARQL JSON: {exc}") from None
 
@@ -264,7 +285,7 @@ class RemoteStore(KnowledgeStore):
                 return any(_value(v) not in (0, False, "0", "false")
                            for row in rows for v in row.values())
             return bool(doc["boolean"])
-        except (ValueError, KeyError, TypeError) as exc:
+        except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as exc:
             raise StoreError(f"the SPARQL server at {self.url} sent an ASK result that is not "
                              f"SPARQL JSON: {exc}") from None
 
@@ -277,8 +298,8 @@ class RemoteStore(KnowledgeStore):
         return None if not rows else str(sorted(str(r[0]) for r in rows)[0])
 
     def _guarded_update(self, operations: Iterable[str], guards: Iterable[tuple[str, bool]],
-                        graphs: Sequence[str], *, probe: tuple[str, str] | None = None
-                        ) -> str | None:
+                        graphs: Sequence[str], *, probe: tuple[str, str] | None = None,
+                        what: str = "change") -> str | None:
         """Apply ``operations`` in one request if every guard holds; the revision of each of
         ``graphs`` is replaced in the same request.
 
@@ -293,6 +314,10 @@ class RemoteStore(KnowledgeStore):
         Returns:
             The new revision token if the change was applied; None if a guard failed
             (nothing was written).
+
+        Raises:
+            OutcomeUnknownError: no answer came and the marker cannot be asked about now;
+                the change is noted and settled at the next call.
         """
         token = str(uuid.uuid4())
         meta, client, applied = iri_term(META_GRAPH), iri_term(self._client), iri_term(APPLIED)
@@ -320,12 +345,52 @@ class RemoteStore(KnowledgeStore):
         ops.extend(op.replace("%MARK%", mark) for op in operations)
         # one prologue for the whole request: its prefixes hold for every operation after it
         prologue = f"PREFIX sm: <{BASE}>\nPREFIX sc: <{scene_iri(self.cell, '')}>\n"
-        self._run_update(prologue + " ;\n".join(ops))
+        self._settle_outcomes()  # before "forget" removes a marker still to be asked about
+        try:
+            self._run_update(prologue + " ;\n".join(ops))
+        except OutcomeUnknownError:
+            change = Pending(server=self.update_url, cell=self.cell, client=self._client,
+                             token=token, what=what, sent=now())
+            try:
+                if self._applied(change):
+                    # the answer was lost, the change was not; whether the probe held is not
+                    # known, so the snapshot is not taken as its basis
+                    self._probe_held = False
+                    return token
+            except StoreError:
+                pass
+            self._outcomes.record(change)
+            raise
         rows = self._rows(f"SELECT ?p ?t WHERE {{ VALUES ?p {{ {applied} {held} }} GRAPH {meta} "
                           f"{{ {client} ?p ?t }} }}", dataset=False)
         marks = {(str(p), str(t)) for p, t in rows}
         self._probe_held = (PROBE_HELD, token) in marks
         return token if (APPLIED, token) in marks else None
+
+    def _applied(self, change: Pending) -> bool:
+        """Whether the server holds the marker of ``change`` (it was applied)."""
+        meta, applied = iri_term(META_GRAPH), iri_term(APPLIED)
+        rows = self._rows(f"SELECT ?t WHERE {{ GRAPH {meta} {{ {iri_term(change.client)} "
+                          f"{applied} ?t }} }}", dataset=False)
+        return any(str(r[0]) == change.token for r in rows)
+
+    def _settle_outcomes(self) -> None:
+        """Ask the server about changes whose outcome was unknown; say what it answers, and
+        remove their markers."""
+        if not self._outcomes.pending(self.update_url):
+            return
+
+        def applied(change: Pending) -> bool:
+            found = self._applied(change)
+            if change.client != self._client:  # another process's marker: no longer needed
+                self._run_update(f"DELETE WHERE {{ GRAPH {iri_term(META_GRAPH)} {{ "
+                                 f"{iri_term(change.client)} ?p ?o }} }}")
+            return found
+
+        try:
+            self.settled = self._outcomes.settle(self.update_url, applied)
+        except StoreError:
+            return  # the server is still away: asked again at the next call
 
     # ------------------------------------------------------------------ prior knowledge
     def _ensure_prior(self) -> None:
@@ -344,7 +409,7 @@ class RemoteStore(KnowledgeStore):
     def _check_prior(self, version: str) -> None:
         data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(BASE_ONTOLOGY)} "
                             f"{{ ?s ?p ?o }} }}", accept="application/n-triples", dataset=False)
-        text = _normalised(data).serialize(format="nt", encoding="utf-8")
+        text = _normalised(data, self.url).serialize(format="nt", encoding="utf-8")
         check_prior_graph(text, f"{BASE_ONTOLOGY} on {self.url}", self.skill_names)
         self._checked_prior = version
 
@@ -405,7 +470,7 @@ class RemoteStore(KnowledgeStore):
             data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(name)} "
                                 f"{{ ?s ?p ?o }} }}", accept="application/n-triples",
                                 dataset=False)
-            out += _normalised(data)
+            out += _normalised(data, self.url)
         return out
 
     # ------------------------------------------------------------------ scene writes
@@ -604,7 +669,8 @@ class RemoteStore(KnowledgeStore):
         probe = None
         if basis is None and self._scene_cache is not None:
             probe = (self.graph, str(self._scene_cache.version))
-        token = self._guarded_update(ops, guards, [self.graph], probe=probe)
+        token = self._guarded_update(ops, guards, [self.graph], probe=probe,
+                                     what=f"scene change of cell {self.cell!r}")
         if token is not None:
             if basis is None and self._probe_held:
                 basis = self._scene_cache.version if self._scene_cache else None
@@ -640,20 +706,23 @@ class RemoteStore(KnowledgeStore):
             node = (_base_term(cls_name) if cls_name in new_classes
                     else self._term_in_prior(cls_name, vocab))
             triples.append(f"{node} {alt} {literal_term(word, lang='en')}")
+        def term(local: str) -> str:  # a term of the prior, or one this step defines
+            return (_base_term(local) if local in new_classes
+                    else self._term_in_prior(local, vocab))
+
         for a in learning.actions:
             if a.name in known or self._has_subject(a.name):
                 raise OntologyError(f"the ontology already has a term {a.name!r}")
             node = _base_term(a.name)
             guards.append((f"GRAPH {b} {{ {node} ?p ?o }}", False))
             triples += [f"{node} {typ} {iri_term(OWL + 'NamedIndividual')}",
-                        f"{node} {typ} {self._term_in_prior(a.action_class, vocab)}",
+                        f"{node} {typ} {term(a.action_class)}",
                         f"{node} {label} {literal_term(a.name.replace('_', ' '), lang='en')}",
-                        f"{node} {_s('actorType')} {self._term_in_prior(a.actor_type, vocab)}",
-                        f"{node} {_s('objectType')} {self._term_in_prior(a.object_type, vocab)}",
+                        f"{node} {_s('actorType')} {term(a.actor_type)}",
+                        f"{node} {_s('objectType')} {term(a.object_type)}",
                         f"{node} {_s('skillName')} {literal_term(a.skill)}"]
             if a.destination_type:
-                triples.append(f"{node} {_s('destinationType')} "
-                               f"{self._term_in_prior(a.destination_type, vocab)}")
+                triples.append(f"{node} {_s('destinationType')} {term(a.destination_type)}")
             for key, value in a.parameters.items():
                 prop = _base_term(key)
                 if not self._ask(f"ASK {{ GRAPH {b} {{ {prop} {typ} "
@@ -693,7 +762,7 @@ class RemoteStore(KnowledgeStore):
             [self.graph] if learning.relinks else [])
         if learning.relinks:
             self._scene_cache = None
-        if self._guarded_update(ops, guards, graphs) is None:
+        if self._guarded_update(ops, guards, graphs, what="learning step") is None:
             raise StoreError("another cell changed the same knowledge while this was learned "
                              "(a term it defines exists now, or an individual it re-links is "
                              "gone); nothing was learned", hint="ask again")
@@ -710,21 +779,30 @@ class RemoteStore(KnowledgeStore):
     def close(self) -> None:
         """Forget this client's change marker on the server and close the connections."""
         try:
-            meta, client = iri_term(META_GRAPH), iri_term(self._client)
-            self._run_update(f"DELETE WHERE {{ GRAPH {meta} {{ {client} ?p ?o }} }}")
+            if not any(p.client == self._client for p in self._outcomes.pending(self.update_url)):
+                meta, client = iri_term(META_GRAPH), iri_term(self._client)
+                self._run_update(f"DELETE WHERE {{ GRAPH {meta} {{ {client} ?p ?o }} }}")
         except StoreError:
             pass
         self._query.close_connection()
         self._update.close_connection()
 
 
-def _normalised(ntriples: bytes) -> rdflib.Graph:
+def _normalised(ntriples: bytes, url: str) -> rdflib.Graph:
     """Parse N-Triples; a literal without datatype or language becomes ``xsd:string`` (RDF 1.1
-    makes them one, rdflib does not; owlready2 and the ontology file write ``xsd:string``)."""
+    makes them one, rdflib does not; owlready2 and the ontology file write ``xsd:string``).
+
+    Raises:
+        StoreError: the server at ``url`` sent something else.
+    """
     import rdflib
 
     graph = rdflib.Graph()
-    graph.parse(data=ntriples.decode("utf-8"), format="nt")
+    try:
+        graph.parse(data=ntriples.decode("utf-8"), format="nt")
+    except Exception as exc:  # rdflib's parser errors, or bytes that are not UTF-8
+        raise StoreError(f"the SPARQL server at {url} sent a graph that is not N-Triples: "
+                         f"{' '.join(str(exc).split())[:300]}") from None
     plain = [(s, p, o) for s, p, o in graph
              if isinstance(o, rdflib.Literal) and o.datatype is None and o.language is None]
     for s, p, o in plain:

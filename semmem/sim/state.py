@@ -89,17 +89,23 @@ def load_cell(cls: type[SimCell], path: Path, *, gui: bool = False) -> SimCell:
 
     try:
         data = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, ValueError) as err:
-        raise SimulationError(f"expected a saved cell (JSON) at {path}, got: {err}") from None
+    except (OSError, ValueError, RecursionError) as err:  # RecursionError: nested too deep
+        raise SimulationError(f"expected a saved cell (JSON) at {path}, got: "
+                              f"{err or type(err).__name__}") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise SimulationError(f"expected a file of format '{FORMAT}' at {path}, got something else")
     if data.get("version") != VERSION:
         raise SimulationError(
             f"expected a saved cell of version {VERSION}, got {data.get('version')}"
         )
-    settings = PhysicsSettings(**data["settings"])
-    colors = {term: tuple(rgba) for term, rgba in data["colors"].items()}
-    cell = cls.empty(seed=int(data["seed"]), gui=gui, colors=colors, settings=settings)
+    try:
+        settings = PhysicsSettings(**data["settings"])
+        colors = {term: tuple(rgba) for term, rgba in data["colors"].items()}
+        seed = int(data["seed"])
+    except (KeyError, TypeError, ValueError, AttributeError) as err:
+        raise SimulationError(f"expected a complete saved cell at {path}, it lacks {err}"
+                              ) from None
+    cell = cls.empty(seed=seed, gui=gui, colors=colors, settings=settings)
     try:
         cell.sim_time = float(data["sim_time"])
         for arm in ARMS:
@@ -136,7 +142,7 @@ def load_cell(cls: type[SimCell], path: Path, *, gui: bool = False) -> SimCell:
                 physicsClientId=cell.client_id,
             )
         cell.held = {arm: data["held"].get(arm) for arm in ARMS}
-    except (KeyError, TypeError, ValueError) as err:
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError) as err:
         cell.close()
         raise SimulationError(f"expected a complete saved cell at {path}, it lacks {err}") from None
     return cell

@@ -10,15 +10,19 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
+from semmem.actions.demonstration import Demonstration
 from semmem.cli import main
 from semmem.dialogue.channels import NoInput
 from semmem.errors import BadInputError
 from semmem.learning.learner import Learner
 from semmem.learning.teaching import Lesson, lesson_learning
 from semmem.memory.embedded import EmbeddedStore
+from semmem.memory.scene_update import load_scene
+from semmem.memory.scenefile import read_scene_file
 from semmem.memory.validation import Validator
+from semmem.reasoner.hermit import ConsistencyReport
 from semmem.session import Session
-from tests.conftest import SCENES
+from tests.conftest import SCENES, StoreOpener
 
 DEMO = json.dumps({"format": "semmem-demonstration", "version": 1, "object_type": "Nut",
                    "steps": [
@@ -40,13 +44,14 @@ def test_a_new_task_is_stored_as_data_and_understood_at_once(demo_store: Embedde
     facts = Learner(demo_store, validator).commit(learning)
     assert facts == ["new task Shift ('shift'), a kind of Action",
                      "new action shift_nut_taught: YuMi shift Nut with skill replay"]
-    assert demo_store.action_parameters("shift_nut_taught")["demonstration"] == DEMO
+    stored = demo_store.action_parameters("shift_nut_taught")["demonstration"]
+    assert Demonstration.from_json(stored) == Demonstration.from_json(DEMO)
     result = Session(demo_store, validator, NoInput()).run("YuMi, slide the green nut!")
     assert result.status == "done", result.to_json()
     step = result.steps[0].step
     assert (step.action, step.action_individual, step.skill) == ("shift", "shift_nut_taught",
                                                                   "replay")
-    assert step.parameters["demonstration"] == DEMO
+    assert step.parameters["demonstration"] == stored
 
 
 def test_a_demonstration_for_an_existing_action(demo_store: EmbeddedStore,
@@ -60,7 +65,7 @@ def test_a_demonstration_for_an_existing_action(demo_store: EmbeddedStore,
 
 @pytest.mark.parametrize(("lesson", "fragment"), [
     (Lesson("Nut", "shift", "not json"), "not JSON"),
-    (Lesson("Nut", "shift", json.dumps({"steps": "x"})), "list of 'steps'"),
+    (Lesson("Nut", "shift", json.dumps({"steps": "x"})), '"format": "semmem-demonstration"'),
     (Lesson("Screw", "shift", DEMO), "recorded on a Nut"),
     (Lesson("Nut", "shift it", DEMO), "one verb"),
     (Lesson("Nut", "Nut", DEMO), "already a term"),
@@ -108,3 +113,21 @@ def test_scripted_demonstration_then_replay_in_the_simulated_cell(tmp_path: Path
     # defined up to its symmetry, so the direction may turn with it; the distance may not)
     moved = math.dist(nut["position"][:2], (0.36, 0.10))
     assert 0.06 < moved < 0.10, nut
+
+
+def test_a_new_task_is_taught_on_every_store(open_store: StoreOpener,
+                                             validator: Validator) -> None:
+    """Regression (found by the fuzzing campaign): the remote store refused a new task whose
+    action class is defined by the same learning step ("the ontology has no term 'Shift'")."""
+    store = open_store()
+    load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+    learning = lesson_learning(store, Lesson(object_type="nut", task="shift",
+                                             demonstration=DEMO, synonyms=("slide",)))
+    Learner(store, validator, consistency=lambda data: ConsistencyReport(True, "")).commit(
+        learning)
+    vocab = store.vocabulary()
+    assert "Shift" in vocab.parents
+    assert {a.name: a.action_class for a in vocab.actions}["shift_nut_taught"] == "Shift"
+    result = Session(store, validator, NoInput()).run("YuMi, slide the green nut!")
+    assert result.status == "done", result.to_json()
+    store.close()

@@ -82,7 +82,7 @@ PRIOR_ACTIONS = ["pick_bolt", "pick_clip", "pick_nut", "pick_screw", "pick_washe
 HOSTILE_LABELS = [
     '"} ; DROP ALL ; INSERT DATA { <a> <b> "c',
     '""" . <https://w3id.org/semmem/base#nut> a <x> . """',
-    "line one\n<s> <p> <o> .\r\nend",
+    "line one\n<s> <p> <o> .\n\tend",  # (a carriage return is refused: test_input_limits)
     "$(touch /tmp/semmem_pwned_label) `touch /tmp/semmem_pwned_label`",
     "\\\" \\n \\u0000 '''",
     "> } GRAPH <x> { ?s ?p ?o } #",
