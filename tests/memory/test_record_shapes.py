@@ -82,12 +82,13 @@ shapes:recordLabelWord a sh:PropertyShape ;
             == validator.check_records_rdf([record], store.vocabulary(), "f.yaml"))
 
 
-@pytest.mark.parametrize("value", [-0.2, 1.0])
-def test_a_double_on_a_decimal_bound_is_judged_as_pyshacl_judges_it(
-        store: EmbeddedStore, validator: Validator, value: float) -> None:
-    # -0.2 as a double lies below the decimal -0.2 (pyshacl compares exactly); 1.0 is 1.0
+@pytest.mark.parametrize(("value", "refused"),
+                         [(-0.2, False), (1.0, False), (-0.2000001, True), (1.0000001, True)])
+def test_a_value_on_or_past_a_bound_is_judged_as_pyshacl_judges_it(
+        store: EmbeddedStore, validator: Validator, value: float, refused: bool) -> None:
+    # the bounds are doubles, like the values: an inclusive bound accepts its edge
     record = PerceivedObject(position=(value, 0.0, 0.0), type="Nut")
     vocab = store.vocabulary()
     problems = validator.check_records([record], vocab)
     assert problems == validator.check_records_rdf([record], vocab)
-    assert bool(problems) is (value == -0.2)
+    assert bool(problems) is refused
