@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from operator import attrgetter
 
 from semmem.grounding import geometry
 from semmem.grounding.model import (
@@ -22,12 +23,11 @@ from semmem.grounding.model import (
     Question,
 )
 from semmem.language.frames import NounPhrase, Relation
+from semmem.memory.snapshot import SceneSnapshot
 from semmem.memory.store import KnowledgeStore
-from semmem.memory.terms import base, local_name
 from semmem.memory.vocabulary import Vocabulary
 from semmem.records import SceneObject
 
-ANY = base("anyValue")
 ATTRIBUTES = ("color", "size", "shape")
 MAX_PROPOSAL_COST = 2.0
 MAX_LISTED = 10  # candidates a question lists by name
@@ -39,11 +39,13 @@ _ORDINAL_WORDS = ("first", "second", "third", "fourth", "fifth", "sixth", "seven
 @dataclass
 class SceneView:
     """The scene as grounding sees it: the snapshot, with the expected effects of the plan's
-    earlier steps (objects taken away, objects moved)."""
+    earlier steps (objects taken away, objects moved). ``index``: the snapshot the objects
+    come from, whose indexes answer candidate queries (None: the store's current one)."""
 
-    objects: dict[str, SceneObject]
+    objects: Mapping[str, SceneObject]
     removed: set[str] = field(default_factory=set)
     moved: dict[str, SceneObject] = field(default_factory=dict)
+    index: SceneSnapshot | None = None
 
     def get(self, name: str) -> SceneObject | None:
         if name in self.removed:
@@ -60,6 +62,9 @@ class SceneView:
         return out
 
     def visible(self, names: Sequence[str]) -> list[SceneObject]:
+        if not self.removed and not self.moved:  # the plan changed nothing yet
+            objects = self.objects
+            return [objects[n] for n in names if n in objects]
         out = []
         for n in names:
             obj = self.get(n)
@@ -231,16 +236,19 @@ class ReferenceResolver:
 
     # ------------------------------------------------------------------ steps
     def _query(self, type_name: str, np: NounPhrase) -> list[SceneObject]:
-        params = [self.store.scene_node, base(type_name)]
-        params.extend(base(v) if v else ANY for v in (np.color, np.size, np.shape))
-        names = [local_name(row[0]) for row in self.store.select("candidates", params)]
-        if self.vocab.hides_members(type_name):  # instances only the reasoner entails
-            names.extend(entailed_members(self.vocab, self.view.objects, type_name, np,
-                                          exclude=set(names)))
+        # the answer of candidates.rq, from the snapshot's indexes, in natural order; with
+        # the objects only the reasoner entails to be of the type (inferred subclasses,
+        # defined classes) from the snapshot's index of entailed types
+        index = self.view.index or self.store.scene()
+        if self.vocab.hides_members(type_name):
+            names = index.entailed_candidates(self.vocab, type_name, np.color, np.size,
+                                              np.shape)
+        else:
+            names = index.candidates(self.vocab, type_name, np.color, np.size, np.shape)
         objects = self.view.visible(names)
         if type_name == "PhysicalObject":  # "the green one": parts and containers, not robots
             objects = [o for o in objects if self.vocab.is_a(o.type, "PhysicalObject")]
-        return sorted(objects, key=_order)
+        return objects
 
     def _apply_negation(self, np: NounPhrase, found: list[SceneObject],
                         explanation: list[str], referents: Sequence[str] = ()
@@ -262,11 +270,12 @@ class ReferenceResolver:
             elif key == "relation":
                 continue  # resolved with its anchor, in resolve
             elif key == "superlative":
-                measured = [(geometry.volume(o), o) for o in kept]
-                sizes = [m for m, _ in measured if m is not None]
+                volumes = list(map(geometry.volume, kept))  # numbers: no tuple per object
+                sizes = [m for m in volumes if m is not None]
                 if sizes:
                     best = max(sizes) if value == "biggest" else min(sizes)
-                    kept = [o for m, o in measured if m is None or abs(m - best) > 0.05 * best]
+                    kept = [o for m, o in zip(volumes, kept, strict=True)
+                            if m is None or abs(m - best) > 0.05 * best]
             else:
                 kept = [o for o in kept if getattr(o, key, None) != value]
         words = ", ".join(f"not {v if isinstance(v, str) else ' or '.join(v)}"
@@ -309,9 +318,9 @@ class ReferenceResolver:
     def _choose(self, np: NounPhrase, found: list[SceneObject], phrase: str, step: int,
                 explanation: list[str], want_one: bool | None) -> Resolved:
         if np.superlative is not None:
-            measured = [(geometry.volume(o), o) for o in found]
-            if any(m is None for m, _ in measured):
-                unknown = [o for m, o in measured if m is None]
+            volumes = list(map(geometry.volume, found))  # numbers: no tuple per object
+            if None in volumes:
+                unknown = [o for m, o in zip(volumes, found, strict=True) if m is None]
                 return Resolved(question=Question(
                     kind=AMBIGUOUS, step=step, subject=phrase,
                     text=f"Which is the {np.superlative} {self._noun(np)}? I do not know the "
@@ -319,10 +328,10 @@ class ReferenceResolver:
                     proposals=tuple(self._proposal(o, _differing(found))
                                     for o in found[:MAX_LISTED])),
                     explanation=explanation)
-            sizes = [(m, o) for m, o in measured if m is not None]
-            pick_max = np.superlative == "biggest"
-            best = max(m for m, _ in sizes) if pick_max else min(m for m, _ in sizes)
-            top = [o for m, o in sizes if abs(m - best) <= 0.05 * best]
+            known = [m for m in volumes if m is not None]
+            best = max(known) if np.superlative == "biggest" else min(known)
+            top = [o for m, o in zip(volumes, found, strict=True)
+                   if m is not None and abs(m - best) <= 0.05 * best]
             explanation.append(f"{np.superlative}: {_names(top)}")
             found = top
             if len(found) > 1:
@@ -445,24 +454,13 @@ class ReferenceResolver:
         return noun + ("s" if plural and not noun.endswith("s") else "")
 
 
-def entailed_members(vocab: Vocabulary, objects: Mapping[str, SceneObject], type_name: str,
-                     np: NounPhrase, exclude: set[str]) -> list[str]:
-    """The objects with the colour, size and shape asked for that the ontology entails to
-    be instances of ``type_name`` (inferred subclasses, defined classes) beyond the told
-    'is' closure that ``candidates.rq`` follows."""
-    wanted = {"color": np.color, "size": np.size, "shape": np.shape}
-    return sorted(name for name in vocab.instances(objects, type_name) - exclude
-                  if all(v is None or getattr(objects[name], k) == v
-                         for k, v in wanted.items()))
-
-
 def _ordinal_word(rank: int) -> str:
     return _ORDINAL_WORDS[rank - 1] if 0 < rank <= len(_ORDINAL_WORDS) else f"#{rank}"
 
 
 def _differing(objects: Sequence[SceneObject]) -> list[str]:
     """The attributes whose values differ among ``objects`` (how the candidates differ)."""
-    return [a for a in ATTRIBUTES if len({getattr(o, a) for o in objects}) > 1]
+    return [a for a in ATTRIBUTES if len(set(map(attrgetter(a), objects))) > 1]
 
 
 def _widest_below_root(vocab: Vocabulary, type_name: str) -> str:
@@ -497,16 +495,12 @@ def _attribute_words(np: NounPhrase) -> str:
 
 
 def _names(objects: Sequence[SceneObject]) -> str:
-    return ", ".join(o.name for o in objects)
+    return ", ".join([o.name for o in objects])
 
 
 def _natural(name: str) -> tuple[str, int]:
     prefix, _, number = name.rpartition("_")
     return (prefix, int(number)) if number.isdigit() else (name, 0)
-
-
-def _order(obj: SceneObject) -> tuple[str, int]:
-    return _natural(obj.name)
 
 
 def _distance_to_robot(obj: SceneObject) -> tuple[float, tuple[str, int]]:

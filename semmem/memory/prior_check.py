@@ -1,10 +1,12 @@
 """Checks of an ontology file before it becomes the prior knowledge of a memory.
 
-The file must parse (RDF/XML, Turtle or OWL/XML; its imports local files only, merged in),
-declare the semmem base ontology, keep the terms the code relies on, use only valid IRIs, its
-action individuals (imported ones too) must conform to ``shapes:ActionShape`` and name only
-registered skills (an ontology names skills; it never names code to import), and HermiT must
-find it consistent with every named class satisfiable.
+The file must parse safely (RDF/XML, Turtle or OWL/XML, read with ``semmem.inputs``' limits:
+XML entities bounded, nothing external read; its imports local files only, merged in), hold
+only terms that memory can keep and export (IRIs, literals, finite numbers), declare the
+semmem base ontology, keep the terms the code relies on, its action individuals (imported
+ones too) must conform to ``shapes:ActionShape`` and name only registered skills (an ontology
+names skills; it never names code to import), and HermiT must find it consistent with every
+named class satisfiable.
 """
 
 from __future__ import annotations
@@ -22,22 +24,12 @@ from semmem.memory.terms import BASE, BASE_ONTOLOGY
 from semmem.memory.validation import Validator
 from semmem.reasoner.checks import check_entailments
 from semmem.reasoner.classification import Classification, with_inferred_hierarchy
-from semmem.reasoner.owl_files import OntologySource, invalid_iris, parse_bytes, read_ontology
+from semmem.reasoner.owl_files import OntologySource, invalid_iris, read_ontology
 
 REQUIRED_TERMS = ("PhysicalObject", "Part", "Container", "Robot", "Action", "Pick", "Place",
                   "Color", "Size", "Shape", "Pose", "Dimensions", "NewObject", "Scene",
                   "NameCounter", "hasColor", "hasSize", "hasShape", "hasPose", "hasDimensions",
                   "inScene", "actorType", "objectType", "skillName", "anyValue")
-
-
-def parse_ontology(data: bytes, origin: str) -> rdflib.Graph:
-    """Parse an ontology file's bytes (RDF/XML, Turtle, N-Triples or OWL/XML; imports are
-    not followed).
-
-    Raises:
-        OntologyError: it does not parse, or is in a syntax semmem does not read.
-    """
-    return parse_bytes(data, origin)[0]
 
 
 def check_prior_graph(data: bytes, origin: str, skill_names: Collection[str] | None,

@@ -22,9 +22,14 @@ request checks them), so a cell re-planning on an unchanged scene does not re-ru
 work; any change through semmem replaces a token and so invalidates what depends on it.
 
 Every change (one scene load, one learning step) is one update request, which a server
-applies as one transaction. Changes are guarded: a scene change that would give a name or a
-counter number that another process gave meanwhile, or a learning step that defines a term
-that another cell defined meanwhile, is applied not at all and raises ``StoreError``.
+applies as one transaction; it is sent on a new connection, never twice. When the connection
+breaks or times out before the answer, the outcome is unknown: the store asks at once whether
+the change's marker is there, else raises ``OutcomeUnknownError`` and notes the change, which
+the next call on this server settles and reports (``semmem.memory.remote_outcomes``).
+
+Changes are guarded: a scene change that would give a name or a counter number that another
+process gave meanwhile, or a learning step that defines a term that another cell defined
+meanwhile, is applied not at all and raises ``StoreError``.
 """
 
 from __future__ import annotations
@@ -35,14 +40,22 @@ import re
 import urllib.parse
 import uuid
 from collections import OrderedDict
-from collections.abc import Collection, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Sequence
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from semmem.errors import MemoryFileError, OntologyError, SceneConflictError, StoreError
+from semmem.errors import (
+    MemoryFileError,
+    OntologyError,
+    OutcomeUnknownError,
+    SceneConflictError,
+    StoreError,
+)
 from semmem.memory import sparql_dialects
 from semmem.memory.changes import Learning, SceneChange
-from semmem.memory.files import packaged_ontology
+from semmem.memory.files import default_memory_path, packaged_ontology
 from semmem.memory.prior_check import check_prior_graph
+from semmem.memory.remote_outcomes import JOURNAL_NAME, OutcomeJournal, Pending, Settled, now
 from semmem.memory.sparql_http import AuthScheme, SparqlEndpoint
 from semmem.memory.store import KnowledgeStore, Param, Row
 from semmem.memory.terms import (
@@ -65,6 +78,7 @@ if TYPE_CHECKING:
 META_GRAPH = "https://w3id.org/semmem/meta"
 REVISION = BASE + "revision"
 APPLIED = BASE + "appliedChange"
+PROBE_HELD = BASE + "basisHeld"
 OWL = "http://www.w3.org/2002/07/owl#"
 XSD = "http://www.w3.org/2001/XMLSchema#"
 DEFAULT_TIMEOUT_S = 30.0
@@ -189,6 +203,8 @@ class RemoteStore(KnowledgeStore):
             prior graph and this cell's scene graph stay the same (checked with one small
             request per query); 0 turns the cache off. A tool that edits the graphs without
             semmem must replace their revision tokens (graph ``…/semmem/meta``) too.
+        outcomes: the journal of changes whose outcome is unknown (default:
+            ``$SEMMEM_HOME/remote-outcomes.jsonl``; None: kept in this object only).
 
     Raises:
         StoreError: the server cannot be reached or refuses.
@@ -207,6 +223,7 @@ class RemoteStore(KnowledgeStore):
         timeout: float = DEFAULT_TIMEOUT_S,
         cache_size: int = DEFAULT_CACHE_SIZE,
         auth_scheme: str | None = None,
+        outcomes: Path | str | None = "default",
     ) -> None:
         super().__init__(cell)
         self.graph = scene_graph(cell)  # validates the cell name
@@ -220,9 +237,15 @@ class RemoteStore(KnowledgeStore):
         self.url, self.update_url = self._query.url, self._update.url
         self._client = f"urn:uuid:{uuid.uuid4()}"
         self._checked_prior: str | None = None
+        self._probe_held = False
         self.cache_size = max(0, int(cache_size))
         self._cache: OrderedDict[str, tuple[tuple[str | None, str | None], tuple[Row, ...]]] = (
             OrderedDict())
+        self._outcomes = OutcomeJournal(
+            default_memory_path().parent / JOURNAL_NAME if outcomes == "default"
+            else None if outcomes is None else Path(outcomes))
+        self.settled: list[Settled] = []  # what the last settling found out
+        self._settle_outcomes()
         self._ensure_prior()
         self.prior_version()
 
@@ -249,7 +272,7 @@ class RemoteStore(KnowledgeStore):
             doc = json.loads(raw)
             names = doc["head"]["vars"]
             return [tuple(_value(b.get(n)) for n in names) for b in doc["results"]["bindings"]]
-        except (ValueError, KeyError, TypeError) as exc:
+        except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as exc:
             raise StoreError(f"the SPARQL server at {self.url} sent results that are not "
                              f"SPARQL JSON: {exc}") from None
 
@@ -262,7 +285,7 @@ class RemoteStore(KnowledgeStore):
                 return any(_value(v) not in (0, False, "0", "false")
                            for row in rows for v in row.values())
             return bool(doc["boolean"])
-        except (ValueError, KeyError, TypeError) as exc:
+        except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as exc:
             raise StoreError(f"the SPARQL server at {self.url} sent an ASK result that is not "
                              f"SPARQL JSON: {exc}") from None
 
@@ -275,7 +298,8 @@ class RemoteStore(KnowledgeStore):
         return None if not rows else str(sorted(str(r[0]) for r in rows)[0])
 
     def _guarded_update(self, operations: Iterable[str], guards: Iterable[tuple[str, bool]],
-                        graphs: Sequence[str]) -> bool:
+                        graphs: Sequence[str], *, probe: tuple[str, str] | None = None,
+                        what: str = "change") -> str | None:
         """Apply ``operations`` in one request if every guard holds; the revision of each of
         ``graphs`` is replaced in the same request.
 
@@ -283,21 +307,36 @@ class RemoteStore(KnowledgeStore):
         tested as a counting sub-query, not with ``FILTER [NOT] EXISTS``, which Oxigraph
         evaluates slowly on large patterns (10 s for 2,000 names on 6,000 objects).
 
+        Args:
+            probe: a graph and a revision: whether that graph was at that revision when the
+                request was applied is recorded (``_probe_held``), without guarding on it.
+
         Returns:
-            True if the change was applied; False if a guard failed (nothing was written).
+            The new revision token if the change was applied; None if a guard failed
+            (nothing was written).
+
+        Raises:
+            OutcomeUnknownError: no answer came and the marker cannot be asked about now;
+                the change is noted and settled at the next call.
         """
         token = str(uuid.uuid4())
         meta, client, applied = iri_term(META_GRAPH), iri_term(self._client), iri_term(APPLIED)
+        held = iri_term(PROBE_HELD)
         mark = f"GRAPH {meta} {{ {client} {applied} {literal_term(token)} }}"
-        # the old marker goes first, in an operation of its own: Virtuoso 7.2 finds no
+        # the old markers go first, in an operation of their own: Virtuoso 7.2 finds no
         # solution for a WHERE of only an OPTIONAL that matches nothing
-        forget = (f"DELETE {{ GRAPH {meta} {{ {client} {applied} ?old }} }} WHERE {{ "
-                  f"GRAPH {meta} {{ {client} {applied} ?old }} }}")
+        forget = (f"DELETE {{ GRAPH {meta} {{ {client} ?p ?old }} }} WHERE {{ VALUES ?p {{ "
+                  f"{applied} {held} }} GRAPH {meta} {{ {client} ?p ?old }} }}")
         first = (f"INSERT {{ {mark} }}\nWHERE {{ " + "\n".join(
                      f"{{ SELECT (COUNT(*) AS ?guard{k}) WHERE {{ {pattern} }} }} "
                      f"FILTER(?guard{k} {'>' if exists else '='} 0)"
                      for k, (pattern, exists) in enumerate(guards)) + " }")
         ops = [forget, first]
+        if probe is not None:
+            g, rev = iri_term(probe[0]), iri_term(REVISION)
+            ops.append(f"INSERT {{ GRAPH {meta} {{ {client} {held} {literal_term(token)} }} }} "
+                       f"WHERE {{ {mark} GRAPH {meta} {{ {g} {rev} "
+                       f"{literal_term(str(probe[1]))} }} }}")
         for graph in graphs:
             g, rev = iri_term(graph), iri_term(REVISION)
             ops.append(f"DELETE {{ GRAPH {meta} {{ {g} {rev} ?r }} }} INSERT {{ GRAPH {meta} "
@@ -306,10 +345,52 @@ class RemoteStore(KnowledgeStore):
         ops.extend(op.replace("%MARK%", mark) for op in operations)
         # one prologue for the whole request: its prefixes hold for every operation after it
         prologue = f"PREFIX sm: <{BASE}>\nPREFIX sc: <{scene_iri(self.cell, '')}>\n"
-        self._run_update(prologue + " ;\n".join(ops))
-        rows = self._rows(f"SELECT ?t WHERE {{ GRAPH {meta} {{ {client} {applied} ?t }} }}",
-                          dataset=False)
-        return any(str(r[0]) == token for r in rows)
+        self._settle_outcomes()  # before "forget" removes a marker still to be asked about
+        try:
+            self._run_update(prologue + " ;\n".join(ops))
+        except OutcomeUnknownError:
+            change = Pending(server=self.update_url, cell=self.cell, client=self._client,
+                             token=token, what=what, sent=now())
+            try:
+                if self._applied(change):
+                    # the answer was lost, the change was not; whether the probe held is not
+                    # known, so the snapshot is not taken as its basis
+                    self._probe_held = False
+                    return token
+            except StoreError:
+                pass
+            self._outcomes.record(change)
+            raise
+        rows = self._rows(f"SELECT ?p ?t WHERE {{ VALUES ?p {{ {applied} {held} }} GRAPH {meta} "
+                          f"{{ {client} ?p ?t }} }}", dataset=False)
+        marks = {(str(p), str(t)) for p, t in rows}
+        self._probe_held = (PROBE_HELD, token) in marks
+        return token if (APPLIED, token) in marks else None
+
+    def _applied(self, change: Pending) -> bool:
+        """Whether the server holds the marker of ``change`` (it was applied)."""
+        meta, applied = iri_term(META_GRAPH), iri_term(APPLIED)
+        rows = self._rows(f"SELECT ?t WHERE {{ GRAPH {meta} {{ {iri_term(change.client)} "
+                          f"{applied} ?t }} }}", dataset=False)
+        return any(str(r[0]) == change.token for r in rows)
+
+    def _settle_outcomes(self) -> None:
+        """Ask the server about changes whose outcome was unknown; say what it answers, and
+        remove their markers."""
+        if not self._outcomes.pending(self.update_url):
+            return
+
+        def applied(change: Pending) -> bool:
+            found = self._applied(change)
+            if change.client != self._client:  # another process's marker: no longer needed
+                self._run_update(f"DELETE WHERE {{ GRAPH {iri_term(META_GRAPH)} {{ "
+                                 f"{iri_term(change.client)} ?p ?o }} }}")
+            return found
+
+        try:
+            self.settled = self._outcomes.settle(self.update_url, applied)
+        except StoreError:
+            return  # the server is still away: asked again at the next call
 
     # ------------------------------------------------------------------ prior knowledge
     def _ensure_prior(self) -> None:
@@ -328,7 +409,7 @@ class RemoteStore(KnowledgeStore):
     def _check_prior(self, version: str) -> None:
         data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(BASE_ONTOLOGY)} "
                             f"{{ ?s ?p ?o }} }}", accept="application/n-triples", dataset=False)
-        text = _normalised(data).serialize(format="nt", encoding="utf-8")
+        text = _normalised(data, self.url).serialize(format="nt", encoding="utf-8")
         check_prior_graph(text, f"{BASE_ONTOLOGY} on {self.url}", self.skill_names)
         self._checked_prior = version
 
@@ -337,6 +418,14 @@ class RemoteStore(KnowledgeStore):
         if version != self._checked_prior:
             self._check_prior(version)
         return version
+
+    def _number_as_read(self, value: float) -> float:
+        # Virtuoso 7.2 answers a double in SPARQL JSON results with six significant digits
+        # (as C's %g; measured on 306 values from 1e-7 to 100): the snapshot holds what a
+        # fresh read would give
+        if sparql_dialects.is_virtuoso(self._query.server):
+            return float(f"{value:g}")
+        return value
 
     def scene_version(self) -> object:
         # "" while the scene graph has no revision yet (a new cell)
@@ -381,7 +470,7 @@ class RemoteStore(KnowledgeStore):
             data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(name)} "
                                 f"{{ ?s ?p ?o }} }}", accept="application/n-triples",
                                 dataset=False)
-            out += _normalised(data)
+            out += _normalised(data, self.url)
         return out
 
     # ------------------------------------------------------------------ scene writes
@@ -413,10 +502,100 @@ class RemoteStore(KnowledgeStore):
             out.append(f"{ind} {_s('detectorLabel')} {literal_term(str(obj.label))}")
         return out
 
+    def _difference_triples(self, known: Sequence[tuple[SceneObject, SceneObject]],
+                            qualities: set[str]) -> tuple[list[tuple[str, str]], list[str],
+                                                          list[str]]:
+        """What updating objects whose stored form is known changes: the (subject, property)
+        pairs whose values go, the nodes that go whole, and the triples that come."""
+        cleared: list[tuple[str, str]] = []
+        dropped: list[str] = []
+        triples: list[str] = []
+
+        def put(node: str, prop: str, term: str | None) -> None:
+            cleared.append((node, _s(prop)))
+            if term is not None:
+                triples.append(f"{node} {_s(prop)} {term}")
+
+        for obj, old in known:
+            ind = _scene_term(self.cell, obj.name)
+            pose = _scene_term(self.cell, obj.name, "_pose")
+            for key, value, before in zip(("x", "y", "z", "roll", "pitch", "yaw"),
+                                          (*obj.position, *obj.orientation),
+                                          (*old.position, *old.orientation), strict=True):
+                if float(value) != before:
+                    put(pose, key, literal_term(float(value)))
+            for prop, attr in (("hasColor", "color"), ("hasSize", "size"), ("hasShape", "shape")):
+                term = getattr(obj, attr)
+                if term != getattr(old, attr):
+                    if term and term not in qualities:
+                        raise OntologyError(f"the ontology has no term {term!r}")
+                    put(ind, prop, _base_term(term) if term else None)
+            if obj.dimensions != old.dimensions:
+                dims = _scene_term(self.cell, obj.name, "_dims")
+                cleared.append((ind, _s("hasDimensions")))
+                dropped.append(dims)
+                if obj.dimensions is not None:
+                    triples += [f"{ind} {_s('hasDimensions')} {dims}",
+                                *_individual(dims, "Dimensions"),
+                                *(f"{dims} {_s(k)} {literal_term(float(v))}" for k, v in
+                                  zip(("extentX", "extentY", "extentZ"), obj.dimensions,
+                                      strict=True))]
+            confidence = None if obj.confidence is None else float(obj.confidence)
+            if confidence != old.confidence:
+                put(ind, "confidence", None if confidence is None else literal_term(confidence))
+            if obj.label != old.label:
+                put(ind, "detectorLabel",
+                    None if obj.label is None else literal_term(str(obj.label)))
+        return cleared, dropped, triples
+
+    def _update_ops(self, change: SceneChange, cls_term: Callable[[str], str],
+                    qualities: set[str]) -> tuple[list[str], list[str]]:
+        """The operations and the triples to insert that update ``change.update``: only what
+        differs from the snapshot when the change was planned on the snapshot's revision (the
+        guard on that revision makes the snapshot the server's state), else whole."""
+        g, typ = iri_term(self.graph), iri_term(RDF_TYPE)
+        named = iri_term(OWL + "NamedIndividual")
+        ops: list[str] = []
+        insert: list[str] = []
+        snap = self._scene_cache
+        held = (snap.objects if snap is not None and change.basis is not None
+                and snap.version == change.basis else {})
+        known = [(o, held[o.name]) for o in change.update if o.name in held]
+        whole = [o for o in change.update if o.name not in held]
+        retyped = whole + [o for o, old in known if o.type not in old.types]
+        if retyped:
+            pairs = " ".join(f"({_scene_term(self.cell, o.name)} {cls_term(o.type)})"
+                             for o in retyped)
+            # an individual's types are kept if they include the new one (as owlready2 does)
+            ops.append(f"DELETE {{ GRAPH {g} {{ ?n {typ} ?t }} }} WHERE {{ %MARK% VALUES (?n "
+                       f"?c) {{ {pairs} }} GRAPH {g} {{ ?n {typ} ?t FILTER(?t != {named}) }} "
+                       f"OPTIONAL {{ GRAPH {g} {{ ?n {typ} ?c }} BIND(true AS ?has) }} "
+                       f"FILTER(!BOUND(?has)) }}")
+            insert += [f"{_scene_term(self.cell, o.name)} {typ} {cls_term(o.type)}"
+                       for o, old in known if o.type not in old.types]
+        if whole:
+            inds = [_scene_term(self.cell, o.name) for o in whole]
+            ops.append(_delete(g, "?n ?p ?o", f"FILTER(?p != {typ})", values=("?n", inds)))
+            parts = [n for o in whole for n in _nodes(self.cell, o.name)[1:]]
+            ops.append(_delete(g, "?n ?p ?o", values=("?n", parts)))
+        for obj in whole:
+            insert += self._object_triples(obj, cls_term(obj.type), qualities)
+        if known:
+            cleared, dropped, triples = self._difference_triples(known, qualities)
+            if cleared:
+                values = " ".join(f"({s} {p})" for s, p in cleared)
+                ops.append(f"DELETE {{ GRAPH {g} {{ ?s ?p ?o }} }} WHERE {{ %MARK% VALUES (?s "
+                           f"?p) {{ {values} }} GRAPH {g} {{ ?s ?p ?o }} }}")
+            if dropped:
+                ops.append(_delete(g, "?n ?p ?o", values=("?n", dropped)))
+            insert += triples
+        return ops, insert
+
     def apply_scene_change(self, change: SceneChange) -> None:
         if change.is_empty():
+            self._note_seen(change)
             return
-        vocab = self.vocabulary()
+        vocab = self._vocabulary or self.vocabulary()
         classes = set(vocab.parents) | set(vocab.labels)
         qualities = set(vocab.colors) | set(vocab.sizes) | set(vocab.shapes)
 
@@ -450,20 +629,9 @@ class RemoteStore(KnowledgeStore):
                            False))
         for obj in change.add:
             insert += self._object_triples(obj, cls_term(obj.type), qualities)
-        if change.update:
-            pairs = " ".join(f"({_scene_term(self.cell, o.name)} {cls_term(o.type)})"
-                             for o in change.update)
-            # an individual's types are kept if they include the new one (as owlready2 does)
-            ops.append(f"DELETE {{ GRAPH {g} {{ ?n {typ} ?t }} }} WHERE {{ %MARK% VALUES (?n "
-                       f"?c) {{ {pairs} }} GRAPH {g} {{ ?n {typ} ?t FILTER(?t != {named}) }} "
-                       f"OPTIONAL {{ GRAPH {g} {{ ?n {typ} ?c }} BIND(true AS ?has) }} "
-                       f"FILTER(!BOUND(?has)) }}")
-            inds = [_scene_term(self.cell, o.name) for o in change.update]
-            ops.append(_delete(g, "?n ?p ?o", f"FILTER(?p != {typ})", values=("?n", inds)))
-            parts = [n for o in change.update for n in _nodes(self.cell, o.name)[1:]]
-            ops.append(_delete(g, "?n ?p ?o", values=("?n", parts)))
-        for obj in change.update:
-            insert += self._object_triples(obj, cls_term(obj.type), qualities)
+        update_ops, update_triples = self._update_ops(change, cls_term, qualities)
+        ops += update_ops
+        insert += update_triples
         for name, robot_class in change.robots.items():
             robot = _scene_term(self.cell, name)
             pose = _scene_term(self.cell, name, "_pose")
@@ -497,11 +665,21 @@ class RemoteStore(KnowledgeStore):
                 names = " ".join(_scene_term(self.cell, n) for n in change.last_referents)
                 ops.append(f"INSERT {{ GRAPH {g} {{ {scene} {ref} ?n }} }} WHERE {{ %MARK% "
                            f"VALUES ?n {{ {names} }} GRAPH {g} {{ ?n {_s('inScene')} {scene} }} }}")
-        if not self._guarded_update(ops, guards, [self.graph]):
-            raise SceneConflictError(
-                f"the scene of cell {self.cell!r} was changed by another process while this "
-                "change was planned (a name or counter number it gives is taken); nothing "
-                "was written", hint="run it again: it is planned afresh")
+        basis = change.basis
+        probe = None
+        if basis is None and self._scene_cache is not None:
+            probe = (self.graph, str(self._scene_cache.version))
+        token = self._guarded_update(ops, guards, [self.graph], probe=probe,
+                                     what=f"scene change of cell {self.cell!r}")
+        if token is not None:
+            if basis is None and self._probe_held:
+                basis = self._scene_cache.version if self._scene_cache else None
+            self._commit_to_snapshot(change, basis, token)
+            return
+        raise SceneConflictError(
+            f"the scene of cell {self.cell!r} was changed by another process while this "
+            "change was planned (a name or counter number it gives is taken); nothing "
+            "was written", hint="run it again: it is planned afresh")
 
     # ------------------------------------------------------------------ learning
     def apply_learning(self, learning: Learning) -> None:
@@ -528,20 +706,23 @@ class RemoteStore(KnowledgeStore):
             node = (_base_term(cls_name) if cls_name in new_classes
                     else self._term_in_prior(cls_name, vocab))
             triples.append(f"{node} {alt} {literal_term(word, lang='en')}")
+        def term(local: str) -> str:  # a term of the prior, or one this step defines
+            return (_base_term(local) if local in new_classes
+                    else self._term_in_prior(local, vocab))
+
         for a in learning.actions:
             if a.name in known or self._has_subject(a.name):
                 raise OntologyError(f"the ontology already has a term {a.name!r}")
             node = _base_term(a.name)
             guards.append((f"GRAPH {b} {{ {node} ?p ?o }}", False))
             triples += [f"{node} {typ} {iri_term(OWL + 'NamedIndividual')}",
-                        f"{node} {typ} {self._term_in_prior(a.action_class, vocab)}",
+                        f"{node} {typ} {term(a.action_class)}",
                         f"{node} {label} {literal_term(a.name.replace('_', ' '), lang='en')}",
-                        f"{node} {_s('actorType')} {self._term_in_prior(a.actor_type, vocab)}",
-                        f"{node} {_s('objectType')} {self._term_in_prior(a.object_type, vocab)}",
+                        f"{node} {_s('actorType')} {term(a.actor_type)}",
+                        f"{node} {_s('objectType')} {term(a.object_type)}",
                         f"{node} {_s('skillName')} {literal_term(a.skill)}"]
             if a.destination_type:
-                triples.append(f"{node} {_s('destinationType')} "
-                               f"{self._term_in_prior(a.destination_type, vocab)}")
+                triples.append(f"{node} {_s('destinationType')} {term(a.destination_type)}")
             for key, value in a.parameters.items():
                 prop = _base_term(key)
                 if not self._ask(f"ASK {{ GRAPH {b} {{ {prop} {typ} "
@@ -579,7 +760,9 @@ class RemoteStore(KnowledgeStore):
             return
         graphs = ([BASE_ONTOLOGY] if learning.touches_prior() else []) + (
             [self.graph] if learning.relinks else [])
-        if not self._guarded_update(ops, guards, graphs):
+        if learning.relinks:
+            self._scene_cache = None
+        if self._guarded_update(ops, guards, graphs, what="learning step") is None:
             raise StoreError("another cell changed the same knowledge while this was learned "
                              "(a term it defines exists now, or an individual it re-links is "
                              "gone); nothing was learned", hint="ask again")
@@ -596,21 +779,30 @@ class RemoteStore(KnowledgeStore):
     def close(self) -> None:
         """Forget this client's change marker on the server and close the connections."""
         try:
-            meta, client = iri_term(META_GRAPH), iri_term(self._client)
-            self._run_update(f"DELETE WHERE {{ GRAPH {meta} {{ {client} ?p ?o }} }}")
+            if not any(p.client == self._client for p in self._outcomes.pending(self.update_url)):
+                meta, client = iri_term(META_GRAPH), iri_term(self._client)
+                self._run_update(f"DELETE WHERE {{ GRAPH {meta} {{ {client} ?p ?o }} }}")
         except StoreError:
             pass
         self._query.close_connection()
         self._update.close_connection()
 
 
-def _normalised(ntriples: bytes) -> rdflib.Graph:
+def _normalised(ntriples: bytes, url: str) -> rdflib.Graph:
     """Parse N-Triples; a literal without datatype or language becomes ``xsd:string`` (RDF 1.1
-    makes them one, rdflib does not; owlready2 and the ontology file write ``xsd:string``)."""
+    makes them one, rdflib does not; owlready2 and the ontology file write ``xsd:string``).
+
+    Raises:
+        StoreError: the server at ``url`` sent something else.
+    """
     import rdflib
 
     graph = rdflib.Graph()
-    graph.parse(data=ntriples.decode("utf-8"), format="nt")
+    try:
+        graph.parse(data=ntriples.decode("utf-8"), format="nt")
+    except Exception as exc:  # rdflib's parser errors, or bytes that are not UTF-8
+        raise StoreError(f"the SPARQL server at {url} sent a graph that is not N-Triples: "
+                         f"{' '.join(str(exc).split())[:300]}") from None
     plain = [(s, p, o) for s, p, o in graph
              if isinstance(o, rdflib.Literal) and o.datatype is None and o.language is None]
     for s, p, o in plain:

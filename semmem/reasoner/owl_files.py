@@ -6,6 +6,12 @@ named (save as RDF/XML or Turtle). ``owl:imports`` are resolved only to files in
 own folder (through Protégé's ``catalog-v001.xml``, a file there that declares the imported
 ontology's IRI, a ``file:`` IRI or a relative IRI) and merged into the graph; an http(s)
 import without a local copy is refused, never fetched.
+
+Every file (the ontology and each import) is read with issue 14's input limits
+(``semmem.inputs``: at most ``MAX_ONTOLOGY_BYTES``, UTF-8, XML entities bounded, at most
+``MAX_ONTOLOGY_TRIPLES`` triples while parsing), and the merged graph's terms are checked
+by ``semmem.inputs.rdf.check_graph_terms`` (IRIs, literals, numbers) and its size against the
+same triple limit. A failed check is an ``OntologyError`` (exit 2).
 """
 
 from __future__ import annotations
@@ -21,7 +27,12 @@ from urllib.parse import unquote, urlparse
 import rdflib
 from rdflib import OWL, RDF, URIRef
 
-from semmem.errors import OntologyError
+from semmem.errors import BadInputError, FileSystemError, OntologyError
+from semmem.inputs.limits import MAX_ONTOLOGY_BYTES, MAX_ONTOLOGY_TRIPLES
+from semmem.inputs.rdf import check_graph_terms, check_xml_entities, parse_rdf_syntax
+from semmem.inputs.reading import read_input
+from semmem.inputs.text import bad_iri_reason
+from semmem.memory.terms import BASE
 
 CATALOG = "catalog-v001.xml"
 _FIRST_ELEMENT = re.compile(rb"<([A-Za-z_][\w.:-]*)[\s>/]")
@@ -30,7 +41,7 @@ _OWL_NS = "http://www.w3.org/2002/07/owl#"
 _TRIPLE_START = re.compile(rb"<[^<>\s\"]+>\s+(<|[A-Za-z_][\w.-]*:|a\s)")
 MAX_IMPORTS = 50
 FOLDER_SUFFIXES = (".owl", ".rdf", ".ttl", ".owx", ".nt")
-FOLDER_FILE_LIMIT = 20_000_000  # bytes: a file larger than this is not looked into
+FOLDER_FILE_LIMIT = MAX_ONTOLOGY_BYTES  # bytes: a larger file in the folder is not looked into
 
 
 class OntologyFormat(StrEnum):
@@ -100,18 +111,21 @@ def parse_bytes(data: bytes, origin: str) -> tuple[rdflib.Graph, OntologyFormat]
         raise OntologyError(
             f"ontology file {origin!r} is in {fmt}, which semmem does not read",
             hint="in Protégé: File → Save as → RDF/XML Syntax (or Turtle Syntax)")
-    if fmt is OntologyFormat.OWLXML:
-        return _parse_owlxml(data, origin), fmt
-    graph = rdflib.Graph()
     try:
-        graph.parse(data=data, format="xml" if fmt is OntologyFormat.RDFXML else "turtle")
-    except Exception as exc:  # rdflib raises parser-specific exceptions
-        raise OntologyError(f"ontology file {origin!r} does not parse as {fmt}: {exc}",
-                            hint="open it in Protégé or check it with `rapper -c`") from None
-    return graph, fmt
+        if fmt is OntologyFormat.OWLXML:
+            return _parse_owlxml(data, origin), fmt
+        syntax = "xml" if fmt is OntologyFormat.RDFXML else "turtle"
+        return parse_rdf_syntax(data, origin, (syntax,)), fmt
+    except FileSystemError:
+        raise
+    except OntologyError:
+        raise
+    except BadInputError as exc:  # the input layer's limits and checks
+        raise OntologyError(exc.message, hint=exc.hint) from None
 
 
 def _parse_owlxml(data: bytes, origin: str) -> rdflib.Graph:
+    check_xml_entities(data, origin)  # before ElementTree or owlready2 expand any
     try:
         root = ET.fromstring(data)
     except ET.ParseError as exc:
@@ -132,7 +146,7 @@ def _parse_owlxml(data: bytes, origin: str) -> rdflib.Graph:
         raise OntologyError(f"ontology file {origin!r} does not parse as OWL/XML: {exc}") from None
     finally:
         world.close()
-    graph = rdflib.Graph().parse(data=buffer.getvalue(), format="nt")
+    graph = parse_rdf_syntax(buffer.getvalue(), origin, ("nt",))
     graph.remove((URIRef("http://anonymous"), None, None))  # owlready2's placeholder
     return graph
 
@@ -147,11 +161,17 @@ def read_ontology(data: bytes, origin: str, folder: Path | None) -> OntologySour
             ontology's own).
 
     Raises:
-        OntologyError: the file does not parse, or an import is not a local file.
+        OntologyError: the file does not parse, an import is not a local file, a file or
+            the merged graph breaks the input limits, or a term is refused by
+            ``check_graph_terms``.
     """
     graph, fmt = parse_bytes(data, origin)
     source = OntologySource(graph=rdflib.Graph(), format=fmt)
     _merge(graph, source, origin, folder, seen=set())
+    try:
+        check_graph_terms(source.graph, origin, BASE)  # no owl:imports left in it
+    except BadInputError as exc:
+        raise OntologyError(exc.message, hint=exc.hint) from None
     return source
 
 
@@ -170,7 +190,7 @@ def _merge(graph: rdflib.Graph, source: OntologySource, origin: str, folder: Pat
             raise OntologyError(f"ontology file {origin!r} imports more than {MAX_IMPORTS} "
                                 "ontologies")
         path = resolve_import(iri, origin, folder)
-        data = path.read_bytes()
+        data = _read_file(path)
         imported, _ = parse_bytes(data, str(path))
         source.imported.append(path)
         source.imported_bytes.append(data)
@@ -179,6 +199,20 @@ def _merge(graph: rdflib.Graph, source: OntologySource, origin: str, folder: Pat
                 if p != OWL.imports:
                     imported.remove((header, p, o))
         _merge(imported, source, str(path), folder, seen)
+        if len(source.graph) > MAX_ONTOLOGY_TRIPLES:
+            raise OntologyError(
+                f"ontology file {origin!r} with its imports holds more than "
+                f"{MAX_ONTOLOGY_TRIPLES:,} triples, the limit for an ontology file")
+
+
+def _read_file(path: Path) -> bytes:
+    """An imported file's bytes, read with the input layer's limits."""
+    try:
+        return read_input(path, "ontology file", MAX_ONTOLOGY_BYTES)
+    except FileSystemError:
+        raise
+    except BadInputError as exc:
+        raise OntologyError(exc.message, hint=exc.hint) from None
 
 
 def resolve_import(iri: str, origin: str, folder: Path | None) -> Path:
@@ -220,8 +254,12 @@ def catalog_entry(folder: Path, iri: str) -> Path | None:
     catalog = folder / CATALOG
     if not catalog.is_file():
         return None
+    data = _read_file(catalog)
     try:
-        root = ET.parse(catalog).getroot()
+        check_xml_entities(data, str(catalog))
+        root = ET.fromstring(data)
+    except BadInputError as exc:
+        raise OntologyError(exc.message, hint=exc.hint) from None
     except ET.ParseError as exc:
         raise OntologyError(f"{str(catalog)!r} is not well-formed XML: {exc}") from None
     for element in root.iter():
@@ -246,8 +284,8 @@ def folder_entry(folder: Path, iri: str) -> Path | None:
         try:
             if path.stat().st_size > FOLDER_FILE_LIMIT:
                 continue
-            graph, _ = parse_bytes(path.read_bytes(), str(path))
-        except (OSError, OntologyError):
+            graph, _ = parse_bytes(_read_file(path), str(path))
+        except (OSError, BadInputError, FileSystemError):
             continue
         for header in graph.subjects(RDF.type, OWL.Ontology):
             if str(header) == iri or (header, OWL.versionIRI, URIRef(iri)) in graph:
@@ -256,8 +294,8 @@ def folder_entry(folder: Path, iri: str) -> Path | None:
 
 
 def is_valid_iri(iri: str) -> bool:
-    """An absolute IRI without characters that RDF forbids in one."""
-    return bool(re.fullmatch(r"[A-Za-z][A-Za-z0-9+.-]*:[^\s<>\"{}|\\^`]*", iri))
+    """An IRI by RFC 3987's grammar (``semmem.inputs.text.bad_iri_reason``)."""
+    return bad_iri_reason(iri) is None
 
 
 def invalid_iris(graph: rdflib.Graph) -> list[str]:

@@ -267,7 +267,43 @@ def test_an_invalid_iri_is_refused(tmp_path: Path) -> None:
     bad = f'<owl:Class rdf:about="{S}Bad{{Class}}"><rdfs:subClassOf rdf:resource="{S}Part"/>' \
           "</owl:Class>\n"
     (tmp_path / "memory.owl").write_text(with_fragment(bad), encoding="utf-8")
-    with pytest.raises(OntologyError, match="invalid IRIs"):
+    with pytest.raises(OntologyError, match=r"Bad\{Class\}.*not a valid IRI"):
+        open_memory(tmp_path)
+
+
+LAUGHS = """<?xml version="1.0"?>
+<!DOCTYPE rdf:RDF [
+    <!ENTITY lol "lol">
+    <!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;">
+]>
+"""
+
+
+def test_an_imported_file_is_read_with_the_input_layers_entity_guard(
+        tmp_path: Path, no_network: list[object]) -> None:
+    # issue 14's guard holds for the files the reasoner's reader imports, not only for the
+    # ontology file itself: nested entities ("billion laughs") are refused, named
+    parts = PARTS_RDFXML.replace('<?xml version="1.0"?>\n', LAUGHS, 1) % ""
+    (tmp_path / "parts.owl").write_text(parts, encoding="utf-8")
+    (tmp_path / "catalog-v001.xml").write_text(CATALOG, encoding="utf-8")
+    (tmp_path / "memory.owl").write_text(with_import("http://example.org/parts"),
+                                         encoding="utf-8")
+    with pytest.raises(OntologyError, match=r"parts\.owl.*&lol2; refers to other entities"):
+        open_memory(tmp_path)
+    assert no_network == []
+
+
+def test_an_imported_file_holding_an_invalid_iri_or_no_utf8_is_refused(
+        tmp_path: Path) -> None:
+    bad = f'    <owl:Class rdf:about="{S}Big Nut"/>\n'
+    (tmp_path / "parts.owl").write_text(PARTS_RDFXML % bad, encoding="utf-8")
+    (tmp_path / "catalog-v001.xml").write_text(CATALOG, encoding="utf-8")
+    (tmp_path / "memory.owl").write_text(with_import("http://example.org/parts"),
+                                         encoding="utf-8")
+    with pytest.raises(OntologyError, match="not a valid IRI: it holds a space"):
+        open_memory(tmp_path)
+    (tmp_path / "parts.owl").write_bytes((PARTS_RDFXML % "").encode("utf-16"))
+    with pytest.raises(OntologyError, match="UTF-8"):
         open_memory(tmp_path)
 
 

@@ -9,6 +9,7 @@ find, no more, no less)."""
 from __future__ import annotations
 
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -20,6 +21,7 @@ from semmem.grounding.actions import choose_action
 from semmem.grounding.planner import ground
 from semmem.grounding.references import ReferenceResolver, SceneView
 from semmem.language.parser import parse
+from semmem.memory.changes import SceneChange
 from semmem.memory.embedded import EmbeddedStore
 from semmem.memory.files import packaged_ontology, packaged_shapes
 from semmem.memory.scene_update import load_scene
@@ -363,3 +365,30 @@ def test_a_restriction_on_an_equivalent_property(tmp_path: Path) -> None:
         assert hermit_instances(store).get("Marker") == {"screw_1"}
     finally:
         store.close()
+
+
+def test_the_entailed_types_follow_the_snapshot_kept_in_place(tmp_path: Path) -> None:
+    # gold, written before the run: nut_1 taken away and part_2 repainted red leave the red
+    # parts bolt_1, clip_1, part_1 and part_2 as hazards (WarningPart ≡ Part ⊓ hasColor red)
+    gold = {"bolt_1", "clip_1", "part_1", "part_2"}
+    store = _store_on(tmp_path, "memory.owl", with_fragment(DEFINED_RDFXML))
+    try:
+        load_scene(store, workshop_scene(), Validator(packaged_shapes()))
+        assert targets(store, "pick all the hazards") == GOLD["hazard"]  # index built
+        snapshot = store.scene()
+        repainted = replace(snapshot.objects["part_2"], color="red")
+        store.apply_scene_change(SceneChange(update=(repainted,), remove=("nut_1",),
+                                             basis=snapshot.version))
+        assert store.scene() is snapshot  # kept in place, not read again
+        assert targets(store, "pick all the hazards") == gold
+        plan = ground(parse("pick all the hazards", store.lexicon()), store)  # the planner's
+        assert {s.target.name for s in plan.steps} == gold  # view: the snapshot's own dict
+        assert hermit_instances(store).get("WarningPart") == gold
+    finally:
+        store.close()
+    again = EmbeddedStore(tmp_path / "memory.sqlite3", tmp_path / "memory.owl",
+                          skill_names=SKILLS)  # a fresh read of the same scene agrees
+    try:
+        assert targets(again, "pick all the hazards") == gold
+    finally:
+        again.close()
