@@ -9,8 +9,10 @@ Prints a table of
 
 ``--defined N`` adds N defined classes to the ontology (``Fastener ≡ Screw ⊔ Bolt``,
 ``WarningPart ≡ Part ⊓ (hasColor value red)`` and others of union, intersection, hasValue,
-someValuesFrom and min cardinality), classified by HermiT and realised on the scene, and two
-instructions that refer to them.
+someValuesFrom and min cardinality; one in five on a transitive property, ``hasTone``, with
+``hasColor ⊑ hasTone`` and the colours' tones asserted in the prior, or on the inverse of its
+inverse, ``toneOf``), classified by HermiT and realised on the scene, and three instructions
+that refer to them.
 
 Run: ``.venv/bin/python bench/bench_plan.py`` (``--quick`` for a short run).
 The latency is measured in a warm session (as in ``semmem shell``): the scene snapshot and the
@@ -56,7 +58,9 @@ INSTRUCTIONS = [
 SKILLS = {"pick", "place", "replay"}
 
 
-DEFINED_INSTRUCTIONS = ["pick the biggest fastener", "pick the smallest hazard"]
+DEFINED_INSTRUCTIONS = ["pick the biggest fastener", "pick the smallest hazard",
+                        "pick the biggest flare"]
+TONES = {"red": "warm", "orange": "warm", "yellow": "warm", "blue": "cool", "green": "cool"}
 
 
 def _list(g: rdflib.Graph, items: list[object]) -> BNode:
@@ -74,21 +78,56 @@ def _restriction(g: rdflib.Graph, prop: str, **kind: object) -> BNode:
     return node
 
 
+def add_tones(g: rdflib.Graph) -> None:
+    """A transitive ``hasTone`` (``hasColor ⊑ hasTone``), its inverse ``toneOf``, and tones
+    for the colours: ``red hasTone warm``, ``warm hasTone vivid`` …"""
+    g.add((BASE.Tone, RDF.type, OWL.Class))
+    g.add((BASE.hasTone, RDF.type, OWL.ObjectProperty))
+    g.add((BASE.hasTone, RDF.type, OWL.TransitiveProperty))
+    g.add((BASE.toneOf, RDF.type, OWL.ObjectProperty))
+    g.add((BASE.toneOf, OWL.inverseOf, BASE.hasTone))
+    g.add((BASE.hasColor, RDFS.subPropertyOf, BASE.hasTone))
+    for tone in ("warm", "cool", "vivid", "calm"):
+        g.add((BASE[tone], RDF.type, OWL.NamedIndividual))
+        g.add((BASE[tone], RDF.type, BASE.Tone))
+    for colour, tone in TONES.items():
+        g.add((BASE[colour], BASE.hasTone, BASE[tone]))
+    g.add((BASE.warm, BASE.hasTone, BASE.vivid))
+    g.add((BASE.calm, BASE.toneOf, BASE.cool))
+
+
+def _inverse_of(g: rdflib.Graph, prop: str) -> BNode:
+    node = BNode()
+    g.add((node, OWL.inverseOf, BASE[prop]))
+    return node
+
+
 def add_defined_classes(g: rdflib.Graph, n: int) -> None:
     """``n`` defined classes (equivalentClass to union, intersection, hasValue,
-    someValuesFrom of a nominal, min cardinality on the has-properties)."""
+    someValuesFrom of a nominal, min cardinality on the has-properties, hasValue on a
+    transitive property or an inverse expression)."""
+    if n > 4:
+        add_tones(g)
     for i in range(n):
         if i == 0:
             name, label = "Fastener", "fastener"
         elif i == 1:
             name, label = "WarningPart", "hazard"
+        elif i == 4:
+            name, label = "VividPart", "flare"
         else:
             name, label = f"Defined{i:02d}", f"defined kind {i:02d}"
         colour = BASE[COLOURS[i % len(COLOURS)]]
         kind = i % 4
         expr = BNode()
         g.add((expr, RDF.type, OWL.Class))
-        if i == 0:
+        if i % 5 == 4:  # on the transitive hasTone, or the inverse of toneOf
+            tone = BASE.vivid if i % 10 == 4 else BASE.calm
+            restriction = _restriction(g, "hasTone", hasValue=tone)
+            if i % 10 == 9:
+                g.set((restriction, OWL.onProperty, _inverse_of(g, "toneOf")))
+            g.add((expr, OWL.intersectionOf, _list(g, [BASE.Part, restriction])))
+        elif i == 0:
             g.add((expr, OWL.unionOf, _list(g, [BASE.Screw, BASE.Bolt])))
         elif kind == 0:
             g.add((expr, OWL.unionOf, _list(g, [BASE[KNOWN[i % 5]], BASE[KNOWN[(i + 1) % 5]]])))

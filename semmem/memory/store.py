@@ -22,6 +22,7 @@ from semmem.memory.snapshot import SceneSnapshot, most_specific, quality_term
 from semmem.memory.terms import IRI, base, local_name, scene_iri
 from semmem.memory.vocabulary import Vocabulary
 from semmem.reasoner.classification import Classification, classify_cached, content_key
+from semmem.reasoner.properties import property_axioms
 from semmem.reasoner.realise import definitions
 from semmem.records import SceneObject
 
@@ -123,6 +124,7 @@ class KnowledgeStore(ABC):
             version=version,
             classification=classification,
             definitions=definitions(graph),
+            property_axioms=property_axioms(graph),
         )
         inferred = inferred_class_words(vocab, self.select("class_words"), rows)
         if not inferred:

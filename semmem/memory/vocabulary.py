@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 from semmem.errors import UnknownTermError, did_you_mean
 from semmem.language.lexicon import Lexicon
 from semmem.memory.terms import local_name, name_prefix
+from semmem.reasoner.properties import PropertyAxioms, PropertyReasoner
 from semmem.reasoner.realise import ClassExpr, Realiser, Value
 
 if TYPE_CHECKING:
@@ -54,6 +55,8 @@ class Vocabulary:
         definitions: defined class -> the class expressions it is equivalent to.
         property_parents: object property -> its told and inferred super-properties.
         individual_types: individual of the prior (a colour …) -> its types.
+        property_axioms: inverse, symmetric and transitive properties, chains and the
+            prior's assertions between individuals (for realisation).
     """
 
     parents: Mapping[str, tuple[str, ...]]
@@ -74,6 +77,8 @@ class Vocabulary:
     _realised: dict[tuple[object, ...], frozenset[str]] = field(
         default_factory=dict, compare=False, repr=False)
     _hidden: dict[str, bool] = field(default_factory=dict, compare=False, repr=False)
+    property_axioms: PropertyAxioms = field(default_factory=PropertyAxioms)
+    _reasoner: list[PropertyReasoner] = field(default_factory=list, compare=False, repr=False)
 
     # ------------------------------------------------------------------ the class tree
     def ancestors(self, cls: str) -> tuple[str, ...]:
@@ -244,18 +249,29 @@ class Vocabulary:
         for t in told:
             for attr, value in self.fixed(t).items():
                 said[attr] = said.get(attr) or value
-        values: dict[str, tuple[Value, ...]] = {
-            "hasPose": (("", frozenset({"Pose"})),)}
+        values: dict[str, tuple[Value, ...]] = {  # "_:…": anonymous individuals
+            "hasPose": (("_:pose", frozenset({"Pose"})),)}
         if obj.dimensions is not None:
-            values["hasDimensions"] = (("", frozenset({"Dimensions"})),)
+            values["hasDimensions"] = (("_:dimensions", frozenset({"Dimensions"})),)
         for prop, attr in QUALITY_PROPERTIES.items():
             term = said.get(attr)
             if term:
                 values[prop] = ((term, frozenset(self.individual_types.get(term, ()))),)
-        realiser = Realiser(self.definitions, self.ancestors, self.property_ancestors)
+        realiser = Realiser(self.definitions, self.ancestors, self.property_ancestors,
+                            self.property_reasoner(), self._individual_types)
         result = realiser.types(set(told), values)
         self._realised[key] = result
         return result
+
+    def property_reasoner(self) -> PropertyReasoner:
+        """The property characteristics of the prior, closed once per vocabulary."""
+        if not self._reasoner:
+            self._reasoner.append(PropertyReasoner(self.property_axioms,
+                                                   self.property_ancestors))
+        return self._reasoner[0]
+
+    def _individual_types(self, name: str) -> frozenset[str]:
+        return frozenset(self.individual_types.get(name.lower(), ()))
 
     def hides_members(self, cls: str) -> bool:
         """True when the ontology entails instances of ``cls`` that the told 'is' closure
@@ -291,6 +307,7 @@ class Vocabulary:
         version: str = "",
         classification: Classification | None = None,
         definitions: Mapping[str, tuple[ClassExpr, ...]] | None = None,
+        property_axioms: PropertyAxioms | None = None,
     ) -> Vocabulary:
         """Build the vocabulary from the rows of the store's vocabulary queries (IRIs) and
         what the reasoner entails (``classification``; None: the told hierarchy only)."""
@@ -365,6 +382,7 @@ class Vocabulary:
             shapes=frozenset(shapes), fixed_values=fixed, actions=actions,
             lexicon=lexicon, version=version, told_parents=told,
             definitions=dict(definitions or {}),
+            property_axioms=property_axioms or PropertyAxioms(),
             property_parents={p: tuple(sorted(q - {p})) for p, q in property_parents.items()},
             individual_types={i: tuple(sorted(t)) for i, t in individual_types.items()},
         )

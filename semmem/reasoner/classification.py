@@ -23,7 +23,7 @@ from rdflib import OWL, RDFS, URIRef
 from semmem.errors import OntologyError
 from semmem.reasoner.hermit import TIMEOUT_S, hermit_classpath, java_executable
 
-CACHE_FORMAT = "1"
+CACHE_FORMAT = "2"  # 2: no property edges read from ObjectInverseOf axioms
 _AXIOM = re.compile(r"^(SubClassOf|EquivalentClasses|SubObjectPropertyOf|"
                     r"EquivalentObjectProperties|ClassAssertion|Type)\(\s*(.*?)\s*\)\s*$")
 _IRI = re.compile(r"<([^>]*)>")
@@ -135,6 +135,9 @@ def parse_hermit_output(text: str) -> Classification:
             elif OWL_THING not in iris:
                 for a in named:
                     equivs.setdefault(a, []).extend(b for b in named if b != a)
+        elif kind in ("SubObjectPropertyOf", "EquivalentObjectProperties") and (
+                "ObjectInverseOf" in match.group(2)):
+            continue  # between inverse expressions: realisation derives these itself
         elif kind == "SubObjectPropertyOf":
             if not iris[1].startswith(str(OWL)):
                 props.setdefault(iris[0], []).append(iris[1])

@@ -8,22 +8,29 @@ types and its has-values (colour, size, shape, pose, dimensions). It evaluates, 
 the expression parsed once per prior version: union, intersection, hasValue, someValuesFrom
 (a class, a nominal ``{red, orange}`` or owl:Thing as filler) and min cardinality 0 or 1 (an
 individual of the scene graph has at most one value per has-property), each on a property or
-any of its inferred sub-properties. Everything else (complement, allValuesFrom, max and exact
-cardinality, nested restrictions on the value) needs a closed world to hold for an
-individual, so under OWL's open world it is never entailed from the scene alone, and is never
-taken as holding here: those classes are honoured only through the hierarchy HermiT entails.
+any of its inferred sub-properties; the property may be an inverse expression
+(``inverse (colourOf)``), and inverse, symmetric and transitive properties and property
+chains add values (``semmem/reasoner/properties.py``). Everything else (complement,
+allValuesFrom, max and exact cardinality, nested restrictions on the value) needs a closed
+world to hold for an individual, so under OWL's open world it is never entailed from the
+scene alone, and is never taken as holding here: those classes are honoured only through the
+hierarchy HermiT entails.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import rdflib
 from rdflib import OWL, BNode, Literal, URIRef
 from rdflib.collection import Collection
 
 from semmem.memory.terms import local_name
+
+if TYPE_CHECKING:
+    from semmem.reasoner.properties import PropertyReasoner
 
 
 @dataclass(frozen=True)
@@ -83,6 +90,19 @@ def _items(graph: rdflib.Graph, head: object) -> list[object]:
         return []
 
 
+def property_expression(graph: rdflib.Graph, node: object, depth: int = 0) -> str | None:
+    """A property expression: a property's local name, or ``^`` and it for its inverse
+    (``[ owl:inverseOf :colourOf ]``, as Protégé writes ``inverse (colourOf)``); None when
+    ``node`` is neither."""
+    if isinstance(node, URIRef):
+        return local_name(str(node))
+    if isinstance(node, BNode) and depth < 10:
+        inner = property_expression(graph, graph.value(node, OWL.inverseOf), depth + 1)
+        if inner is not None:
+            return inner[1:] if inner.startswith("^") else "^" + inner
+    return None
+
+
 def parse_expression(graph: rdflib.Graph, node: object, depth: int = 0) -> ClassExpr:
     """The class expression at ``node`` (an IRI or the blank node Protégé writes)."""
     if isinstance(node, URIRef):
@@ -100,10 +120,9 @@ def parse_expression(graph: rdflib.Graph, node: object, depth: int = 0) -> Class
                                if isinstance(m, URIRef)))
     if g.value(node, OWL.complementOf) is not None:
         return Unsupported("complementOf")
-    prop = g.value(node, OWL.onProperty)
-    if not isinstance(prop, URIRef):
+    p = property_expression(g, g.value(node, OWL.onProperty))
+    if p is None:
         return Unsupported("an expression without a property")
-    p = local_name(str(prop))
     value = g.value(node, OWL.hasValue)
     if isinstance(value, URIRef):
         return HasValue(p, local_name(str(value)))
@@ -150,20 +169,33 @@ class Realiser:
         defined: defined class -> its expressions.
         ancestors: a class -> the class and every class it is subsumed by (inferred).
         property_ancestors: a property -> the property and its inferred super-properties.
+        properties: inverse, symmetric, transitive properties and chains (None: the
+            property hierarchy only).
+        individual_types: a prior individual's local name -> its types (for the values
+            that ``properties`` adds).
     """
 
     defined: Mapping[str, tuple[ClassExpr, ...]]
     ancestors: Callable[[str], tuple[str, ...]]
     property_ancestors: Callable[[str], tuple[str, ...]]
+    properties: PropertyReasoner | None = None
+    individual_types: Callable[[str], frozenset[str]] | None = None
 
     def types(self, told: frozenset[str] | set[str],
               values: Mapping[str, tuple[Value, ...]]) -> frozenset[str]:
         """Every named class entailed for an individual of the ``told`` types with ``values``
         (property local name -> values)."""
-        by_property: dict[str, list[Value]] = {}
-        for prop, vals in values.items():
-            for p in self.property_ancestors(prop):
-                by_property.setdefault(p, []).extend(vals)
+        from semmem.reasoner.properties import values_by_expression
+
+        known = {name: types for vals in values.values() for name, types in vals}
+        names = values_by_expression(self.properties,
+                                     {p: tuple(n for n, _ in vals) for p, vals in values.items()},
+                                     self.property_ancestors)
+        lookup = self.individual_types
+        by_property: dict[str, list[Value]] = {
+            p: [(n, known[n] if n in known else
+                 (lookup(n) if lookup is not None else frozenset())) for n in sorted(ns)]
+            for p, ns in names.items()}
         found = {a for t in told for a in self.ancestors(t)}
         changed = True
         while changed:
