@@ -17,7 +17,8 @@ more about properties, and then the individual has more values than it was told:
   gives a red part ``clashesWith green``.
 
 The further steps follow the prior's own assertions between named individuals (colours, sizes,
-shapes and any individuals a user adds), closed once per prior version under the same rules.
+shapes and any individuals a user adds), derived under the same rules on first use, once per
+prior version.
 A property expression is a local name, or ``^`` and a local name for its inverse. Assertions
 of other scene individuals are not followed (an individual's entailed types come from its own
 values and the prior), so a chain that would lead through another scene object is not
@@ -125,11 +126,7 @@ class PropertyReasoner:
             out.setdefault(s, set()).update((e, o) for e in self.supers(p))
             out.setdefault(o, set()).update((e, s) for e in self.supers(inverse(p)))
         self._out: dict[str, frozenset[Edge]] = {k: frozenset(v) for k, v in out.items()}
-        for _ in range(len(out) + 1):  # the prior's own closure (a fixpoint: small)
-            closed = {a: frozenset(self._derive(edges)) for a, edges in self._out.items()}
-            if closed == self._out:
-                break
-            self._out = closed
+        self._closed_edges: dict[str, frozenset[Edge]] = {}
 
     @property
     def trivial(self) -> bool:
@@ -197,8 +194,20 @@ class PropertyReasoner:
     def _follow(self, start: str, steps: tuple[str, ...]) -> set[str]:
         nodes = {start}
         for step in steps:
-            nodes = {w for n in nodes for e, w in self._out.get(n, ()) if e == step}
+            nodes = {w for n in nodes for e, w in self._closed(n) if e == step}
         return nodes
+
+    def _closed(self, node: str) -> frozenset[Edge]:
+        """The edges from a prior individual, derived as for an object (on first use; a
+        chain that comes back to a node while it is derived sees its told edges)."""
+        cached = self._closed_edges.get(node)
+        if cached is not None:
+            return cached
+        told = self._out.get(node, frozenset())
+        self._closed_edges[node] = told
+        closed = frozenset(self._derive(told))
+        self._closed_edges[node] = closed
+        return closed
 
 
 def values_by_expression(reasoner: PropertyReasoner | None,
