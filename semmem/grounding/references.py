@@ -236,9 +236,15 @@ class ReferenceResolver:
 
     # ------------------------------------------------------------------ steps
     def _query(self, type_name: str, np: NounPhrase) -> list[SceneObject]:
-        # the answer of candidates.rq, from the snapshot's indexes, in natural order
+        # the answer of candidates.rq, from the snapshot's indexes, in natural order; with
+        # the objects only the reasoner entails to be of the type (inferred subclasses,
+        # defined classes) from the snapshot's index of entailed types
         index = self.view.index or self.store.scene()
-        names = index.candidates(self.vocab, type_name, np.color, np.size, np.shape)
+        if self.vocab.hides_members(type_name):
+            names = index.entailed_candidates(self.vocab, type_name, np.color, np.size,
+                                              np.shape)
+        else:
+            names = index.candidates(self.vocab, type_name, np.color, np.size, np.shape)
         objects = self.view.visible(names)
         if type_name == "PhysicalObject":  # "the green one": parts and containers, not robots
             objects = [o for o in objects if self.vocab.is_a(o.type, "PhysicalObject")]
@@ -255,9 +261,10 @@ class ReferenceResolver:
             if key == "pronoun":  # "the other nut", "another screw": not the one meant before
                 kept = [o for o in kept if o.name not in referents]
             elif key == "type":
-                kept = [o for o in kept if not self.vocab.is_a(o.type, value)]
+                kept = [o for o in kept if value not in self.vocab.entailed_types(o)]
             elif key == "types":
-                kept = [o for o in kept if not any(self.vocab.is_a(o.type, t) for t in value)]
+                kept = [o for o in kept
+                        if not any(t in self.vocab.entailed_types(o) for t in value)]
             elif key == "colors":
                 kept = [o for o in kept if o.color not in value]
             elif key == "relation":

@@ -222,32 +222,58 @@ def parse_rdf(data: bytes, origin: str, local_namespace: str) -> rdflib.Graph:
         BadInputError: it is not UTF-8 text, does not parse, or holds what
             ``check_xml_entities`` or ``check_graph_terms`` refuse.
     """
+    graph = parse_rdf_syntax(data, origin)
+    check_graph_terms(graph, origin, local_namespace)
+    return graph
+
+
+_SYNTAX_NAMES = {"xml": "RDF/XML", "turtle": "Turtle", "nt": "N-Triples"}
+
+
+def parse_rdf_syntax(data: bytes, origin: str,
+                     formats: tuple[str, ...] | None = None) -> rdflib.Graph:
+    """Parse an RDF file's bytes with the reading limits (UTF-8 only, XML entities checked,
+    at most ``MAX_ONTOLOGY_TRIPLES``), its terms not yet checked: the reasoner's reader
+    (``semmem.reasoner.owl_files``) merges local imports first and checks the merged graph
+    with ``check_graph_terms``.
+
+    Args:
+        data: the file's bytes.
+        origin: the file's name, for messages.
+        formats: rdflib format names tried in order (``xml``, ``turtle``, ``nt``); default:
+            RDF/XML and Turtle, the one the first character suggests first.
+
+    Raises:
+        BadInputError: it is not UTF-8 text, its XML entities are refused, or it parses in
+            none of ``formats``.
+        LimitError: more than ``MAX_ONTOLOGY_TRIPLES`` triples.
+    """
     import rdflib
 
     decode(data, "ontology file", origin)  # rdflib reads bytes as UTF-8, whatever the XML
-    head = data.lstrip()[:200]  # declaration says: anything else is refused here, clearly
-    xml_first = head.startswith((b"<", b"\xef\xbb\xbf<", b"\xff\xfe<", b"\xfe\xff\x00<"))
-    check_xml_entities(data, origin)
+    if formats is None:  # declaration says: anything else is refused here, clearly
+        head = data.lstrip()[:200]
+        xml_first = head.startswith((b"<", b"\xef\xbb\xbf<", b"\xff\xfe<", b"\xfe\xff\x00<"))
+        formats = ("xml", "turtle") if xml_first else ("turtle", "xml")
+    if "xml" in formats:
+        check_xml_entities(data, origin)
     errors = []
-    for fmt in ("xml", "turtle") if xml_first else ("turtle", "xml"):
+    for fmt in formats:
         store = _counting_store_class()(origin)
         graph = rdflib.Graph(store=store)
         try:
             graph.parse(data=data, format=fmt)
             store.limit = None  # the file is read: the graph is the caller's
-            break
+            return graph
         except LimitError:
             raise
         except Exception as exc:  # rdflib raises parser-specific exceptions
             if isinstance(exc.__context__, LimitError):  # wrapped by the parser
                 raise exc.__context__ from None
             errors.append(f"{fmt}: {' '.join(str(exc).split())[:300]}")
-    else:
-        raise BadInputError(f"ontology file {origin!r} does not parse as RDF/XML or Turtle "
-                            f"({errors[0]})", hint="open it in Protégé or check it with "
-                            "`rapper -c`")
-    check_graph_terms(graph, origin, local_namespace)
-    return graph
+    names = " or ".join(_SYNTAX_NAMES.get(f, f) for f in formats)
+    raise BadInputError(f"ontology file {origin!r} does not parse as {names} ({errors[0]})",
+                        hint="open it in Protégé or check it with `rapper -c`")
 
 
 @functools.cache  # made on first use: rdflib is imported only when a file is parsed

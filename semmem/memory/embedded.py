@@ -53,13 +53,16 @@ from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.files import default_memory_path, packaged_ontology
 from semmem.memory.memory_file import MemoryFileState, create_memory_file, inspect_memory_file
 from semmem.memory.ontology_file import OntologyFile, digest
-from semmem.memory.prior_check import check_prior_graph
+from semmem.memory.prior_check import check_prior_source
 from semmem.memory.store import KnowledgeStore, Param, Row
 from semmem.memory.terms import BASE, IRI, SKOS_ALT, scene_graph, scene_iri
+from semmem.reasoner.classification import Classification, classify_cached
+from semmem.reasoner.owl_files import read_ontology
 from semmem.reasoner.queries import load_query
 from semmem.records import SceneObject
 
 FORMAT_VERSION = "1"
+TURTLE_SUFFIXES = (".ttl", ".turtle")
 LOCK_WAIT_S = 30.0  # how long a command waits for another process's write
 __all__ = ["EmbeddedStore", "default_memory_path"]
 _META_DDL = "CREATE TABLE IF NOT EXISTS semmem_meta (key TEXT PRIMARY KEY, value TEXT)"
@@ -167,15 +170,19 @@ class EmbeddedStore(KnowledgeStore):
 
     def _sync_prior(self) -> None:
         """Load the ontology file into the World if it changed since it was last loaded."""
-        data = self.ontology.read()
-        sha = digest(data)
+        data = self.ontology.read()  # bounded (semmem.inputs)
+        origin = str(self.ontology_path)
+        # read safely with the input layer's limits; local imports merged in
+        source = read_ontology(data, origin, self.ontology_path.parent)
+        sha = digest(b"".join([data, *source.imported_bytes]))  # the file's when no imports
         if self._meta("ontology_sha256") == sha and self._prior() is not None:
             self._version = sha
             return
-        checked = check_prior_graph(data, str(self.ontology_path), self.skill_names)
-        # owlready2 loads what was checked, as N-Triples: entities expanded, empty language
-        # tags dropped, nothing its own RDF/XML reader would read otherwise
-        triples = checked.serialize(format="nt", encoding="utf-8")
+        check_prior_source(source, origin, self.skill_names, key=sha)
+        # owlready2 loads what was checked, as N-Triples (Turtle and OWL/XML too): entities
+        # expanded, empty language tags dropped, the imports merged in and no owl:imports
+        # left for it to fetch
+        triples = source.graph.serialize(format="nt", encoding="utf-8")
         try:
             old = self._prior()
             if old is not None:
@@ -193,7 +200,7 @@ class EmbeddedStore(KnowledgeStore):
         except Exception as exc:  # owlready2 raises many kinds on a bad file
             self._rollback()
             raise OntologyError(
-                f"ontology file {str(self.ontology_path)!r} could not be loaded: {exc}"
+                f"ontology file {origin!r} could not be loaded: {exc}"
             ) from None
         # Python-side caches of owlready2 may hold the old classes: start afresh.
         self.world.close()
@@ -221,6 +228,12 @@ class EmbeddedStore(KnowledgeStore):
                 self._refresh()
                 self._version = self._meta("ontology_sha256") or self._version
         return self._version
+
+    def classification(self, graph: Any, version: str) -> Classification:
+        # the version is the SHA-256 of the ontology file (and its imports) the prior was
+        # loaded from or saved to: a content key, checked at entry under the same key
+        return classify_cached(graph, version) if version else super().classification(
+            graph, version)
 
     def scene_version(self) -> object:
         # a revision of this cell's scene, replaced by every transaction that changes it (by
@@ -517,6 +530,13 @@ class EmbeddedStore(KnowledgeStore):
         buffer = io.BytesIO()
         prior.save(file=buffer, format="rdfxml")
         data = _tidy_rdfxml(buffer.getvalue())
+        if self.ontology_path.suffix.lower() in TURTLE_SUFFIXES:  # keep the file's syntax
+            import rdflib
+
+            graph = rdflib.Graph().parse(data=data, format="xml")
+            graph.bind("", BASE)
+            graph.bind("skos", "http://www.w3.org/2004/02/skos/core#")
+            data = graph.serialize(format="turtle", encoding="utf-8")
         self.ontology.stage(data)  # renamed over the file by the transaction, before it commits
         self._set_meta("ontology_sha256", digest(data))
         self._version = digest(data)

@@ -7,6 +7,11 @@
 - a grid of ``GRID`` metre cells per most specific type, for "which individuals lie near this
   position", and the exact positions, for "does another object lie exactly here".
 
+``EntailedIndex``: the objects by every class the ontology entails for them
+(``Vocabulary.entailed_types``: told types, inferred superclasses, the defined classes their
+types and has-values satisfy), built on first use for one vocabulary and kept current with
+the snapshot object by object, like the others.
+
 ``SceneIndex.candidates`` is the answer of ``candidates.rq`` (the 'is' closure over the
 asserted types, then the colour, size and shape): it walks the smallest of the index lists
 that apply, in order, and keeps the names that the others hold.
@@ -186,6 +191,34 @@ class SceneIndex:
     def crowded(self) -> set[str]:
         """The objects that share their exact position with another object."""
         return {n for position in self._crowded for n in self._at.get(position, ())}
+
+
+class EntailedIndex:
+    """Object names by each class the ontology entails for them, in natural order: the
+    realisation of the vocabulary's classes over the scene.
+
+    Attributes:
+        vocab: the vocabulary whose entailments are indexed.
+    """
+
+    def __init__(self, vocab: Vocabulary, objects: Iterable[SceneObject]) -> None:
+        self.vocab = vocab
+        self._by_class: dict[str, OrderedNames] = {}
+        for obj in objects:
+            self.add(obj)
+
+    def add(self, obj: SceneObject) -> None:
+        for cls in self.vocab.entailed_types(obj):
+            self._by_class.setdefault(cls, OrderedNames(order_key)).add(obj.name)
+
+    def remove(self, obj: SceneObject) -> None:
+        for cls in self.vocab.entailed_types(obj):
+            _drop(self._by_class, cls, obj.name)
+
+    def members(self, cls: str) -> list[str]:
+        """The objects entailed to be instances of ``cls``, in natural order."""
+        names = self._by_class.get(cls)
+        return names.names if names is not None else []
 
 
 def _scan(grids: list[dict[_Cell, set[str]]], centre: _Cell, span: int) -> Iterator[str]:

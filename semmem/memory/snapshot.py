@@ -26,7 +26,7 @@ from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field, fields
 from typing import TYPE_CHECKING
 
-from semmem.memory.scene_index import SceneIndex, order_key
+from semmem.memory.scene_index import EntailedIndex, SceneIndex, order_key
 from semmem.memory.terms import local_name
 from semmem.records import PerceivedObject, SceneObject, Vector3
 
@@ -40,9 +40,11 @@ hashed several times faster than the record itself."""
 
 
 def most_specific(types: Iterable[str], vocab: Vocabulary) -> str:
-    """The most specific of an individual's asserted types (ties: the first by name)."""
+    """The most specific of an individual's asserted types (ties, equivalent classes among
+    them: the first by name)."""
     pool = set(types)
-    specific = [t for t in pool if not any(o != t and vocab.is_a(o, t) for o in pool)]
+    specific = [t for t in pool if not any(
+        o != t and vocab.is_a(o, t) and not vocab.is_a(t, o) for o in pool)]
     return sorted(specific)[0]
 
 
@@ -113,6 +115,7 @@ class SceneSnapshot:
     def _reset(self) -> None:
         self.objects.clear()
         self.index = SceneIndex()
+        self._entailed: EntailedIndex | None = None
         self._records: dict[Hashable, str] = {}
         self._record_of: dict[str, Hashable] = {}
 
@@ -131,6 +134,26 @@ class SceneSnapshot:
         colour, size and shape given (None or empty: any), in natural order: the answer of
         ``candidates.rq`` for the same values, without a query."""
         return self.index.candidates(vocab, self.objects, type_name, color, size, shape)
+
+    def entailed_candidates(self, vocab: Vocabulary, type_name: str, color: str | None = None,
+                            size: str | None = None, shape: str | None = None) -> list[str]:
+        """``candidates``, with the objects the ontology entails to be instances of
+        ``type_name`` beyond the told 'is' closure (inferred subclasses, defined classes:
+        ``Vocabulary.entailed_types``), in natural order. The index of entailed types is
+        built on first use for ``vocab`` and kept current with every change after it."""
+        told = self.candidates(vocab, type_name, color, size, shape)
+        entailed = self._entailed
+        if entailed is None or entailed.vocab is not vocab:
+            entailed = self._entailed = EntailedIndex(vocab, self.sorted_objects())
+        seen = set(told)
+        wanted = [(k, v) for k, v in zip(("color", "size", "shape"), (color, size, shape),
+                                         strict=True) if v]
+        objects = self.objects
+        extra = [n for n in entailed.members(type_name) if n not in seen
+                 and all(getattr(objects[n], k) == v for k, v in wanted)]
+        if not extra:
+            return told
+        return sorted([*told, *extra], key=order_key)
 
     def near(self, position: Vector3, radius: float,
              types: Iterable[str] | None = None) -> Iterator[str]:
@@ -180,6 +203,9 @@ class SceneSnapshot:
                 new = stored_form(obj, previous, vocab, number)
                 self.objects[obj.name] = new
                 self.index.replace(previous, new)
+                if self._entailed is not None:
+                    self._entailed.remove(previous)
+                    self._entailed.add(new)
         for name, robot_class in change.robots.items():
             self.robots.setdefault(name, robot_class)
         self.counters.update({t: int(n) for t, n in change.counters.items()})
@@ -192,12 +218,16 @@ class SceneSnapshot:
     def _put(self, obj: SceneObject) -> None:
         self.objects[obj.name] = obj
         self.index.add(obj)
+        if self._entailed is not None:
+            self._entailed.add(obj)
 
     def _discard(self, name: str) -> None:
         self._forget(name)
         obj = self.objects.pop(name, None)
         if obj is not None:
             self.index.remove(obj)
+            if self._entailed is not None:
+                self._entailed.remove(obj)
 
     def _remember(self, name: str, record: PerceivedObject) -> None:
         self._forget(name)

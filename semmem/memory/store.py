@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
+from dataclasses import replace
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
@@ -20,6 +21,9 @@ from semmem.memory.scene_index import natural_key
 from semmem.memory.snapshot import SceneSnapshot, most_specific, quality_term
 from semmem.memory.terms import IRI, base, local_name, scene_iri
 from semmem.memory.vocabulary import Vocabulary
+from semmem.reasoner.classification import Classification, classify_cached, content_key
+from semmem.reasoner.properties import property_axioms
+from semmem.reasoner.realise import definitions
 from semmem.records import SceneObject
 
 if TYPE_CHECKING:
@@ -106,19 +110,31 @@ class KnowledgeStore(ABC):
         return self.vocabulary().lexicon
 
     def _build_vocabulary(self, version: str) -> Vocabulary:
-        lexicon = Lexicon.from_rows(
-            (str(kind), local_name(term), str(word))
-            for query in ("lexicon", "lexicon_extra")
-            for kind, term, word in self.select(query)
-        )
-        return Vocabulary.from_rows(
+        graph = self.export("prior")
+        classification = self.classification(graph, version)
+        rows = [(str(kind), local_name(term), str(word))
+                for query in ("lexicon", "lexicon_extra")
+                for kind, term, word in self.select(query)]
+        vocab = Vocabulary.from_rows(
             class_rows=self.select("class_tree"),
             quality_rows=self.select("qualities"),
             restriction_rows=self.select("type_values"),
             action_rows=self.select("actions"),
-            lexicon=lexicon,
+            lexicon=Lexicon.from_rows(rows),
             version=version,
+            classification=classification,
+            definitions=definitions(graph),
+            property_axioms=property_axioms(graph),
         )
+        inferred = inferred_class_words(vocab, self.select("class_words"), rows)
+        if not inferred:
+            return vocab
+        return replace(vocab, lexicon=Lexicon.from_rows([*rows, *inferred]))
+
+    def classification(self, graph: rdflib.Graph, version: str) -> Classification:
+        """What HermiT entails about the prior ``graph`` (of prior version ``version``),
+        cached by content."""
+        return classify_cached(graph, content_key(graph))
 
     def read_scene_objects(self) -> list[SceneObject]:
         """Every object of this cell's scene graph, read from the store now, sorted by name
@@ -245,4 +261,25 @@ class KnowledgeStore(ABC):
             out[local_name(param)] = value
         return out
 
+
+def inferred_class_words(vocab: Vocabulary, class_rows: Sequence[Row],
+                         told_rows: Sequence[tuple[str, str, str]]) -> list[tuple[str, str, str]]:
+    """Lexicon rows for the classes that are types, robots or actions only by inference
+    (``Fastener ≡ Screw ⊔ Bolt`` is a kind of Part by HermiT, not by a told subClassOf)."""
+    told = set(told_rows)
+    out = []
+    for term_iri, word in class_rows:
+        term = local_name(term_iri)
+        if vocab.is_a(term, "PhysicalObject"):
+            kind = "type"
+        elif vocab.is_a(term, "Robot"):
+            kind = "robot"
+        elif "Action" in vocab.parents.get(term, ()):
+            kind = "action"
+        else:
+            continue
+        row = (kind, term, str(word))
+        if row not in told:
+            out.append(row)
+    return out
 
