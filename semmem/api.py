@@ -180,7 +180,7 @@ class Memory:
             raise MissingDependencyError("open3d", "perception")
         executor = SimExecutor(self.options.sim_state_path(), scene=built,
                                fallback_scene=built, registry=SkillRegistry.from_entry_points(),
-                               seed=seed, perceiver=perceiver)
+                               seed=seed, perceiver=perceiver, vocabulary=self.store.vocabulary())
         try:
             seen = executor.observe()
         finally:

@@ -8,9 +8,11 @@ it is available (``perceiver``), else through the simulator's object states, nam
 
 from __future__ import annotations
 
+import logging
 import sys
 import time
 from collections.abc import Mapping
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -18,8 +20,13 @@ from semmem.actions.base import SkillOutcome, SkillRequest
 from semmem.actions.registry import SkillRegistry
 from semmem.errors import MissingDependencyError, SemmemError
 from semmem.grounding.model import PlannedStep
+from semmem.memory.vocabulary import Vocabulary
 from semmem.noise import quiet_import
-from semmem.records import PerceivedObject, SceneSpec
+from semmem.records import PerceivedObject, SceneObject, SceneSpec
+
+log = logging.getLogger("semmem")
+DEFAULT_SOLID = 0.03
+"""Edge of the solid a learned type with no known geometry is built as, metres."""
 
 
 class SimExecutor:
@@ -35,11 +42,15 @@ class SimExecutor:
         gui: open a PyBullet window (needs a display).
         snapshot_dir: write before/after PNG images of the cell there.
         perceiver: perception to observe with (None: the simulator's object states).
+        vocabulary: the memory's prior knowledge: types learned in dialogue are built as the
+            solids they were seen as, or as their nearest ancestor with a model
+            (``buildable_scene``).
     """
 
     def __init__(self, state_path: Path, *, scene: SceneSpec | None, fallback_scene: SceneSpec,
                  registry: SkillRegistry, seed: int = 0, gui: bool = False,
-                 snapshot_dir: Path | None = None, perceiver: Any = None) -> None:
+                 snapshot_dir: Path | None = None, perceiver: Any = None,
+                 vocabulary: Vocabulary | None = None) -> None:
         try:
             quiet_import("pybullet")  # it prints its build time on stdout at import
             from semmem.sim.cell import SimCell
@@ -57,7 +68,9 @@ class SimExecutor:
         if scene is None and state_path.exists():
             self.cell = SimCell.load_state(state_path, gui=gui)
         else:
-            self.cell = SimCell.from_scene(built_from, seed=seed, gui=gui)
+            buildable, stand_ins = (buildable_scene(built_from, vocabulary)
+                                    if vocabulary is not None else (built_from, {}))
+            self.cell = SimCell.from_scene(buildable, seed=seed, gui=gui, stand_ins=stand_ins)
         self._shots = 0
         self._run: int | None = None
         self.snapshot("before")
@@ -96,6 +109,19 @@ class SimExecutor:
                 print(f"semmem: {note}", file=sys.stderr)
         return SceneSpec(objects=tuple(result.objects), robot="YuMi", origin=self.description)
 
+    def measure(self, obj: SceneObject) -> Any:
+        """What the camera measures of a scene object now (``perception.learned.measure``:
+        its view, estimated shape and extents), or None without perception or when the
+        camera sees nothing there."""
+        if self.perceiver is None:
+            return None
+        from semmem.perception.learned import measure
+
+        result = self.perceiver.perceive(self.perceiver.camera.render(self.cell.client_id))
+        dims = obj.dimensions or (0.0, 0.0, 0.0)
+        return measure(self.perceiver, result, obj.position,
+                       radius=max(0.02, 0.5 * min(dims[0], dims[1])))
+
     def snapshot(self, label: str) -> None:
         """Keep a PNG of the cell, at the perception camera's resolution, named
         ``<run>-<n>-<label>.png``: every run gets the next run number, so a later run never
@@ -119,3 +145,54 @@ class SimExecutor:
 
     def close(self) -> None:
         self.cell.close()
+
+
+def buildable_scene(spec: SceneSpec, vocab: Vocabulary) -> tuple[SceneSpec, dict[str, str]]:
+    """The scene as the simulated cell can build it, whatever the memory learned.
+
+    A record of a type the cell has no model of (one learned in dialogue) keeps its
+    dimensions and shape (what perception saw); without dimensions it takes the geometry its
+    type (or an ancestor) was seen with (its observed recognition signatures); else it is
+    built as its nearest ancestor that has a model (the stand-in: ``Nut`` for a kind of
+    nut); else as a 30 mm solid. Nothing learned makes the cell refuse to start.
+
+    Returns:
+        The records to build and the stand-in of each learned type.
+    """
+    from semmem.sim.parts import UNKNOWN_TYPES, has_model
+
+    records = []
+    stand_ins: dict[str, str] = {}
+    for record in spec.objects:
+        name = record.type
+        if name in UNKNOWN_TYPES or has_model(name) or name not in vocab.parents:
+            records.append(record)
+            continue
+        assert name is not None
+        stand_in = next((c for c in vocab.ancestors(name) if has_model(c)), None)
+        if stand_in is not None:
+            stand_ins[name] = stand_in
+        if record.dimensions is None:
+            seen = _seen_geometry(name, vocab)
+            if seen is not None:
+                shape, dims = seen
+                record = replace(record, dimensions=dims, shape=record.shape or shape)
+            elif stand_in is None:
+                log.warning("%s has neither dimensions nor a type with a model: the cell "
+                            "builds it as a %d mm solid", name, round(DEFAULT_SOLID * 1000))
+                record = replace(record, dimensions=(DEFAULT_SOLID,) * 3)
+        records.append(record)
+    return replace(spec, objects=tuple(records)), stand_ins
+
+
+def _seen_geometry(type_name: str, vocab: Vocabulary
+                   ) -> tuple[str | None, tuple[float, float, float]] | None:
+    """The shape and extents (long, short, height) a type, or its nearest ancestor, was seen
+    with (``seen_geometry`` of its observed signatures)."""
+    from semmem.memory.signatures import seen_geometry
+
+    for cls in vocab.ancestors(type_name):
+        seen = vocab.signatures_of(cls, observed_only=True)
+        if seen:
+            return seen_geometry(seen)
+    return None

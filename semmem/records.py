@@ -8,6 +8,9 @@ in radians, extrinsic x-y-z).
 
 from __future__ import annotations
 
+import statistics
+from collections import Counter
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -123,3 +126,65 @@ class SceneObject:
             confidence=self.confidence,
             label=self.label,
         )
+
+
+@dataclass(frozen=True)
+class Signature:
+    """What an object of a type looks like to the camera (an individual of the ontology's
+    ``RecognitionSignature``): kept with the type, in the ontology file.
+
+    Attributes:
+        name: the signature individual (``signature_sprocket_1``).
+        type: the class it describes (``Sprocket``).
+        long_side: the footprint's longer side on the table, metres.
+        short_side: its shorter side, metres.
+        height: the height above the table, metres.
+        color: the colour term it was seen with, or None.
+        shape: the shape term it was seen (or estimated) with, or None.
+        source: ``model`` (a part model's nominal signature) or ``observed`` (an object the
+            operator named).
+        view: one measured view as JSON text (format ``semmem-view``), or None when the
+            signature was read from a scene record rather than measured by the camera.
+        note: when and from what it was learned.
+    """
+
+    name: str
+    type: str
+    long_side: float
+    short_side: float
+    height: float
+    color: str | None = None
+    shape: str | None = None
+    source: str = "observed"
+    view: str | None = None
+    note: str = ""
+
+    @property
+    def features(self) -> tuple[float, float, float]:
+        """``(long side, short side, height)``, metres."""
+        return (self.long_side, self.short_side, self.height)
+
+    @property
+    def observed(self) -> bool:
+        """Whether it was learned from an object (not a part model's nominal one)."""
+        return self.source == "observed"
+
+
+def seen_geometry(signatures: Sequence[Signature]
+                  ) -> tuple[str | None, tuple[float, float, float]]:
+    """The shape and extents a type was seen with over its examples: the most frequent shape
+    (of the measured views first; None when none was seen), the median long side, short side
+    and height. The simulated cell builds a learned type, and perception renders its
+    templates, as this solid.
+
+    Raises:
+        ValueError: ``signatures`` is empty.
+    """
+    if not signatures:
+        raise ValueError("expected at least one signature")
+    shapes = [s.shape for s in signatures if s.view is not None and s.shape] or \
+        [s.shape for s in signatures if s.shape]
+    shape = Counter(shapes).most_common(1)[0][0] if shapes else None
+    long_side, short_side, height = (statistics.median(s.features[i] for s in signatures)
+                                     for i in range(3))
+    return shape, (long_side, short_side, height)

@@ -129,7 +129,8 @@ def _executor(options: RunOptions, store: KnowledgeStore, registry: SkillRegistr
     return SimExecutor(options.memory.sim_state_path(),
                        scene=memory_scene if fresh else None, fallback_scene=memory_scene,
                        registry=registry, seed=options.seed, gui=options.gui,
-                       snapshot_dir=options.snapshot_dir, perceiver=perceiver)
+                       snapshot_dir=options.snapshot_dir, perceiver=perceiver,
+                       vocabulary=store.vocabulary())
 
 
 def _perceiver(store: KnowledgeStore, progress: Callable[[int, int], None] | None = None

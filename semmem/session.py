@@ -28,9 +28,10 @@ from semmem.learning.learner import Learner, linked_action, new_type, relink
 from semmem.learning.type_answers import parse_type_answer
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.scene_update import load_scene
+from semmem.memory.signatures import MAX_OBSERVED, observed_signature
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.validation import Validator
-from semmem.records import PerceivedObject, SceneSpec
+from semmem.records import PerceivedObject, SceneSpec, Signature
 
 MAX_INSTRUCTION_CHARS = 2000
 MAX_ROUNDS = 8
@@ -270,7 +271,9 @@ class Session:
                        if (o := self.store.scene_snapshot().get(t)) and o.type == "NewObject"]
             if kind == q.CLOSEST_MATCH and named_type and unknown:
                 # "pick the sprocket" -> "yes, new_obj_1": that object is a sprocket
-                learning = Learning(relinks=tuple(relink(t, str(named_type)) for t in unknown))
+                learning = Learning(
+                    relinks=tuple(relink(t, str(named_type)) for t in unknown),
+                    signatures=self._signatures([(t, str(named_type)) for t in unknown]))
                 return _Outcome(learned=self.learner.commit(learning))
             return _Outcome()
         vocab = self.store.vocabulary()
@@ -309,9 +312,32 @@ class Session:
             fixed = self.store.vocabulary().fixed(typed.existing)
             values = {k: v for k, v in fixed.items()
                       if obj is not None and getattr(obj, k) not in (None, v)}
-            return Learning(relinks=(relink(individual, typed.existing, values),))
+            return Learning(relinks=(relink(individual, typed.existing, values),),
+                            signatures=self._signatures([(individual, typed.existing)]))
         cls = new_type(typed.label, typed.class_name, typed.parent, observed)
-        return Learning(classes=(cls,), relinks=(relink(individual, cls.name),))
+        return Learning(classes=(cls,), relinks=(relink(individual, cls.name),),
+                        signatures=self._signatures([(individual, cls.name)]))
+
+    def _signatures(self, named: Sequence[tuple[str, str]]) -> tuple[Signature, ...]:
+        """What the objects the operator named looked like (individual, type): measured by
+        the cell's camera when there is one, else read from the scene graph."""
+        vocab = self.store.vocabulary()
+        snapshot = self.store.scene_snapshot()
+        measure = getattr(self.executor, "measure", None)
+        out: list[Signature] = []
+        for individual, type_name in named:
+            obj = snapshot.get(individual)
+            if obj is None:
+                continue
+            seen = measure(obj) if measure is not None else None
+            sig = observed_signature(
+                vocab, type_name, obj, view=seen.view.to_json() if seen else None,
+                view_extents=seen.extents if seen else None,
+                shape=seen.shape if seen else None, taken=frozenset(s.name for s in out))
+            if sig is not None and sum(s.type == type_name for s in out) + len(
+                    vocab.signatures_of(type_name, observed_only=True)) < MAX_OBSERVED:
+                out.append(sig)
+        return tuple(out)
 
     # ------------------------------------------------------------------ results
     def _result(self, instruction: str, status: str, **kw: Any) -> RunResult:

@@ -20,6 +20,7 @@ from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import BASE, scene_iri
 from semmem.memory.validation import Validator
 from semmem.reasoner.hermit import ConsistencyReport, check_bytes
+from semmem.records import Signature
 
 SEMMEM = Namespace(BASE)
 OWL = Namespace("http://www.w3.org/2002/07/owl#")
@@ -112,6 +113,18 @@ class Learner:
             g.add((node, SEMMEM.actorType, SEMMEM[a.actor_type]))
             g.add((node, SEMMEM.objectType, SEMMEM[a.object_type]))
             g.add((node, SEMMEM.skillName, Literal(a.skill, datatype=XSD.string)))
+        for sig in learning.signatures:
+            node = SEMMEM[sig.name]
+            g.add((node, RDF.type, OWL.NamedIndividual))
+            g.add((node, RDF.type, SEMMEM.RecognitionSignature))
+            g.add((node, SEMMEM.signatureOf, SEMMEM[sig.type]))
+            for prop, extent in zip(("longSide", "shortSide", "seenHeight"), sig.features,
+                                    strict=True):
+                g.add((node, SEMMEM[prop], Literal(float(extent), datatype=XSD.double)))
+            if sig.color:
+                g.add((node, SEMMEM.seenColor, SEMMEM[sig.color]))
+            if sig.shape:
+                g.add((node, SEMMEM.seenShape, SEMMEM[sig.shape]))
         snapshot = self.store.scene_snapshot()
         for r in learning.relinks:
             node = rdflib.URIRef(scene_iri(self.store.cell, r.individual))
@@ -132,11 +145,20 @@ def describe(learning: Learning) -> list[str]:
     out += [f"'{word}' now means {cls}" for cls, word in learning.synonyms]
     out += [f"new action {a.name}: {a.actor_type} {a.action_class.lower()} {a.object_type} "
             f"with skill {a.skill}" for a in learning.actions]
+    out += [f"what {s.type} looks like: {_seen(s)} ({s.name})" for s in learning.signatures]
     out += [f"{r.individual} is now a {r.new_type}"
             + "".join(f"; its {k} is now {v}, as for every {r.new_type}"
                       for k, v in r.values.items())
             for r in learning.relinks]
     return out
+
+
+def _seen(sig: Signature) -> str:
+    words = [" x ".join(f"{v * 1000:.0f}" for v in sig.features) + " mm"]
+    words += [w for w in (sig.color, sig.shape) if w]
+    if sig.view is not None:
+        words.append("a view measured by the camera")
+    return ", ".join(words)
 
 
 def relink(individual: str, new_type_name: str, values: dict[str, str] | None = None) -> Relink:

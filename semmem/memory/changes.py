@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-from semmem.records import SceneObject
+from semmem.records import SceneObject, Signature
 
 ParameterValue = float | int | str
 
@@ -91,6 +91,7 @@ class Learning:
     actions: tuple[NewAction, ...] = ()
     relinks: tuple[Relink, ...] = ()
     synonyms: tuple[tuple[str, str], ...] = ()  # (class local name, new word)
+    signatures: tuple[Signature, ...] = ()  # what named objects looked like (recognition)
 
     def touches_prior(self) -> bool:
-        return bool(self.classes or self.actions or self.synonyms)
+        return bool(self.classes or self.actions or self.synonyms or self.signatures)

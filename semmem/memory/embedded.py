@@ -43,14 +43,16 @@ from semmem.errors import (
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.files import atomic_write_bytes, packaged_ontology
 from semmem.memory.prior_check import check_prior_graph
+from semmem.memory.signatures import signature_label
 from semmem.memory.store import KnowledgeStore, Param, Row
 from semmem.memory.terms import BASE, IRI, SKOS_ALT, scene_graph, scene_iri
 from semmem.reasoner.queries import load_query
-from semmem.records import SceneObject
+from semmem.records import SceneObject, Signature
 
 FORMAT_VERSION = "1"
 _META_DDL = "CREATE TABLE IF NOT EXISTS semmem_meta (key TEXT PRIMARY KEY, value TEXT)"
 _SQLITE_MAGIC = b"SQLite format 3\x00"
+XSD_DOUBLE = "http://www.w3.org/2001/XMLSchema#double"
 
 
 class EmbeddedStore(KnowledgeStore):
@@ -414,9 +416,14 @@ class EmbeddedStore(KnowledgeStore):
                         act.destinationType = [self._entity(a.destination_type)]
                     act.skillName = a.skill
                     for key, value in a.parameters.items():
-                        setattr(act, key, value if isinstance(value, str) else float(value))
+                        if isinstance(value, str):
+                            setattr(act, key, value)
+                        else:
+                            self._set_double(prior, act, key, value)
                     if a.note:
                         learned[act] = [a.note]
+                for sig in learning.signatures:
+                    self._write_signature(sig, prior, learned)
             if learning.relinks:
                 self._bump_scene_revision()
             for relink in learning.relinks:
@@ -429,6 +436,32 @@ class EmbeddedStore(KnowledgeStore):
                     setattr(ind, prop, self._entity(value))
             if learning.touches_prior():
                 self._save_prior_file(prior)
+
+    def _write_signature(self, sig: Signature, prior: Any, learned: Any) -> None:
+        """One recognition signature individual of the prior (``RecognitionSignature``)."""
+        if self.world[BASE + sig.name] is not None:
+            raise OntologyError(f"the ontology already has a term {sig.name!r}")
+        node = self._entity("RecognitionSignature")(sig.name, namespace=prior)
+        node.label = [owlready2.locstr(signature_label(sig), "en")]
+        node.signatureOf = self._entity(sig.type)
+        for prop, value in zip(("longSide", "shortSide", "seenHeight"), sig.features,
+                               strict=True):
+            self._set_double(prior, node, prop, value)
+        if sig.color:
+            node.seenColor = self._entity(sig.color)
+        if sig.shape:
+            node.seenShape = self._entity(sig.shape)
+        node.signatureSource = sig.source
+        if sig.view is not None:
+            node.viewDescriptor = sig.view
+        if sig.note:
+            learned[node] = [sig.note]
+
+    def _set_double(self, onto: Any, node: Any, prop: str, value: float) -> None:
+        """``node prop value^^xsd:double`` (owlready2 writes a Python float as xsd:decimal,
+        which the shapes' ``sh:datatype xsd:double`` refuse when the file is read again)."""
+        onto._set_data_triple_spod(node.storid, self._entity(prop).storid, float(value),
+                                   self.world._abbreviate(XSD_DOUBLE))
 
     def _save_prior_file(self, prior: Any) -> None:
         buffer = io.BytesIO()

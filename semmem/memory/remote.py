@@ -43,6 +43,7 @@ from semmem.memory import sparql_dialects
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.files import packaged_ontology
 from semmem.memory.prior_check import check_prior_graph
+from semmem.memory.signatures import signature_label
 from semmem.memory.sparql_http import AuthScheme, SparqlEndpoint
 from semmem.memory.store import KnowledgeStore, Param, Row
 from semmem.memory.terms import (
@@ -57,7 +58,7 @@ from semmem.memory.terms import (
     scene_iri,
 )
 from semmem.reasoner.queries import load_query
-from semmem.records import SceneObject
+from semmem.records import SceneObject, Signature
 
 if TYPE_CHECKING:
     import rdflib
@@ -551,6 +552,13 @@ class RemoteStore(KnowledgeStore):
                 triples.append(f"{node} {prop} {literal}")
             if a.note:
                 triples.append(f"{node} {_s('learned')} {literal_term(a.note)}")
+        for sig in learning.signatures:
+            if sig.name in known or self._has_subject(sig.name):
+                raise OntologyError(f"the ontology already has a term {sig.name!r}")
+            guards.append((f"GRAPH {b} {{ {_base_term(sig.name)} ?p ?o }}", False))
+            cls = (_base_term(sig.type) if sig.type in new_classes
+                   else self._term_in_prior(sig.type, vocab))
+            triples += _signature_triples(sig, cls, set(vocab.colors) | set(vocab.shapes))
         ops = []
         if triples:
             ops.extend(_inserts(b, triples))
@@ -602,6 +610,28 @@ class RemoteStore(KnowledgeStore):
             pass
         self._query.close_connection()
         self._update.close_connection()
+
+
+def _signature_triples(sig: Signature, cls: str, qualities: set[str]) -> list[str]:
+    """The triples of one recognition signature individual (``cls``: its type, as a term)."""
+    node, typ = _base_term(sig.name), iri_term(RDF_TYPE)
+    out = [f"{node} {typ} {iri_term(OWL + 'NamedIndividual')}",
+           f"{node} {typ} {_base_term('RecognitionSignature')}",
+           f"{node} {iri_term(RDFS_LABEL)} {literal_term(signature_label(sig), lang='en')}",
+           f"{node} {_s('signatureOf')} {cls}",
+           f"{node} {_s('signatureSource')} {literal_term(sig.source)}"]
+    for prop, value in zip(("longSide", "shortSide", "seenHeight"), sig.features, strict=True):
+        out.append(f"{node} {_s(prop)} {literal_term(float(value))}")
+    for prop, term in (("seenColor", sig.color), ("seenShape", sig.shape)):
+        if term:
+            if term not in qualities:
+                raise OntologyError(f"the ontology has no term {term!r}")
+            out.append(f"{node} {_s(prop)} {_base_term(term)}")
+    if sig.view is not None:
+        out.append(f"{node} {_s('viewDescriptor')} {literal_term(sig.view)}")
+    if sig.note:
+        out.append(f"{node} {_s('learned')} {literal_term(sig.note)}")
+    return out
 
 
 def _normalised(ntriples: bytes) -> rdflib.Graph:

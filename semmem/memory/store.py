@@ -113,6 +113,7 @@ class KnowledgeStore(ABC):
             action_rows=self.select("actions"),
             lexicon=lexicon,
             version=version,
+            signature_rows=self.select("signatures"),
         )
 
     def scene_objects(self) -> list[SceneObject]:

@@ -22,7 +22,7 @@ from semmem.errors import UnknownTermError
 from semmem.memory.changes import Learning
 from semmem.memory.terms import BASE
 from semmem.memory.vocabulary import Vocabulary
-from semmem.records import PerceivedObject
+from semmem.records import PerceivedObject, Signature
 
 SH = Namespace("http://www.w3.org/ns/shacl#")
 REC = Namespace("https://w3id.org/semmem/record#")
@@ -153,16 +153,21 @@ class Validator:
                 literal = (Literal(value, datatype=XSD.string) if isinstance(value, str)
                            else _double(value))
                 data.add((node, SEMMEM[key], literal))
-        problems = self._run(data, ("LearnedClassShape", "LearnedTaskShape", "ActionShape"),
+        for sig in learning.signatures:
+            _signature_triples(data, sig)
+        problems = self._run(data, ("LearnedClassShape", "LearnedTaskShape", "ActionShape",
+                                    "SignatureShape"),
                              lambda n: f"learned term {str(n).rsplit('#', 1)[-1]!r}",
                              only={SEMMEM[c.name] for c in learning.classes}
-                             | {SEMMEM[a.name] for a in learning.actions})
-        return _unique(problems)
+                             | {SEMMEM[a.name] for a in learning.actions}
+                             | {SEMMEM[s.name] for s in learning.signatures})
+        return _unique(problems) + _view_problems(learning)
 
     def check_action_graph(self, graph: rdflib.Graph) -> list[Problem]:
-        """Validate every action individual of an ontology graph (at load)."""
-        return _unique(self._run(graph, ("ActionShape",),
-                                 lambda n: f"action {str(n).rsplit('#', 1)[-1]!r}"))
+        """Validate every action individual and recognition signature of an ontology graph
+        (at load)."""
+        return _unique(self._run(graph, ("ActionShape", "SignatureShape"),
+                                 lambda n: f"term {str(n).rsplit('#', 1)[-1]!r}"))
 
     # ------------------------------------------------------------------ machinery
     def _vocabulary_graph(self, vocab: Vocabulary) -> rdflib.Graph:
@@ -239,6 +244,38 @@ class Validator:
                 value=_show(value),
             ))
         return sorted(problems, key=lambda p: (p.where, p.field))
+
+
+def _signature_triples(data: rdflib.Graph, sig: Signature) -> None:
+    """A learned recognition signature as the shapes see it."""
+    node = SEMMEM[sig.name]
+    data.add((node, RDF.type, SEMMEM.RecognitionSignature))
+    data.add((node, SEMMEM.signatureOf, SEMMEM[sig.type]))
+    for prop, value in zip(("longSide", "shortSide", "seenHeight"), sig.features, strict=True):
+        data.add((node, SEMMEM[prop], _double(value)))
+    if sig.color:
+        data.add((node, SEMMEM.seenColor, SEMMEM[sig.color]))
+    if sig.shape:
+        data.add((node, SEMMEM.seenShape, SEMMEM[sig.shape]))
+    data.add((node, SEMMEM.signatureSource, Literal(sig.source)))
+    if sig.view is not None:
+        data.add((node, SEMMEM.viewDescriptor, Literal(sig.view, datatype=XSD.string)))
+
+
+def _view_problems(learning: Learning) -> list[Problem]:
+    """Measured views that are no ``semmem-view`` data (the shapes check only their start)."""
+    from semmem.errors import BadInputError
+    from semmem.view_format import MeasuredView
+
+    out = []
+    for sig in learning.signatures:
+        if sig.view is None:
+            continue
+        try:
+            MeasuredView.from_json(sig.view)
+        except BadInputError as exc:
+            out.append(Problem(f"learned term {sig.name!r}", "viewDescriptor", str(exc)))
+    return out
 
 
 def _copy(graph: rdflib.Graph) -> rdflib.Graph:

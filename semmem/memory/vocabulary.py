@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from semmem.errors import UnknownTermError, did_you_mean
 from semmem.language.lexicon import Lexicon
 from semmem.memory.terms import local_name, name_prefix
+from semmem.records import Signature
 
 QUALITY_PROPERTIES = {"hasColor": "color", "hasSize": "size", "hasShape": "shape"}
 
@@ -43,6 +44,8 @@ class Vocabulary:
         fixed_values: class -> {"shape": "hexagonal", …} from hasValue restrictions (inherited).
         actions: the action individuals.
         lexicon: the words for all of it.
+        signatures: class -> its recognition signatures (nominal ones of the part models and
+            those learned from named objects), in name order.
     """
 
     parents: Mapping[str, tuple[str, ...]]
@@ -55,6 +58,7 @@ class Vocabulary:
     actions: tuple[ActionInfo, ...]
     lexicon: Lexicon
     version: str = ""
+    signatures: Mapping[str, tuple[Signature, ...]] = field(default_factory=dict)
     _ancestors: dict[str, tuple[str, ...]] = field(default_factory=dict, compare=False, repr=False)
 
     # ------------------------------------------------------------------ the class tree
@@ -200,6 +204,16 @@ class Vocabulary:
             out.update(self.fixed_values.get(c, {}))
         return out
 
+    def signatures_of(self, cls: str, *, observed_only: bool = False) -> tuple[Signature, ...]:
+        """The recognition signatures of ``cls`` (``observed_only``: those learned from
+        objects)."""
+        found = self.signatures.get(cls, ())
+        return tuple(s for s in found if s.observed) if observed_only else found
+
+    def observed_signatures(self) -> list[Signature]:
+        """Every signature learned from a named object, by type and name."""
+        return [s for cls in sorted(self.signatures) for s in self.signatures[cls] if s.observed]
+
     # ------------------------------------------------------------------ building
     @classmethod
     def from_rows(
@@ -211,6 +225,7 @@ class Vocabulary:
         action_rows: Iterable[tuple[str, str, str, str, str | None, str]],
         lexicon: Lexicon,
         version: str = "",
+        signature_rows: Iterable[tuple[object, ...]] = (),
     ) -> Vocabulary:
         """Build the vocabulary from the rows of the store's vocabulary queries (IRIs)."""
         parents: dict[str, list[str]] = {}
@@ -267,5 +282,27 @@ class Vocabulary:
             parents={c: tuple(ps) for c, ps in parents.items()},
             labels=labels, prefixes=prefixes, colors=colors, sizes=sizes,
             shapes=frozenset(shapes), fixed_values=fixed, actions=actions,
-            lexicon=lexicon, version=version,
+            lexicon=lexicon, version=version, signatures=_signatures(signature_rows),
         )
+
+
+def _signatures(rows: Iterable[tuple[object, ...]]) -> dict[str, tuple[Signature, ...]]:
+    """Signatures by class from the rows of ``signatures.rq`` (one per signature: a row
+    repeated by a second colour or shape keeps the first)."""
+    found: dict[str, Signature] = {}
+    for sig, typ, long_side, short_side, height, color, shape, source, view, note in rows:
+        name = local_name(str(sig))
+        if name in found:
+            continue
+        found[name] = Signature(
+            name=name, type=local_name(str(typ)), long_side=float(str(long_side)),
+            short_side=float(str(short_side)), height=float(str(height)),
+            color=local_name(str(color)).lower() if color is not None else None,
+            shape=local_name(str(shape)).lower() if shape is not None else None,
+            source=str(source) if source is not None else "observed",
+            view=str(view) if view is not None else None,
+            note=str(note) if note is not None else "")
+    by_type: dict[str, list[Signature]] = {}
+    for s in sorted(found.values(), key=lambda s: s.name):
+        by_type.setdefault(s.type, []).append(s)
+    return {t: tuple(v) for t, v in by_type.items()}

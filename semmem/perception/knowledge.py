@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from semmem.errors import OntologyError
+from semmem.records import Signature
 
 SEMMEM = "https://w3id.org/semmem/base#"
 _SKIP_TYPES = frozenset({"Part", "Container", "NewObject", "PhysicalObject"})
@@ -34,12 +35,15 @@ class PerceptionKnowledge:
         colors: colour term (lowercase local name) to reference sRGB ``(r, g, b)`` in 0..255.
         sizes: size bounds, ordered by ``min_extent``.
         part_types: class local names of the leaf types below ``Part`` and ``Container``.
+        signatures: the recognition signatures learned from objects the operator named
+            (``signatureSource "observed"``): perception adds them to its template database.
     """
 
     colors: Mapping[str, tuple[int, int, int]]
     sizes: tuple[SizeBound, ...]
     part_types: tuple[str, ...]
     extra: Mapping[str, Any] = field(default_factory=dict)
+    signatures: tuple[Signature, ...] = ()
 
     @classmethod
     def from_ontology_file(cls, path: str | Path) -> PerceptionKnowledge:
@@ -93,7 +97,8 @@ class PerceptionKnowledge:
             name = _local(row[0])
             if name and name not in _SKIP_TYPES:
                 types.add(name)
-        return cls(colors=colors, sizes=tuple(sizes), part_types=tuple(sorted(types)))
+        return cls(colors=colors, sizes=tuple(sizes), part_types=tuple(sorted(types)),
+                   signatures=_graph_signatures(graph, prefix))
 
     @classmethod
     def from_vocabulary(cls, vocab: Any) -> PerceptionKnowledge:
@@ -129,7 +134,9 @@ class PerceptionKnowledge:
 
         types = sorted(c for c in parents
                        if c not in has_child and c not in _SKIP_TYPES and under(c))
-        return cls(colors=colors, sizes=tuple(sizes), part_types=tuple(types))
+        learned = getattr(vocab, "observed_signatures", None)
+        return cls(colors=colors, sizes=tuple(sizes), part_types=tuple(types),
+                   signatures=tuple(learned()) if learned is not None else ())
 
     def size_term(self, largest_extent: float) -> str | None:
         """The size term whose bounds hold ``largest_extent`` (metres), or None."""
@@ -137,6 +144,23 @@ class PerceptionKnowledge:
             if bound.min_extent <= largest_extent < bound.max_extent:
                 return bound.term
         return None
+
+
+def _graph_signatures(graph: Any, prefix: str) -> tuple[Signature, ...]:
+    """The observed recognition signatures of an ontology graph, by name."""
+    query = ("SELECT ?s ?t ?l ?w ?h ?c ?sh ?v WHERE { ?s :signatureOf ?t ; :longSide ?l ; "
+             ":shortSide ?w ; :seenHeight ?h ; :signatureSource ?src . "
+             "FILTER(STR(?src) = \"observed\") OPTIONAL { ?s :seenColor ?c } "
+             "OPTIONAL { ?s :seenShape ?sh } OPTIONAL { ?s :viewDescriptor ?v } }")
+    found: dict[str, Signature] = {}
+    for row in graph.query(prefix + query):
+        name = _local(row[0])
+        found.setdefault(name, Signature(
+            name=name, type=_local(row[1]), long_side=float(row[2]), short_side=float(row[3]),
+            height=float(row[4]), color=_local(row[5]).lower() if row[5] is not None else None,
+            shape=_local(row[6]).lower() if row[6] is not None else None,
+            view=str(row[7]) if row[7] is not None else None))
+    return tuple(found[n] for n in sorted(found))
 
 
 def parse_hex(text: str) -> tuple[int, int, int]:

@@ -195,6 +195,12 @@ class Perceiver:
 
         cam = camera or CellCamera()
         db = load_or_build(cam, cache_dir=cache_dir, progress=progress)
+        if knowledge.signatures:
+            # types learned from named objects: their solids' views and the measured views
+            from semmem.perception.learned import learned_templates, merge_templates
+
+            db = merge_templates(db, learned_templates(knowledge.signatures, cam,
+                                                       cache_dir=cache_dir, progress=progress))
         net = None
         if classifier is not False:
             from semmem.perception.classifier import PartClassifier, find_weights
@@ -351,7 +357,8 @@ class Perceiver:
 
         Template distances become probabilities by ``exp(-(d - d_min) / temperature)`` over
         the types and an ``unknown`` entry at ``unknown_distance``; the classifier gives its
-        own; ``product`` multiplies the two and renormalises.
+        own (for a learned type, which it never saw, its ``unknown`` probability); ``product``
+        multiplies the two and renormalises.
 
         Args:
             type_distances: nearest template distance of every type.
@@ -369,7 +376,11 @@ class Perceiver:
         else:
             assert self.classifier is not None
             lookup = {c: float(cls_probs[j]) for j, c in enumerate(self.classifier.classes)}
-            p_cls = np.array([lookup.get(n if n is not None else "unknown", 0.0) for n in names])
+            # a learned type is one the network never saw: to it, it is an unknown object,
+            # so the descriptor alone decides between the learned type and unknown
+            unseen = lookup.get("unknown", 0.0)
+            p_cls = np.array([lookup.get(n if n is not None else "unknown", unseen)
+                              for n in names])
             p_cls = np.maximum(p_cls, 1e-6)
             p = p_cls if rule == "classifier" else p_desc * p_cls
             p = p / p.sum()

@@ -40,6 +40,8 @@ SMALL_GRID_Y = (-0.22, -0.11, 0.0, 0.11, 0.22)
 LARGE_GRID = ((0.36, -0.16), (0.36, 0.16), (0.55, -0.16), (0.55, 0.16))
 TEMPLATE_RGBA = (0.2, 0.3, 0.75, 1.0)
 MAX_TEMPLATE_POINTS = 400
+LARGE_EXTENT = 0.07
+"""Models wider than this (metres) are rendered on the sparse grid of the containers."""
 TEMPLATE_FORMAT = 3
 
 
@@ -218,7 +220,8 @@ def _add_views(rows: dict[str, list[Any]], model: PartModel, sym: int,
 def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int = 0,
                     progress: Progress | None = None,
                     config: SegmentationConfig | None = None,
-                    noisy_copies: int = 1) -> TemplateDB:
+                    noisy_copies: int = 1,
+                    models: list[PartModel] | None = None) -> TemplateDB:
     """Render every part model on a grid of positions and yaws and describe each view.
 
     Args:
@@ -231,6 +234,8 @@ def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int
         noisy_copies: views of every render that are also taken through the default
             ``CameraNoise`` (depth noise, colour jitter), so that a noisy sensor's views have
             templates of their own.
+        models: the part models to render (default: every model of the cell's part and
+            container types).
 
     Returns:
         The database.
@@ -242,10 +247,10 @@ def build_templates(camera: CellCamera, *, renders_per_model: int = 3, seed: int
     rng = np.random.default_rng(seed)
     cfg = config or SegmentationConfig()
     noise = CameraNoise()
-    models = template_models()
+    models = template_models() if models is None else models
     jobs: list[tuple[PartModel, list[tuple[float, float]], int]] = []
     for model in models:
-        large = model.container is not None
+        large = model.container is not None or max(model.extents[:2]) > LARGE_EXTENT
         grid = list(LARGE_GRID) if large else [(x, y) for x in SMALL_GRID_X for y in SMALL_GRID_Y]
         for _ in range(4 if large else renders_per_model):
             jobs.append((model, grid, model_symmetry(model)))

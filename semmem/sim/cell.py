@@ -4,7 +4,8 @@
 window where a display exists): each record of the scene becomes a part of its type (the
 models of ``semmem.sim.parts``, with the record's colour from the ontology's ``srgb`` values
 and its size variant) resting on the table at the record's x, y and yaw; a record with no known
-type becomes a simple solid of its shape and dimensions.
+type becomes a simple solid of its shape and dimensions, and a record of a type learned in
+dialogue the solid it was seen as (its dimensions), else the model of its stand-in type.
 
 The **output bin** is a fixture of the cell, not a scene object: an open box of
 ``OUTPUT_BIN_EXTENTS`` whose centre is at ``OUTPUT_BIN_CENTER`` (x = 0.20 m, y = 0, in front of
@@ -34,6 +35,7 @@ from semmem.sim.geometry import quat_to_rpy, rpy_to_quat
 from semmem.sim.parts import (
     UNKNOWN_TYPES,
     PartModel,
+    has_model,
     open_container,
     part_model,
     spawn_model,
@@ -64,6 +66,7 @@ class CellObject:
         size: the record's size term, or None.
         shape: the record's shape term, or None.
         rgba: the colour it has.
+        built_as: for a learned type built as its stand-in's model, that type; else None.
     """
 
     key: str
@@ -74,6 +77,7 @@ class CellObject:
     size: str | None
     shape: str | None
     rgba: RGBA
+    built_as: str | None = None
 
 
 @dataclass
@@ -91,6 +95,7 @@ class SimCell:
     held: dict[str, str | None] = field(default_factory=lambda: {arm: None for arm in ARMS})
     colors: Mapping[str, RGBA] = field(default_factory=dict)
     rng: np.random.Generator = field(default_factory=lambda: np.random.default_rng(0))
+    stand_ins: dict[str, str] = field(default_factory=dict)
     _next_key: int = 1
 
     # -- building ----------------------------------------------------------------------------
@@ -138,6 +143,7 @@ class SimCell:
         gui: bool = False,
         colors: Mapping[str, RGBA] | None = None,
         settings: PhysicsSettings | None = None,
+        stand_ins: Mapping[str, str] | None = None,
     ) -> SimCell:
         """Build the cell of a scene: table, output bin, robot and one part per record.
 
@@ -147,11 +153,14 @@ class SimCell:
             gui: open a PyBullet window instead of running headless.
             colors: colour term → RGBA; the ontology's ``srgb`` values by default.
             settings: physics settings; ENVIRONMENT.md's measured ones by default.
+            stand_ins: for types learned in dialogue (which have no model of their own), the
+                type whose model a record without dimensions is built as (``part_model``).
 
         Raises:
             SimulationError: a record's type or colour is not one the cell knows.
         """
         cell = cls.empty(seed=seed, gui=gui, colors=colors, settings=settings)
+        cell.stand_ins = dict(stand_ins or {})
         try:
             for record in spec.objects:
                 cell.add_record(record)
@@ -164,9 +173,12 @@ class SimCell:
     def add_record(self, record: PerceivedObject) -> CellObject:
         """Build one scene record as a part resting on the table."""
         type_name = "NewObject" if record.type in UNKNOWN_TYPES else str(record.type)
+        stand_in = self.stand_ins.get(type_name)
         model = part_model(
-            record.type, record.size, shape=record.shape, dimensions=record.dimensions
+            record.type, record.size, shape=record.shape, dimensions=record.dimensions,
+            stand_in=stand_in,
         )
+        built_as = stand_in if not has_model(type_name) and record.dimensions is None else None
         color = record.color or (None if type_name == "NewObject" else DEFAULT_PART_COLOR)
         rgba = rgba_of(color, self.colors) if color else (0.6, 0.6, 0.6, 1.0)
         x, y = float(record.position[0]), float(record.position[1])
@@ -180,6 +192,7 @@ class SimCell:
             rgba=rgba,
             position=position,
             quaternion=rpy_to_quat((0.0, 0.0, float(record.orientation[2]))),
+            built_as=built_as,
         )
 
     def add_object(
@@ -194,6 +207,7 @@ class SimCell:
         position: tuple[float, float, float],
         quaternion: tuple[float, float, float, float],
         key: str | None = None,
+        built_as: str | None = None,
     ) -> CellObject:
         """Create a body of ``model`` at an exact pose and keep it as a scene object."""
         import pybullet as p
@@ -205,7 +219,7 @@ class SimCell:
         if key is None:
             key = f"obj_{self._next_key}"
         self._next_key = max(self._next_key, int(key.rsplit("_", 1)[-1]) + 1)
-        obj = CellObject(key, body, model, type_name, color, size, shape, rgba)
+        obj = CellObject(key, body, model, type_name, color, size, shape, rgba, built_as)
         self.objects[key] = obj
         return obj
 

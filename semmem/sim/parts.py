@@ -32,16 +32,17 @@ Conventions every model keeps (the skills rely on them):
   mesh shapes get a collision margin of 1e-4 m (PyBullet's default of about 1 mm makes small
   meshes act 2 mm larger; see ENVIRONMENT.md, "Physical grasps of small parts").
 
-Public functions: ``part_model`` (the model of a type, size and — for an unknown type —
-shape and dimensions), ``spawn_model`` / ``spawn_part`` (create the body in a given PyBullet
-client) and ``spawn_table``. Nothing here holds a client: every call takes ``client_id``.
+Public functions: ``part_model`` (the model of a type, size and — for an unknown type or a
+type learned in dialogue — shape and dimensions, or the model of a stand-in type),
+``has_model``, ``spawn_model`` / ``spawn_part`` (create the body in a given PyBullet client) and
+``spawn_table``. Nothing here holds a client: every call takes ``client_id``.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
 import numpy as np
@@ -417,12 +418,18 @@ CONTAINER_TYPES: tuple[str, ...] = ("Box", "Tray", "Bin")
 UNKNOWN_TYPES = (None, "NewObject", "unknown")
 
 
+def has_model(type_name: str | None) -> bool:
+    """Whether the cell has a model of its own for ``type_name`` (not a learned type)."""
+    return type_name in _VARIANTS
+
+
 def part_model(
     type_name: str | None,
     size: str | None = None,
     *,
     shape: str | None = None,
     dimensions: Sequence[float] | None = None,
+    stand_in: str | None = None,
 ) -> PartModel:
     """The model the cell builds for a scene record.
 
@@ -431,28 +438,47 @@ def part_model(
             an unrecognised object, which becomes a simple solid.
         size: ``big`` or ``small`` for a size variant; a type without that variant gets its
             default model.
-        shape: shape term of an unrecognised object (``cylindrical``, ``spherical``, …).
-        dimensions: bounding-box extents of an unrecognised object, metres.
+        shape: shape term of an unrecognised object or a learned type (``cylindrical``,
+            ``spherical``, …).
+        dimensions: bounding-box extents of an unrecognised object or a learned type, metres.
+        stand_in: for a type the cell has no model of (one learned in dialogue), the type
+            whose model it takes when no ``dimensions`` are known (its nearest ancestor with
+            a model, e.g. ``Nut`` for a kind of nut).
 
     Returns:
-        The part model.
+        The part model. A learned type is the solid of the shape and dimensions it was seen
+        with, or its stand-in's model, named after the learned type.
 
     Raises:
-        SimulationError: the type has no model here.
+        SimulationError: the type has no model here and neither dimensions nor a stand-in
+            with a model are given.
     """
     if type_name in UNKNOWN_TYPES:
         return _solid(shape, dimensions)
     assert type_name is not None
     variants = _VARIANTS.get(type_name)
-    if variants is None:
-        raise SimulationError(
-            f"expected a part type the cell can build ({', '.join(sorted(_VARIANTS))} or an "
-            f"unknown object), got {type_name!r}",
-            hint=_type_hint(type_name),
-        )
-    factory = variants.get(size, variants[None])
-    model: PartModel = factory()
-    return model
+    if variants is not None:
+        factory = variants.get(size, variants[None])
+        model: PartModel = factory()
+        return model
+    if dimensions is not None:
+        return learned_solid(type_name, shape, dimensions)
+    if stand_in is not None and stand_in in _VARIANTS:
+        like = part_model(stand_in, size)
+        return replace(like, type_name=type_name,
+                       variant=f"learned {type_name} (built as a {like.variant})")
+    raise SimulationError(
+        f"expected a part type the cell can build ({', '.join(sorted(_VARIANTS))} or an "
+        f"unknown object), or the dimensions of a learned type, got {type_name!r}",
+        hint=_type_hint(type_name),
+    )
+
+
+def learned_solid(type_name: str, shape: str | None, dimensions: Sequence[float]) -> PartModel:
+    """The solid a learned type was seen as: its shape term and extents, named after it."""
+    solid = _solid(shape, dimensions)
+    return replace(solid, type_name=type_name,
+                   variant=f"learned {type_name} ({solid.variant}, as seen)")
 
 
 def _type_hint(type_name: str) -> str | None:

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from semmem.errors import SimulationError
-from semmem.sim.parts import part_model
+from semmem.sim.parts import has_model, part_model
 from semmem.sim.physics import PhysicsSettings
 from semmem.sim.yumi_model import ARMS
 
@@ -42,6 +42,7 @@ def cell_state(cell: SimCell) -> dict[str, Any]:
                 "color": obj.color,
                 "size": obj.size,
                 "shape": obj.shape,
+                "built_as": obj.built_as,
                 "extents": list(obj.model.extents),
                 "rgba": list(obj.rgba),
                 "position": list(position),
@@ -64,6 +65,7 @@ def cell_state(cell: SimCell) -> dict[str, Any]:
         "arm_targets": {arm: list(cell.robot.arm_target[arm]) for arm in ARMS},
         "finger_commands": {arm: list(cell.robot.finger_command[arm]) for arm in ARMS},
         "held": dict(cell.held),
+        "stand_ins": dict(cell.stand_ins),
         "objects": objects,
     }
 
@@ -111,12 +113,16 @@ def load_cell(cls: type[SimCell], path: Path, *, gui: bool = False) -> SimCell:
             opening, force = data["finger_commands"][arm]
             cell.robot.command_fingers(arm, opening, force)
         for item in data["objects"]:
+            # an unknown solid or a learned type is rebuilt from the extents it had
             unknown = item["type"] == "NewObject"
+            built_as = item.get("built_as")
             model = part_model(
                 None if unknown else item["type"],
                 item["size"],
                 shape=item["shape"],
-                dimensions=item["extents"] if unknown else None,
+                dimensions=(item["extents"] if not has_model(item["type"]) and not built_as
+                            else None),
+                stand_in=built_as,
             )
             obj = cell.add_object(
                 model,
@@ -128,6 +134,7 @@ def load_cell(cls: type[SimCell], path: Path, *, gui: bool = False) -> SimCell:
                 position=tuple(item["position"]),
                 quaternion=tuple(item["quaternion"]),
                 key=item["key"],
+                built_as=built_as,
             )
             p.resetBaseVelocity(
                 obj.body,
@@ -136,6 +143,7 @@ def load_cell(cls: type[SimCell], path: Path, *, gui: bool = False) -> SimCell:
                 physicsClientId=cell.client_id,
             )
         cell.held = {arm: data["held"].get(arm) for arm in ARMS}
+        cell.stand_ins = {str(k): str(v) for k, v in data.get("stand_ins", {}).items()}
     except (KeyError, TypeError, ValueError) as err:
         cell.close()
         raise SimulationError(f"expected a complete saved cell at {path}, it lacks {err}") from None
