@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -97,7 +97,9 @@ def run_instructions(options: RunOptions) -> list[RunResult]:
             executor = _executor(options, store, registry, fresh=scene is not None)
             load_scene(store, executor.observe(), check)
         try:
-            session = Session(store, check, dialogue, executor=executor)
+            session = Session(store, check, dialogue, executor=executor,
+                              demonstrator=demonstrator(options.memory, store, registry,
+                                                        options.seed, executor))
             results = with_skipped(run_all(session, options.instructions),
                                    options.instructions)
         finally:
@@ -185,7 +187,9 @@ class InteractiveRunner:
             load_scene(self.store, self.executor.observe(), self.check)
         dialogue = dialogue or make_dialogue(yes=False, no_input=terminal is None, answers=None,
                                              terminal=terminal)
-        self.session = Session(self.store, self.check, dialogue, executor=self.executor)
+        self.session = Session(self.store, self.check, dialogue, executor=self.executor,
+                               demonstrator=demonstrator(memory, self.store, self.registry,
+                                                         seed, self.executor))
 
     def run(self, text: str) -> RunResult:
         return self.session.run(text)
@@ -199,11 +203,15 @@ class InteractiveRunner:
 
 def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str,
                            synonyms: tuple[str, ...] = (), demo_file: Path | None = None,
-                           save_file: Path | None = None, seed: int = 0) -> list[str]:
-    """``semmem teach``: record (or read) a demonstration and store it as a taught action.
+                           save_file: Path | None = None, seed: int = 0,
+                           destination: str | None = None) -> list[str]:
+    """``semmem teach``: record (or read) a demonstration of ``task`` and store it as a taught
+    action.
 
-    Without ``demo_file`` a scripted demonstration runs in the simulated cell (continued from
-    the state beside the memory) on the first object of the type in the scene graph.
+    Without ``demo_file`` a scripted demonstration of that task (``semmem.actions.scripted``:
+    a pick into the output bin, a place in or on ``destination`` — default: the first
+    container of the scene —, a move along the table for any other verb) runs in a scratch
+    copy of the simulated cell on the first object of the type in the scene graph.
     """
     from semmem.learning.learner import Learner
     from semmem.learning.teaching import Lesson, lesson_learning
@@ -211,6 +219,7 @@ def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str
     registry = SkillRegistry.from_entry_points()
     check = validator()
     with open_store(memory, registry) as store:
+        target, place_on = _lesson_objects(store, object_type, task, destination)
         if demo_file is not None:
             try:
                 text = demo_file.read_text(encoding="utf-8")
@@ -218,33 +227,111 @@ def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str
                 raise BadInputError(f"cannot read demonstration {str(demo_file)!r}: {exc}"
                                     ) from None
         else:
-            text = _scripted_demonstration(memory, store, registry, object_type, seed)
+            if target is None:
+                raise BadInputError(f"there is no {object_type} in the scene to demonstrate "
+                                    "on; load a scene with one, or give --demonstration FILE")
+            text = scripted_demonstration(memory, store, registry, task, target.name,
+                                          place_on.name if place_on else None, seed)
         if save_file is not None:
             save_file.write_text(text + "\n", encoding="utf-8")
-        learning = lesson_learning(store, Lesson(object_type=object_type, task=task,
-                                                 demonstration=text, synonyms=synonyms))
+        learning = lesson_learning(store, Lesson(
+            object_type=object_type, task=task, demonstration=text, synonyms=synonyms,
+            destination_type=place_on.type if place_on is not None else None))
         return Learner(store, check).commit(learning)
 
 
-def _scripted_demonstration(memory: MemoryOptions, store: KnowledgeStore,
-                            registry: SkillRegistry, object_type: str, seed: int) -> str:
-    from semmem.actions.demonstration import scripted_shift
-
+def _lesson_objects(store: KnowledgeStore, object_type: str, task: str,
+                    destination: str | None) -> tuple[Any, Any]:
+    """The object a scripted lesson is shown on and, for a place, where it is put."""
     vocab = store.vocabulary()
     wanted = vocab.resolve_type(object_type)
     if scene_of_memory(store) is None:
         load_scene(store, demo_scene(), validator())
-    target = next((o for o in store.scene_objects() if vocab.is_a(o.type, wanted)), None)
-    if target is None:
-        raise BadInputError(f"there is no {wanted} in the scene to demonstrate on; load a "
-                            "scene with one, or give --demonstration FILE")
-    executor = _executor(RunOptions(memory=memory, instructions=[], seed=seed,
-                                    ground_truth=True), store, registry, fresh=False)
+    objects = store.scene_objects()
+    target = next((o for o in objects if vocab.is_a(o.type, wanted)), None)
+    if " ".join(task.lower().split()) != "place":
+        if destination is not None:
+            raise BadInputError("--to names where a place puts the part; the task "
+                                f"{task!r} puts it nowhere")
+        return target, None
+    if destination is not None:
+        found = next((o for o in objects if o.name == destination), None)
+        if found is None:
+            raise BadInputError(f"there is no {destination!r} in the scene to place on",
+                                hint="semmem scene show lists the scene's objects")
+        return target, found
+    container = next((o for o in objects if vocab.is_a(o.type, "Container")
+                      and (target is None or o.name != target.name)), None)
+    if container is None:
+        raise BadInputError("a place needs somewhere to put the part: the scene has no "
+                            "container", hint="give --to NAME, an object of the scene")
+    return target, container
+
+
+def scripted_demonstration(memory: MemoryOptions, store: KnowledgeStore,
+                           registry: SkillRegistry, task: str, target: str,
+                           destination: str | None = None, seed: int = 0,
+                           live: Any = None) -> str:
+    """Run the scripted demonstration of ``task`` on the scene individual ``target`` in a
+    scratch copy of the cell: of ``live`` (a ``SimExecutor`` running now), else of the cell
+    kept beside the memory (or built from the scene graph), seen through the simulator's
+    object states. The cell itself is left as it was.
+
+    Returns:
+        The demonstration as JSON text.
+
+    Raises:
+        SemmemError: the simulator is not installed, or the cell cannot do the task.
+    """
+    from semmem.actions.scripted import SCRIPTED_TASKS
+    from semmem.actions.scripted import scripted_demonstration as run_script
+    from semmem.grounding.actions import choose_action
+
+    vocab = store.vocabulary()
+    snapshot = store.scene_snapshot()
+    part = snapshot.get(target)
+    if part is None:
+        raise BadInputError(f"there is no {target!r} in the scene to demonstrate on")
+    place_on = snapshot.get(destination) if destination is not None else None
+    verb = " ".join(task.lower().split())
+    script = verb if verb in SCRIPTED_TASKS else "shift"  # a new verb: a move on the table
+    robot = next(iter(store.robots().values()), "YuMi")
+    pick = choose_action(store, vocab, term="pick", robot_type=robot, object_type=part.type)
+    parameters = {k: float(v) for k, v in store.action_parameters(pick.action.name).items()
+                  if not isinstance(v, str)} if pick.action is not None else {}
+    if live is not None:
+        cell = _scratch_copy(live.cell)
+    else:
+        cell = _executor(RunOptions(memory=memory, instructions=[], seed=seed,
+                                    ground_truth=True), store, registry, fresh=False).cell
     try:
-        demo = scripted_shift(executor.cell, target)
+        demo = run_script(script, cell, part, place_on, parameters)
     finally:
-        executor.close()  # the demonstration's moves are not kept: the cell is as before
-    return demo.to_json()
+        cell.close()  # the demonstration's moves are not kept: the cell is as before
+    return replace(demo, task=verb).to_json()
+
+
+def _scratch_copy(cell: Any) -> Any:
+    """A new simulated cell in the state ``cell`` is in now."""
+    import tempfile
+
+    from semmem.sim.cell import SimCell
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "cell.json"
+        cell.save_state(path)
+        return SimCell.load_state(path)
+
+
+def demonstrator(memory: MemoryOptions, store: KnowledgeStore, registry: SkillRegistry,
+                 seed: int, live: Any = None) -> Callable[[str, str, str | None], str]:
+    """The "show me" answer's demonstrator for a session: records the scripted demonstration
+    of a task on an object (``scripted_demonstration``)."""
+    def show(task: str, target: str, destination: str | None) -> str:
+        return scripted_demonstration(memory, store, registry, task, target, destination,
+                                      seed, live=live)
+
+    return show
 
 
 def clear_scene(store: KnowledgeStore, memory: MemoryOptions) -> None:

@@ -11,20 +11,29 @@ from __future__ import annotations
 
 import re
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
 from semmem.actions.base import SkillOutcome
 from semmem.dialogue.answers import interpret
 from semmem.dialogue.channels import Dialogue
-from semmem.errors import BadInputError, InstructionError, OntologyError, SemmemError
+from semmem.errors import (
+    BadInputError,
+    InstructionError,
+    MissingDependencyError,
+    OntologyError,
+    SemmemError,
+    SimulationError,
+    SkillError,
+)
 from semmem.grounding import model as q
-from semmem.grounding.model import Grounding, PlannedStep, Question
+from semmem.grounding.model import Grounding, PlannedStep, Proposal, Question
 from semmem.grounding.planner import PlanContext, ground
 from semmem.language.frames import Frame
 from semmem.language.parser import parse
 from semmem.learning.learner import Learner, linked_action, new_type, relink
+from semmem.learning.teaching import Lesson, lesson_learning
 from semmem.learning.type_answers import parse_type_answer
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.scene_update import load_scene
@@ -34,6 +43,10 @@ from semmem.memory.validation import Validator
 from semmem.records import PerceivedObject, SceneSpec, Signature
 
 MAX_INSTRUCTION_CHARS = 2000
+SHOW_ME_ANSWER = "show me"
+SHOW_ME = frozenset({"show me", "show", "i will show you", "i'll show you", "let me show you",
+                     "demonstrate", "watch me"})
+Demonstrator = Callable[[str, str, str | None], str]
 MAX_ROUNDS = 8
 # ordinary punctuation (quotes, ; : ( )) is read as punctuation: values are bound parameters
 _FORBIDDEN = re.compile(r"[`{}<>\[\]\\$|&^~*=#@%\x00-\x08\x0b-\x1f\x7f]")
@@ -143,15 +156,20 @@ class Session:
         dialogue: where answers come from.
         executor: the cell to act in; None plans on the knowledge graph only (``--no-sim``).
         learner: applies what is learned (default: with HermiT's consistency check).
+        demonstrator: records a demonstration of a task on an object (task verb, target
+            individual, destination individual or None -> demonstration JSON): with it, "show
+            me" answers a missing action. None: "show me" is not offered.
     """
 
     def __init__(self, store: KnowledgeStore, validator: Validator, dialogue: Dialogue,
-                 executor: Executor | None = None, learner: Learner | None = None) -> None:
+                 executor: Executor | None = None, learner: Learner | None = None,
+                 demonstrator: Demonstrator | None = None) -> None:
         self.store = store
         self.validator = validator
         self.dialogue = dialogue
         self.executor = executor
         self.learner = learner or Learner(store, validator)
+        self.demonstrator = demonstrator
         self.last_action: str | None = None
 
     # ------------------------------------------------------------------ run
@@ -181,6 +199,8 @@ class Session:
                 break
             question = grounding.question
             assert question is not None
+            if question.kind == q.MISSING_ACTION and self.demonstrator is not None:
+                question = offer_demonstration(question)
             if rejected is not None:  # the previous answer was refused: asked again, with why
                 question = replace(question, text=f"{rejected} {question.text}")
             raw = self.dialogue.ask(question) if _answerable(question) else None
@@ -297,6 +317,8 @@ class Session:
         if kind == q.MISSING_ACTION:
             object_type = str(question.context.get("object_type"))
             name = answer.proposal.answer if answer.proposal else answer.text
+            if name.lower() in SHOW_ME:
+                return _Outcome(learned=self.learner.commit(self._shown(question)))
             if name.lower() not in {a.name for a in vocab.actions}:
                 raise BadInputError(
                     f"{raw!r} is not an action I know; expected one of "
@@ -317,6 +339,32 @@ class Session:
         cls = new_type(typed.label, typed.class_name, typed.parent, observed)
         return Learning(classes=(cls,), relinks=(relink(individual, cls.name),),
                         signatures=self._signatures([(individual, cls.name)]))
+
+    def _shown(self, question: Question) -> Learning:
+        """ "show me": the task demonstrated on the object, kept as a taught action.
+
+        Raises:
+            BadInputError: there is no cell to demonstrate in, or the cell cannot do it.
+        """
+        if self.demonstrator is None:
+            raise BadInputError("I cannot be shown a task without the simulated cell",
+                                hint="answer with an action's name, or run without --no-sim")
+        task = str(question.context.get("action_class", "pick")).lower()
+        target = question.subject or ""
+        destination = question.context.get("destination")
+        try:
+            demonstration = self.demonstrator(task, target, str(destination) if destination
+                                              else None)
+        except (SkillError, SimulationError, MissingDependencyError) as exc:
+            raise BadInputError(f"the demonstration of {task} on {target} did not work: "
+                                f"{exc.message}", hint=exc.hint) from None
+        snapshot = self.store.scene_snapshot()
+        place_on = snapshot.get(str(destination)) if destination else None
+        return lesson_learning(self.store, Lesson(
+            object_type=str(question.context.get("object_type")), task=task,
+            demonstration=demonstration,
+            actor_type=str(question.context.get("robot_type", "YuMi")),
+            destination_type=place_on.type if place_on is not None else None))
 
     def _signatures(self, named: Sequence[tuple[str, str]]) -> tuple[Signature, ...]:
         """What the objects the operator named looked like (individual, type): measured by
@@ -353,6 +401,16 @@ class Session:
 class _Outcome:
     learned: list[str] = field(default_factory=list)
     reparse: bool = False
+
+
+def offer_demonstration(question: Question) -> Question:
+    """A missing-action question with "show me" as its last proposal."""
+    if any(p.answer == SHOW_ME_ANSWER for p in question.proposals):
+        return question
+    show = Proposal(answer=SHOW_ME_ANSWER, reason="I record a demonstration of it in the "
+                    "simulated cell and keep it as a taught action")
+    return replace(question, proposals=(*question.proposals, show),
+                   text=question.text + " Or say 'show me', and I will be shown how.")
 
 
 def _answerable(question: Question) -> bool:

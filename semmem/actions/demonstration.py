@@ -18,7 +18,13 @@ at the start of the demonstration (origin at the object's bounding-box centre, x
 by the object's yaw, z up) and the gripper's yaw relative to the object's (the gripper points
 down; yaw 0 closes the fingers along the object's y axis). ``motion`` is how the step is
 reached (``joint`` or ``linear``, default ``linear``); ``gripper`` is what happens once it is
-reached (``open`` to ``width``, ``close`` with ``force``, or nothing).
+reached (``open`` to ``width``, ``close`` with ``force``, or nothing). ``frame`` says what the
+pose is relative to: ``object`` (the default, as above), ``base`` (the robot base frame: a
+fixture of the cell such as the output bin; ``dyaw`` is then the gripper's yaw) or
+``destination`` (the frame of the object a place puts the part in or on, built like the
+object's). ``task`` (optional, top level) names what was demonstrated (``pick``, ``place`` or
+a new verb); replay checks the task's effect (a pick ends in the output bin, a place in or on
+the destination, any other task where the demonstration let go).
 
 Demonstrations come from a JSON file (``Demonstration.from_json`` / ``load``) or from a
 scripted run in the simulator (``DemonstrationRecorder``: drive the robot, ``mark`` each
@@ -29,6 +35,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -47,6 +54,8 @@ FORMAT = "semmem-demonstration"
 VERSION = 1
 MOTIONS = ("joint", "linear")
 GRIPPER_EVENTS = ("open", "close")
+FRAMES = ("object", "base", "destination")
+_TASK = re.compile(r"[a-z][a-z-]{1,29}")
 
 
 @dataclass(frozen=True)
@@ -59,6 +68,7 @@ class DemoStep:
         gripper: ``open``, ``close`` or None.
         width: opening for ``open``, metres.
         force: grip force for ``close``, newtons per finger.
+        frame: what ``pose`` is relative to: ``object``, ``base`` or ``destination``.
     """
 
     pose: tuple[float, float, float, float]
@@ -66,29 +76,32 @@ class DemoStep:
     gripper: str | None = None
     width: float = 0.03
     force: float = 10.0
+    frame: str = "object"
 
 
 @dataclass(frozen=True)
 class Demonstration:
-    """A recorded demonstration for objects of one type."""
+    """A recorded demonstration for objects of one type (``task``: what it demonstrates)."""
 
     object_type: str | None
     steps: tuple[DemoStep, ...] = field(default_factory=tuple)
+    task: str | None = None
 
     def to_json(self) -> str:
         """The demonstration as one line of JSON (what the ontology stores)."""
-        return json.dumps(
-            {
-                "format": FORMAT,
-                "version": VERSION,
-                "object_type": self.object_type,
-                "steps": [
-                    {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(step).items()}
-                    for step in self.steps
-                ],
-            },
-            separators=(",", ":"),
-        )
+        data: dict[str, Any] = {
+            "format": FORMAT,
+            "version": VERSION,
+            "object_type": self.object_type,
+            "steps": [
+                {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(step).items()
+                 if not (k == "frame" and v == "object")}
+                for step in self.steps
+            ],
+        }
+        if self.task is not None:
+            data["task"] = self.task
+        return json.dumps(data, separators=(",", ":"))
 
     @classmethod
     def from_json(cls, text: str) -> Demonstration:
@@ -114,7 +127,12 @@ class Demonstration:
         raw_steps = data.get("steps")
         if not isinstance(raw_steps, list) or not raw_steps:
             raise SkillError("expected a non-empty list of steps in the demonstration")
-        return cls(data.get("object_type"), tuple(_step(i, s) for i, s in enumerate(raw_steps)))
+        task = data.get("task")
+        if task is not None and (not isinstance(task, str) or not _TASK.fullmatch(task)):
+            raise SkillError(f"expected the demonstration's task to be one verb (lowercase "
+                             f"letters), got {task!r}")
+        return cls(data.get("object_type"), tuple(_step(i, s) for i, s in enumerate(raw_steps)),
+                   task)
 
     @classmethod
     def load(cls, path: Path) -> Demonstration:
@@ -170,12 +188,16 @@ def _step(index: int, raw: Any) -> DemoStep:
             f"expected width in [0, 0.05] m and force in [0.5, 40] N in step {index}, "
             f"got {width}, {force}"
         )
+    frame = raw.get("frame", "object")
+    if frame not in FRAMES:
+        raise SkillError(f"expected step {index}'s frame to be one of {FRAMES}, got {frame!r}")
     return DemoStep(
         (float(pose[0]), float(pose[1]), float(pose[2]), float(pose[3])),
         motion,
         gripper,
         width,
         force,
+        frame,
     )
 
 
@@ -222,16 +244,27 @@ class DemonstrationRecorder:
         gripper: str | None = None,
         width: float = 0.03,
         force: float = 10.0,
+        frame: str = "object",
+        reference: SceneObject | None = None,
     ) -> None:
-        """Store the current fingertip pose (and the gripper event done there)."""
+        """Store the current fingertip pose (and the gripper event done there), relative to
+        the object (``frame="object"``), the robot base (``"base"``) or ``reference``, the
+        destination (``"destination"``)."""
         tcp = self.cell.robot.chains[self.arm].tcp(self.cell.robot.arm_q(self.arm))
         gripper_yaw = math.atan2(tcp[1, 0], tcp[0, 0]) - math.pi / 2.0
-        pose = to_object(tcp[:3, 3], gripper_yaw, self.origin, self.yaw)
-        self.steps.append(DemoStep(tuple(round(v, 5) for v in pose), motion, gripper, width, force))  # type: ignore[arg-type]
+        if frame == "base":
+            origin, yaw = np.zeros(3), 0.0
+        elif frame == "destination" and reference is not None:
+            origin, yaw = object_frame(reference)
+        else:
+            origin, yaw = self.origin, self.yaw
+        pose = to_object(tcp[:3, 3], gripper_yaw, origin, yaw)
+        self.steps.append(DemoStep(tuple(round(v, 5) for v in pose), motion, gripper, width,  # type: ignore[arg-type]
+                                   force, frame))
 
-    def demonstration(self) -> Demonstration:
-        """What was recorded."""
-        return Demonstration(self.object_type, tuple(self.steps))
+    def demonstration(self, task: str | None = None) -> Demonstration:
+        """What was recorded (``task``: what it demonstrates)."""
+        return Demonstration(self.object_type, tuple(self.steps), task)
 
 
 def scripted_shift(
@@ -308,4 +341,4 @@ def scripted_shift(
                 )
             cell.held[arm] = held.key
         recorder.mark(motion=motion, gripper=event, width=width, force=force)
-    return recorder.demonstration()
+    return recorder.demonstration("shift")

@@ -132,6 +132,9 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             out.explanation.append(choice.explanation)
             if choice.action is None:
                 out.question = choice.question
+                if choice.question is not None and destination is not None:
+                    out.question = replace(choice.question, context={
+                        **choice.question.context, "destination": destination.name})
                 return out
             out.steps.append(PlannedStep(
                 action=term, actor=robot_name, target=target,

@@ -26,13 +26,15 @@ _VERB = re.compile(r"^[a-z][a-z-]{1,29}$")
 
 @dataclass(frozen=True)
 class Lesson:
-    """What to teach: a demonstration of a task for objects of one type."""
+    """What to teach: a demonstration of a task for objects of one type (for a place, the
+    type of the destination it was shown on)."""
 
     object_type: str
     task: str
     demonstration: str
     synonyms: tuple[str, ...] = ()
     actor_type: str = "YuMi"
+    destination_type: str | None = None
 
 
 def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
@@ -58,6 +60,16 @@ def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
     if demo_type not in (None, object_type):
         raise BadInputError(f"the demonstration was recorded on a {demo_type}, "
                             f"not on a {object_type}")
+    shown = data.get("task")
+    if shown not in (None, task):
+        raise BadInputError(f"the demonstration shows the task {shown!r}, not {task!r}; "
+                            "nothing was learned", hint=f"teach it with --task {shown}, or "
+                            f"record a demonstration of {task!r}")
+    if shown is None:  # what it demonstrates is kept with it: replay checks the task's effect
+        data["task"] = task
+        demonstration = json.dumps(data, separators=(",", ":"))
+    else:
+        demonstration = lesson.demonstration
     action_class = next((c for c in vocab.parents
                          if c.lower() == task and vocab.is_a(c, "Action")), None)
     classes: tuple[NewClass, ...] = ()
@@ -78,10 +90,12 @@ def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
     name, n = base_name, 2
     while name in taken:
         name, n = f"{base_name}_{n}", n + 1
+    destination = (vocab.resolve_type(lesson.destination_type)
+                   if lesson.destination_type is not None else None)
     action = NewAction(
         name=name, action_class=action_class, actor_type=vocab.resolve_robot(lesson.actor_type),
-        object_type=object_type, skill=REPLAY_SKILL,
-        parameters={"demonstration": lesson.demonstration},
+        object_type=object_type, skill=REPLAY_SKILL, destination_type=destination,
+        parameters={"demonstration": demonstration},
         note=f"learned {stamp}: taught by demonstration ({len(data['steps'])} poses)",
     )
     return Learning(classes=classes, actions=(action,))

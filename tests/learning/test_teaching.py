@@ -40,13 +40,14 @@ def test_a_new_task_is_stored_as_data_and_understood_at_once(demo_store: Embedde
     facts = Learner(demo_store, validator).commit(learning)
     assert facts == ["new task Shift ('shift'), a kind of Action",
                      "new action shift_nut_taught: YuMi shift Nut with skill replay"]
-    assert demo_store.action_parameters("shift_nut_taught")["demonstration"] == DEMO
+    stored = demo_store.action_parameters("shift_nut_taught")["demonstration"]
+    assert json.loads(str(stored)) == {**json.loads(DEMO), "task": "shift"}  # what it shows
     result = Session(demo_store, validator, NoInput()).run("YuMi, slide the green nut!")
     assert result.status == "done", result.to_json()
     step = result.steps[0].step
     assert (step.action, step.action_individual, step.skill) == ("shift", "shift_nut_taught",
                                                                   "replay")
-    assert step.parameters["demonstration"] == DEMO
+    assert step.parameters["demonstration"] == stored
 
 
 def test_a_demonstration_for_an_existing_action(demo_store: EmbeddedStore,
