@@ -205,9 +205,11 @@ class Session:
                 question = replace(question, text=f"{rejected} {question.text}")
             raw = self.dialogue.ask(question) if _answerable(question) else None
             if raw is None:
-                return self._result(instruction, question.status, question=question,
-                                    explanation=grounding.explanation, learned=learned,
-                                    frame=frame, message=rejected)
+                withheld = getattr(self.dialogue, "withheld", None)
+                why = withheld(question) if withheld is not None else None
+                return self._result(instruction, "needs_answer" if why else question.status,
+                                    question=question, explanation=grounding.explanation,
+                                    learned=learned, frame=frame, message=why or rejected)
             try:
                 outcome = self._apply_answer(question, raw, frame, context)
             except (BadInputError, OntologyError) as exc:

@@ -8,7 +8,11 @@ from pathlib import Path
 from typing import Protocol, TextIO
 
 from semmem.errors import BadInputError
-from semmem.grounding.model import Question
+from semmem.grounding.evidence import STRONG_EVIDENCE
+from semmem.grounding.model import MISSING_ACTION, UNKNOWN_OBJECT, Question
+
+PERMANENT_KINDS = frozenset({UNKNOWN_OBJECT, MISSING_ACTION})
+"""Questions whose answer is learned: a type for an object, an action linked."""
 
 
 class Dialogue(Protocol):
@@ -26,10 +30,31 @@ class NoInput:
 
 
 class AcceptFirst:
-    """``--yes``: accepts the first proposal of every question (none: no answer)."""
+    """``--yes``: accepts the first proposal of every question (none: no answer) — except a
+    proposal that would change memory for good (a type for an unknown object, an object
+    re-typed, an action linked) whose evidence is below ``threshold``: that question stays
+    unanswered (``withheld`` says why), and the run stops with ``needs_answer``."""
+
+    def __init__(self, threshold: float = STRONG_EVIDENCE) -> None:
+        self.threshold = threshold
 
     def ask(self, question: Question) -> str | None:
-        return question.proposals[0].answer if question.proposals else None
+        if not question.proposals or self.withheld(question) is not None:
+            return None
+        return question.proposals[0].answer
+
+    def withheld(self, question: Question) -> str | None:
+        """Why the first proposal is not accepted, or None."""
+        if not question.proposals:
+            return None
+        first = question.proposals[0]
+        permanent = first.evidence is not None or question.kind in PERMANENT_KINDS
+        strength = first.evidence if first.evidence is not None else 0.0
+        if permanent and strength < self.threshold:
+            return (f"--yes accepts a proposal that changes memory for good only with "
+                    f"evidence {self.threshold:.2f} or more; the best, {first.answer}, has "
+                    f"{strength:.2f} ({first.reason}): answer it yourself")
+        return None
 
 
 class Scripted:

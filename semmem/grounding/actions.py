@@ -6,10 +6,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from semmem.grounding.evidence import type_evidence
 from semmem.grounding.model import MISSING_ACTION, Proposal, Question
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import base, local_name
 from semmem.memory.vocabulary import ActionInfo, Vocabulary
+from semmem.records import SceneObject
 
 
 @dataclass(frozen=True)
@@ -31,7 +33,7 @@ def action_class_for(term: str, vocab: Vocabulary) -> str:
 
 def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_type: str,
                   object_type: str, destination_type: str | None = None, step: int = 0,
-                  subject: str = "") -> ActionChoice:
+                  subject: str = "", target: SceneObject | None = None) -> ActionChoice:
     """The most specific action individual of kind ``term`` for robot, object and destination.
 
     Specificity: fewest 'is' steps from the object's type to the action's object type, then
@@ -63,7 +65,7 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
         more = f" (more specific than {', '.join(others)})" if others else ""
         return ActionChoice(best, f"{robot_type} {term} {object_type} -> {best.name}, "
                                   f"skill {best.skill}{more}")
-    proposals = closest_actions(vocab, action_class, object_type, robot_type)
+    proposals = closest_actions(vocab, action_class, object_type, robot_type, target=target)
     label = vocab.labels.get(object_type, object_type)
     text = (f"No action lets {robot_type} {term} a {label}. "
             + (f"The closest is {proposals[0].answer} ({proposals[0].reason}). "
@@ -78,18 +80,27 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
 
 
 def closest_actions(vocab: Vocabulary, action_class: str, object_type: str, robot_type: str,
-                    limit: int = 5) -> list[Proposal]:
-    """Actions of ``action_class`` for other object types, nearest in the type tree first."""
-    out = []
+                    limit: int = 5, *, target: SceneObject | None = None) -> list[Proposal]:
+    """Actions of ``action_class`` for other object types: those whose object type the target
+    most resembles by what was measured of it (``evidence``) first, then the nearest in the
+    type tree; without a target, by the type tree alone (and without evidence, so ``--yes``
+    links none of them)."""
+    ranked = []
     for info in vocab.actions:
         if not vocab.is_a(info.action_class, action_class):
             continue
         if not any(vocab.is_a(robot_type, a) for a in info.actor_types):
             continue
         distance = vocab.tree_distance(object_type, info.object_type)
-        out.append(Proposal(
-            answer=info.name, score=float(distance),
-            reason=f"skill {info.skill} for {info.object_type}, {distance} steps from "
-                   f"{object_type} in the type tree"))
-    out.sort(key=lambda p: (p.score, p.answer))
-    return out[:limit]
+        tree = f"{distance} steps from {object_type} in the type tree"
+        if target is not None and target.dimensions is not None:
+            seen = type_evidence(target, info.object_type, vocab)
+            ranked.append(((-seen.rank, distance, info.name), Proposal(
+                answer=info.name, score=round(1.0 - seen.score, 3), evidence=seen.score,
+                reason=f"skill {info.skill} for {info.object_type}: {seen.reason}; {tree}")))
+        else:
+            ranked.append(((0.0, distance, info.name), Proposal(
+                answer=info.name, score=float(distance),
+                reason=f"skill {info.skill} for {info.object_type}, {tree}")))
+    ranked.sort(key=lambda r: r[0])
+    return [p for _, p in ranked[:limit]]

@@ -29,15 +29,23 @@ class Proposal:
         targets: the scene individuals it stands for (empty for a type or an action).
         reason: why it is proposed, in words.
         score: lower is closer.
+        evidence: for a proposal that would change memory for good (a type for an unknown
+            object, an action to link), how strongly what was measured supports it, 0..1
+            (``semmem.grounding.evidence``); None for other proposals.
     """
 
     answer: str
     targets: tuple[str, ...] = ()
     reason: str = ""
     score: float = 0.0
+    evidence: float | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return {"answer": self.answer, "targets": list(self.targets), "reason": self.reason}
+        out: dict[str, Any] = {"answer": self.answer, "targets": list(self.targets),
+                               "reason": self.reason}
+        if self.evidence is not None:
+            out["evidence"] = self.evidence
+        return out
 
 
 @dataclass(frozen=True)

@@ -7,10 +7,11 @@ grounding never chooses by itself between objects that fit equally.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 from semmem.grounding.actions import choose_action
+from semmem.grounding.evidence import rank_types
 from semmem.grounding.model import (
     AMBIGUOUS,
     UNKNOWN_OBJECT,
@@ -128,7 +129,7 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             choice = choose_action(store, vocab, term=term, robot_type=robot_type,
                                    object_type=target.type,
                                    destination_type=destination.type if destination else None,
-                                   step=index, subject=target.name)
+                                   step=index, subject=target.name, target=target)
             out.explanation.append(choice.explanation)
             if choice.action is None:
                 out.question = choice.question
@@ -361,23 +362,9 @@ def unknown_object_question(obj: SceneObject, vocab: Vocabulary, step: int = 0) 
 
 
 def similar_types(obj: SceneObject, vocab: Vocabulary, limit: int = 4) -> list[Proposal]:
-    """Known part types that resemble an unknown object (shape fixed by the type, size)."""
-    ranked = []
-    for cls in vocab.physical_types():
-        if cls in ("PhysicalObject", UNKNOWN_TYPE) or vocab.children(cls):
-            continue
-        fixed: Mapping[str, str] = vocab.fixed(cls)
-        score = 1.0
-        reasons = []
-        if obj.shape and fixed.get("shape"):
-            if fixed["shape"] == obj.shape:
-                score -= 0.6
-                reasons.append(f"{obj.shape} like it")
-            else:
-                score += 0.4
-        if vocab.is_a(cls, "Container") and obj.dimensions and max(obj.dimensions) < 0.05:
-            score += 1.0  # too small to hold parts
-        ranked.append(Proposal(answer=cls, score=score,
-                               reason=", ".join(reasons) or "a known kind of object"))
-    ranked.sort(key=lambda p: (p.score, p.answer))
-    return ranked[:limit]
+    """Known types an unknown object may be, ranked by what was measured of it (dimensions,
+    shape, colour) against each type's has-structure and recognition signatures, with the
+    reason and the strength of the evidence (``semmem.grounding.evidence``)."""
+    return [Proposal(answer=e.type, score=round(1.0 - e.score, 3), reason=e.reason,
+                     evidence=e.score)
+            for e in rank_types(obj, vocab)[:limit]]

@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 from semmem.grounding import geometry
+from semmem.grounding.evidence import type_evidence
 from semmem.grounding.model import (
     AMBIGUOUS,
     CLOSEST_MATCH,
@@ -390,11 +391,13 @@ class ReferenceResolver:
                          if getattr(np, a) is not None and getattr(obj, a) not in (None,
                                                                                 getattr(np, a))]
                 if not clash:
+                    seen = type_evidence(obj, type_name, self.vocab)
                     ranked.append(Proposal(
-                        answer=obj.name, targets=(obj.name,), score=0.5,
+                        answer=obj.name, targets=(obj.name,), score=0.5, evidence=seen.score,
                         reason=f"{obj.name} is an object I do not know "
                                f"({describe_object(obj, self.vocab)}); it may be a "
-                               f"{self.vocab.labels.get(type_name, type_name)}"))
+                               f"{self.vocab.labels.get(type_name, type_name)}: "
+                               f"{seen.reason}"))
         for obj in pool:
             cost = 0.0
             diffs = []
