@@ -26,6 +26,7 @@ from semmem.dialogue.channels import AcceptFirst, Dialogue, NoInput, Scripted
 from semmem.errors import BadInputError
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import parse_scene_text, read_scene_file
+from semmem.memory.sightings import load_observation
 from semmem.memory.store import KnowledgeStore
 from semmem.records import SceneObject, SceneSpec
 from semmem.session import RunResult
@@ -185,7 +186,7 @@ class Memory:
             seen = executor.observe()
         finally:
             executor.close()
-        load_scene(self.store, seen, validator())
+        load_observation(self.store, seen, validator())
         return seen
 
     def load_scene(self, scene: str | Path | SceneSpec) -> list[SceneObject]:

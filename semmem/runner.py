@@ -28,6 +28,7 @@ from semmem.dialogue.channels import Dialogue
 from semmem.errors import BadInputError
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
+from semmem.memory.sightings import load_observation
 from semmem.memory.store import KnowledgeStore
 from semmem.records import SceneSpec
 from semmem.session import RunResult, Session, run_all
@@ -95,7 +96,7 @@ def run_instructions(options: RunOptions) -> list[RunResult]:
         executor = None
         if options.simulate:
             executor = _executor(options, store, registry, fresh=scene is not None)
-            load_scene(store, executor.observe(), check)
+            load_observation(store, executor.observe(), check)
         try:
             session = Session(store, check, dialogue, executor=executor,
                               demonstrator=demonstrator(options.memory, store, registry,
@@ -184,7 +185,7 @@ class InteractiveRunner:
         self.executor = _executor(self.options, self.store, self.registry, fresh=False) \
             if simulate else None
         if self.executor is not None:
-            load_scene(self.store, self.executor.observe(), self.check)
+            load_observation(self.store, self.executor.observe(), self.check)
         dialogue = dialogue or make_dialogue(yes=False, no_input=terminal is None, answers=None,
                                              terminal=terminal)
         self.session = Session(self.store, self.check, dialogue, executor=self.executor,
@@ -237,7 +238,7 @@ def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str
         learning = lesson_learning(store, Lesson(
             object_type=object_type, task=task, demonstration=text, synonyms=synonyms,
             destination_type=place_on.type if place_on is not None else None))
-        return Learner(store, check).commit(learning)
+        return Learner(store, check).commit(learning, source="teach")
 
 
 def _lesson_objects(store: KnowledgeStore, object_type: str, task: str,

@@ -36,7 +36,7 @@ from semmem.learning.learner import Learner, linked_action, new_type, relink
 from semmem.learning.teaching import Lesson, lesson_learning
 from semmem.learning.type_answers import parse_type_answer
 from semmem.memory.changes import Learning, SceneChange
-from semmem.memory.scene_update import load_scene
+from semmem.memory.sightings import load_observation
 from semmem.memory.signatures import MAX_OBSERVED, observed_signature
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.validation import Validator
@@ -159,22 +159,33 @@ class Session:
         demonstrator: records a demonstration of a task on an object (task verb, target
             individual, destination individual or None -> demonstration JSON): with it, "show
             me" answers a missing action. None: "show me" is not offered.
+        keep_history: keep an episode of every instruction in the memory's history.
     """
 
     def __init__(self, store: KnowledgeStore, validator: Validator, dialogue: Dialogue,
                  executor: Executor | None = None, learner: Learner | None = None,
-                 demonstrator: Demonstrator | None = None) -> None:
+                 demonstrator: Demonstrator | None = None, keep_history: bool = True) -> None:
         self.store = store
         self.validator = validator
         self.dialogue = dialogue
         self.executor = executor
         self.learner = learner or Learner(store, validator)
         self.demonstrator = demonstrator
+        self.keep_history = keep_history
         self.last_action: str | None = None
 
     # ------------------------------------------------------------------ run
     def run(self, instruction: str) -> RunResult:
-        """Run one instruction to its end: done, a question left open, a refusal, a failure."""
+        """Run one instruction to its end: done, a question left open, a refusal, a failure;
+        the memory's history keeps it (``semmem.history``)."""
+        result = self._run(instruction)
+        if self.keep_history:
+            from semmem.history import record_run
+
+            record_run(self.store, result)
+        return result
+
+    def _run(self, instruction: str) -> RunResult:
         try:
             check_instruction(instruction)
         except InstructionError as exc:
@@ -258,7 +269,7 @@ class Session:
             expected = {o.name: o.to_perceived() for o in self.store.scene_objects()
                         if o.name not in acted_on}  # what the robot moved is no news
             observed = self.executor.observe(expected)
-            change = load_scene(self.store, observed, self.validator, moved=acted_on)
+            change = load_observation(self.store, observed, self.validator, moved=acted_on)
             explanation.append(f"re-perceived ({self.executor.description}): "
                                + _describe_change(change))
             explanation.extend(getattr(self.executor, "unseen_notes", ()))
@@ -320,7 +331,8 @@ class Session:
             object_type = str(question.context.get("object_type"))
             name = answer.proposal.answer if answer.proposal else answer.text
             if name.lower() in SHOW_ME:
-                return _Outcome(learned=self.learner.commit(self._shown(question)))
+                return _Outcome(learned=self.learner.commit(self._shown(question),
+                                                            source="show me"))
             if name.lower() not in {a.name for a in vocab.actions}:
                 raise BadInputError(
                     f"{raw!r} is not an action I know; expected one of "

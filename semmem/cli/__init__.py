@@ -16,6 +16,7 @@ from semmem import __version__
 from semmem.cli.conventions import EXIT_STATUSES, configure_logging, verbosity_options
 from semmem.cli.errors import SemmemGroup
 from semmem.cli.export import export, show
+from semmem.cli.history import forget, history
 from semmem.cli.parse import parse_cmd
 from semmem.cli.perception import perceive, perception
 from semmem.cli.run import run, shell
@@ -39,7 +40,7 @@ def main() -> None:
 
 
 for _command in (run, shell, parse_cmd, scene, validate, export, show, teach, perceive,
-                 perception):
+                 perception, history, forget):
     main.add_command(_command)
 
 __all__ = ["main"]

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 from semmem.grounding.evidence import type_evidence
 from semmem.grounding.model import MISSING_ACTION, Proposal, Question
+from semmem.memory.experience import Experience, experience
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import base, local_name
 from semmem.memory.vocabulary import ActionInfo, Vocabulary
@@ -38,7 +39,9 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
 
     Specificity: fewest 'is' steps from the object's type to the action's object type, then
     from the destination's type to the action's destination type, then from the robot's type
-    to the action's actor type; ties broken by name.
+    to the action's actor type. Between equally specific actions, the one that worked best
+    on this type (``semmem.memory.experience``: successes and attempts, one of each assumed
+    beforehand), then one the operator taught or linked over prior knowledge, then by name.
     """
     action_class = action_class_for(term, vocab)
     rows = store.select("applicable_actions",
@@ -60,11 +63,20 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
                         vocab.distance(robot_type, local_name(actor)) or 0, info.name), info))
     if ranked:
         ranked.sort(key=lambda r: r[0])
-        best = ranked[0][1]
-        others = [r[1].name for r in ranked[1:]]
+        tied = [info for key, info in ranked if key[:3] == ranked[0][0][:3]]
+        why = ""
+        if len(tied) > 1:
+            tried = experience(store)
+            tied.sort(key=lambda a: (-tried.get((a.name, object_type), Experience()).preference,
+                                     0 if a.learned else 1, a.name))
+            why = " (" + "; ".join(
+                f"{a.name}{' (taught or linked)' if a.learned else ''}: "
+                + tried.get((a.name, object_type), Experience()).describe() for a in tied) + ")"
+        best = tied[0]
+        others = [info.name for _, info in ranked if info.name not in {a.name for a in tied}]
         more = f" (more specific than {', '.join(others)})" if others else ""
         return ActionChoice(best, f"{robot_type} {term} {object_type} -> {best.name}, "
-                                  f"skill {best.skill}{more}")
+                                  f"skill {best.skill}{why}{more}")
     proposals = closest_actions(vocab, action_class, object_type, robot_type, target=target)
     label = vocab.labels.get(object_type, object_type)
     text = (f"No action lets {robot_type} {term} a {label}. "

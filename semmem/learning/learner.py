@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import datetime as dt
 from collections.abc import Callable
+from dataclasses import replace
 
 import rdflib
 from rdflib import RDF, RDFS, XSD, Literal, Namespace
@@ -78,8 +79,15 @@ class Learner:
         self.validator = validator
         self.consistency = consistency or (lambda data: check_bytes(data, ".nt"))
 
-    def commit(self, learning: Learning) -> list[str]:
+    def commit(self, learning: Learning, source: str = "dialogue") -> list[str]:
         """Validate, check and apply one learning step; returns what was learned, in words.
+
+        The step's episode (what it adds and how to undo it, ``semmem.history``) is written in
+        the same transaction, so ``semmem forget`` can undo it.
+
+        Args:
+            learning: the step.
+            source: where it came from, for the history (``dialogue``, ``teach``, ``show me``).
 
         Raises:
             ValidationError: the new knowledge fails the shapes.
@@ -98,8 +106,12 @@ class Learner:
                 raise OntologyError(
                     f"what I was told makes memory inconsistent, so nothing was learned: "
                     f"{report.message}")
-        self.store.apply_learning(learning)
-        return describe(learning)
+        facts = describe(learning)
+        from semmem.history import learning_history
+
+        self.store.apply_learning(replace(learning, history=learning_history(
+            self.store, learning, facts, source)))
+        return facts
 
     def _add_learning(self, g: rdflib.Graph, learning: Learning) -> None:
         for c in learning.classes:

@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
+from semmem.memory.history_changes import HistoryChange
 from semmem.records import SceneObject, Signature
 
 ParameterValue = float | int | str
@@ -92,6 +93,7 @@ class Learning:
     relinks: tuple[Relink, ...] = ()
     synonyms: tuple[tuple[str, str], ...] = ()  # (class local name, new word)
     signatures: tuple[Signature, ...] = ()  # what named objects looked like (recognition)
+    history: HistoryChange | None = None  # the episode recording it, in the same transaction
 
     def touches_prior(self) -> bool:
         return bool(self.classes or self.actions or self.synonyms or self.signatures)

@@ -41,11 +41,13 @@ from semmem.errors import (
     SemmemError,
 )
 from semmem.memory.changes import Learning, SceneChange
+from semmem.memory.episodes import HISTORY_GRAPH
 from semmem.memory.files import atomic_write_bytes, packaged_ontology
+from semmem.memory.history_changes import HistoryChange, Unlearning
 from semmem.memory.prior_check import check_prior_graph
 from semmem.memory.signatures import signature_label
 from semmem.memory.store import KnowledgeStore, Param, Row
-from semmem.memory.terms import BASE, IRI, SKOS_ALT, scene_graph, scene_iri
+from semmem.memory.terms import BASE, IRI, SCENE_ROOT, SKOS_ALT, scene_graph, scene_iri
 from semmem.reasoner.queries import load_query
 from semmem.records import SceneObject, Signature
 
@@ -211,7 +213,10 @@ class EmbeddedStore(KnowledgeStore):
     def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
         prepared = self._prepared.get(query)
         if prepared is None:
-            prepared = self.world.prepare_sparql(load_query(query))
+            # a term the ontology file lacks (one made before recognition signatures, the
+            # history's nodes before they are written) matches nothing
+            prepared = self.world.prepare_sparql(load_query(query),
+                                                 error_on_undefined_entities=False)
             self._prepared[query] = prepared
         bound = []
         for p in params:
@@ -434,6 +439,9 @@ class EmbeddedStore(KnowledgeStore):
                 for attr, value in relink.values.items():
                     prop = {"color": "hasColor", "size": "hasSize", "shape": "hasShape"}[attr]
                     setattr(ind, prop, self._entity(value))
+            if learning.history is not None and not self._write_history(learning.history):
+                raise SceneConflictError("the history changed while this was learned; "
+                                         "nothing was learned", hint="ask again")
             if learning.touches_prior():
                 self._save_prior_file(prior)
 
@@ -472,6 +480,98 @@ class EmbeddedStore(KnowledgeStore):
         digest = hashlib.sha256(data).hexdigest()
         self._set_meta("ontology_sha256", digest)
         self._version = digest
+
+    # ------------------------------------------------------------------ history
+    def update_history(self, change: HistoryChange) -> bool:
+        if change.is_empty():
+            return True
+        with self._transaction():
+            return self._write_history(change)
+
+    def history_graph(self) -> Any:
+        import rdflib
+
+        out = rdflib.Graph()
+        onto = self.world.ontologies.get(HISTORY_GRAPH + "#")
+        if onto is not None:
+            buffer = io.BytesIO()
+            onto.save(file=buffer, format="ntriples")
+            out.parse(data=buffer.getvalue().decode("utf-8"), format="nt")
+        return out
+
+    def _write_history(self, change: HistoryChange) -> bool:
+        """Apply a history change inside the open transaction; False (nothing written) when
+        a subject it requires is gone."""
+        onto = self.world.get_ontology(HISTORY_GRAPH)
+        sid = self.world._abbreviate
+        for node in change.require:
+            if not onto._has_obj_triple_spo(sid(node), None, None):
+                return False
+        for node in change.drop:
+            onto._del_obj_triple_spo(sid(node), None, None)
+            onto._del_data_triple_spod(sid(node), None, None, None)
+        for subject, prop, _ in change.replace:
+            onto._del_obj_triple_spo(sid(subject), sid(prop), None)
+            onto._del_data_triple_spod(sid(subject), sid(prop), None, None)
+        for subject, prop, value in (*change.replace, *change.add):
+            if isinstance(value, IRI):
+                onto._add_obj_triple_spo(sid(subject), sid(prop), sid(value))
+            else:
+                literal, datatype = owlready2.base.to_literal(value)
+                onto._add_data_triple_spod(sid(subject), sid(prop), literal, datatype)
+        return True
+
+    def apply_unlearning(self, unlearning: Unlearning) -> None:
+        with self._transaction():
+            if not self._write_history(unlearning.history):
+                raise SceneConflictError("another process changed the history while this was "
+                                         "forgotten; nothing was forgotten", hint="try again")
+            touched = self._restore_individuals(unlearning)
+            for cell in sorted(touched):
+                key = f"scene_revision:{cell}"
+                self._set_meta(key, str(int(self._meta(key) or "0") + 1))
+            prior = self._prior()
+            alt = self.world[SKOS_ALT]
+            with prior:
+                for cls_name, word in unlearning.synonyms:
+                    cls = self.world[BASE + cls_name]
+                    if cls is not None:
+                        alt[cls] = [w for w in alt[cls] if str(w) != word]
+                for name in (*unlearning.signatures, *unlearning.actions, *unlearning.classes):
+                    entity = self.world[BASE + name]
+                    if entity is not None:
+                        owlready2.destroy_entity(entity)
+            if unlearning.touches_prior():
+                self._save_prior_file(prior)
+
+    def _restore_individuals(self, unlearning: Unlearning) -> set[str]:
+        """Put re-linked individuals back; make those of removed classes unknown objects.
+
+        Returns:
+            The cells whose scene graphs changed.
+        """
+        touched = set()
+        for r in unlearning.restores:
+            ind = self.world[scene_iri(r.cell, r.individual)]
+            if ind is None:
+                continue  # gone from the scene since: nothing to put back
+            ind.is_a = [self._entity(r.type)]
+            for attr, value in r.values.items():
+                prop = {"color": "hasColor", "size": "hasSize", "shape": "hasShape"}[attr]
+                setattr(ind, prop, self._entity(value) if value else None)
+            touched.add(r.cell)
+        unknown = self._entity("NewObject")
+        for name in unlearning.retype:
+            cls = self.world[BASE + name]
+            if cls is None:
+                continue
+            for ind in list(cls.instances()):
+                iri = str(ind.iri)
+                if not iri.startswith(SCENE_ROOT):
+                    continue
+                ind.is_a = [unknown]
+                touched.add(iri[len(SCENE_ROOT):].split("#", 1)[0])
+        return touched
 
     # ------------------------------------------------------------------ export
     def export(self, graph: str) -> Any:

@@ -29,6 +29,7 @@ that another cell defined meanwhile, is applied not at all and raises ``StoreErr
 
 from __future__ import annotations
 
+import datetime as dt
 import json
 import os
 import re
@@ -41,7 +42,9 @@ from typing import TYPE_CHECKING, Any
 from semmem.errors import MemoryFileError, OntologyError, SceneConflictError, StoreError
 from semmem.memory import sparql_dialects
 from semmem.memory.changes import Learning, SceneChange
+from semmem.memory.episodes import HISTORY_GRAPH
 from semmem.memory.files import packaged_ontology
+from semmem.memory.history_changes import HistoryChange, Restore, Unlearning
 from semmem.memory.prior_check import check_prior_graph
 from semmem.memory.signatures import signature_label
 from semmem.memory.sparql_http import AuthScheme, SparqlEndpoint
@@ -52,6 +55,7 @@ from semmem.memory.terms import (
     IRI,
     RDF_TYPE,
     RDFS_LABEL,
+    SCENE_ROOT,
     SKOS_ALT,
     check_individual_name,
     scene_graph,
@@ -583,14 +587,74 @@ class RemoteStore(KnowledgeStore):
                 ops.append(f"DELETE {{ GRAPH {g} {{ {ind} {_s(prop)} ?v }} }} INSERT {{ GRAPH "
                            f"{g} {{ {ind} {_s(prop)} {_base_term(value)} }} }} WHERE {{ %MARK% "
                            f"OPTIONAL {{ GRAPH {g} {{ {ind} {_s(prop)} ?v }} }} }}")
+        if learning.history is not None:
+            ops.extend(_history_ops(learning.history))
+            guards.extend(_history_guards(learning.history))
         if not ops:
             return
         graphs = ([BASE_ONTOLOGY] if learning.touches_prior() else []) + (
-            [self.graph] if learning.relinks else [])
+            [self.graph] if learning.relinks else []) + (
+            [HISTORY_GRAPH] if learning.history is not None else [])
         if not self._guarded_update(ops, guards, graphs):
             raise StoreError("another cell changed the same knowledge while this was learned "
                              "(a term it defines exists now, or an individual it re-links is "
                              "gone); nothing was learned", hint="ask again")
+
+    # ------------------------------------------------------------------ history
+    def update_history(self, change: HistoryChange) -> bool:
+        if change.is_empty():
+            return True
+        return self._guarded_update(_history_ops(change), _history_guards(change),
+                                    [HISTORY_GRAPH])
+
+    def history_select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
+        # the history graph is named in the query (GRAPH <…/history>): no dataset is sent
+        return self._rows(bind_params(load_query(query), params), dataset=False)
+
+    def history_graph(self) -> rdflib.Graph:
+        data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(HISTORY_GRAPH)} "
+                            f"{{ ?s ?p ?o }} }}", accept="application/n-triples", dataset=False)
+        return _normalised(data)
+
+    def apply_unlearning(self, unlearning: Unlearning) -> None:
+        b, typ = iri_term(BASE_ONTOLOGY), iri_term(RDF_TYPE)
+        ops: list[str] = []
+        graphs: list[str] = [HISTORY_GRAPH]
+        cells = sorted({r.cell for r in unlearning.restores})
+        for r in unlearning.restores:
+            ops += _restore_ops(r)
+        retyped = self._cells_with(unlearning.retype)
+        for name in unlearning.retype:
+            cls, unknown = _base_term(name), _base_term("NewObject")
+            ops.append(f"DELETE {{ GRAPH ?g {{ ?i {typ} {cls} }} }} INSERT {{ GRAPH ?g {{ ?i "
+                       f"{typ} {unknown} }} }} WHERE {{ %MARK% GRAPH ?g {{ ?i {typ} {cls} }} "
+                       f"FILTER(STRSTARTS(STR(?g), {literal_term(SCENE_ROOT)})) }}")
+        graphs += [scene_graph(c) for c in sorted(set(cells) | retyped)]
+        names = [_base_term(n) for n in (*unlearning.signatures, *unlearning.actions,
+                                         *unlearning.classes)]
+        if names:
+            ops.append(_delete(b, "?n ?p ?o", values=("?n", names)))
+            ops.append(_delete(b, "?s ?p ?n", values=("?n", names)))
+        alt = iri_term(SKOS_ALT)
+        for cls_name, word in unlearning.synonyms:
+            ops.append(f"DELETE {{ GRAPH {b} {{ {_base_term(cls_name)} {alt} "
+                       f"{literal_term(word, lang='en')} }} }} WHERE {{ %MARK% }}")
+        if unlearning.touches_prior():
+            graphs.append(BASE_ONTOLOGY)
+        ops += _history_ops(unlearning.history)
+        if not self._guarded_update(ops, _history_guards(unlearning.history), graphs):
+            raise StoreError("another cell changed the history while this was forgotten; "
+                             "nothing was forgotten", hint="try again")
+
+    def _cells_with(self, classes: Sequence[str]) -> set[str]:
+        """The cells whose scene graphs hold individuals of ``classes``."""
+        if not classes:
+            return set()
+        values = " ".join(_base_term(c) for c in classes)
+        rows = self._rows(f"SELECT DISTINCT ?g WHERE {{ VALUES ?c {{ {values} }} GRAPH ?g {{ "
+                          f"?i {iri_term(RDF_TYPE)} ?c }} FILTER(STRSTARTS(STR(?g), "
+                          f"{literal_term(SCENE_ROOT)})) }}", dataset=False)
+        return {str(g)[len(SCENE_ROOT):] for (g,) in rows}
 
     def _term_in_prior(self, local: str, vocab: Any) -> str:
         if local in vocab.parents or local in vocab.labels or self._has_subject(local):
@@ -632,6 +696,56 @@ def _signature_triples(sig: Signature, cls: str, qualities: set[str]) -> list[st
     if sig.note:
         out.append(f"{node} {_s('learned')} {literal_term(sig.note)}")
     return out
+
+
+def _history_term(value: object) -> str:
+    """An object of a history triple: an IRI, or a literal (times as xsd:dateTime)."""
+    if isinstance(value, IRI):
+        return iri_term(str(value))
+    if isinstance(value, dt.datetime):
+        return f'"{value.isoformat(timespec="milliseconds")}"^^{iri_term(XSD + "dateTime")}'
+    return literal_term(value)  # type: ignore[arg-type]
+
+
+def _history_ops(change: HistoryChange) -> list[str]:
+    """The update operations of a history change (each under this request's marker)."""
+    g = iri_term(HISTORY_GRAPH)
+    ops = []
+    if change.drop:
+        ops.append(_delete(g, "?n ?p ?o", values=("?n", [iri_term(n) for n in change.drop])))
+    for subject, prop, _ in change.replace:
+        ops.append(_delete(g, f"{iri_term(subject)} {iri_term(prop)} ?o"))
+    triples = [f"{iri_term(s)} {iri_term(p)} {_history_term(o)}"
+               for s, p, o in (*change.replace, *change.add)]
+    if triples:
+        ops.extend(_inserts(g, triples))
+    return ops
+
+
+def _history_guards(change: HistoryChange) -> list[tuple[str, bool]]:
+    """A change that requires subjects applies only if none of them is missing."""
+    if not change.require:
+        return []
+    nodes = " ".join(iri_term(n) for n in change.require)
+    return [(f"VALUES ?n {{ {nodes} }} FILTER NOT EXISTS {{ GRAPH {iri_term(HISTORY_GRAPH)} "
+             f"{{ ?n ?p ?o }} }}", False)]
+
+
+def _restore_ops(r: Restore) -> list[str]:
+    """Put one re-linked scene individual back as it was (in its cell's graph)."""
+    g = iri_term(scene_graph(r.cell))
+    ind = iri_term(scene_iri(r.cell, check_individual_name(r.individual)))
+    typ = iri_term(RDF_TYPE)
+    ops = [f"DELETE {{ GRAPH {g} {{ {ind} {typ} ?t }} }} INSERT {{ GRAPH {g} {{ {ind} {typ} "
+           f"{_base_term(r.type)} }} }} WHERE {{ %MARK% GRAPH {g} {{ {ind} {typ} ?t "
+           f"FILTER(?t != {iri_term(OWL + 'NamedIndividual')}) }} }}"]
+    for attr, value in r.values.items():
+        prop = _s(_QUALITY_PROPS[attr])
+        ops.append(_delete(g, f"{ind} {prop} ?v"))
+        if value:
+            ops.append(f"INSERT {{ GRAPH {g} {{ {ind} {prop} {_base_term(value)} }} }} WHERE {{ "
+                       f"%MARK% GRAPH {g} {{ {ind} {typ} ?t }} }}")
+    return ops
 
 
 def _normalised(ntriples: bytes) -> rdflib.Graph:

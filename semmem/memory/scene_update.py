@@ -35,6 +35,7 @@ def plan_scene_load(
     match_distance: float = MATCH_DISTANCE,
     keep_unseen: bool = False,
     moved: frozenset[str] = frozenset(),
+    keep: frozenset[str] = frozenset(),
 ) -> SceneChange:
     """Decide how a perceived scene changes the scene graph.
 
@@ -48,6 +49,8 @@ def plan_scene_load(
         keep_unseen: keep individuals that no record matches (default: remove them).
         moved: individuals the robot has just moved: each keeps its name for the nearest
             record of its type left unmatched, at any distance.
+        keep: individuals kept although no record matches them (perception stopped seeing
+            them a short while ago: ``semmem.memory.sightings``).
 
     Returns:
         The change: kept individuals updated, unseen ones removed, new ones named.
@@ -96,7 +99,8 @@ def plan_scene_load(
         else:
             add.append(replace(obj, name=namer.next_name(obj.type)))
     remove = [] if keep_unseen else [
-        old.name for ei, old in enumerate(existing) if ei not in matched_e]
+        old.name for ei, old in enumerate(existing) if ei not in matched_e
+        and old.name not in keep]
     robot_class = vocab.resolve_robot(spec.robot)
     new_robots = robot_individuals(robot_class, robots, namer)
     return SceneChange(add=tuple(add), update=tuple(update), remove=tuple(remove),
@@ -133,7 +137,8 @@ def validate_scene(spec: SceneSpec, vocab: Vocabulary, validator: Validator) -> 
 
 
 def load_scene(store: KnowledgeStore, spec: SceneSpec, validator: Validator, *,
-               keep_unseen: bool = False, moved: frozenset[str] = frozenset()) -> SceneChange:
+               keep_unseen: bool = False, moved: frozenset[str] = frozenset(),
+               keep: frozenset[str] = frozenset()) -> SceneChange:
     """Validate a perceived scene and merge it into the store's scene graph (one transaction).
 
     Returns:
@@ -144,7 +149,8 @@ def load_scene(store: KnowledgeStore, spec: SceneSpec, validator: Validator, *,
     for attempt in range(LOAD_ATTEMPTS):
         objects, counters, robots, basis = store.scene_state()
         change = replace(plan_scene_load(spec, objects, counters, robots, vocab,
-                                         keep_unseen=keep_unseen, moved=moved), basis=basis)
+                                         keep_unseen=keep_unseen, moved=moved, keep=keep),
+                         basis=basis)
         try:
             store.apply_scene_change(change)
             return change

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from semmem.language.lexicon import Lexicon
 from semmem.memory.changes import Learning, SceneChange
+from semmem.memory.history_changes import HistoryChange, Unlearning
 from semmem.memory.terms import IRI, base, local_name, scene_iri
 from semmem.memory.vocabulary import Vocabulary
 from semmem.records import SceneObject
@@ -73,6 +74,28 @@ class KnowledgeStore(ABC):
     def scene_version(self) -> object:
         """A token that changes whenever this cell's scene graph changes (None: unknown)."""
         return None
+
+    # ------------------------------------------------------------------ history
+    @abstractmethod
+    def update_history(self, change: HistoryChange) -> bool:
+        """Apply one change to the history graph, all or nothing.
+
+        Returns:
+            False (and nothing written) when a subject the change requires is gone.
+        """
+
+    @abstractmethod
+    def apply_unlearning(self, unlearning: Unlearning) -> None:
+        """Undo learning steps (prior knowledge, ontology file, scene re-links) and record it
+        in the history, all or nothing."""
+
+    @abstractmethod
+    def history_graph(self) -> rdflib.Graph:
+        """The history graph (episodes, summaries, settings) as an rdflib graph."""
+
+    def history_select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
+        """Run a query of ``queries/`` that reads the history graph (``GRAPH <…/history>``)."""
+        return self.select(query, params)
 
     def close(self) -> None:  # noqa: B027 - optional hook
         """Release files and connections."""

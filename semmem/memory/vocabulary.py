@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 from semmem.errors import UnknownTermError, did_you_mean
 from semmem.language.lexicon import Lexicon
@@ -28,6 +29,7 @@ class ActionInfo:
     object_type: str
     destination_types: tuple[str, ...]
     skill: str
+    learned: bool = False  # learned in dialogue or taught (not prior knowledge)
 
 
 @dataclass(frozen=True)
@@ -222,7 +224,7 @@ class Vocabulary:
         class_rows: Iterable[tuple[str, str | None, str | None, str | None]],
         quality_rows: Iterable[tuple[str, str, str | None, float | None, float | None]],
         restriction_rows: Iterable[tuple[str, str, str, str]],
-        action_rows: Iterable[tuple[str, str, str, str, str | None, str]],
+        action_rows: Iterable[tuple[Any, ...]],
         lexicon: Lexicon,
         version: str = "",
         signature_rows: Iterable[tuple[object, ...]] = (),
@@ -260,10 +262,11 @@ class Vocabulary:
             if kind == "value" and attr is not None:
                 fixed.setdefault(local_name(c_iri), {})[attr] = local_name(value).lower()
         grouped: dict[str, dict[str, set[str] | str]] = {}
-        for a_iri, k_iri, actor, obj, dest, skill in action_rows:
+        for a_iri, k_iri, actor, obj, dest, skill, *rest in action_rows:
             entry = grouped.setdefault(local_name(a_iri), {
                 "class": local_name(k_iri), "actors": set(), "object": local_name(obj),
-                "dests": set(), "skill": str(skill)})
+                "dests": set(), "skill": str(skill),
+                "learned": "yes" if rest and rest[0] is not None else ""})
             actors = entry["actors"]
             dests = entry["dests"]
             assert isinstance(actors, set) and isinstance(dests, set)
@@ -275,7 +278,7 @@ class Vocabulary:
                        actor_types=tuple(sorted(e["actors"])),
                        object_type=str(e["object"]),
                        destination_types=tuple(sorted(e["dests"])),
-                       skill=str(e["skill"]))
+                       skill=str(e["skill"]), learned=bool(e["learned"]))
             for name, e in sorted(grouped.items())
         )
         return cls(

@@ -1,0 +1,234 @@
+"""``semmem history`` and ``semmem forget``: the memory's life.
+
+``history`` lists the episodes of the memory's history (instructions with their plan and
+outcome, learning steps, forgettings) with time and cell, the experience counted from them,
+the learned knowledge never used, and runs SPARQL over the history graph; it also sets how
+long the history is (``--keep``) and how long unseen scene individuals are kept
+(``--keep-unseen``). ``forget`` undoes the learning step of a word, type or action.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import click
+
+from semmem.cli.conventions import STDIN, epilog, read_text
+from semmem.cli.options import memory_options, memory_options_from
+from semmem.errors import BadInputError
+
+KINDS = ("instruction", "learning", "forgetting")
+MAX_QUERY_CHARS = 20000
+
+
+@click.command("history", epilog=epilog(
+    "semmem history", "semmem history --json --last 5", "semmem history --learned",
+    "semmem history --unused", "semmem history --experience",
+    "semmem history --sparql my-query.rq", "semmem history --keep 500 --keep-unseen 30"))
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+@click.option("--kind", type=click.Choice(KINDS), help="Only episodes of this kind.")
+@click.option("--from-cell", metavar="NAME", help="Only episodes of this cell.")
+@click.option("--last", type=click.IntRange(min=1), metavar="N",
+              help="Only the last N episodes.")
+@click.option("--learned", is_flag=True,
+              help="The learning steps not undone: what `semmem forget` can undo.")
+@click.option("--unused", is_flag=True,
+              help="Learned types, actions and words never used since they were learned.")
+@click.option("--experience", "show_experience", is_flag=True,
+              help="Attempts and successes per action and type (what the planner prefers "
+                   "actions by).")
+@click.option("--sparql", "query_file", type=click.Path(dir_okay=False, allow_dash=True),
+              help="Run a SPARQL query (SELECT, ASK or CONSTRUCT; '-': standard input) over "
+                   "the history graph.")
+@click.option("--keep", type=click.IntRange(min=1), metavar="N",
+              help="Keep N instruction and forgetting episodes (default 1000); older ones "
+                   "are summarised into counts.")
+@click.option("--keep-unseen", type=click.FloatRange(min=0.0), metavar="SECONDS",
+              help="Keep a scene individual perception stopped seeing for SECONDS before it "
+                   "is dropped (default 0: at once).")
+@memory_options
+def history(as_json: bool, kind: str | None, from_cell: str | None, last: int | None,
+            learned: bool, unused: bool, show_experience: bool, query_file: str | None,
+            keep: int | None, keep_unseen: float | None, **kw: Any) -> None:
+    """List what the memory did and learned: each instruction, its plan and outcome, each
+    learning step, with time and cell."""
+    from semmem.app import open_store
+
+    chosen = [n for n, on in (("--learned", learned), ("--unused", unused),
+                              ("--experience", show_experience),
+                              ("--sparql", query_file is not None)) if on]
+    if len(chosen) > 1:
+        raise BadInputError(f"{' and '.join(chosen)} exclude each other; give at most one")
+    query = _query_text(query_file) if query_file is not None else None
+    with open_store(memory_options_from(kw)) as store:
+        if keep is not None or keep_unseen is not None:
+            _set(store, keep, keep_unseen, as_json and not chosen)
+            if not chosen:
+                return
+        if query is not None:
+            click.echo(_sparql(store, query, as_json), nl=False)
+        elif unused:
+            _print_unused(store, as_json)
+        elif show_experience:
+            _print_experience(store, as_json)
+        else:
+            _print_episodes(store, as_json, kind="learning" if learned else kind,
+                            cell=from_cell, last=last, active_only=learned)
+
+
+@click.command("forget", epilog=epilog("semmem forget sprocket", "semmem forget pick_sprocket",
+                                       "semmem forget gizmo --dry-run",
+                                       "semmem forget Sprocket --cascade"))
+@click.argument("term")
+@click.option("--cascade", is_flag=True,
+              help="Also undo the later learning steps that build on it.")
+@click.option("--dry-run", is_flag=True, help="Say what would be forgotten; change nothing.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+@memory_options
+def forget(term: str, cascade: bool, dry_run: bool, as_json: bool, **kw: Any) -> None:
+    """Undo the learning step that taught TERM (a word, a type, an action, a signature or a
+    step's id from `semmem history --learned`): memory answers as it did before it."""
+    from semmem.actions.registry import SkillRegistry
+    from semmem.app import open_store, validator
+    from semmem.learning.forgetting import forget as undo
+    from semmem.learning.forgetting import plan_forgetting
+
+    registry = SkillRegistry.from_entry_points()
+    with open_store(memory_options_from(kw), registry) as store:
+        plan = (plan_forgetting(store, term, cascade=cascade) if dry_run
+                else undo(store, validator(), term, cascade=cascade,
+                          skill_names=sorted(registry.names())))
+    facts, steps = list(plan.facts), [e.id for e in plan.steps]
+    if as_json:
+        click.echo(json.dumps({"term": term, "dry_run": dry_run, "steps": steps,
+                               "forgotten": facts}))
+        return
+    verb = "would forget" if dry_run else "forgot"
+    click.echo(f"{verb} step{'s' if len(steps) > 1 else ''} {', '.join(steps)}:")
+    for fact in facts:
+        click.echo(f"  {fact}")
+
+
+# ---------------------------------------------------------------------- pieces
+def _query_text(path: str) -> str:
+    text = read_text(path if path == STDIN else Path(path), "SPARQL query")
+    if len(text) > MAX_QUERY_CHARS:
+        raise BadInputError(f"the SPARQL query has {len(text)} characters; at most "
+                            f"{MAX_QUERY_CHARS} are read")
+    return text
+
+
+def _sparql(store: Any, query: str, as_json: bool) -> str:
+    """Run a read-only query over a copy of the history graph."""
+    from rdflib.plugins.sparql import prepareQuery
+
+    try:
+        prepared = prepareQuery(query)
+    except Exception as exc:  # rdflib raises the parser's own exceptions
+        raise BadInputError(f"the SPARQL query does not parse (a SELECT, ASK or CONSTRUCT "
+                            f"query is expected; updates are not run): {exc}") from None
+    result = store.history_graph().query(prepared)
+    if result.type == "CONSTRUCT" or result.type == "DESCRIBE":
+        graph = result.graph
+        assert graph is not None
+        out = graph.serialize(format="json-ld" if as_json else "turtle", encoding="utf-8")
+        return out.decode("utf-8") if isinstance(out, bytes) else str(out)
+    if as_json:
+        data = result.serialize(format="json")
+        return (data.decode("utf-8") if isinstance(data, bytes) else str(data)) + "\n"
+    if result.type == "ASK":
+        return f"{'yes' if result.askAnswer else 'no'}\n"
+    names = [str(v) for v in (result.vars or [])]
+    lines = ["\t".join(names)]
+    lines += ["\t".join("" if row[i] is None else str(row[i]) for i in range(len(names)))
+              for row in result]
+    return "\n".join(lines) + "\n"
+
+
+def _set(store: Any, keep: int | None, keep_unseen: float | None, as_json: bool) -> None:
+    from semmem.history import prune_change, set_settings
+
+    new = set_settings(store, max_episodes=keep, unseen_seconds=keep_unseen)
+    summarised = 0
+    while (change := prune_change(store, new)) is not None:  # fits the new bound at once
+        if store.update_history(change):
+            summarised += len(change.require)
+    if as_json:
+        click.echo(json.dumps({"settings": {"max_episodes": new.max_episodes,
+                                            "unseen_seconds": new.unseen_seconds},
+                               "summarised": summarised}))
+    else:
+        click.echo(f"the history keeps {new.max_episodes} episodes; unseen objects are kept "
+                   f"{new.unseen_seconds:g} s" + (f"; {summarised} old episodes summarised"
+                                                   if summarised else ""))
+
+
+def _print_episodes(store: Any, as_json: bool, *, kind: str | None, cell: str | None,
+                    last: int | None, active_only: bool) -> None:
+    from semmem.history import episodes, settings, summarised
+
+    found = [e for e in episodes(store) if (kind is None or e.kind == kind)
+             and (cell is None or e.cell == cell)
+             and not (active_only and e.undone_by is not None)]
+    if last is not None:
+        found = found[-last:]
+    if as_json:
+        limits = settings(store)
+        click.echo(json.dumps({
+            "episodes": [e.to_json() for e in found], "summarised": summarised(store),
+            "settings": {"max_episodes": limits.max_episodes,
+                         "unseen_seconds": limits.unseen_seconds}}))
+        return
+    if not found:
+        click.echo("no episodes" + (" of that kind" if kind or cell else ""))
+    for e in found:
+        click.echo(_line(e))
+    held = summarised(store)
+    if held["episodes"]:
+        click.echo(f"(and {held['episodes']} older episodes, {held['from']} to "
+                   f"{held['until']}, summarised into counts)")
+
+
+def _line(e: Any) -> str:
+    stamp = e.time.strftime("%Y-%m-%d %H:%M:%S")
+    head = f"{stamp}  {e.cell}  {e.id}  {e.kind}"
+    if e.kind == "instruction":
+        plan = ", ".join(
+            f"{s.action}({s.target})" + ("" if not s.executed else
+                                         " ok" if s.success else f" failed: {s.cause}")
+            for s in e.steps)
+        text = f"{head}  {e.status}  {e.instruction!r}" + (f"  {plan}" if plan else "")
+        return text + "".join(f"\n    learned: {f}" for f in e.facts)
+    undone = f"  (undone by {e.undone_by})" if e.undone_by else ""
+    return head + undone + "".join(f"\n    {f}" for f in e.facts)
+
+
+def _print_unused(store: Any, as_json: bool) -> None:
+    from semmem.history import unused
+
+    found = unused(store)
+    if as_json:
+        click.echo(json.dumps({"unused": [u.to_json() for u in found]}))
+        return
+    if not found:
+        click.echo("everything learned has been used since")
+    for u in found:
+        click.echo(f"{u.term}  ({u.kind}, learned {u.learned.strftime('%Y-%m-%d %H:%M:%S')} in "
+                   f"{u.episode}): never used")
+
+
+def _print_experience(store: Any, as_json: bool) -> None:
+    from semmem.memory.experience import experience
+
+    found = sorted(experience(store).items())
+    if as_json:
+        click.echo(json.dumps({"experience": [
+            {"action": a, "type": t, "attempts": e.attempts, "successes": e.successes}
+            for (a, t), e in found]}))
+        return
+    if not found:
+        click.echo("no action was executed yet")
+    for (action, typ), e in found:
+        click.echo(f"{action}  on {typ}: {e.describe()}")

@@ -1,0 +1,145 @@
+"""Forgetting a learning step (``semmem forget``): what memory answered before comes back, on
+the embedded store and on the SPARQL servers; bad terms change nothing."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+from click.testing import CliRunner
+from rdflib.compare import isomorphic
+
+from semmem.cli import main
+from semmem.dialogue.channels import NoInput, Scripted
+from semmem.errors import BadInputError
+from semmem.learning.forgetting import forget, plan_forgetting
+from semmem.memory.scene_update import load_scene
+from semmem.memory.scenefile import read_scene_file
+from semmem.memory.store import KnowledgeStore
+from semmem.memory.validation import Validator
+from semmem.records import PerceivedObject, SceneSpec
+from semmem.session import Session
+from tests.conftest import SCENES, StoreOpener
+
+PROBES = ("pick the new object", "pick the sprocket", "pick the orange sprocket",
+          "pick the gizmo", "pick the green nut")
+
+
+def _answers(store: KnowledgeStore, validator: Validator) -> list[dict[str, Any]]:
+    """What memory answers to the probes, asking nothing and keeping no history."""
+    session = Session(store, validator, NoInput(), keep_history=False)
+    return [session.run(text).to_json() for text in PROBES]
+
+
+def _state(store: KnowledgeStore, validator: Validator) -> tuple[Any, ...]:
+    return (store.export("prior"), store.scene_objects(), _answers(store, validator))
+
+
+def _same(before: tuple[Any, ...], after: tuple[Any, ...]) -> None:
+    assert isomorphic(before[0], after[0]), "the prior knowledge differs"
+    assert before[1] == after[1]
+    assert before[2] == after[2]
+
+
+def _learn(store: KnowledgeStore, validator: Validator, text: str, *answers: str) -> Any:
+    result = Session(store, validator, Scripted(answers)).run(text)
+    assert result.learned, result.to_json()
+    return result
+
+
+def test_forgetting_a_type_restores_what_memory_answered_before(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment3.yaml"), validator)
+        before = _state(store, validator)
+        _learn(store, validator, "pick the new object", "sprocket is a part", "pick_nut")
+        assert store.scene_snapshot()["new_obj_1"].type == "Sprocket"
+        assert Session(store, validator, NoInput()).run("pick the sprocket").status == "done"
+        with pytest.raises(BadInputError, match="later steps build on it"):
+            forget(store, validator, "sprocket")
+        done = forget(store, validator, "sprocket", cascade=True)
+        assert len(done.steps) == 2
+        assert "new_obj_1 is a NewObject again" in done.facts
+        _same(before, _state(store, validator))
+        store.close()
+        store = open_store()  # and so it stays
+        _same(before, _state(store, validator))
+    finally:
+        store.close()
+
+
+def test_forgetting_an_action_or_a_word_undoes_only_that_step(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment3.yaml"), validator)
+        _learn(store, validator, "pick the new object", "sprocket is a part", "none")
+        learned_type = _state(store, validator)
+        _learn(store, validator, "pick the sprocket", "pick_nut")
+        _learn(store, validator, "pick the gizmo", "nut")
+        assert Session(store, validator, NoInput()).run("pick the gizmo").status == "done"
+        forget(store, validator, "gizmo")
+        assert Session(store, validator, NoInput()).run("pick the gizmo").status == \
+            "unknown_concept"
+        forget(store, validator, "pick_sprocket")
+        _same(learned_type, _state(store, validator))
+        with pytest.raises(BadInputError, match="nothing this memory learned"):
+            forget(store, validator, "gizmo")  # forgotten already
+    finally:
+        store.close()
+
+
+@pytest.mark.parametrize(("term", "fragment"), [
+    ("nut", "prior knowledge"), ("pick_nut", "prior knowledge"), ("green", "prior knowledge"),
+    ("blorp", "nothing this memory learned"), ("", "nothing this memory learned")])
+def test_prior_knowledge_and_unknown_words_cannot_be_forgotten(
+        store: KnowledgeStore, validator: Validator, term: str, fragment: str) -> None:
+    with pytest.raises(BadInputError, match=fragment):
+        plan_forgetting(store, term)
+
+
+def test_objects_perception_typed_later_become_unknown_in_every_cell(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store, other = open_store(), open_store(cell="b")
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment3.yaml"), validator)
+        _learn(store, validator, "pick the new object", "sprocket is a part", "none")
+        seen = SceneSpec(objects=(PerceivedObject(position=(0.4, 0.1, 0.006), type="Sprocket",
+                                                  dimensions=(0.028, 0.028, 0.012)),))
+        load_scene(other, seen, validator)
+        assert [o.name for o in other.scene_objects()] == ["sprocket_1"]
+        forget(store, validator, "Sprocket")
+        assert other.scene_snapshot()["sprocket_1"].type == "NewObject"
+        assert store.scene_snapshot()["new_obj_1"].type == "NewObject"
+    finally:
+        store.close()
+        other.close()
+
+
+def test_forget_command_says_what_and_changes_nothing_on_a_bad_term(tmp_path: Path) -> None:
+    memory = tmp_path / "m.sqlite3"
+    runner = CliRunner()
+    answers = tmp_path / "answers.txt"
+    answers.write_text("sprocket is a part\nnone\n")
+    run = runner.invoke(main, ["run", "pick the new object", "--no-sim", "--scene",
+                               str(SCENES / "experiment3.yaml"), "--answers", str(answers),
+                               "--memory", str(memory)])
+    assert run.exit_code == 1, run.output  # learned the type, refused the pick (no action)
+    onto = memory.with_suffix(".owl")
+    learned = onto.read_bytes()
+    for term in ("nut", "blorp"):
+        bad = runner.invoke(main, ["forget", term, "--memory", str(memory)])
+        assert bad.exit_code == 2 and "nothing" in bad.stderr
+        assert onto.read_bytes() == learned
+    dry = runner.invoke(main, ["forget", "sprocket", "--dry-run", "--json",
+                               "--memory", str(memory)])
+    assert dry.exit_code == 0 and '"dry_run": true' in dry.stdout
+    assert onto.read_bytes() == learned
+    done = runner.invoke(main, ["forget", "sprocket", "--memory", str(memory)])
+    assert done.exit_code == 0, done.output
+    assert "forgot the type Sprocket" in done.stdout
+    assert b"Sprocket" not in onto.read_bytes()
+    listed = runner.invoke(main, ["history", "--memory", str(memory)])
+    assert "forgetting" in listed.stdout and "undone by" in listed.stdout
