@@ -19,7 +19,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import TracebackType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from semmem.app import MemoryOptions, open_store, validator
 from semmem.dialogue.channels import AcceptFirst, Dialogue, NoInput, Scripted
@@ -30,6 +30,11 @@ from semmem.memory.sightings import load_observation
 from semmem.memory.store import KnowledgeStore
 from semmem.records import SceneObject, SceneSpec
 from semmem.session import RunResult
+
+if TYPE_CHECKING:
+    from semmem.history import HistorySettings, UnusedTerm
+    from semmem.memory.episodes import Episode
+    from semmem.memory.experience import Experience
 
 
 @dataclass(frozen=True)
@@ -233,6 +238,49 @@ class Memory:
         from semmem.language.parser import parse
 
         return parse(instruction, self.store.lexicon()).to_json()
+
+    # ------------------------------------------------------------------ the memory's life
+    def episodes(self, kind: str | None = None, cell: str | None = None) -> list[Episode]:
+        """The memory's history, oldest first (every cell's, or ``cell``'s): instructions
+        with their plan and outcome, learning steps, forgettings (``semmem history``)."""
+        from semmem.history import episodes
+
+        return [e for e in episodes(self.store) if (kind is None or e.kind == kind)
+                and (cell is None or e.cell == cell)]
+
+    def experience(self) -> dict[tuple[str, str], Experience]:
+        """Attempts and successes per (action individual, type)."""
+        from semmem.memory.experience import experience
+
+        return experience(self.store)
+
+    def unused(self) -> list[UnusedTerm]:
+        """Learned types, actions and words never used since (``history --unused``)."""
+        from semmem.history import unused
+
+        return unused(self.store)
+
+    def forget(self, term: str, *, cascade: bool = False) -> list[str]:
+        """Undo the learning step of ``term`` (``semmem forget``); returns what was forgotten.
+
+        Raises:
+            BadInputError: nothing learned is called so, or later steps build on it (give
+                ``cascade``); nothing is changed.
+        """
+        from semmem.actions.registry import SkillRegistry
+        from semmem.learning.forgetting import forget
+
+        return list(forget(self.store, validator(), term, cascade=cascade,
+                           skill_names=sorted(SkillRegistry.from_entry_points().names())).facts)
+
+    def keep_history(self, *, max_episodes: int | None = None,
+                     unseen_seconds: float | None = None) -> HistorySettings:
+        """Set how many episodes the history keeps and how long an unseen scene individual is
+        kept (``history --keep``, ``--keep-unseen``); returns the settings."""
+        from semmem.history import set_settings
+
+        return set_settings(self.store, max_episodes=max_episodes,
+                            unseen_seconds=unseen_seconds)
 
     # ------------------------------------------------------------------ lifetime
     def close(self) -> None:

@@ -163,7 +163,7 @@ def record_run(store: KnowledgeStore, result: RunResult) -> Episode | None:
         episode = instruction_episode(store, result)
         change = HistoryChange(add=tuple(episode.triples()))
         for _attempt in range(3):
-            prune = prune_change(store)
+            prune = prune_change(store, adding=1)
             if store.update_history(change + prune if prune is not None else change):
                 return episode
         log.warning("the history was not kept for %r: other processes kept summarising it",
@@ -200,20 +200,20 @@ def known_words(text: str, lexicon: Any) -> set[str]:
     return {w for w in candidates if any(w in t for t in tables)}
 
 
-def prune_change(store: KnowledgeStore, limits: HistorySettings | None = None
-                 ) -> HistoryChange | None:
-    """When the history holds more instruction and forgetting episodes than it keeps, the
-    change that turns the oldest of them (``PRUNE_SHARE`` of the bound, at least the
-    excess) into one summary of counts; None when it is not full."""
+def prune_change(store: KnowledgeStore, limits: HistorySettings | None = None,
+                 adding: int = 0) -> HistoryChange | None:
+    """When the history holds (with ``adding`` more) more instruction and forgetting episodes
+    than it keeps, the change that turns the oldest of them (``PRUNE_SHARE`` of the bound, at
+    least the excess) into one summary of counts; None when it is not full."""
     limits = limits or settings(store)
     held = sum(int(str(row[0])) for kind in (EpisodeKind.INSTRUCTION, EpisodeKind.FORGETTING)
                for row in store.history_select("history_count", [str(kind)]))
-    if held <= limits.max_episodes:
+    if held + adding <= limits.max_episodes:
         return None
     kinds = [(parse_time(t), local_name(str(ep)), str(kind))
              for ep, kind, t in store.history_select("history_kinds")]
     prunable = sorted(e for e in kinds if e[2] != EpisodeKind.LEARNING)
-    excess = len(prunable) - limits.max_episodes
+    excess = len(prunable) + adding - limits.max_episodes
     if excess <= 0:
         return None
     take = {ep for _, ep, _ in prunable[:max(excess, int(limits.max_episodes * PRUNE_SHARE))]}
@@ -266,8 +266,8 @@ def learning_history(store: KnowledgeStore, learning: Learning, facts: Sequence[
                         "values": {k: getattr(obj, k) if obj is not None else None
                                    for k in ("color", "size", "shape")}})
     undo = {
-        "classes": [{"name": c.name, "label": c.label, "parent": c.parent}
-                    for c in learning.classes],
+        "classes": [{"name": c.name, "label": c.label, "parent": c.parent,
+                     "synonyms": list(c.synonyms)} for c in learning.classes],
         "actions": [{"name": a.name, "action_class": a.action_class,
                      "object_type": a.object_type, "destination_type": a.destination_type}
                     for a in learning.actions],
@@ -337,7 +337,10 @@ def unused(store: KnowledgeStore) -> list[UnusedTerm]:
             if any(x.name == a["name"] for x in vocab.actions) \
                     and not used[f"action|{a['name']}"]:
                 out.append(UnusedTerm(a["name"], "action", e.time, e.id))
-        for cls, word in record.get("synonyms", []):
+        words = [(c, w) for c, w in record.get("synonyms", [])]
+        words += [(c["name"], w) for c in record.get("classes", []) for w in c.get("synonyms", [])
+                  if c["name"] in vocab.parents]
+        for cls, word in words:
             if not used[f"word|{word}"]:
                 out.append(UnusedTerm(word, f"word for {cls}", e.time, e.id))
     return out

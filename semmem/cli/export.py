@@ -15,7 +15,7 @@ from semmem.cli.options import memory_options, memory_options_from
                              "semmem export --graph scene --format ttl"))
 @click.option("--format", "fmt", type=RDF_FORMATS, default="turtle", show_default=True,
               help="turtle (ttl), xml (rdf, owl: RDF/XML), json-ld (jsonld), nt (ntriples).")
-@click.option("--graph", type=click.Choice(["prior", "scene", "all"]), default="all",
+@click.option("--graph", type=click.Choice(["prior", "scene", "all", "history"]), default="all",
               show_default=True)
 @click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
               help="The file to write (mode 0644; default: standard output).")

@@ -129,7 +129,7 @@ def _sparql(store: Any, query: str, as_json: bool) -> str:
     except Exception as exc:  # rdflib raises the parser's own exceptions
         raise BadInputError(f"the SPARQL query does not parse (a SELECT, ASK or CONSTRUCT "
                             f"query is expected; updates are not run): {exc}") from None
-    result = store.history_graph().query(prepared)
+    result = _simple_strings(store.history_graph()).query(prepared)
     if result.type == "CONSTRUCT" or result.type == "DESCRIBE":
         graph = result.graph
         assert graph is not None
@@ -145,6 +145,21 @@ def _sparql(store: Any, query: str, as_json: bool) -> str:
     lines += ["\t".join("" if row[i] is None else str(row[i]) for i in range(len(names)))
               for row in result]
     return "\n".join(lines) + "\n"
+
+
+def _simple_strings(graph: Any) -> Any:
+    """The graph with its xsd:string literals as simple literals, so that a query's "done"
+    matches them (RDF 1.1 makes the two one; rdflib's engine does not)."""
+    import rdflib
+
+    out = rdflib.Graph()
+    for prefix, namespace in graph.namespaces():
+        out.bind(prefix, namespace)
+    for s, p, o in graph:
+        if isinstance(o, rdflib.Literal) and o.datatype == rdflib.XSD.string:
+            o = rdflib.Literal(str(o))
+        out.add((s, p, o))
+    return out
 
 
 def _set(store: Any, keep: int | None, keep_unseen: float | None, as_json: bool) -> None:

@@ -123,6 +123,7 @@ def _find_step(store: KnowledgeStore, active: Sequence[Episode], term: str) -> E
         names = {n.lower() for n in _record_terms(record)}
         labels = {c["label"].lower() for c in record.get("classes", [])}
         words = {w.lower() for _, w in record.get("synonyms", [])}
+        words |= {w.lower() for c in record.get("classes", []) for w in c.get("synonyms", [])}
         if low == e.id.lower() or low in names or low in labels or low in words:
             matches.append(e)
     if len(matches) == 1:

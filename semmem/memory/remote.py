@@ -533,20 +533,23 @@ class RemoteStore(KnowledgeStore):
             node = (_base_term(cls_name) if cls_name in new_classes
                     else self._term_in_prior(cls_name, vocab))
             triples.append(f"{node} {alt} {literal_term(word, lang='en')}")
+        def term(local: str) -> str:  # a class of the prior, or one this step learns
+            return _base_term(local) if local in new_classes else self._term_in_prior(local,
+                                                                                      vocab)
+
         for a in learning.actions:
             if a.name in known or self._has_subject(a.name):
                 raise OntologyError(f"the ontology already has a term {a.name!r}")
             node = _base_term(a.name)
             guards.append((f"GRAPH {b} {{ {node} ?p ?o }}", False))
             triples += [f"{node} {typ} {iri_term(OWL + 'NamedIndividual')}",
-                        f"{node} {typ} {self._term_in_prior(a.action_class, vocab)}",
+                        f"{node} {typ} {term(a.action_class)}",
                         f"{node} {label} {literal_term(a.name.replace('_', ' '), lang='en')}",
-                        f"{node} {_s('actorType')} {self._term_in_prior(a.actor_type, vocab)}",
-                        f"{node} {_s('objectType')} {self._term_in_prior(a.object_type, vocab)}",
+                        f"{node} {_s('actorType')} {term(a.actor_type)}",
+                        f"{node} {_s('objectType')} {term(a.object_type)}",
                         f"{node} {_s('skillName')} {literal_term(a.skill)}"]
             if a.destination_type:
-                triples.append(f"{node} {_s('destinationType')} "
-                               f"{self._term_in_prior(a.destination_type, vocab)}")
+                triples.append(f"{node} {_s('destinationType')} {term(a.destination_type)}")
             for key, value in a.parameters.items():
                 prop = _base_term(key)
                 if not self._ask(f"ASK {{ GRAPH {b} {{ {prop} {typ} "

@@ -1,0 +1,215 @@
+"""The memory's history: instructions, plans, outcomes and learning steps kept as RDF with time
+and cell, queryable with SPARQL; experience that the planner prefers actions by; the history
+bounded by summaries; unused learned knowledge; unseen scene individuals dropped after a
+while. On the embedded store and on the SPARQL servers."""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+from collections.abc import Mapping
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from semmem import history
+from semmem.actions.base import SkillOutcome
+from semmem.cli import main
+from semmem.dialogue.channels import NoInput, Scripted
+from semmem.grounding.model import PlannedStep
+from semmem.learning.learner import Learner
+from semmem.learning.teaching import Lesson, lesson_learning
+from semmem.memory.experience import experience
+from semmem.memory.scene_update import load_scene
+from semmem.memory.scenefile import read_scene_file
+from semmem.memory.sightings import load_observation, unseen_marks
+from semmem.memory.store import KnowledgeStore
+from semmem.memory.validation import Validator
+from semmem.records import PerceivedObject, SceneSpec
+from semmem.session import Session
+from tests.conftest import SCENES, StoreOpener
+from tests.learning.test_teaching import DEMO
+
+
+class FakeCell:
+    """An executor that succeeds or fails as told, per action individual, and sees the
+    scene as memory holds it (no simulator)."""
+
+    description = "a fake cell"
+
+    def __init__(self, store: KnowledgeStore, fails: frozenset[str] = frozenset()) -> None:
+        self.store = store
+        self.fails = fails
+
+    def execute(self, step: PlannedStep) -> SkillOutcome:
+        ok = step.action_individual not in self.fails
+        return SkillOutcome(success=ok, message="fake", cause=None if ok else "slipped")
+
+    def observe(self, expected: Mapping[str, PerceivedObject] | None = None) -> SceneSpec:
+        return SceneSpec(objects=tuple(o.to_perceived() for o in self.store.scene_objects()))
+
+
+def test_each_instruction_and_learning_step_is_kept_with_time_and_cell(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store(cell="cell_a")
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment3.yaml"), validator)
+        started = dt.datetime.now(dt.UTC) - dt.timedelta(seconds=1)
+        Session(store, validator, Scripted(["sprocket is a part", "pick_nut"])).run(
+            "pick the new object")
+        Session(store, validator, NoInput(), executor=FakeCell(store)).run("pick the green nut")
+        found = history.episodes(store)
+        kinds = [e.kind for e in found]
+        assert kinds.count("learning") == 2 and kinds.count("instruction") == 2
+        assert all(e.cell == "cell_a" and e.time >= started for e in found)
+        first, last = [e for e in found if e.kind == "instruction"]
+        assert first.instruction == "pick the new object" and first.status == "done"
+        assert [(s.action, s.target, s.type, s.executed) for s in first.steps] == [
+            ("pick_sprocket", "new_obj_1", "Sprocket", False)]
+        assert any("new type Sprocket" in f for f in first.facts)
+        assert [(s.action, s.executed, s.success) for s in last.steps] == [
+            ("pick_nut", True, True)]
+        assert {"green", "nut", "pick"} <= set(last.words) and "Nut" in last.types
+        learned = [e for e in found if e.kind == "learning"]
+        assert learned[0].terms == ("Sprocket", "signature_sprocket_1")
+        assert json.loads(learned[0].undo or "")["relinks"][0]["from"] == "NewObject"
+        assert experience(store) == {("pick_nut", "Nut"): history.Experience(1, 1)}
+    finally:
+        store.close()
+
+
+def test_the_planner_prefers_the_equally_specific_action_that_worked(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        taught = lesson_learning(store, Lesson(object_type="Nut", task="pick",
+                                               demonstration=DEMO))
+        Learner(store, validator).commit(taught, source="teach")
+        cell = FakeCell(store, fails=frozenset({"pick_nut_taught"}))
+        chosen = []
+        for _ in range(3):
+            result = Session(store, validator, NoInput(), executor=cell).run(
+                "pick the green nut")
+            chosen.append(result.steps[0].step.action_individual)
+        # taught first (the operator's); it failed; then the one that never failed
+        assert chosen == ["pick_nut_taught", "pick_nut", "pick_nut"]
+        assert experience(store)[("pick_nut_taught", "Nut")] == history.Experience(1, 0)
+        assert experience(store)[("pick_nut", "Nut")] == history.Experience(2, 2)
+        result = Session(store, validator, NoInput()).run("pick the green nut")
+        assert "pick_nut_taught (taught or linked): worked 0 of 1 times" in \
+            " ".join(result.explanation)
+    finally:
+        store.close()
+
+
+def test_the_history_is_bounded_and_its_oldest_episodes_become_counts(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        history.set_settings(store, max_episodes=10)
+        _learn_gizmo(store, validator)
+        cell = FakeCell(store)
+        for k in range(24):
+            Session(store, validator, NoInput(), executor=cell).run(
+                "pick the green nut" if k % 2 else "pick the box")
+        kept = history.episodes(store)
+        instructions = [e for e in kept if e.kind == "instruction"]
+        assert len(instructions) <= 10
+        assert any(e.kind == "learning" for e in kept)  # learning steps are never summarised
+        held = history.summarised(store)
+        total = held["episodes"] + len(instructions)
+        assert total == 25  # nothing lost: the one of the learning and 24 more
+        assert held["by_kind_and_status"]["instruction|refused"] + sum(
+            e.status == "refused" for e in instructions) == 12
+        assert experience(store)[("pick_nut", "Nut")] == history.Experience(12, 12)
+        assert history.unused(store) == []  # 'gizmo' was said, and counted in a summary
+    finally:
+        store.close()
+
+
+def _learn_gizmo(store: KnowledgeStore, validator: Validator) -> None:
+    result = Session(store, validator, Scripted(["nut"])).run("pick the gizmo")
+    assert result.status == "done", result.to_json()
+
+
+def test_unused_learned_knowledge_is_listed_until_it_is_used(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment3.yaml"), validator)
+        Session(store, validator, Scripted(["sprocket is a part", "none"])).run(
+            "pick the new object")
+        Session(store, validator, Scripted(["nut"])).run("pick the doodad")
+        taught = lesson_learning(store, Lesson(object_type="Nut", task="shift",
+                                               demonstration=DEMO, synonyms=("slide",)))
+        Learner(store, validator).commit(taught)
+        unused = {(u.term, u.kind) for u in history.unused(store)}
+        # the sprocket was learned, but no instruction named one or acted on one since;
+        # 'doodad' was said by the instruction it was learned in
+        assert unused == {("Shift", "task"), ("shift_nut_taught", "action"),
+                          ("slide", "word for Shift"), ("Sprocket", "type")}
+        Session(store, validator, NoInput()).run("pick the sprocket")  # refused: named
+        Session(store, validator, NoInput()).run("shift the green nut")
+        assert {(u.term, u.kind) for u in history.unused(store)} == {("slide", "word for Shift")}
+    finally:
+        store.close()
+
+
+def test_unseen_individuals_are_kept_for_the_set_time_then_dropped(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        history.set_settings(store, unseen_seconds=60.0)
+        t0 = dt.datetime(2026, 1, 1, tzinfo=dt.UTC)
+        everything = [o.to_perceived() for o in store.scene_objects()]
+        without_screw = SceneSpec(objects=tuple(r for r in everything if r.type != "Screw"))
+        load_observation(store, without_screw, validator, when=t0)
+        assert "screw_1" in store.scene_snapshot() and "screw_1" in unseen_marks(store)
+        load_observation(store, without_screw, validator, when=t0 + dt.timedelta(seconds=59))
+        assert "screw_1" in store.scene_snapshot()
+        load_observation(store, without_screw, validator, when=t0 + dt.timedelta(seconds=61))
+        assert "screw_1" not in store.scene_snapshot() and unseen_marks(store) == {}
+        # seen again: the mark goes; what the robot moved away goes at once
+        without_nut = SceneSpec(objects=tuple(r for r in everything if r.type not in (
+            "Nut", "Screw")))
+        load_observation(store, without_nut, validator, moved=frozenset({"nut_1"}), when=t0)
+        assert "nut_1" not in store.scene_snapshot()
+    finally:
+        store.close()
+
+
+def test_history_command_lists_prints_json_and_answers_sparql(tmp_path: Path) -> None:
+    memory = tmp_path / "m.sqlite3"
+    runner = CliRunner()
+    run = runner.invoke(main, ["run", "pick the green nut", "pick the blue screw", "--no-sim",
+                               "--scene", str(SCENES / "experiment1.yaml"), "--memory",
+                               str(memory)])
+    assert run.exit_code == 0, run.output
+    listed = runner.invoke(main, ["history", "--memory", str(memory)])
+    assert listed.exit_code == 0 and "'pick the green nut'  pick_nut(nut_1)" in listed.stdout
+    data = json.loads(runner.invoke(main, ["history", "--json", "--memory",
+                                           str(memory)]).stdout)
+    assert [e["instruction"] for e in data["episodes"]] == ["pick the green nut",
+                                                            "pick the blue screw"]
+    assert data["settings"] == {"max_episodes": 1000, "unseen_seconds": 0.0}
+    query = tmp_path / "q.rq"
+    query.write_text("PREFIX sm: <https://w3id.org/semmem/base#>\n"
+                     "SELECT ?text WHERE { ?e sm:instruction ?text ; sm:status 'done' } "
+                     "ORDER BY ?text")
+    answered = runner.invoke(main, ["history", "--sparql", str(query), "--memory", str(memory)])
+    assert answered.stdout.splitlines() == ["text", "pick the blue screw", "pick the green nut"]
+    as_json = json.loads(runner.invoke(main, ["history", "--sparql", str(query), "--json",
+                                              "--memory", str(memory)]).stdout)
+    assert len(as_json["results"]["bindings"]) == 2
+    update = tmp_path / "u.rq"
+    update.write_text("DELETE WHERE { ?s ?p ?o }")
+    refused = runner.invoke(main, ["history", "--sparql", str(update), "--memory", str(memory)])
+    assert refused.exit_code == 2 and "does not parse" in refused.stderr
+    bad = runner.invoke(main, ["history", "--keep", "3", "--memory", str(memory)])
+    assert bad.exit_code == 2 and "keeps 10 to" in bad.stderr
+    assert json.loads(runner.invoke(main, ["history", "--json", "--memory", str(memory)]
+                                    ).stdout)["settings"]["max_episodes"] == 1000
