@@ -114,7 +114,7 @@ def measure(perceiver: Perceiver, result: FrameResult, position: Sequence[float]
 def estimate_shape(perceiver: Perceiver, detection: Detection,
                    shapes: Sequence[str] = CANDIDATE_SHAPES) -> str:
     """The shape term whose solid, rendered with the detection's extents where it lies,
-    looks most like it (the template distance of ``recognition``)."""
+    looks most like it (its histogram of surface normals is nearest)."""
     from semmem.sim import parts
 
     p = require("pybullet")
@@ -134,8 +134,7 @@ def estimate_shape(perceiver: Perceiver, detection: Detection,
             frame = perceiver.camera.render(client)
             rendered = _described_at(frame, (x, y), np.random.default_rng(0))
             if rendered is not None:
-                scores[shape] = _distance(detection.description, rendered,
-                                          perceiver.config.match.hist_weight)
+                scores[shape] = _distance(detection.description, rendered)
     finally:
         p.disconnect(physicsClientId=client)
     if not scores:
@@ -157,11 +156,10 @@ def _described_at(frame: object, xy: tuple[float, float],
     return describe(best.points, best.heights, used.camera_position)
 
 
-def _distance(a: Description, b: Description, hist_weight: float) -> float:
-    dh = float(np.abs(a.histogram - b.histogram).sum()) / 10.0
-    fa, fb = a.footprint.as_features(), b.footprint.as_features()
-    ds = float(np.mean(np.abs(fa - fb) / (0.0015 + 0.08 * fb)))
-    return hist_weight * dh + ds
+def _distance(a: Description, b: Description) -> float:
+    """How unlike two views' shapes are: the L1 distance of their VFH-style histograms (the
+    solids are built with the measured extents, so their footprints say nothing more)."""
+    return float(np.abs(a.histogram - b.histogram).sum())
 
 
 # ---------------------------------------------------------------------- templates
