@@ -69,6 +69,5 @@ def test_the_cell_starts_with_learned_types_and_saves_them(
     seen_as = part_model("Sprocket", shape="cylindrical", dimensions=(0.028, 0.026, 0.012))
     assert truth["Sprocket"] == pytest.approx(seen_as.extents, abs=1e-4)  # a cylinder, 26 mm
     with SimCell.load_state(tmp_path / "cell.json") as again:
-        assert {r.type: r.dimensions for r in again.observe_ground_truth()} == pytest.approx(
-            truth)
+        assert {r.type: r.dimensions for r in again.observe_ground_truth()} == truth
         assert again.objects["obj_2"].built_as == "Nut"
