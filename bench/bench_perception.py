@@ -17,6 +17,12 @@ With ``--real DIR`` it scores labelled real frames instead (``bench/real_frames.
 size errors and whether the two runs gave the same records.
 
     .venv/bin/python bench/bench_perception.py --real /tmp/mosd/learn
+
+With ``--learned`` it scores the recognition of types learned from named objects
+(``bench/learned_types.py``): unknown solids named once (or three times, or from a scene
+record only), then shown in new seeded cells at new poses.
+
+    .venv/bin/python bench/bench_perception.py --learned --types 20 --trials 5 --seed 0
 """
 
 from __future__ import annotations
@@ -177,7 +183,19 @@ def main() -> None:
     parser.add_argument("--real", type=Path, default=None,
                         help="score the labelled real frames in this folder instead")
     parser.add_argument("--verbose", action="store_true", help="one line per real frame")
+    parser.add_argument("--learned", action="store_true",
+                        help="score the recognition of types learned from named objects "
+                             "instead (bench/learned_types.py)")
+    parser.add_argument("--types", type=int, default=20,
+                        help="with --learned: unknown solids named")
+    parser.add_argument("--trials", type=int, default=5,
+                        help="with --learned: new cells each learned solid is shown in")
     args = parser.parse_args()
+    if args.learned:
+        from learned_types import run_learned
+
+        run_learned(types=args.types, trials=args.trials, seed=args.seed, fusion=args.fusion)
+        return
     if args.real is not None:
         from real_frames import run_real
 
