@@ -177,9 +177,9 @@ class Session:
     # ------------------------------------------------------------------ run
     def run(self, instruction: str) -> RunResult:
         """Run one instruction to its end: done, a question left open, a refusal, a failure;
-        the memory's history keeps it (``semmem.history``)."""
+        the memory's history keeps it (``semmem.history``), unless it was bad input."""
         result = self._run(instruction)
-        if self.keep_history:
+        if self.keep_history and result.status != "error":  # bad input changes nothing
             from semmem.history import record_run
 
             record_run(self.store, result)

@@ -140,6 +140,27 @@ def perceive(
         click.echo(text, nl=False)
 
 
+def _as_seen(spec: Any, knowledge: Any) -> Any:
+    """The scene with each record of a learned type (no model of its own, no dimensions)
+    given the geometry its type was seen with (the ontology's observed signatures)."""
+    from dataclasses import replace
+
+    from semmem.records import seen_geometry
+    from semmem.sim.parts import UNKNOWN_TYPES, has_model
+
+    records = []
+    for record in spec.objects:
+        seen = [s for s in knowledge.signatures
+                if record.type is not None and s.type.lower() == str(record.type).lower()]
+        if record.type not in UNKNOWN_TYPES and not has_model(record.type) \
+                and record.dimensions is None and seen:
+            shape, dims = seen_geometry(seen)
+            record = replace(record, type=seen[0].type, dimensions=dims,
+                             shape=record.shape or shape)
+        records.append(record)
+    return replace(spec, objects=tuple(records))
+
+
 def _write_atomically(path: Path, text: str) -> None:
     import os
 
@@ -180,7 +201,7 @@ def _perceive(files: tuple[str, ...], mode: str, scene_file: str | None, seed: i
             from semmem.sim.scenes import demo_scene
 
             spec = demo_scene()
-        with SimCell.from_scene(spec, seed=seed) as cell:
+        with SimCell.from_scene(_as_seen(spec, knowledge), seed=seed) as cell:
             light = cam_noise.light_direction(rng) if cam_noise else None
             frame = perceiver.camera.render(cell.client_id, light_direction=light)
         origin = "sim"

@@ -28,10 +28,13 @@ def digest(*paths: Path) -> list[str | None]:
 
 
 def _content(path: Path) -> str:
+    """(The memory's history, which records every valid run, is left out.)"""
     if path.suffix == ".sqlite3" and path.read_bytes()[:6] == b"SQLite":
         con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
         try:
-            rows = sorted(map(repr, con.execute("SELECT * FROM quads")))
+            rows = sorted(map(repr, con.execute(
+                "SELECT * FROM quads WHERE c NOT IN (SELECT c FROM ontologies WHERE iri "
+                "LIKE 'https://w3id.org/semmem/history%')")))
             rows += sorted(map(repr, con.execute("SELECT * FROM semmem_meta")))
         finally:
             con.close()

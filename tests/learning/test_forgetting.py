@@ -143,3 +143,36 @@ def test_forget_command_says_what_and_changes_nothing_on_a_bad_term(tmp_path: Pa
     assert b"Sprocket" not in onto.read_bytes()
     listed = runner.invoke(main, ["history", "--memory", str(memory)])
     assert "forgetting" in listed.stdout and "undone by" in listed.stdout
+
+
+def test_a_measured_view_is_kept_and_read_back_whole_on_every_store(
+        open_store: StoreOpener, validator: Validator) -> None:
+    from semmem.learning.learner import Learner, new_type
+    from semmem.memory.changes import Learning
+    from semmem.perception.knowledge import PerceptionKnowledge
+    from semmem.records import Signature
+    from semmem.view_format import MeasuredView
+
+    view = MeasuredView(yaw=0.4, position=(0.33, -0.12), extents=(0.028, 0.027, 0.012),
+                        histogram=tuple(round(0.001 * k, 4) for k in range(244)),
+                        crh=(0.011,) * 90, points=tuple((0.0001 * k, -0.0001 * k, 0.012)
+                                                        for k in range(160))).to_json()
+    signature = Signature(name="signature_sprocket_1", type="Sprocket", long_side=0.028,
+                          short_side=0.027, height=0.012, color="orange", shape="cylindrical",
+                          view=view)
+    store = open_store()
+    try:
+        Learner(store, validator).commit(Learning(classes=(new_type("sprocket", "Sprocket",
+                                                                    "Part"),),
+                                                  signatures=(signature,)))
+        store.close()
+        store = open_store()
+        known = PerceptionKnowledge.from_vocabulary(store.vocabulary()).signatures
+        assert [(s.name, s.type, s.shape, s.color) for s in known] == [
+            ("signature_sprocket_1", "Sprocket", "cylindrical", "orange")]
+        assert MeasuredView.from_json(known[0].view or "") == MeasuredView.from_json(view)
+        assert known[0].features == pytest.approx((0.028, 0.027, 0.012))
+        forget(store, validator, "signature_sprocket_1", cascade=True)
+        assert store.vocabulary().signatures_of("Sprocket") == ()
+    finally:
+        store.close()
