@@ -57,6 +57,13 @@ def test_a_type_learned_once_is_recognised_elsewhere_and_picked(
     assert seen.exit_code == 0, seen.output
     types = sorted(o.get("type", "-") for o in json.loads(seen.stdout)["objects"])
     assert types == ["Box", "Nut", "Sprocket"]
+    named = tmp_path / "named.yaml"  # a scene file that names the learned type, no sizes
+    named.write_text("objects:\n  - {type: Sprocket, color: orange, "
+                     "position: [0.40, -0.05, 0.006]}\n")
+    built = cli.invoke(main, ["perceive", "--scene", str(named), "--json",
+                              "--ontology", str(tmp_path / "m.owl")])
+    assert built.exit_code == 0, built.output
+    assert [o.get("type") for o in json.loads(built.stdout)["objects"]] == ["Sprocket"]
     picked = _run(cli, "pick the sprocket", "--scene", str(moved), "--memory", memory)
     assert picked["status"] == "done", picked
     step = picked["steps"][0]

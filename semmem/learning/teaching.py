@@ -56,6 +56,7 @@ def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
         raise BadInputError(f"the demonstration is not JSON: {exc}") from None
     if not isinstance(data, dict) or not isinstance(data.get("steps"), list):
         raise BadInputError("a demonstration is a JSON object with a list of 'steps'")
+    _check_replayable(lesson.demonstration)
     demo_type = data.get("object_type")
     if demo_type not in (None, object_type):
         raise BadInputError(f"the demonstration was recorded on a {demo_type}, "
@@ -99,6 +100,23 @@ def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
         note=f"learned {stamp}: taught by demonstration ({len(data['steps'])} poses)",
     )
     return Learning(classes=classes, actions=(action,))
+
+
+def _check_replayable(text: str) -> None:
+    """Refuse, before anything is learned, a demonstration that replay could not play (the
+    steps' poses, motions, gripper events, widths, forces and frames, as replay reads them).
+
+    Raises:
+        BadInputError: what is wrong with it and what was expected.
+    """
+    from semmem.actions.demonstration import Demonstration
+    from semmem.errors import SkillError
+
+    try:
+        Demonstration.from_json(text)
+    except SkillError as exc:
+        raise BadInputError(f"the demonstration cannot be replayed: {exc.message}; nothing was "
+                            "learned", hint=exc.hint) from None
 
 
 def _snake(name: str) -> str:

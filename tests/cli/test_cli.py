@@ -260,3 +260,62 @@ def test_show_draws_the_knowledge_graph(memory: Path, tmp_path: Path, suffix: st
 def test_show_refuses_other_formats(memory: Path, tmp_path: Path) -> None:
     code, _, err = invoke("show", "-o", str(tmp_path / "g.gif"), "--memory", str(memory))
     assert code == 2 and ".svg, .png or .pdf" in err
+
+
+# ---------------------------------------------- bad input to teach, forget and history
+_STEP = {"pose": [0, 0, 0.08, 0], "motion": "joint", "gripper": "open", "width": 0.03}
+BAD_LESSONS: dict[str, tuple[tuple[str, ...], str | None, str]] = {
+    # name: (arguments after the command, a demonstration file's text or None, in stderr)
+    "not json": (("teach", "Nut", "--task", "pick"), "{steps: [", "not JSON"),
+    "a pose of text": (("teach", "Nut", "--task", "pick"), json.dumps(
+        {"format": "semmem-demonstration", "version": 1, "task": "pick",
+         "steps": [{**_STEP, "pose": [0, 0, "x", 0]}]}), "[dx, dy, dz, dyaw] (numbers)"),
+    "a pose 3 m away": (("teach", "Nut", "--task", "pick"), json.dumps(
+        {"format": "semmem-demonstration", "version": 1,
+         "steps": [{**_STEP, "pose": [3.0, 0, 0.08, 0]}]}), "within 1 m"),
+    "an unknown gripper event": (("teach", "Nut", "--task", "pick"), json.dumps(
+        {"format": "semmem-demonstration", "version": 1,
+         "steps": [{**_STEP, "gripper": "wiggle"}]}), "open, close or null"),
+    "another task": (("teach", "Nut", "--task", "place"), json.dumps(
+        {"format": "semmem-demonstration", "version": 1, "task": "pick",
+         "steps": [_STEP]}), "shows the task 'pick'"),
+    "another type": (("teach", "Nut", "--task", "pick"), json.dumps(
+        {"format": "semmem-demonstration", "version": 1, "object_type": "Screw",
+         "steps": [_STEP]}), "recorded on a Screw"),
+    "an unknown type": (("teach", "Gizmo", "--task", "pick"), None, "unknown type 'Gizmo'"),
+    "nowhere to place": (("teach", "Nut", "--task", "place", "--to", "tray_9"), None,
+                         "no 'tray_9' in the scene"),
+    "prior knowledge": (("forget", "Nut"), None, "prior knowledge"),
+    "a word nothing learned": (("forget", "gizmo"), None, "gizmo"),
+    "an update as a query": (("history", "--sparql", "QUERY"), "DELETE WHERE { ?s ?p ?o }",
+                             "does not parse"),
+    "a query that does not parse": (("history", "--sparql", "QUERY"), "SELECT ?x WHERE {",
+                                    "does not parse"),
+    "a history too short": (("history", "--keep", "3"), None, "keeps 10 to"),
+}
+
+
+def _everything(path: Path) -> list[str]:
+    """Every row of a memory file, its history included."""
+    con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+    try:
+        return sorted(map(repr, con.execute("SELECT * FROM quads")))
+    finally:
+        con.close()
+
+
+@pytest.mark.parametrize("case", sorted(BAD_LESSONS))
+def test_bad_lessons_forgettings_and_queries_exit_2_and_change_nothing(
+        memory: Path, tmp_path: Path, case: str) -> None:
+    args, text, fragment = BAD_LESSONS[case]
+    if text is not None:
+        path = tmp_path / "input.txt"
+        path.write_text(text)
+        args = tuple(str(path) if a == "QUERY" else a for a in args)
+        if args[0] == "teach":
+            args = (*args, "--demonstration", str(path))
+    before = (digest(memory, memory.with_suffix(".owl")), _everything(memory))
+    code, out, err = invoke(*args, "--memory", str(memory))
+    assert code == 2, (out, err)
+    assert fragment in err
+    assert (digest(memory, memory.with_suffix(".owl")), _everything(memory)) == before
