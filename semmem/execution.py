@@ -45,12 +45,14 @@ class SimExecutor:
         vocabulary: the memory's prior knowledge: types learned in dialogue are built as the
             solids they were seen as, or as their nearest ancestor with a model
             (``buildable_scene``).
+        faults: faults to inject while skills run (``semmem.sim.faults.FaultPlan``; tests and
+            benchmarks only); None: none.
     """
 
     def __init__(self, state_path: Path, *, scene: SceneSpec | None, fallback_scene: SceneSpec,
                  registry: SkillRegistry, seed: int = 0, gui: bool = False,
                  snapshot_dir: Path | None = None, perceiver: Any = None,
-                 vocabulary: Vocabulary | None = None) -> None:
+                 vocabulary: Vocabulary | None = None, faults: Any = None) -> None:
         try:
             quiet_import("pybullet")  # it prints its build time on stdout at import
             from semmem.sim.cell import SimCell
@@ -71,6 +73,7 @@ class SimExecutor:
             buildable, stand_ins = (buildable_scene(built_from, vocabulary)
                                     if vocabulary is not None else (built_from, {}))
             self.cell = SimCell.from_scene(buildable, seed=seed, gui=gui, stand_ins=stand_ins)
+        self.cell.faults = faults
         self._shots = 0
         self._run: int | None = None
         self.snapshot("before")
