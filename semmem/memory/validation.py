@@ -166,8 +166,13 @@ class Validator:
     def check_action_graph(self, graph: rdflib.Graph) -> list[Problem]:
         """Validate every action individual and recognition signature of an ontology graph
         (at load)."""
-        return _unique(self._run(graph, ("ActionShape", "SignatureShape"),
-                                 lambda n: f"term {str(n).rsplit('#', 1)[-1]!r}"))
+        signatures = set(graph.subjects(RDF.type, SEMMEM.RecognitionSignature))
+
+        def where(node: object) -> str:
+            kind = "signature" if node in signatures else "action"
+            return f"{kind} {str(node).rsplit('#', 1)[-1]!r}"
+
+        return _unique(self._run(graph, ("ActionShape", "SignatureShape"), where))
 
     # ------------------------------------------------------------------ machinery
     def _vocabulary_graph(self, vocab: Vocabulary) -> rdflib.Graph:

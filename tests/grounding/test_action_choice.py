@@ -80,7 +80,10 @@ def test_a_more_general_object_type_loses_to_a_more_general_actor(store: Embedde
 def test_equally_specific_actions_are_ordered_by_name(store: EmbeddedStore) -> None:
     choice = choose(store, "pick", "Washer")
     assert choice.action is not None and choice.action.name == "a_pick_washer"
-    assert choice.explanation.endswith("(more specific than pick_washer, a_pick_part)")
+    # experience first (neither was tried), then taught or linked (neither), then the name
+    assert choice.explanation == ("YuMi pick Washer -> a_pick_washer, skill pick "
+                                  "(a_pick_washer: never tried; pick_washer: never tried) "
+                                  "(more specific than a_pick_part)")
 
 
 def test_the_destination_type_decides_among_place_actions(store: EmbeddedStore) -> None:

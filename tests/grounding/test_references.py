@@ -134,18 +134,27 @@ def test_an_unknown_object_is_compared_with_the_known_leaf_types(table: Embedded
     ring = SceneObject(name="new_obj_1", type="NewObject", position=(0.3, 0.0, 0.001),
                        shape="ring", dimensions=(0.02, 0.02, 0.002))
     ranked = similar_types(ring, table.vocabulary(), limit=20)
-    # 1.0, less 0.6 for the shape its type fixes, plus 0.4 for another fixed shape, plus 1.0
-    # for a container too big for a 2 cm object; no abstract types (Part, Container)
-    assert [(p.answer, p.score) for p in ranked] == [
-        ("Washer", pytest.approx(0.4)), ("Clip", 1.0), ("Bolt", pytest.approx(1.4)),
-        ("Nut", pytest.approx(1.4)), ("Screw", pytest.approx(1.4)), ("Bin", 2.0),
-        ("Box", pytest.approx(2.4)), ("Tray", pytest.approx(2.4))]
-    assert ranked[0].reason == "ring like it" and ranked[1].reason == "a known kind of object"
+    # every leaf type, no abstract one (Part, Container); the washer's nearest signature is
+    # 16 x 16 x 2 mm: 20/16 is 1.22 tolerances (ln 1.25 / ln 1.2) off, exp(-1.22² / 2) = 0.47,
+    # and its shape agrees; every other type fixes another shape (x 0.3) and is far off in size
+    assert {p.answer for p in ranked} == {"Washer", "Clip", "Bolt", "Nut", "Screw", "Bin",
+                                          "Box", "Tray"}
+    assert (ranked[0].answer, ranked[0].evidence) == ("Washer", pytest.approx(0.473))
+    assert ranked[0].score == pytest.approx(1 - 0.473)   # lower is closer
+    assert ranked[0].reason == ("20 x 20 x 2 mm, a washer is 16 x 16 x 2 mm (long side "
+                                "differs); ring like it; evidence 0.47")
+    assert [p.evidence for p in ranked[1:]] == [0.0] * 7
+    assert ranked[1].answer == "Clip"  # the nearest in size of the rest (height 6 mm vs 2)
+    assert "ring, a clip is irregular" in ranked[1].reason
     assert [p.answer for p in similar_types(ring, table.vocabulary())] == [
-        "Washer", "Clip", "Bolt", "Nut"]
+        p.answer for p in ranked[:4]]
     shapeless = SceneObject(name="new_obj_2", type="NewObject", position=(0.3, 0.0, 0.03),
                             dimensions=(0.08, 0.08, 0.06))
-    assert {p.score for p in similar_types(shapeless, table.vocabulary(), limit=20)} == {1.0}
+    # no shape to compare: the sizes alone; 80 mm is nearest a bin's 110 (1.75 tolerances off)
+    found = similar_types(shapeless, table.vocabulary(), limit=20)
+    assert [(p.answer, p.evidence) for p in found[:2]] == [
+        ("Bin", pytest.approx(0.218, abs=0.002)), ("Box", pytest.approx(0.084, abs=0.002))]
+    assert all(p.evidence == 0.0 for p in found[2:]) and len(found) == 8
 
 
 def test_a_correction_takes_the_type_meant_before(table: EmbeddedStore) -> None:
@@ -202,10 +211,14 @@ def test_an_unknown_object_is_asked_about_with_what_is_seen(
         "at (0.33, -0.12, 0.01). What is it? Answer with a known type, or '<name> is a <type>' "
         "for a new kind of thing.")
     assert g.question.context == {"observed": "orange small new object"}
-    # irregular: no type fixes that shape; 28 mm is too small for a container
-    assert [(p.answer, p.score) for p in g.question.proposals] == [
-        ("Clip", 1.0), ("Bolt", pytest.approx(1.4)), ("Nut", pytest.approx(1.4)),
-        ("Screw", pytest.approx(1.4))]
+    # 28 x 28 x 12 mm is far from every type's size (no evidence for any), the nearest first;
+    # only the clip is irregular like it; no container is that small
+    proposals = g.question.proposals
+    assert [(p.answer, p.evidence) for p in proposals] == [
+        ("Bolt", 0.0), ("Nut", 0.0), ("Screw", 0.0), ("Clip", 0.0)]
+    assert proposals[0].reason == ("28 x 28 x 12 mm, a bolt is 36 x 14 x 15 mm (short side "
+                                   "differs); irregular, a bolt is cylindrical; evidence 0.00")
+    assert proposals[3].reason.endswith("irregular like it; evidence 0.00")
     store.close()
 
 

@@ -112,6 +112,20 @@ def test_an_action_naming_code_is_refused_at_load(validator: Validator) -> None:
     assert problem.message.endswith("never a code path")
 
 
+def test_a_signature_with_a_bad_size_is_refused_at_load_and_named_as_such(
+        validator: Validator) -> None:
+    import rdflib
+
+    from semmem.memory.files import packaged_ontology
+
+    graph = rdflib.Graph()
+    graph.parse(str(packaged_ontology()), format="xml")
+    base = rdflib.Namespace("https://w3id.org/semmem/base#")
+    graph.set((base.signature_nut, base.longSide, rdflib.Literal(3.0)))  # 3 m
+    (problem,) = validator.check_action_graph(graph)
+    assert (problem.where, problem.field) == ("signature 'signature_nut'", "longSide")
+
+
 def test_a_shapes_file_that_does_not_parse_is_named(tmp_path: Path) -> None:
     from semmem.errors import OntologyError
 
