@@ -211,13 +211,7 @@ class EmbeddedStore(KnowledgeStore):
         return self._meta(self._revision_key) or "0"
 
     def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
-        prepared = self._prepared.get(query)
-        if prepared is None:
-            # a term the ontology file lacks (one made before recognition signatures, the
-            # history's nodes before they are written) matches nothing
-            prepared = self.world.prepare_sparql(load_query(query),
-                                                 error_on_undefined_entities=False)
-            self._prepared[query] = prepared
+        prepared = self._prepared.get(query) or self._prepare(query)
         bound = []
         for p in params:
             if isinstance(p, IRI):
@@ -228,6 +222,26 @@ class EmbeddedStore(KnowledgeStore):
             else:
                 bound.append(p)
         return [tuple(_value(v) for v in row) for row in prepared.execute(bound)]
+
+    def _prepare(self, query: str) -> Any:
+        """Prepare a query once per store.
+
+        A term the store does not hold yet (one the ontology file lacks, such as recognition
+        signatures in a file made before them, or the history's nodes before any is written)
+        matches nothing; but owlready2 gives it a resource row while preparing, which is a
+        write. So preparing is done under the process lock and that row committed at once
+        (inside a transaction, the transaction commits it): processes that prepare at once do
+        not race for the row, and no write stays open to lock the others out.
+        """
+        db = self.world.graph.db
+        with self._process_lock():
+            was_open = db.in_transaction
+            prepared = self.world.prepare_sparql(load_query(query),
+                                                 error_on_undefined_entities=False)
+            if db.in_transaction and not was_open:
+                db.commit()
+        self._prepared[query] = prepared
+        return prepared
 
     # ------------------------------------------------------------------ writes
     @contextlib.contextmanager
