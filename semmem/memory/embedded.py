@@ -122,9 +122,13 @@ class EmbeddedStore(KnowledgeStore):
             ) from None
         self._prepared.clear()
         self.scene_onto = self.world.get_ontology(scene_graph(self.cell) + "#")
+        # the history's graph exists from the start: reading it (GRAPH <…/history>) would
+        # otherwise create it, a write in a read
+        self.world.get_ontology(HISTORY_GRAPH)
         if self.world.graph.db.in_transaction:
-            # a new cell's ontology row: commit it now, or the open write transaction would
-            # lock every other process out of the file for as long as this store lives
+            # a new cell's (or the history's) ontology row: commit it now, or the open write
+            # transaction would lock every other process out of the file for as long as this
+            # store lives
             self.world.graph.db.commit()
         self._seen_data_version = self._data_version()
 
