@@ -49,9 +49,13 @@ def test_experiment_3_a_new_object_learned_then_picked(tmp_path: Path) -> None:
     memory = tmp_path / "m.sqlite3"
     result, = run(memory, "YuMi, pick the new object!", scene=SCENES / "experiment3.yaml",
                   answers=answers)
-    assert result.learned == ["new type Sprocket ('sprocket'), a kind of Part",
-                              "new_obj_1 is now a Sprocket",
-                              "new action pick_sprocket: YuMi pick Sprocket with skill pick"]
+    # what the camera measured of it is kept with the type (issue 10: learning that lasts)
+    looks = [f for f in result.learned if f.startswith("what Sprocket looks like: ")]
+    assert len(looks) == 1 and looks[0].endswith(
+        ", orange, rectangular, a view measured by the camera (signature_sprocket_1)")
+    assert [f for f in result.learned if f not in looks] == [
+        "new type Sprocket ('sprocket'), a kind of Part", "new_obj_1 is now a Sprocket",
+        "new action pick_sprocket: YuMi pick Sprocket with skill pick"]
     assert result.status == "done", result.to_json()
     assert result.steps[0].step.action_individual == "pick_sprocket"
     assert result.steps[0].executed and result.steps[0].success
