@@ -18,7 +18,7 @@ from typing import Any
 
 from semmem.actions.base import SkillOutcome, SkillRequest
 from semmem.actions.registry import SkillRegistry
-from semmem.errors import MissingDependencyError, SemmemError
+from semmem.errors import MissingDependencyError, SemmemError, SimulationError
 from semmem.grounding.model import PlannedStep
 from semmem.memory.vocabulary import Vocabulary
 from semmem.noise import quiet_import
@@ -67,12 +67,18 @@ class SimExecutor:
         built_from = scene or fallback_scene
         self._first_expected: list[PerceivedObject] | None = list(built_from.objects)
         self.unseen_notes: list[str] = []
+        cell = None
         if scene is None and state_path.exists():
-            self.cell = SimCell.load_state(state_path, gui=gui)
-        else:
+            try:
+                cell = SimCell.load_state(state_path, gui=gui)
+            except SimulationError as exc:  # a damaged state file: memory is the truth
+                log.warning("the saved simulated cell %s cannot be used (%s); the cell is "
+                            "built again from the scene graph", state_path, exc.message)
+        if cell is None:
             buildable, stand_ins = (buildable_scene(built_from, vocabulary)
                                     if vocabulary is not None else (built_from, {}))
-            self.cell = SimCell.from_scene(buildable, seed=seed, gui=gui, stand_ins=stand_ins)
+            cell = SimCell.from_scene(buildable, seed=seed, gui=gui, stand_ins=stand_ins)
+        self.cell = cell
         self.cell.faults = faults
         self._shots = 0
         self._run: int | None = None

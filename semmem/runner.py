@@ -26,6 +26,10 @@ from semmem.app import (
 )
 from semmem.dialogue.channels import Dialogue
 from semmem.errors import BadInputError
+from semmem.inputs.limits import MAX_DEMONSTRATION_BYTES
+from semmem.inputs.reading import read_input
+from semmem.inputs.text import decode
+from semmem.memory.files import write_output
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.sightings import load_observation
@@ -95,7 +99,7 @@ def run_instructions(options: RunOptions) -> list[RunResult]:
             reset_sim_state(options.memory)
         executor = None
         if options.simulate:
-            executor = _executor(options, store, registry, fresh=scene is not None)
+            executor = cell_executor(options, store, registry, fresh=scene is not None)
             load_observation(store, executor.observe(), check)
         try:
             session = Session(store, check, dialogue, executor=executor,
@@ -123,8 +127,11 @@ def with_skipped(results: list[RunResult], instructions: list[str]) -> list[RunR
                         for text in instructions[len(results):])]
 
 
-def _executor(options: RunOptions, store: KnowledgeStore, registry: SkillRegistry,
-              fresh: bool) -> Any:
+def cell_executor(options: RunOptions, store: KnowledgeStore, registry: SkillRegistry,
+                  fresh: bool) -> Any:
+    """The memory's simulated cell (``SimExecutor``): built anew from the scene in memory when
+    ``fresh``, else continued from the state saved beside the memory; observed through
+    perception unless ``options.ground_truth``."""
     from semmem.execution import SimExecutor
 
     memory_scene = scene_of_memory(store) or demo_scene()
@@ -182,7 +189,7 @@ class InteractiveRunner:
         if scene_of_memory(self.store) is None:
             load_scene(self.store, demo_scene(), self.check)
             reset_sim_state(memory)
-        self.executor = _executor(self.options, self.store, self.registry, fresh=False) \
+        self.executor = cell_executor(self.options, self.store, self.registry, fresh=False) \
             if simulate else None
         if self.executor is not None:
             load_observation(self.store, self.executor.observe(), self.check)
@@ -222,22 +229,20 @@ def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str
     with open_store(memory, registry) as store:
         target, place_on = _lesson_objects(store, object_type, task, destination)
         if demo_file is not None:
-            try:
-                text = demo_file.read_text(encoding="utf-8")
-            except (OSError, UnicodeDecodeError) as exc:
-                raise BadInputError(f"cannot read demonstration {str(demo_file)!r}: {exc}"
-                                    ) from None
+            text = decode(read_input(demo_file, "demonstration", MAX_DEMONSTRATION_BYTES),
+                          "demonstration", str(demo_file))
         else:
             if target is None:
                 raise BadInputError(f"there is no {object_type} in the scene to demonstrate "
                                     "on; load a scene with one, or give --demonstration FILE")
             text = scripted_demonstration(memory, store, registry, task, target.name,
                                           place_on.name if place_on else None, seed)
-        if save_file is not None:
-            save_file.write_text(text + "\n", encoding="utf-8")
         learning = lesson_learning(store, Lesson(
             object_type=object_type, task=task, demonstration=text, synonyms=synonyms,
             destination_type=place_on.type if place_on is not None else None))
+        if save_file is not None:
+            write_output(save_file, (text.rstrip("\n") + "\n").encode("utf-8"),
+                         what="demonstration")
         return Learner(store, check).commit(learning, source="teach")
 
 
@@ -303,8 +308,8 @@ def scripted_demonstration(memory: MemoryOptions, store: KnowledgeStore,
     if live is not None:
         cell = _scratch_copy(live.cell)
     else:
-        cell = _executor(RunOptions(memory=memory, instructions=[], seed=seed,
-                                    ground_truth=True), store, registry, fresh=False).cell
+        cell = cell_executor(RunOptions(memory=memory, instructions=[], seed=seed,
+                                        ground_truth=True), store, registry, fresh=False).cell
     try:
         demo = run_script(script, cell, part, place_on, parameters)
     finally:

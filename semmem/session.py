@@ -49,7 +49,8 @@ SHOW_ME = frozenset({"show me", "show", "i will show you", "i'll show you", "let
 Demonstrator = Callable[[str, str, str | None], str]
 MAX_ROUNDS = 8
 # ordinary punctuation (quotes, ; : ( )) is read as punctuation: values are bound parameters
-_FORBIDDEN = re.compile(r"[`{}<>\[\]\\$|&^~*=#@%\x00-\x08\x0b-\x1f\x7f]")
+_FORBIDDEN = re.compile("[`{}<>\\[\\]\\\\$|&^~*=#@%\x00-\x08\x0b-\x1f\x7f-\x9f\ud800-\udfff"
+                        "\ufffe\uffff]")
 
 
 class Executor(Protocol):

@@ -10,14 +10,15 @@ long the history is (``--keep``) and how long unseen scene individuals are kept
 from __future__ import annotations
 
 import json
-from pathlib import Path
 from typing import Any
 
 import click
 
-from semmem.cli.conventions import STDIN, epilog, read_text
+from semmem.cli.conventions import epilog
 from semmem.cli.options import memory_options, memory_options_from
 from semmem.errors import BadInputError
+from semmem.inputs.reading import read_input
+from semmem.inputs.text import decode
 
 KINDS = ("instruction", "learning", "forgetting")
 MAX_QUERY_CHARS = 20000
@@ -113,7 +114,8 @@ def forget(term: str, cascade: bool, dry_run: bool, as_json: bool, **kw: Any) ->
 
 # ---------------------------------------------------------------------- pieces
 def _query_text(path: str) -> str:
-    text = read_text(path if path == STDIN else Path(path), "SPARQL query")
+    # 4 bytes a character at most: a longer file cannot hold a query short enough
+    text = decode(read_input(path, "SPARQL query", 4 * MAX_QUERY_CHARS), "SPARQL query", path)
     if len(text) > MAX_QUERY_CHARS:
         raise BadInputError(f"the SPARQL query has {len(text)} characters; at most "
                             f"{MAX_QUERY_CHARS} are read")

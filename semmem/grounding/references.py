@@ -9,8 +9,9 @@ the question lists them and how they differ. Nothing is chosen on a guess.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from operator import attrgetter
 
 from semmem.grounding import geometry
 from semmem.grounding.evidence import type_evidence
@@ -23,12 +24,11 @@ from semmem.grounding.model import (
     Question,
 )
 from semmem.language.frames import NounPhrase, Relation
+from semmem.memory.snapshot import SceneSnapshot
 from semmem.memory.store import KnowledgeStore
-from semmem.memory.terms import base, local_name
 from semmem.memory.vocabulary import Vocabulary
 from semmem.records import SceneObject
 
-ANY = base("anyValue")
 ATTRIBUTES = ("color", "size", "shape")
 MAX_PROPOSAL_COST = 2.0
 MAX_LISTED = 10  # candidates a question lists by name
@@ -40,11 +40,13 @@ _ORDINAL_WORDS = ("first", "second", "third", "fourth", "fifth", "sixth", "seven
 @dataclass
 class SceneView:
     """The scene as grounding sees it: the snapshot, with the expected effects of the plan's
-    earlier steps (objects taken away, objects moved)."""
+    earlier steps (objects taken away, objects moved). ``index``: the snapshot the objects
+    come from, whose indexes answer candidate queries (None: the store's current one)."""
 
-    objects: dict[str, SceneObject]
+    objects: Mapping[str, SceneObject]
     removed: set[str] = field(default_factory=set)
     moved: dict[str, SceneObject] = field(default_factory=dict)
+    index: SceneSnapshot | None = None
 
     def get(self, name: str) -> SceneObject | None:
         if name in self.removed:
@@ -61,6 +63,9 @@ class SceneView:
         return out
 
     def visible(self, names: Sequence[str]) -> list[SceneObject]:
+        if not self.removed and not self.moved:  # the plan changed nothing yet
+            objects = self.objects
+            return [objects[n] for n in names if n in objects]
         out = []
         for n in names:
             obj = self.get(n)
@@ -232,13 +237,13 @@ class ReferenceResolver:
 
     # ------------------------------------------------------------------ steps
     def _query(self, type_name: str, np: NounPhrase) -> list[SceneObject]:
-        params = [self.store.scene_node, base(type_name)]
-        params.extend(base(v) if v else ANY for v in (np.color, np.size, np.shape))
-        names = [local_name(row[0]) for row in self.store.select("candidates", params)]
+        # the answer of candidates.rq, from the snapshot's indexes, in natural order
+        index = self.view.index or self.store.scene()
+        names = index.candidates(self.vocab, type_name, np.color, np.size, np.shape)
         objects = self.view.visible(names)
         if type_name == "PhysicalObject":  # "the green one": parts and containers, not robots
             objects = [o for o in objects if self.vocab.is_a(o.type, "PhysicalObject")]
-        return sorted(objects, key=_order)
+        return objects
 
     def _apply_negation(self, np: NounPhrase, found: list[SceneObject],
                         explanation: list[str], referents: Sequence[str] = ()
@@ -259,11 +264,12 @@ class ReferenceResolver:
             elif key == "relation":
                 continue  # resolved with its anchor, in resolve
             elif key == "superlative":
-                measured = [(geometry.volume(o), o) for o in kept]
-                sizes = [m for m, _ in measured if m is not None]
+                volumes = list(map(geometry.volume, kept))  # numbers: no tuple per object
+                sizes = [m for m in volumes if m is not None]
                 if sizes:
                     best = max(sizes) if value == "biggest" else min(sizes)
-                    kept = [o for m, o in measured if m is None or abs(m - best) > 0.05 * best]
+                    kept = [o for m, o in zip(volumes, kept, strict=True)
+                            if m is None or abs(m - best) > 0.05 * best]
             else:
                 kept = [o for o in kept if getattr(o, key, None) != value]
         words = ", ".join(f"not {v if isinstance(v, str) else ' or '.join(v)}"
@@ -306,9 +312,9 @@ class ReferenceResolver:
     def _choose(self, np: NounPhrase, found: list[SceneObject], phrase: str, step: int,
                 explanation: list[str], want_one: bool | None) -> Resolved:
         if np.superlative is not None:
-            measured = [(geometry.volume(o), o) for o in found]
-            if any(m is None for m, _ in measured):
-                unknown = [o for m, o in measured if m is None]
+            volumes = list(map(geometry.volume, found))  # numbers: no tuple per object
+            if None in volumes:
+                unknown = [o for m, o in zip(volumes, found, strict=True) if m is None]
                 return Resolved(question=Question(
                     kind=AMBIGUOUS, step=step, subject=phrase,
                     text=f"Which is the {np.superlative} {self._noun(np)}? I do not know the "
@@ -316,10 +322,10 @@ class ReferenceResolver:
                     proposals=tuple(self._proposal(o, _differing(found))
                                     for o in found[:MAX_LISTED])),
                     explanation=explanation)
-            sizes = [(m, o) for m, o in measured if m is not None]
-            pick_max = np.superlative == "biggest"
-            best = max(m for m, _ in sizes) if pick_max else min(m for m, _ in sizes)
-            top = [o for m, o in sizes if abs(m - best) <= 0.05 * best]
+            known = [m for m in volumes if m is not None]
+            best = max(known) if np.superlative == "biggest" else min(known)
+            top = [o for m, o in zip(volumes, found, strict=True)
+                   if m is not None and abs(m - best) <= 0.05 * best]
             explanation.append(f"{np.superlative}: {_names(top)}")
             found = top
             if len(found) > 1:
@@ -450,7 +456,7 @@ def _ordinal_word(rank: int) -> str:
 
 def _differing(objects: Sequence[SceneObject]) -> list[str]:
     """The attributes whose values differ among ``objects`` (how the candidates differ)."""
-    return [a for a in ATTRIBUTES if len({getattr(o, a) for o in objects}) > 1]
+    return [a for a in ATTRIBUTES if len(set(map(attrgetter(a), objects))) > 1]
 
 
 def _widest_below_root(vocab: Vocabulary, type_name: str) -> str:
@@ -485,16 +491,12 @@ def _attribute_words(np: NounPhrase) -> str:
 
 
 def _names(objects: Sequence[SceneObject]) -> str:
-    return ", ".join(o.name for o in objects)
+    return ", ".join([o.name for o in objects])
 
 
 def _natural(name: str) -> tuple[str, int]:
     prefix, _, number = name.rpartition("_")
     return (prefix, int(number)) if number.isdigit() else (name, 0)
-
-
-def _order(obj: SceneObject) -> tuple[str, int]:
-    return _natural(obj.name)
 
 
 def _distance_to_robot(obj: SceneObject) -> tuple[float, tuple[str, int]]:

@@ -11,11 +11,11 @@ so that "YuMi, shift the sprocket" is understood at once. No code is ever stored
 from __future__ import annotations
 
 import datetime as dt
-import json
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
-from semmem.errors import BadInputError
+from semmem.actions.demonstration import Demonstration
+from semmem.errors import BadInputError, SkillError
 from semmem.learning.type_answers import check_new_word
 from semmem.memory.changes import Learning, NewAction, NewClass
 from semmem.memory.store import KnowledgeStore
@@ -42,7 +42,7 @@ def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
 
     Raises:
         BadInputError: the type is unknown, the task is not a verb, or the demonstration is not
-            JSON data for that type.
+            a valid demonstration for that type (``_checked_demonstration``).
     """
     vocab = store.vocabulary()
     object_type = vocab.resolve_type(lesson.object_type)
@@ -50,27 +50,17 @@ def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
     if not _VERB.match(task):
         raise BadInputError(f"the task {lesson.task!r} must be one verb (lowercase letters), "
                             "e.g. 'pick' or 'shift'")
-    try:
-        data = json.loads(lesson.demonstration)
-    except ValueError as exc:
-        raise BadInputError(f"the demonstration is not JSON: {exc}") from None
-    if not isinstance(data, dict) or not isinstance(data.get("steps"), list):
-        raise BadInputError("a demonstration is a JSON object with a list of 'steps'")
-    _check_replayable(lesson.demonstration)
-    demo_type = data.get("object_type")
+    demo = _checked_demonstration(lesson.demonstration)
+    demo_type = demo.object_type
     if demo_type not in (None, object_type):
         raise BadInputError(f"the demonstration was recorded on a {demo_type}, "
                             f"not on a {object_type}")
-    shown = data.get("task")
-    if shown not in (None, task):
-        raise BadInputError(f"the demonstration shows the task {shown!r}, not {task!r}; "
-                            "nothing was learned", hint=f"teach it with --task {shown}, or "
+    if demo.task not in (None, task):
+        raise BadInputError(f"the demonstration shows the task {demo.task!r}, not {task!r}; "
+                            "nothing was learned", hint=f"teach it with --task {demo.task}, or "
                             f"record a demonstration of {task!r}")
-    if shown is None:  # what it demonstrates is kept with it: replay checks the task's effect
-        data["task"] = task
-        demonstration = json.dumps(data, separators=(",", ":"))
-    else:
-        demonstration = lesson.demonstration
+    # what it demonstrates is kept with it: replay checks the task's effect
+    demonstration = replace(demo, task=task).to_json()
     action_class = next((c for c in vocab.parents
                          if c.lower() == task and vocab.is_a(c, "Action")), None)
     classes: tuple[NewClass, ...] = ()
@@ -97,26 +87,25 @@ def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
         name=name, action_class=action_class, actor_type=vocab.resolve_robot(lesson.actor_type),
         object_type=object_type, skill=REPLAY_SKILL, destination_type=destination,
         parameters={"demonstration": demonstration},
-        note=f"learned {stamp}: taught by demonstration ({len(data['steps'])} poses)",
+        note=f"learned {stamp}: taught by demonstration ({len(demo.steps)} poses)",
     )
     return Learning(classes=classes, actions=(action,))
 
 
-def _check_replayable(text: str) -> None:
-    """Refuse, before anything is learned, a demonstration that replay could not play (the
-    steps' poses, motions, gripper events, widths, forces and frames, as replay reads them).
+def _checked_demonstration(text: str) -> Demonstration:
+    """The demonstration, validated against the ranges that replay accepts (finite poses
+    within 1 m of the object, widths 0..0.05 m, forces 0.5..40 N, 1..1,000 steps), so that
+    only what can be replayed is stored.
 
     Raises:
-        BadInputError: what is wrong with it and what was expected.
+        BadInputError: it is not a valid demonstration (says what was expected).
     """
-    from semmem.actions.demonstration import Demonstration
-    from semmem.errors import SkillError
-
     try:
-        Demonstration.from_json(text)
+        return Demonstration.from_json(text)
     except SkillError as exc:
-        raise BadInputError(f"the demonstration cannot be replayed: {exc.message}; nothing was "
-                            "learned", hint=exc.hint) from None
+        raise BadInputError(f"the demonstration cannot be taught: {exc.message}; nothing was "
+                            "learned", hint="record it again with semmem teach … --save FILE, "
+                            "or see docs/formats.md (Demonstrations)") from None
 
 
 def _snake(name: str) -> str:

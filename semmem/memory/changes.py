@@ -10,9 +10,27 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from semmem.memory.history_changes import HistoryChange
-from semmem.records import SceneObject, Signature
+from semmem.records import PerceivedObject, SceneObject, Signature
 
 ParameterValue = float | int | str
+
+
+@dataclass(frozen=True)
+class SeenRecords:
+    """The perceived records a scene change was planned from, for the store's snapshot to
+    recognise when a later frame repeats them (``SceneSnapshot.recognise``).
+
+    Attributes:
+        key: what the records were checked against: the prior knowledge's version and the
+            shapes' fingerprint (``semmem.memory.scene_update.records_key``).
+        records: individual -> the record that now describes it exactly.
+        types: individual -> the type that record resolved to; a record is remembered only
+            while the individual has that type (a record of another type is matched anew).
+    """
+
+    key: str
+    records: Mapping[str, PerceivedObject] = field(default_factory=dict)
+    types: Mapping[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -30,6 +48,8 @@ class SceneChange:
         basis: the scene version (``KnowledgeStore.scene_version()``) the change was planned
             on; when set, the store refuses the change (``SceneConflictError``) if the scene
             changed since. None: no such check.
+        seen: the records the change was planned from (None: not from a perceived frame);
+            the store writes nothing for them, its snapshot remembers them.
     """
 
     add: tuple[SceneObject, ...] = ()
@@ -40,6 +60,7 @@ class SceneChange:
     last_referents: tuple[str, ...] | None = None
     clear: bool = False
     basis: object = None
+    seen: SeenRecords | None = field(default=None, compare=False)
 
     def is_empty(self) -> bool:
         return not (self.add or self.update or self.remove or self.counters or self.robots

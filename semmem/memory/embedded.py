@@ -12,38 +12,49 @@ process committed since (so that nothing it wrote is lost), and a change planned
 that another process changed meanwhile (a name or counter number it gives is taken) is
 refused whole with ``StoreError``; ``prior_version()`` changes when another process learns.
 
-Learned knowledge is also written to the ontology file, crash-safely: the new file is written
-beside the old one (``<file>.pending``: write, fsync, rename) inside the SQLite transaction, and
-replaces the old one (rename) once the transaction is committed; a process killed in between
-leaves a pending file that the next opening completes (committed) or discards (not committed),
-so memory and ontology file are always both from before or both from after a learning step.
+Learned knowledge is also written to the ontology file, crash-safely and together with the
+SQLite transaction (``semmem.memory.ontology_file``): the new file replaces the old one before
+the transaction commits, the old one is kept until it has, and a file that cannot be replaced
+fails the step before anything is committed; so memory and ontology file are always both from
+before or both from after a learning step, also after a crash (the next opening completes or
+undoes it).
+
+A new memory is built whole in a temporary file and renamed into place
+(``semmem.memory.memory_file``); SQLite's and the file system's failures are diagnosed
+(``semmem.errors``: read-only, no space, busy, corrupt).
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import fcntl
-import hashlib
 import io
-import os
 import sqlite3
+import time
 import types
-from collections.abc import Collection, Iterator, Sequence
+from collections.abc import Collection, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import owlready2
 
 from semmem.errors import (
+    BusyError,
     MemoryFileError,
     OntologyError,
+    ReadOnlyError,
     SceneConflictError,
     SemmemError,
+    diagnose_os_error,
+    diagnose_sqlite_error,
 )
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.episodes import HISTORY_GRAPH
-from semmem.memory.files import atomic_write_bytes, packaged_ontology
+from semmem.memory.files import default_memory_path, packaged_ontology
 from semmem.memory.history_changes import HistoryChange, Unlearning
+from semmem.memory.memory_file import MemoryFileState, create_memory_file, inspect_memory_file
+from semmem.memory.ontology_file import OntologyFile, digest
 from semmem.memory.prior_check import check_prior_graph
 from semmem.memory.signatures import signature_label
 from semmem.memory.store import KnowledgeStore, Param, Row
@@ -52,8 +63,9 @@ from semmem.reasoner.queries import load_query
 from semmem.records import SceneObject, Signature
 
 FORMAT_VERSION = "1"
+LOCK_WAIT_S = 30.0  # how long a command waits for another process's write
+__all__ = ["EmbeddedStore", "default_memory_path"]
 _META_DDL = "CREATE TABLE IF NOT EXISTS semmem_meta (key TEXT PRIMARY KEY, value TEXT)"
-_SQLITE_MAGIC = b"SQLite format 3\x00"
 XSD_DOUBLE = "http://www.w3.org/2001/XMLSchema#double"
 
 
@@ -85,71 +97,76 @@ class EmbeddedStore(KnowledgeStore):
         )
         self.skill_names = skill_names
         self._revision_key = f"scene_revision:{cell}"
-        self.pending_path = self.ontology_path.with_name(self.ontology_path.name + ".pending")
+        self.ontology = OntologyFile(self.ontology_path)
+        self.pending_path = self.ontology.pending
         self._prepared: dict[str, Any] = {}
         self._writes = 0
-        self._pending = False
         self._version = ""
         self._lock_depth = 0
-        self.memory_path.parent.mkdir(parents=True, exist_ok=True)
-        _check_memory_file(self.memory_path)
+        self._closed = True
+        try:
+            self.memory_path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise diagnose_os_error(exc, self.memory_path.parent,
+                                    "create the folder of the memory") from None
         with self._process_lock():
+            if inspect_memory_file(self.memory_path) is not MemoryFileState.MEMORY:
+                create_memory_file(self.memory_path, _new_memory)
             self._open_world()
-            self._recover_pending()
-            if not self.ontology_path.exists():
-                atomic_write_bytes(self.ontology_path, packaged_ontology().read_bytes())
+            self.ontology.recover(self._meta("ontology_sha256"))
+            if not self.ontology.exists():
+                self.ontology.create(packaged_ontology().read_bytes())
             self._sync_prior()
 
     # ------------------------------------------------------------------ opening
     def _open_world(self) -> None:
         try:
             self.world = owlready2.World(filename=str(self.memory_path), exclusive=False)
-            db = self.world.graph.db
-            db.execute(_META_DDL)
             version = self._meta("format_version")
-            if version is None:
+            if version is None:  # a memory of a semmem that set it only at first use
                 self._set_meta("format_version", FORMAT_VERSION)
-                db.commit()
+                self.world.graph.db.commit()
             elif version != FORMAT_VERSION:
                 raise MemoryFileError(
                     f"memory file {str(self.memory_path)!r} has format {version}; "
                     f"this semmem reads format {FORMAT_VERSION}"
                 )
-        except sqlite3.DatabaseError as exc:
-            raise MemoryFileError(
-                f"memory file {str(self.memory_path)!r} is corrupt or not a semmem memory: {exc}",
-                hint="move it away (semmem creates a new one) or give another --memory PATH",
-            ) from None
-        self._prepared.clear()
-        self.scene_onto = self.world.get_ontology(scene_graph(self.cell) + "#")
-        # the history's graph exists from the start: reading it (GRAPH <…/history>) would
-        # otherwise create it, a write in a read
-        self.world.get_ontology(HISTORY_GRAPH)
-        if self.world.graph.db.in_transaction:
-            # a new cell's (or the history's) ontology row: commit it now, or the open write
-            # transaction would lock every other process out of the file for as long as this
-            # store lives
-            self.world.graph.db.commit()
-        self._seen_data_version = self._data_version()
+            self._prepared.clear()
+            self.scene_onto = self.world.get_ontology(scene_graph(self.cell) + "#")
+            # the history's graph exists from the start: reading it (GRAPH <…/history>) would
+            # otherwise create it, a write in a read
+            self.world.get_ontology(HISTORY_GRAPH)
+            if self.world.graph.db.in_transaction:
+                # a new cell's (or the history's) ontology row: commit it now, or the open
+                # write transaction would lock every other process out of the file for as
+                # long as this store lives
+                self.world.graph.db.commit()
+            self._seen_data_version = self._data_version()
+        except sqlite3.Error as exc:
+            with contextlib.suppress(Exception):
+                self.world.close()
+            self._closed = True
+            error = diagnose_sqlite_error(exc, self.memory_path)
+            if isinstance(error, ReadOnlyError):  # owlready2 writes at every opening
+                error.message = (f"the memory file {str(self.memory_path)!r} is read-only, and "
+                                 f"semmem opens a memory for writing even to read it ({exc})")
+            raise error from None
+        self._closed = False
+
+    def _ensure_open(self) -> None:
+        """Reopen the World if a failed rollback left it closed (a full disk at that moment):
+        the store stays usable once the cause is gone."""
+        if self._closed:
+            self._open_world()
 
     def _data_version(self) -> int:
         """SQLite's count of commits by other connections, as this connection sees it."""
         return int(self.world.graph.db.execute("PRAGMA data_version").fetchone()[0])
 
-    def _recover_pending(self) -> None:
-        """Finish or undo a learning step whose process died between commit and rename."""
-        if not self.pending_path.exists():
-            return
-        data = self.pending_path.read_bytes()
-        if hashlib.sha256(data).hexdigest() == self._meta("ontology_sha256"):
-            os.replace(self.pending_path, self.ontology_path)  # committed: roll forward
-            _fsync_dir(self.ontology_path.parent)
-        else:
-            self.pending_path.unlink()  # never committed: the old file stands
-
     def _refresh(self) -> None:
         """Re-read the World if another process committed since we last looked (under the
         lock), so that owlready2's caches hold nothing stale."""
+        self._ensure_open()
         if self._data_version() != self._seen_data_version:
             self.world.close()
             self._open_world()
@@ -157,27 +174,29 @@ class EmbeddedStore(KnowledgeStore):
 
     def _sync_prior(self) -> None:
         """Load the ontology file into the World if it changed since it was last loaded."""
-        try:
-            data = self.ontology_path.read_bytes()
-        except OSError as exc:
-            raise OntologyError(
-                f"cannot read ontology file {str(self.ontology_path)!r}: {exc}") from None
-        digest = hashlib.sha256(data).hexdigest()
-        if self._meta("ontology_sha256") == digest and self._prior() is not None:
-            self._version = digest
+        data = self.ontology.read()
+        sha = digest(data)
+        if self._meta("ontology_sha256") == sha and self._prior() is not None:
+            self._version = sha
             return
-        check_prior_graph(data, str(self.ontology_path), self.skill_names)
+        checked = check_prior_graph(data, str(self.ontology_path), self.skill_names)
+        # owlready2 loads what was checked, as N-Triples: entities expanded, empty language
+        # tags dropped, nothing its own RDF/XML reader would read otherwise
+        triples = checked.serialize(format="nt", encoding="utf-8")
         try:
             old = self._prior()
             if old is not None:
                 old.destroy()
             onto = self.world.get_ontology(self.ontology_path.as_uri())
-            onto.load(fileobj=io.BytesIO(data), reload=True)
-            self._set_meta("ontology_sha256", digest)
+            onto.load(fileobj=io.BytesIO(triples), reload=True, format="ntriples")
+            self._set_meta("ontology_sha256", sha)
             self.world.save()
         except SemmemError:
             self._rollback()
             raise
+        except sqlite3.Error as exc:
+            self._rollback()
+            raise diagnose_sqlite_error(exc, self.memory_path) from None
         except Exception as exc:  # owlready2 raises many kinds on a bad file
             self._rollback()
             raise OntologyError(
@@ -186,7 +205,7 @@ class EmbeddedStore(KnowledgeStore):
         # Python-side caches of owlready2 may hold the old classes: start afresh.
         self.world.close()
         self._open_world()
-        self._version = digest
+        self._version = sha
 
     def _prior(self) -> Any:
         return self.world.ontologies.get(BASE)
@@ -202,6 +221,7 @@ class EmbeddedStore(KnowledgeStore):
 
     # ------------------------------------------------------------------ reads
     def prior_version(self) -> str:
+        self._ensure_open()
         committed = self._meta("ontology_sha256")
         if committed is not None and committed != self._version:
             with self._process_lock():  # another process learned: take its prior
@@ -212,9 +232,11 @@ class EmbeddedStore(KnowledgeStore):
     def scene_version(self) -> object:
         # a revision of this cell's scene, replaced by every transaction that changes it (by
         # any process), so that it can also serve as the basis of a planned change
+        self._ensure_open()
         return self._meta(self._revision_key) or "0"
 
     def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
+        self._ensure_open()
         prepared = self._prepared.get(query) or self._prepare(query)
         bound = []
         for p in params:
@@ -258,8 +280,21 @@ class EmbeddedStore(KnowledgeStore):
                 self._lock_depth -= 1
             return
         lock_path = self.memory_path.with_name(self.memory_path.name + ".lock")
-        with open(lock_path, "a+") as handle:
-            fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            handle = open(lock_path, "a+")  # noqa: SIM115 - closed below
+        except OSError as exc:
+            if exc.errno not in (errno.EROFS, errno.EACCES, errno.EPERM):
+                raise diagnose_os_error(exc, lock_path, "open the memory's lock file") from None
+            # a read-only folder: nobody can write this memory (SQLite could not create its
+            # journal), so reading it needs no lock; a write fails with ReadOnlyError
+            self._lock_depth = 1
+            try:
+                yield
+            finally:
+                self._lock_depth = 0
+            return
+        with handle:
+            _lock(handle, lock_path)
             self._lock_depth = 1
             try:
                 yield
@@ -273,19 +308,18 @@ class EmbeddedStore(KnowledgeStore):
             self._refresh()
             try:
                 yield
-                self.world.save()
+                self.ontology.swap()  # before the commit: a file that cannot be replaced
+                self.world.save()     # fails the step while it can still be rolled back
                 self._writes += 1
-            except BaseException:
+            except BaseException as exc:
                 self._rollback()
-                if self._pending:
-                    self._pending = False
-                    with contextlib.suppress(OSError):
-                        self.pending_path.unlink()
+                self.ontology.restore()
+                if isinstance(exc, sqlite3.Error):
+                    raise diagnose_sqlite_error(exc, self.memory_path) from None
+                if isinstance(exc, OSError):
+                    raise diagnose_os_error(exc, self.memory_path, "write the memory") from None
                 raise
-            if self._pending:  # committed: the new ontology file replaces the old one
-                self._pending = False
-                os.replace(self.pending_path, self.ontology_path)
-                _fsync_dir(self.ontology_path.parent)
+            self.ontology.finish()
 
     def _rollback(self) -> None:
         self._writes += 1
@@ -293,52 +327,71 @@ class EmbeddedStore(KnowledgeStore):
             self.world.graph.db.rollback()
         with contextlib.suppress(Exception):
             self.world.close()
-        self._open_world()
+        self._closed = True
+        with contextlib.suppress(SemmemError):  # else reopened at the next call
+            self._open_world()
 
-    def _bump_scene_revision(self, basis: object = None) -> None:
-        """Refuse a change planned on another revision of the scene; start a new revision."""
+    def _bump_scene_revision(self, basis: object = None) -> tuple[str, str]:
+        """Refuse a change planned on another revision of the scene; start a new revision.
+
+        Returns:
+            The revision before and the new one.
+        """
         current = self._meta(self._revision_key) or "0"
         if basis is not None and basis != current:
             raise SceneConflictError(
                 f"the scene of cell {self.cell!r} was changed by another process while this "
                 "change was planned; nothing was written", hint="run it again: it is planned "
                 "afresh")
-        self._set_meta(self._revision_key, str(int(current) + 1))
+        revision = str(int(current) + 1)
+        self._set_meta(self._revision_key, revision)
+        return current, revision
 
     def apply_scene_change(self, change: SceneChange) -> None:
         if change.is_empty():
+            self._note_seen(change)
             return
         with self._transaction():
-            self._bump_scene_revision(change.basis)
-            if change.clear:
-                self._clear_scene()
-            else:
-                self._check_unchanged(change)
-            scene = self._scene_node()
-            for name in change.remove:
-                self._destroy(name)
-            for obj in change.add:
-                self._write_object(obj, scene, new=True)
-            for obj in change.update:
-                self._write_object(obj, scene, new=False)
-            for name, robot_class in change.robots.items():
-                if self.world[scene_iri(self.cell, name)] is None:
-                    robot = self._entity(robot_class)(name, namespace=self.scene_onto)
-                    robot.inScene = scene
-                    robot.hasPose = self._pose(name, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
-            for type_name, number in change.counters.items():
-                counter = self.world[scene_iri(self.cell, f"Counter_{type_name}")]
-                if counter is None:
-                    counter = self._entity("NameCounter")(
-                        f"Counter_{type_name}", namespace=self.scene_onto)
-                    counter.inScene = scene
-                    counter.countsType = self._entity(type_name)
-                counter.lastNumber = int(number)
-            if change.last_referents is not None:
-                scene.lastReferent = [
-                    e for e in (self.world[scene_iri(self.cell, n)] for n in change.last_referents)
-                    if e is not None
-                ]
+            before, after = self._bump_scene_revision(change.basis)
+            snap = self._scene_cache
+            held = snap.objects if snap is not None and snap.version == before else {}
+            self._write_scene_change(change, held)
+        self._commit_to_snapshot(change, before, after)
+
+    def _write_scene_change(self, change: SceneChange, held: Mapping[str, SceneObject]
+                            ) -> None:
+        """The writes of one scene change (inside its transaction); ``held``: the objects as
+        the scene graph holds them now (empty when not known), so that an update writes only
+        what differs."""
+        if change.clear:
+            self._clear_scene()
+        else:
+            self._check_unchanged(change)
+        scene = self._scene_node()
+        for name in change.remove:
+            self._destroy(name)
+        for obj in change.add:
+            self._write_object(obj, scene, new=True)
+        for obj in change.update:
+            self._write_object(obj, scene, new=False, old=held.get(obj.name))
+        for name, robot_class in change.robots.items():
+            if self.world[scene_iri(self.cell, name)] is None:
+                robot = self._entity(robot_class)(name, namespace=self.scene_onto)
+                robot.inScene = scene
+                robot.hasPose = self._pose(name, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+        for type_name, number in change.counters.items():
+            counter = self.world[scene_iri(self.cell, f"Counter_{type_name}")]
+            if counter is None:
+                counter = self._entity("NameCounter")(
+                    f"Counter_{type_name}", namespace=self.scene_onto)
+                counter.inScene = scene
+                counter.countsType = self._entity(type_name)
+            counter.lastNumber = int(number)
+        if change.last_referents is not None:
+            scene.lastReferent = [
+                e for e in (self.world[scene_iri(self.cell, n)] for n in change.last_referents)
+                if e is not None
+            ]
 
     def _check_unchanged(self, change: SceneChange) -> None:
         """Refuse a change whose names or counter numbers another process gave meanwhile."""
@@ -383,7 +436,10 @@ class EmbeddedStore(KnowledgeStore):
         pose.roll, pose.pitch, pose.yaw = (float(v) for v in orientation)
         return pose
 
-    def _write_object(self, obj: SceneObject, scene: Any, *, new: bool) -> None:
+    def _write_object(self, obj: SceneObject, scene: Any, *, new: bool,
+                      old: SceneObject | None = None) -> None:
+        """Write one individual; ``old``: what the scene graph holds of it now (from the
+        snapshot of this revision), so that only what differs is written."""
         iri = scene_iri(self.cell, obj.name)
         ind = self.world[iri]
         cls = self._entity(obj.type)
@@ -391,13 +447,40 @@ class EmbeddedStore(KnowledgeStore):
             if ind is not None:
                 raise MemoryFileError(f"scene individual {obj.name!r} exists already")
             ind = cls(obj.name, namespace=self.scene_onto)
+            old = None
         elif cls not in ind.is_a:
             ind.is_a = [cls]
-        ind.inScene = scene
-        ind.hasPose = self._pose(obj.name, obj.position, obj.orientation)
-        ind.hasColor = self._entity(obj.color) if obj.color else None
-        ind.hasSize = self._entity(obj.size) if obj.size else None
-        ind.hasShape = self._entity(obj.shape) if obj.shape else None
+        if old is None:
+            ind.inScene = scene
+            ind.hasPose = self._pose(obj.name, obj.position, obj.orientation)
+        elif (obj.position, obj.orientation) != (old.position, old.orientation):
+            self._move_pose(obj, old)
+        for prop, attr in (("hasColor", "color"), ("hasSize", "size"), ("hasShape", "shape")):
+            value = getattr(obj, attr)
+            if old is None or value != getattr(old, attr):
+                setattr(ind, prop, self._entity(value) if value else None)
+        if old is None or obj.dimensions != old.dimensions:
+            self._write_dimensions(ind, obj)
+        confidence = float(obj.confidence) if obj.confidence is not None else None
+        if old is None or confidence != old.confidence:
+            ind.confidence = confidence
+        if old is None or obj.label != old.label:
+            ind.detectorLabel = obj.label
+
+    def _move_pose(self, obj: SceneObject, old: SceneObject) -> None:
+        """Write the pose values that changed (the pose individual exists)."""
+        pose = self.world[scene_iri(self.cell, obj.name + "_pose")]
+        if pose is None:
+            self.world[scene_iri(self.cell, obj.name)].hasPose = self._pose(
+                obj.name, obj.position, obj.orientation)
+            return
+        for attr, value, before in zip(("x", "y", "z", "roll", "pitch", "yaw"),
+                                       (*obj.position, *obj.orientation),
+                                       (*old.position, *old.orientation), strict=True):
+            if float(value) != before:
+                setattr(pose, attr, float(value))
+
+    def _write_dimensions(self, ind: Any, obj: SceneObject) -> None:
         if obj.dimensions is not None:
             dims = self.world[scene_iri(self.cell, obj.name + "_dims")]
             if dims is None:
@@ -408,15 +491,13 @@ class EmbeddedStore(KnowledgeStore):
             old = self.world[scene_iri(self.cell, obj.name + "_dims")]
             if old is not None:
                 owlready2.destroy_entity(old)
-        ind.confidence = float(obj.confidence) if obj.confidence is not None else None
-        ind.detectorLabel = obj.label
 
     def apply_learning(self, learning: Learning) -> None:
         with self._transaction():
             prior = self._prior()
             learned = self._entity("learned")
             alt = self.world[SKOS_ALT]
-            with prior:
+            with _namespaces_kept(), prior:
                 for c in learning.classes:
                     if self.world[BASE + c.name] is not None:
                         raise OntologyError(f"the ontology already has a term {c.name!r}")
@@ -449,6 +530,7 @@ class EmbeddedStore(KnowledgeStore):
                     self._write_signature(sig, prior, learned)
             if learning.relinks:
                 self._bump_scene_revision()
+                self._scene_cache = None
             for relink in learning.relinks:
                 ind = self.world[scene_iri(self.cell, relink.individual)]
                 if ind is None:
@@ -493,11 +575,9 @@ class EmbeddedStore(KnowledgeStore):
         buffer = io.BytesIO()
         prior.save(file=buffer, format="rdfxml")
         data = _tidy_rdfxml(buffer.getvalue())
-        atomic_write_bytes(self.pending_path, data)  # renamed over the file once committed
-        self._pending = True
-        digest = hashlib.sha256(data).hexdigest()
-        self._set_meta("ontology_sha256", digest)
-        self._version = digest
+        self.ontology.stage(data)  # renamed over the file by the transaction, before it commits
+        self._set_meta("ontology_sha256", digest(data))
+        self._version = digest(data)
 
     # ------------------------------------------------------------------ history
     def update_history(self, change: HistoryChange) -> bool:
@@ -561,6 +641,8 @@ class EmbeddedStore(KnowledgeStore):
                         owlready2.destroy_entity(entity)
             if unlearning.touches_prior():
                 self._save_prior_file(prior)
+        if touched:
+            self._scene_cache = None  # individuals changed behind the snapshot: read it afresh
 
     def _restore_individuals(self, unlearning: Unlearning) -> set[str]:
         """Put re-linked individuals back; make those of removed classes unknown objects.
@@ -595,6 +677,7 @@ class EmbeddedStore(KnowledgeStore):
     def export(self, graph: str) -> Any:
         import rdflib
 
+        self._ensure_open()
         out = rdflib.Graph()
         out.bind("semmem", BASE)
         out.bind("skos", "http://www.w3.org/2004/02/skos/core#")
@@ -627,47 +710,49 @@ def _tidy_rdfxml(data: bytes) -> bytes:
     return text.replace("</core:", "</skos:").encode("utf-8")
 
 
-def _fsync_dir(folder: Path) -> None:
-    fd = os.open(folder, os.O_RDONLY)
+@contextlib.contextmanager
+def _namespaces_kept() -> Iterator[None]:
+    """Undo what a failed ``with onto:`` leaves in owlready2's stack of current namespaces
+    (its ``__enter__`` writes to the database: on a full disk it fails after pushing, and
+    every later ontology of the process would be refused)."""
+    stack = owlready2.namespace.CURRENT_NAMESPACES
+    depth = len(stack.get() or [])
     try:
-        os.fsync(fd)
+        yield
     finally:
-        os.close(fd)
+        current = stack.get()
+        if current is not None and len(current) > depth:
+            del current[depth:]
 
 
-def _check_memory_file(path: Path) -> None:
-    """Refuse a file that exists but is not a semmem memory, before owlready2 touches it."""
-    if not path.exists() or path.stat().st_size == 0:
-        return
-    with open(path, "rb") as handle:
-        magic = handle.read(len(_SQLITE_MAGIC))
-    if magic != _SQLITE_MAGIC:
-        raise MemoryFileError(
-            f"memory file {str(path)!r} is not a semmem memory (not an SQLite database)",
-            hint="give another --memory PATH, or move the file away to start a new memory",
-        )
-    try:
-        # read-write: after a crash SQLite rolls the hot journal back on this first read
-        con = sqlite3.connect(f"file:{path}?mode=rw", uri=True)
+def _lock(handle: Any, lock_path: Path) -> None:
+    """Take the memory's process lock, waiting at most ``LOCK_WAIT_S`` for another process.
+
+    Raises:
+        BusyError: another process held it all that time.
+    """
+    deadline = time.monotonic() + LOCK_WAIT_S
+    while True:
         try:
-            tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master")}
-        finally:
-            con.close()
-    except sqlite3.DatabaseError as exc:
-        raise MemoryFileError(f"memory file {str(path)!r} is corrupt: {exc}") from None
-    if "semmem_meta" not in tables:
-        raise MemoryFileError(
-            f"memory file {str(path)!r} is an SQLite database of another program "
-            "(it has no semmem_meta table)",
-            hint="give another --memory PATH",
-        )
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return
+        except BlockingIOError:
+            if time.monotonic() > deadline:
+                raise BusyError(f"the memory is busy: another process has held its lock "
+                                f"({str(lock_path)!r}) for more than {LOCK_WAIT_S:g} s",
+                                hint="wait for the other semmem command to end (or stop it) "
+                                     "and run it again; nothing was changed") from None
+            time.sleep(0.02)
 
 
-def default_memory_path() -> Path:
-    """``$SEMMEM_HOME/memory.sqlite3``; ``SEMMEM_HOME`` defaults to ``$XDG_DATA_HOME/semmem``
-    (``~/.local/share/semmem``)."""
-    home = os.environ.get("SEMMEM_HOME")
-    if home:
-        return Path(home).expanduser() / "memory.sqlite3"
-    data = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
-    return Path(data) / "semmem" / "memory.sqlite3"
+def _new_memory(path: Path) -> None:
+    """Make an empty memory in ``path`` (owlready2's tables and semmem's, and the format)."""
+    world = owlready2.World(filename=str(path), exclusive=False)
+    try:
+        db = world.graph.db
+        db.execute(_META_DDL)
+        db.execute("INSERT OR REPLACE INTO semmem_meta (key, value) VALUES (?, ?)",
+                   ("format_version", FORMAT_VERSION))
+        db.commit()
+    finally:
+        world.close()
