@@ -269,7 +269,7 @@ BAD_LESSONS: dict[str, tuple[tuple[str, ...], str | None, str]] = {
     "not json": (("teach", "Nut", "--task", "pick"), "{steps: [", "not JSON"),
     "a pose of text": (("teach", "Nut", "--task", "pick"), json.dumps(
         {"format": "semmem-demonstration", "version": 1, "task": "pick",
-         "steps": [{**_STEP, "pose": [0, 0, "x", 0]}]}), "[dx, dy, dz, dyaw] (numbers)"),
+         "steps": [{**_STEP, "pose": [0, 0, "x", 0]}]}), "[dx, dy, dz, dyaw] (finite numbers)"),
     "a pose 3 m away": (("teach", "Nut", "--task", "pick"), json.dumps(
         {"format": "semmem-demonstration", "version": 1,
          "steps": [{**_STEP, "pose": [3.0, 0, 0.08, 0]}]}), "within 1 m"),
