@@ -11,28 +11,42 @@ from __future__ import annotations
 
 import re
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
 from semmem.actions.base import SkillOutcome
 from semmem.dialogue.answers import interpret
 from semmem.dialogue.channels import Dialogue
-from semmem.errors import BadInputError, InstructionError, OntologyError, SemmemError
+from semmem.errors import (
+    BadInputError,
+    InstructionError,
+    MissingDependencyError,
+    OntologyError,
+    SemmemError,
+    SimulationError,
+    SkillError,
+)
 from semmem.grounding import model as q
-from semmem.grounding.model import Grounding, PlannedStep, Question
+from semmem.grounding.model import Grounding, PlannedStep, Proposal, Question
 from semmem.grounding.planner import PlanContext, ground
 from semmem.language.frames import Frame
 from semmem.language.parser import parse
 from semmem.learning.learner import Learner, linked_action, new_type, relink
+from semmem.learning.teaching import Lesson, lesson_learning
 from semmem.learning.type_answers import parse_type_answer
 from semmem.memory.changes import Learning, SceneChange
-from semmem.memory.scene_update import load_scene
+from semmem.memory.sightings import load_observation
+from semmem.memory.signatures import MAX_OBSERVED, observed_signature
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.validation import Validator
-from semmem.records import PerceivedObject, SceneSpec
+from semmem.records import PerceivedObject, SceneSpec, Signature
 
 MAX_INSTRUCTION_CHARS = 2000
+SHOW_ME_ANSWER = "show me"
+SHOW_ME = frozenset({"show me", "show", "i will show you", "i'll show you", "let me show you",
+                     "demonstrate", "watch me"})
+Demonstrator = Callable[[str, str, str | None], str]
 MAX_ROUNDS = 8
 # ordinary punctuation (quotes, ; : ( )) is read as punctuation: values are bound parameters
 _FORBIDDEN = re.compile("[`{}<>\\[\\]\\\\$|&^~*=#@%\x00-\x08\x0b-\x1f\x7f-\x9f\ud800-\udfff"
@@ -143,20 +157,36 @@ class Session:
         dialogue: where answers come from.
         executor: the cell to act in; None plans on the knowledge graph only (``--no-sim``).
         learner: applies what is learned (default: with HermiT's consistency check).
+        demonstrator: records a demonstration of a task on an object (task verb, target
+            individual, destination individual or None -> demonstration JSON): with it, "show
+            me" answers a missing action. None: "show me" is not offered.
+        keep_history: keep an episode of every instruction in the memory's history.
     """
 
     def __init__(self, store: KnowledgeStore, validator: Validator, dialogue: Dialogue,
-                 executor: Executor | None = None, learner: Learner | None = None) -> None:
+                 executor: Executor | None = None, learner: Learner | None = None,
+                 demonstrator: Demonstrator | None = None, keep_history: bool = True) -> None:
         self.store = store
         self.validator = validator
         self.dialogue = dialogue
         self.executor = executor
         self.learner = learner or Learner(store, validator)
+        self.demonstrator = demonstrator
+        self.keep_history = keep_history
         self.last_action: str | None = None
 
     # ------------------------------------------------------------------ run
     def run(self, instruction: str) -> RunResult:
-        """Run one instruction to its end: done, a question left open, a refusal, a failure."""
+        """Run one instruction to its end: done, a question left open, a refusal, a failure;
+        the memory's history keeps it (``semmem.history``), unless it was bad input."""
+        result = self._run(instruction)
+        if self.keep_history and result.status != "error":  # bad input changes nothing
+            from semmem.history import record_run
+
+            record_run(self.store, result)
+        return result
+
+    def _run(self, instruction: str) -> RunResult:
         try:
             check_instruction(instruction)
         except InstructionError as exc:
@@ -181,13 +211,17 @@ class Session:
                 break
             question = grounding.question
             assert question is not None
+            if question.kind == q.MISSING_ACTION and self.demonstrator is not None:
+                question = offer_demonstration(question)
             if rejected is not None:  # the previous answer was refused: asked again, with why
                 question = replace(question, text=f"{rejected} {question.text}")
             raw = self.dialogue.ask(question) if _answerable(question) else None
             if raw is None:
-                return self._result(instruction, question.status, question=question,
-                                    explanation=grounding.explanation, learned=learned,
-                                    frame=frame, message=rejected)
+                withheld = getattr(self.dialogue, "withheld", None)
+                why = withheld(question) if withheld is not None else None
+                return self._result(instruction, "needs_answer" if why else question.status,
+                                    question=question, explanation=grounding.explanation,
+                                    learned=learned, frame=frame, message=why or rejected)
             try:
                 outcome = self._apply_answer(question, raw, frame, context)
             except (BadInputError, OntologyError) as exc:
@@ -236,7 +270,7 @@ class Session:
             expected = {o.name: o.to_perceived() for o in self.store.scene_objects()
                         if o.name not in acted_on}  # what the robot moved is no news
             observed = self.executor.observe(expected)
-            change = load_scene(self.store, observed, self.validator, moved=acted_on)
+            change = load_observation(self.store, observed, self.validator, moved=acted_on)
             explanation.append(f"re-perceived ({self.executor.description}): "
                                + _describe_change(change))
             explanation.extend(getattr(self.executor, "unseen_notes", ()))
@@ -271,7 +305,9 @@ class Session:
                        if (o := self.store.scene_snapshot().get(t)) and o.type == "NewObject"]
             if kind == q.CLOSEST_MATCH and named_type and unknown:
                 # "pick the sprocket" -> "yes, new_obj_1": that object is a sprocket
-                learning = Learning(relinks=tuple(relink(t, str(named_type)) for t in unknown))
+                learning = Learning(
+                    relinks=tuple(relink(t, str(named_type)) for t in unknown),
+                    signatures=self._signatures([(t, str(named_type)) for t in unknown]))
                 return _Outcome(learned=self.learner.commit(learning))
             return _Outcome()
         vocab = self.store.vocabulary()
@@ -295,6 +331,9 @@ class Session:
         if kind == q.MISSING_ACTION:
             object_type = str(question.context.get("object_type"))
             name = answer.proposal.answer if answer.proposal else answer.text
+            if name.lower() in SHOW_ME:
+                return _Outcome(learned=self.learner.commit(self._shown(question),
+                                                            source="show me"))
             if name.lower() not in {a.name for a in vocab.actions}:
                 raise BadInputError(
                     f"{raw!r} is not an action I know; expected one of "
@@ -310,9 +349,58 @@ class Session:
             fixed = self.store.vocabulary().fixed(typed.existing)
             values = {k: v for k, v in fixed.items()
                       if obj is not None and getattr(obj, k) not in (None, v)}
-            return Learning(relinks=(relink(individual, typed.existing, values),))
+            return Learning(relinks=(relink(individual, typed.existing, values),),
+                            signatures=self._signatures([(individual, typed.existing)]))
         cls = new_type(typed.label, typed.class_name, typed.parent, observed)
-        return Learning(classes=(cls,), relinks=(relink(individual, cls.name),))
+        return Learning(classes=(cls,), relinks=(relink(individual, cls.name),),
+                        signatures=self._signatures([(individual, cls.name)]))
+
+    def _shown(self, question: Question) -> Learning:
+        """ "show me": the task demonstrated on the object, kept as a taught action.
+
+        Raises:
+            BadInputError: there is no cell to demonstrate in, or the cell cannot do it.
+        """
+        if self.demonstrator is None:
+            raise BadInputError("I cannot be shown a task without the simulated cell",
+                                hint="answer with an action's name, or run without --no-sim")
+        task = str(question.context.get("action_class", "pick")).lower()
+        target = question.subject or ""
+        destination = question.context.get("destination")
+        try:
+            demonstration = self.demonstrator(task, target, str(destination) if destination
+                                              else None)
+        except (SkillError, SimulationError, MissingDependencyError) as exc:
+            raise BadInputError(f"the demonstration of {task} on {target} did not work: "
+                                f"{exc.message}", hint=exc.hint) from None
+        snapshot = self.store.scene_snapshot()
+        place_on = snapshot.get(str(destination)) if destination else None
+        return lesson_learning(self.store, Lesson(
+            object_type=str(question.context.get("object_type")), task=task,
+            demonstration=demonstration,
+            actor_type=str(question.context.get("robot_type", "YuMi")),
+            destination_type=place_on.type if place_on is not None else None))
+
+    def _signatures(self, named: Sequence[tuple[str, str]]) -> tuple[Signature, ...]:
+        """What the objects the operator named looked like (individual, type): measured by
+        the cell's camera when there is one, else read from the scene graph."""
+        vocab = self.store.vocabulary()
+        snapshot = self.store.scene_snapshot()
+        measure = getattr(self.executor, "measure", None)
+        out: list[Signature] = []
+        for individual, type_name in named:
+            obj = snapshot.get(individual)
+            if obj is None:
+                continue
+            seen = measure(obj) if measure is not None else None
+            sig = observed_signature(
+                vocab, type_name, obj, view=seen.view.to_json() if seen else None,
+                view_extents=seen.extents if seen else None,
+                shape=seen.shape if seen else None, taken=frozenset(s.name for s in out))
+            if sig is not None and sum(s.type == type_name for s in out) + len(
+                    vocab.signatures_of(type_name, observed_only=True)) < MAX_OBSERVED:
+                out.append(sig)
+        return tuple(out)
 
     # ------------------------------------------------------------------ results
     def _result(self, instruction: str, status: str, **kw: Any) -> RunResult:
@@ -328,6 +416,16 @@ class Session:
 class _Outcome:
     learned: list[str] = field(default_factory=list)
     reparse: bool = False
+
+
+def offer_demonstration(question: Question) -> Question:
+    """A missing-action question with "show me" as its last proposal."""
+    if any(p.answer == SHOW_ME_ANSWER for p in question.proposals):
+        return question
+    show = Proposal(answer=SHOW_ME_ANSWER, reason="I record a demonstration of it in the "
+                    "simulated cell and keep it as a taught action")
+    return replace(question, proposals=(*question.proposals, show),
+                   text=question.text + " Or say 'show me', and I will be shown how.")
 
 
 def _answerable(question: Question) -> bool:

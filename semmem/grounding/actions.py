@@ -6,10 +6,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from semmem.grounding.evidence import type_evidence
 from semmem.grounding.model import MISSING_ACTION, Proposal, Question
+from semmem.memory.experience import Experience, experience
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import base, local_name
 from semmem.memory.vocabulary import ActionInfo, Vocabulary
+from semmem.records import SceneObject
 
 
 @dataclass(frozen=True)
@@ -31,8 +34,8 @@ def action_class_for(term: str, vocab: Vocabulary) -> str:
 
 def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_type: str,
                   object_type: str, destination_type: str | None = None, step: int = 0,
-                  subject: str = "", object_types: frozenset[str] | None = None
-                  ) -> ActionChoice:
+                  subject: str = "", object_types: frozenset[str] | None = None,
+                  target: SceneObject | None = None) -> ActionChoice:
     """The most specific action individual of kind ``term`` for robot, object and destination.
 
     An action applies when the robot's type and the object's type are (told or inferred)
@@ -43,7 +46,10 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
     Specificity: an action for the object's type before one for a defined class the object
     is an instance of, then fewest 'is' steps from the object's type to the action's object
     type, then from the destination's type to the action's destination type, then from the
-    robot's type to the action's actor type; ties broken by name.
+    robot's type to the action's actor type. Between equally specific actions, the one that
+    worked best on this type (``semmem.memory.experience``: successes and attempts, one of
+    each assumed beforehand), then one the operator taught or linked over prior knowledge,
+    then by name.
     """
     action_class = action_class_for(term, vocab)
     rows = store.select("applicable_actions",
@@ -71,12 +77,21 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
                         vocab.distance(robot_type, actor) or 0, info.name), info))
     if ranked:
         ranked.sort(key=lambda r: r[0])
-        best = ranked[0][1]
-        others = [r[1].name for r in ranked[1:]]
+        tied = [info for key, info in ranked if key[:4] == ranked[0][0][:4]]  # all but the name
+        why = ""
+        if len(tied) > 1:
+            tried = experience(store)
+            tied.sort(key=lambda a: (-tried.get((a.name, object_type), Experience()).preference,
+                                     0 if a.learned else 1, a.name))
+            why = " (" + "; ".join(
+                f"{a.name}{' (taught or linked)' if a.learned else ''}: "
+                + tried.get((a.name, object_type), Experience()).describe() for a in tied) + ")"
+        best = tied[0]
+        others = [info.name for _, info in ranked if info.name not in {a.name for a in tied}]
         more = f" (more specific than {', '.join(others)})" if others else ""
         return ActionChoice(best, f"{robot_type} {term} {object_type} -> {best.name}, "
-                                  f"skill {best.skill}{more}")
-    proposals = closest_actions(vocab, action_class, object_type, robot_type)
+                                  f"skill {best.skill}{why}{more}")
+    proposals = closest_actions(vocab, action_class, object_type, robot_type, target=target)
     label = vocab.labels.get(object_type, object_type)
     text = (f"No action lets {robot_type} {term} a {label}. "
             + (f"The closest is {proposals[0].answer} ({proposals[0].reason}). "
@@ -107,18 +122,27 @@ def _entailed_rows(vocab: Vocabulary, action_class: str, robot_type: str, object
 
 
 def closest_actions(vocab: Vocabulary, action_class: str, object_type: str, robot_type: str,
-                    limit: int = 5) -> list[Proposal]:
-    """Actions of ``action_class`` for other object types, nearest in the type tree first."""
-    out = []
+                    limit: int = 5, *, target: SceneObject | None = None) -> list[Proposal]:
+    """Actions of ``action_class`` for other object types: those whose object type the target
+    most resembles by what was measured of it (``evidence``) first, then the nearest in the
+    type tree; without a target, by the type tree alone (and without evidence, so ``--yes``
+    links none of them)."""
+    ranked = []
     for info in vocab.actions:
         if not vocab.is_a(info.action_class, action_class):
             continue
         if not any(vocab.is_a(robot_type, a) for a in info.actor_types):
             continue
         distance = vocab.tree_distance(object_type, info.object_type)
-        out.append(Proposal(
-            answer=info.name, score=float(distance),
-            reason=f"skill {info.skill} for {info.object_type}, {distance} steps from "
-                   f"{object_type} in the type tree"))
-    out.sort(key=lambda p: (p.score, p.answer))
-    return out[:limit]
+        tree = f"{distance} steps from {object_type} in the type tree"
+        if target is not None and target.dimensions is not None:
+            seen = type_evidence(target, info.object_type, vocab)
+            ranked.append(((-seen.rank, distance, info.name), Proposal(
+                answer=info.name, score=round(1.0 - seen.score, 3), evidence=seen.score,
+                reason=f"skill {info.skill} for {info.object_type}: {seen.reason}; {tree}")))
+        else:
+            ranked.append(((0.0, distance, info.name), Proposal(
+                answer=info.name, score=float(distance),
+                reason=f"skill {info.skill} for {info.object_type}, {tree}")))
+    ranked.sort(key=lambda r: r[0])
+    return [p for _, p in ranked[:limit]]

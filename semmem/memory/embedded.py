@@ -50,22 +50,26 @@ from semmem.errors import (
     diagnose_sqlite_error,
 )
 from semmem.memory.changes import Learning, SceneChange
+from semmem.memory.episodes import HISTORY_GRAPH
 from semmem.memory.files import default_memory_path, packaged_ontology
+from semmem.memory.history_changes import HistoryChange, Unlearning
 from semmem.memory.memory_file import MemoryFileState, create_memory_file, inspect_memory_file
 from semmem.memory.ontology_file import OntologyFile, digest
 from semmem.memory.prior_check import check_prior_source
+from semmem.memory.signatures import signature_label
 from semmem.memory.store import KnowledgeStore, Param, Row
-from semmem.memory.terms import BASE, IRI, SKOS_ALT, scene_graph, scene_iri
+from semmem.memory.terms import BASE, IRI, SCENE_ROOT, SKOS_ALT, scene_graph, scene_iri
 from semmem.reasoner.classification import Classification, classify_cached
 from semmem.reasoner.owl_files import read_ontology
 from semmem.reasoner.queries import load_query
-from semmem.records import SceneObject
+from semmem.records import SceneObject, Signature
 
 FORMAT_VERSION = "1"
 TURTLE_SUFFIXES = (".ttl", ".turtle")
 LOCK_WAIT_S = 30.0  # how long a command waits for another process's write
 __all__ = ["EmbeddedStore", "default_memory_path"]
 _META_DDL = "CREATE TABLE IF NOT EXISTS semmem_meta (key TEXT PRIMARY KEY, value TEXT)"
+XSD_DOUBLE = "http://www.w3.org/2001/XMLSchema#double"
 
 
 class EmbeddedStore(KnowledgeStore):
@@ -132,10 +136,13 @@ class EmbeddedStore(KnowledgeStore):
                 )
             self._prepared.clear()
             self.scene_onto = self.world.get_ontology(scene_graph(self.cell) + "#")
+            # the history's graph exists from the start: reading it (GRAPH <…/history>) would
+            # otherwise create it, a write in a read
+            self.world.get_ontology(HISTORY_GRAPH)
             if self.world.graph.db.in_transaction:
-                # a new cell's ontology row: commit it now, or the open write transaction
-                # would lock every other process out of the file for as long as this store
-                # lives
+                # a new cell's (or the history's) ontology row: commit it now, or the open
+                # write transaction would lock every other process out of the file for as
+                # long as this store lives
                 self.world.graph.db.commit()
             self._seen_data_version = self._data_version()
         except sqlite3.Error as exc:
@@ -243,10 +250,7 @@ class EmbeddedStore(KnowledgeStore):
 
     def select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
         self._ensure_open()
-        prepared = self._prepared.get(query)
-        if prepared is None:
-            prepared = self.world.prepare_sparql(load_query(query))
-            self._prepared[query] = prepared
+        prepared = self._prepared.get(query) or self._prepare(query)
         bound = []
         for p in params:
             if isinstance(p, IRI):
@@ -257,6 +261,26 @@ class EmbeddedStore(KnowledgeStore):
             else:
                 bound.append(p)
         return [tuple(_value(v) for v in row) for row in prepared.execute(bound)]
+
+    def _prepare(self, query: str) -> Any:
+        """Prepare a query once per store.
+
+        A term the store does not hold yet (one the ontology file lacks, such as recognition
+        signatures in a file made before them, or the history's nodes before any is written)
+        matches nothing; but owlready2 gives it a resource row while preparing, which is a
+        write. So preparing is done under the process lock and that row committed at once
+        (inside a transaction, the transaction commits it): processes that prepare at once do
+        not race for the row, and no write stays open to lock the others out.
+        """
+        db = self.world.graph.db
+        with self._process_lock():
+            was_open = db.in_transaction
+            prepared = self.world.prepare_sparql(load_query(query),
+                                                 error_on_undefined_entities=False)
+            if db.in_transaction and not was_open:
+                db.commit()
+        self._prepared[query] = prepared
+        return prepared
 
     # ------------------------------------------------------------------ writes
     @contextlib.contextmanager
@@ -509,9 +533,14 @@ class EmbeddedStore(KnowledgeStore):
                         act.destinationType = [self._entity(a.destination_type)]
                     act.skillName = a.skill
                     for key, value in a.parameters.items():
-                        setattr(act, key, value if isinstance(value, str) else float(value))
+                        if isinstance(value, str):
+                            setattr(act, key, value)
+                        else:
+                            self._set_double(prior, act, key, value)
                     if a.note:
                         learned[act] = [a.note]
+                for sig in learning.signatures:
+                    self._write_signature(sig, prior, learned)
             if learning.relinks:
                 self._bump_scene_revision()
                 self._scene_cache = None
@@ -523,8 +552,37 @@ class EmbeddedStore(KnowledgeStore):
                 for attr, value in relink.values.items():
                     prop = {"color": "hasColor", "size": "hasSize", "shape": "hasShape"}[attr]
                     setattr(ind, prop, self._entity(value))
+            if learning.history is not None and not self._write_history(learning.history):
+                raise SceneConflictError("the history changed while this was learned; "
+                                         "nothing was learned", hint="ask again")
             if learning.touches_prior():
                 self._save_prior_file(prior)
+
+    def _write_signature(self, sig: Signature, prior: Any, learned: Any) -> None:
+        """One recognition signature individual of the prior (``RecognitionSignature``)."""
+        if self.world[BASE + sig.name] is not None:
+            raise OntologyError(f"the ontology already has a term {sig.name!r}")
+        node = self._entity("RecognitionSignature")(sig.name, namespace=prior)
+        node.label = [owlready2.locstr(signature_label(sig), "en")]
+        node.signatureOf = self._entity(sig.type)
+        for prop, value in zip(("longSide", "shortSide", "seenHeight"), sig.features,
+                               strict=True):
+            self._set_double(prior, node, prop, value)
+        if sig.color:
+            node.seenColor = self._entity(sig.color)
+        if sig.shape:
+            node.seenShape = self._entity(sig.shape)
+        node.signatureSource = sig.source
+        if sig.view is not None:
+            node.viewDescriptor = sig.view
+        if sig.note:
+            learned[node] = [sig.note]
+
+    def _set_double(self, onto: Any, node: Any, prop: str, value: float) -> None:
+        """``node prop value^^xsd:double`` (owlready2 writes a Python float as xsd:decimal,
+        which the shapes' ``sh:datatype xsd:double`` refuse when the file is read again)."""
+        onto._set_data_triple_spod(node.storid, self._entity(prop).storid, float(value),
+                                   self.world._abbreviate(XSD_DOUBLE))
 
     def _save_prior_file(self, prior: Any) -> None:
         buffer = io.BytesIO()
@@ -540,6 +598,100 @@ class EmbeddedStore(KnowledgeStore):
         self.ontology.stage(data)  # renamed over the file by the transaction, before it commits
         self._set_meta("ontology_sha256", digest(data))
         self._version = digest(data)
+
+    # ------------------------------------------------------------------ history
+    def update_history(self, change: HistoryChange) -> bool:
+        if change.is_empty():
+            return True
+        with self._transaction():
+            return self._write_history(change)
+
+    def history_graph(self) -> Any:
+        import rdflib
+
+        out = rdflib.Graph()
+        onto = self.world.ontologies.get(HISTORY_GRAPH + "#")
+        if onto is not None:
+            buffer = io.BytesIO()
+            onto.save(file=buffer, format="ntriples")
+            out.parse(data=buffer.getvalue().decode("utf-8"), format="nt")
+        return out
+
+    def _write_history(self, change: HistoryChange) -> bool:
+        """Apply a history change inside the open transaction; False (nothing written) when
+        a subject it requires is gone."""
+        onto = self.world.get_ontology(HISTORY_GRAPH)
+        sid = self.world._abbreviate
+        for node in change.require:
+            if not onto._has_obj_triple_spo(sid(node), None, None):
+                return False
+        for node in change.drop:
+            onto._del_obj_triple_spo(sid(node), None, None)
+            onto._del_data_triple_spod(sid(node), None, None, None)
+        for subject, prop, _ in change.replace:
+            onto._del_obj_triple_spo(sid(subject), sid(prop), None)
+            onto._del_data_triple_spod(sid(subject), sid(prop), None, None)
+        for subject, prop, value in (*change.replace, *change.add):
+            if isinstance(value, IRI):
+                onto._add_obj_triple_spo(sid(subject), sid(prop), sid(value))
+            else:
+                literal, datatype = owlready2.base.to_literal(value)
+                onto._add_data_triple_spod(sid(subject), sid(prop), literal, datatype)
+        return True
+
+    def apply_unlearning(self, unlearning: Unlearning) -> None:
+        with self._transaction():
+            if not self._write_history(unlearning.history):
+                raise SceneConflictError("another process changed the history while this was "
+                                         "forgotten; nothing was forgotten", hint="try again")
+            touched = self._restore_individuals(unlearning)
+            for cell in sorted(touched):
+                key = f"scene_revision:{cell}"
+                self._set_meta(key, str(int(self._meta(key) or "0") + 1))
+            prior = self._prior()
+            alt = self.world[SKOS_ALT]
+            with prior:
+                for cls_name, word in unlearning.synonyms:
+                    cls = self.world[BASE + cls_name]
+                    if cls is not None:
+                        alt[cls] = [w for w in alt[cls] if str(w) != word]
+                for name in (*unlearning.signatures, *unlearning.actions, *unlearning.classes):
+                    entity = self.world[BASE + name]
+                    if entity is not None:
+                        owlready2.destroy_entity(entity)
+            if unlearning.touches_prior():
+                self._save_prior_file(prior)
+        if touched:
+            self._scene_cache = None  # individuals changed behind the snapshot: read it afresh
+
+    def _restore_individuals(self, unlearning: Unlearning) -> set[str]:
+        """Put re-linked individuals back; make those of removed classes unknown objects.
+
+        Returns:
+            The cells whose scene graphs changed.
+        """
+        touched = set()
+        for r in unlearning.restores:
+            ind = self.world[scene_iri(r.cell, r.individual)]
+            if ind is None:
+                continue  # gone from the scene since: nothing to put back
+            ind.is_a = [self._entity(r.type)]
+            for attr, value in r.values.items():
+                prop = {"color": "hasColor", "size": "hasSize", "shape": "hasShape"}[attr]
+                setattr(ind, prop, self._entity(value) if value else None)
+            touched.add(r.cell)
+        unknown = self._entity("NewObject")
+        for name in unlearning.retype:
+            cls = self.world[BASE + name]
+            if cls is None:
+                continue
+            for ind in list(cls.instances()):
+                iri = str(ind.iri)
+                if not iri.startswith(SCENE_ROOT):
+                    continue
+                ind.is_a = [unknown]
+                touched.add(iri[len(SCENE_ROOT):].split("#", 1)[0])
+        return touched
 
     # ------------------------------------------------------------------ export
     def export(self, graph: str) -> Any:

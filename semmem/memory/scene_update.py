@@ -222,6 +222,7 @@ def plan_scene_load(
     match_distance: float = MATCH_DISTANCE,
     keep_unseen: bool = False,
     moved: frozenset[str] = frozenset(),
+    keep: frozenset[str] = frozenset(),
 ) -> SceneChange:
     """Decide how a perceived scene changes the scene graph.
 
@@ -235,25 +236,33 @@ def plan_scene_load(
         keep_unseen: keep individuals that no record matches (default: remove them).
         moved: individuals the robot has just moved: each keeps its name for the nearest
             record of its type left unmatched, at any distance.
+        keep: individuals kept although no record matches them (perception stopped seeing
+            them a short while ago: ``semmem.memory.sightings``).
 
     Returns:
         The change: kept individuals updated, unseen ones removed, new ones named.
     """
     snapshot = SceneSnapshot(None, {o.name: o for o in existing}, dict(counters), dict(robots))
     return plan_on_snapshot(spec, snapshot, vocab, match_distance=match_distance,
-                            keep_unseen=keep_unseen, moved=moved)
+                            keep_unseen=keep_unseen, moved=moved, keep=keep)
 
 
 def plan_on_snapshot(spec: SceneSpec, snapshot: SceneSnapshot, vocab: Vocabulary, *,
                      key: str | None = None, match_distance: float = MATCH_DISTANCE,
-                     keep_unseen: bool = False, moved: frozenset[str] = frozenset()
-                     ) -> SceneChange:
+                     keep_unseen: bool = False, moved: frozenset[str] = frozenset(),
+                     keep: frozenset[str] = frozenset()) -> SceneChange:
     """``plan_scene_load`` on a snapshot (records already validated)."""
     planner = FramePlanner(spec, snapshot, vocab, key=key, match_distance=match_distance,
                            moved=moved)
     planner.recognise()
     change = planner.plan()
-    return replace(change, remove=()) if keep_unseen else change
+    return replace(change, remove=_removed(change, keep_unseen, keep))
+
+
+def _removed(change: SceneChange, keep_unseen: bool, keep: frozenset[str]
+             ) -> tuple[str, ...]:
+    """The individuals a change removes, less those kept although unseen."""
+    return () if keep_unseen else tuple(n for n in change.remove if n not in keep)
 
 
 def _keep_known_values(new: SceneObject, old: SceneObject) -> SceneObject:
@@ -281,7 +290,8 @@ def validate_scene(spec: SceneSpec, vocab: Vocabulary, validator: Validator,
 
 
 def load_scene(store: KnowledgeStore, spec: SceneSpec, validator: Validator, *,
-               keep_unseen: bool = False, moved: frozenset[str] = frozenset()) -> SceneChange:
+               keep_unseen: bool = False, moved: frozenset[str] = frozenset(),
+               keep: frozenset[str] = frozenset()) -> SceneChange:
     """Validate a perceived scene and merge it into the store's scene graph (one transaction).
 
     Only the records that are not recognised as unchanged are validated (see the module doc).
@@ -300,7 +310,7 @@ def load_scene(store: KnowledgeStore, spec: SceneSpec, validator: Validator, *,
             validate_scene(spec, vocab, validator, [i for i in fresh if i not in checked])
             checked.update(fresh)
         change = planner.plan()
-        change = replace(change, remove=() if keep_unseen else change.remove,
+        change = replace(change, remove=_removed(change, keep_unseen, keep),
                          basis=snapshot.version)
         try:
             store.apply_scene_change(change)

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 from semmem.language.lexicon import Lexicon
 from semmem.memory.changes import Learning, SceneChange
+from semmem.memory.history_changes import HistoryChange, Unlearning
 from semmem.memory.scene_index import natural_key
 from semmem.memory.snapshot import SceneSnapshot, most_specific, quality_term
 from semmem.memory.terms import IRI, base, local_name, scene_iri
@@ -78,6 +79,27 @@ class KnowledgeStore(ABC):
         """A token that changes whenever this cell's scene graph changes (None: unknown)."""
         return None
 
+    # ------------------------------------------------------------------ history
+    @abstractmethod
+    def update_history(self, change: HistoryChange) -> bool:
+        """Apply one change to the history graph, all or nothing.
+
+        Returns:
+            False (and nothing written) when a subject the change requires is gone.
+        """
+
+    @abstractmethod
+    def apply_unlearning(self, unlearning: Unlearning) -> None:
+        """Undo learning steps (prior knowledge, ontology file, scene re-links) and record it
+        in the history, all or nothing."""
+
+    @abstractmethod
+    def history_graph(self) -> rdflib.Graph:
+        """The history graph (episodes, summaries, settings) as an rdflib graph."""
+
+    def history_select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
+        """Run a query of ``queries/`` that reads the history graph (``GRAPH <…/history>``)."""
+        return self.select(query, params)
     def _number_as_read(self, value: float) -> float:
         """A number written to the scene graph as this store reads it back (for the snapshot
         kept in place): exactly, unless a store says otherwise."""
@@ -125,6 +147,7 @@ class KnowledgeStore(ABC):
             classification=classification,
             definitions=definitions(graph),
             property_axioms=property_axioms(graph),
+            signature_rows=self.select("signatures"),
         )
         inferred = inferred_class_words(vocab, self.select("class_words"), rows)
         if not inferred:

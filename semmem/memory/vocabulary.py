@@ -9,13 +9,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from semmem.errors import UnknownTermError, did_you_mean
 from semmem.language.lexicon import Lexicon
 from semmem.memory.terms import local_name, name_prefix
 from semmem.reasoner.properties import PropertyAxioms, PropertyReasoner
 from semmem.reasoner.realise import ClassExpr, Realiser, Value
+from semmem.records import Signature
 
 if TYPE_CHECKING:
     from semmem.reasoner.classification import Classification
@@ -34,6 +35,7 @@ class ActionInfo:
     object_type: str
     destination_types: tuple[str, ...]
     skill: str
+    learned: bool = False  # learned in dialogue or taught (not prior knowledge)
 
 
 @dataclass(frozen=True)
@@ -57,6 +59,8 @@ class Vocabulary:
         individual_types: individual of the prior (a colour …) -> its types.
         property_axioms: inverse, symmetric and transitive properties, chains and the
             prior's assertions between individuals (for realisation).
+        signatures: class -> its recognition signatures (nominal ones of the part models and
+            those learned from named objects), in name order.
     """
 
     parents: Mapping[str, tuple[str, ...]]
@@ -73,6 +77,7 @@ class Vocabulary:
     definitions: Mapping[str, tuple[ClassExpr, ...]] = field(default_factory=dict)
     property_parents: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     individual_types: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    signatures: Mapping[str, tuple[Signature, ...]] = field(default_factory=dict)
     _ancestors: dict[str, tuple[str, ...]] = field(default_factory=dict, compare=False, repr=False)
     _realised: dict[tuple[object, ...], frozenset[str]] = field(
         default_factory=dict, compare=False, repr=False)
@@ -294,6 +299,16 @@ class Vocabulary:
             frontier = nxt
         return False
 
+    def signatures_of(self, cls: str, *, observed_only: bool = False) -> tuple[Signature, ...]:
+        """The recognition signatures of ``cls`` (``observed_only``: those learned from
+        objects)."""
+        found = self.signatures.get(cls, ())
+        return tuple(s for s in found if s.observed) if observed_only else found
+
+    def observed_signatures(self) -> list[Signature]:
+        """Every signature learned from a named object, by type and name."""
+        return [s for cls in sorted(self.signatures) for s in self.signatures[cls] if s.observed]
+
     # ------------------------------------------------------------------ building
     @classmethod
     def from_rows(
@@ -302,12 +317,13 @@ class Vocabulary:
         class_rows: Iterable[tuple[str, str | None, str | None, str | None]],
         quality_rows: Iterable[tuple[str, str, str | None, float | None, float | None]],
         restriction_rows: Iterable[tuple[str, str, str, str]],
-        action_rows: Iterable[tuple[str, str, str, str, str | None, str]],
+        action_rows: Iterable[tuple[Any, ...]],
         lexicon: Lexicon,
         version: str = "",
         classification: Classification | None = None,
         definitions: Mapping[str, tuple[ClassExpr, ...]] | None = None,
         property_axioms: PropertyAxioms | None = None,
+        signature_rows: Iterable[tuple[object, ...]] = (),
     ) -> Vocabulary:
         """Build the vocabulary from the rows of the store's vocabulary queries (IRIs) and
         what the reasoner entails (``classification``; None: the told hierarchy only)."""
@@ -344,10 +360,11 @@ class Vocabulary:
             if kind == "value" and attr is not None:
                 fixed.setdefault(local_name(c_iri), {})[attr] = local_name(value).lower()
         grouped: dict[str, dict[str, set[str] | str]] = {}
-        for a_iri, k_iri, actor, obj, dest, skill in action_rows:
+        for a_iri, k_iri, actor, obj, dest, skill, *rest in action_rows:
             entry = grouped.setdefault(local_name(a_iri), {
                 "class": local_name(k_iri), "actors": set(), "object": local_name(obj),
-                "dests": set(), "skill": str(skill)})
+                "dests": set(), "skill": str(skill),
+                "learned": "yes" if rest and rest[0] is not None else ""})
             actors = entry["actors"]
             dests = entry["dests"]
             assert isinstance(actors, set) and isinstance(dests, set)
@@ -359,7 +376,7 @@ class Vocabulary:
                        actor_types=tuple(sorted(e["actors"])),
                        object_type=str(e["object"]),
                        destination_types=tuple(sorted(e["dests"])),
-                       skill=str(e["skill"]))
+                       skill=str(e["skill"]), learned=bool(e["learned"]))
             for name, e in sorted(grouped.items())
         )
         told = {c: tuple(ps) for c, ps in parents.items()}
@@ -385,6 +402,7 @@ class Vocabulary:
             property_axioms=property_axioms or PropertyAxioms(),
             property_parents={p: tuple(sorted(q - {p})) for p, q in property_parents.items()},
             individual_types={i: tuple(sorted(t)) for i, t in individual_types.items()},
+            signatures=_signatures(signature_rows),
         )
 
 
@@ -404,3 +422,25 @@ def _add_inferred(parents: dict[str, list[str]], classification: Classification)
             p = local_name(s_iri)
             if p != c and p not in own:
                 own.append(p)
+
+
+def _signatures(rows: Iterable[tuple[object, ...]]) -> dict[str, tuple[Signature, ...]]:
+    """Signatures by class from the rows of ``signatures.rq`` (one per signature: a row
+    repeated by a second colour or shape keeps the first)."""
+    found: dict[str, Signature] = {}
+    for sig, typ, long_side, short_side, height, color, shape, source, view, note in rows:
+        name = local_name(str(sig))
+        if name in found:
+            continue
+        found[name] = Signature(
+            name=name, type=local_name(str(typ)), long_side=float(str(long_side)),
+            short_side=float(str(short_side)), height=float(str(height)),
+            color=local_name(str(color)).lower() if color is not None else None,
+            shape=local_name(str(shape)).lower() if shape is not None else None,
+            source=str(source) if source is not None else "observed",
+            view=str(view) if view is not None else None,
+            note=str(note) if note is not None else "")
+    by_type: dict[str, list[Signature]] = {}
+    for s in sorted(found.values(), key=lambda s: s.name):
+        by_type.setdefault(s.type, []).append(s)
+    return {t: tuple(v) for t, v in by_type.items()}

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -45,7 +46,8 @@ def test_a_new_task_is_stored_as_data_and_understood_at_once(demo_store: Embedde
     assert facts == ["new task Shift ('shift'), a kind of Action",
                      "new action shift_nut_taught: YuMi shift Nut with skill replay"]
     stored = demo_store.action_parameters("shift_nut_taught")["demonstration"]
-    assert Demonstration.from_json(stored) == Demonstration.from_json(DEMO)
+    assert (Demonstration.from_json(stored)  # what it shows, and the task it shows
+            == replace(Demonstration.from_json(DEMO), task="shift"))
     result = Session(demo_store, validator, NoInput()).run("YuMi, slide the green nut!")
     assert result.status == "done", result.to_json()
     step = result.steps[0].step
