@@ -5,8 +5,7 @@ setup:
 	./scripts/setup.sh
 
 demo: setup
-	.venv/bin/semmem scene clear --memory .semmem/demo.sqlite3
-	.venv/bin/semmem run "YuMi, pick the screw!" "YuMi, pick the green nut!" --memory .semmem/demo.sqlite3 --explain
+	.venv/bin/semmem run --scene tests/data/scenes/experiment1.yaml "YuMi, pick the screw!" "YuMi, pick the green nut!" --memory .semmem/demo.sqlite3 --explain
 
 test: setup
 	.venv/bin/python -m pytest -q
