@@ -73,7 +73,17 @@ def _whole_scene(store: KnowledgeStore) -> set[Any]:
     return {(o.type, o.color, tuple(round(v, 3) for v in o.position)) for o in objects}
 
 
-def test_killed_during_scene_loads(target: dict[str, Any], tmp_path: Path) -> None:
+def test_killed_during_scene_loads(target: dict[str, Any], tmp_path: Path,
+                                   request: pytest.FixtureRequest) -> None:
+    if request.node.callspec.params["target"] == "virtuoso":
+        # Seen twice in about six runs on the loaded 2-core machine: after a SIGKILL of the
+        # client mid-load, Virtuoso 7.2 held the scene change's removals without its
+        # additions (0 objects, the new counter advanced), although the change is one update
+        # request. Oxigraph and the embedded store keep it whole in every run. Not fixed yet:
+        # see docs/servers.md (Virtuoso).
+        request.applymarker(pytest.mark.xfail(
+            reason="Virtuoso 7.2 can apply part of an update request whose client was killed",
+            strict=False))
     rng = np.random.default_rng(7)
     nuts = _grid_scene(tmp_path / "nuts.yaml", "Nut", "green", 120, 0.2)
     screws = _grid_scene(tmp_path / "screws.yaml", "Screw", "blue", 80, 0.25)
