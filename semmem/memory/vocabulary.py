@@ -408,20 +408,14 @@ class Vocabulary:
 
 def _add_inferred(parents: dict[str, list[str]], classification: Classification) -> None:
     """Add HermiT's direct superclasses and equivalences to the told parents (in place)."""
-    for c_iri, supers in classification.superclasses.items():
-        c = local_name(c_iri)
-        own = parents.setdefault(c, [])
-        for s_iri in supers:
-            p = local_name(s_iri)
-            if p != c and p not in own:
-                own.append(p)
-    for c_iri, same in classification.equivalents.items():
-        c = local_name(c_iri)
-        own = parents.setdefault(c, [])
-        for s_iri in same:
-            p = local_name(s_iri)
-            if p != c and p not in own:
-                own.append(p)
+    for related in (classification.superclasses, classification.equivalents):
+        for c_iri, others in related.items():
+            c = local_name(c_iri)
+            own = parents.setdefault(c, [])
+            for o_iri in others:
+                p = local_name(o_iri)
+                if p != c and p not in own:
+                    own.append(p)
 
 
 def _signatures(rows: Iterable[tuple[object, ...]]) -> dict[str, tuple[Signature, ...]]:
