@@ -102,7 +102,8 @@ class Campaign:
         time_limit: seconds one case may take.
         seed: hypothesis's seed (None: the loaded profile's, deterministic in the tests).
         save: keep the cases that violate the contract under ``FOUND``.
-        progress: called with a line after each kind.
+        progress: called with a line every ``progress_every`` cases and after each kind.
+        progress_every: cases between two progress lines within a kind.
     """
 
     stores: dict[str, tuple[str | None, str | None]]
@@ -111,6 +112,7 @@ class Campaign:
     seed: int | None = None
     save: bool = True
     progress: Callable[[str], None] | None = None
+    progress_every: int = 2000
     tallies: dict[tuple[str, str], Tally] = field(default_factory=dict)
     found: list[tuple[Case, Outcome]] = field(default_factory=list)
 
@@ -136,6 +138,8 @@ class Campaign:
                 self.found.append((case, outcome))
                 if self.save:
                     _save(case, outcome, store)
+            if self.progress is not None and tally.cases % self.progress_every == 0:
+                self._report_progress(kind, store, tally, started)
 
         options: dict[str, Any] = {
             "max_examples": count, "deadline": None, "database": None,
@@ -147,9 +151,14 @@ class Campaign:
             test = seed(self.seed)(test)
         test()
         if self.progress is not None:
-            self.progress(f"{kind:<13} {store:<9} {tally.cases:>7} cases in "
-                          f"{time.monotonic() - started:7.1f} s, "
-                          f"{sum(tally.violations.values())} violations")
+            self._report_progress(kind, store, tally, started)
+
+    def _report_progress(self, kind: str, store: str, tally: Tally, started: float) -> None:
+        assert self.progress is not None
+        exits = ", ".join(f"{n:,} x {code}" for code, n in sorted(tally.exits.items()))
+        self.progress(f"{kind:<13} {store:<9} {tally.cases:>7} cases in "
+                      f"{time.monotonic() - started:7.1f} s, "
+                      f"{sum(tally.violations.values())} violations (exits {exits or 'none'})")
 
 
 def _save(case: Case, outcome: Outcome, store: str) -> None:
