@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from typing import Any
 
 import click
@@ -14,18 +14,20 @@ from semmem.cli.options import memory_options, memory_options_from
 
 
 @click.command("parse", epilog=epilog('semmem parse --json "pick the green nut"',
-                                      "semmem parse --json < instructions.txt"))
+                                      "semmem parse --json - < instructions.txt"))
 @click.argument("instruction", required=False)
 @click.option("--json", "as_json", is_flag=True, help="Print the frame as one JSON line.")
 @memory_options
 def parse_cmd(instruction: str | None, as_json: bool, **kw: Any) -> None:
-    """Parse INSTRUCTION into roles (or each line of standard input)."""
+    """Parse INSTRUCTION into roles (or each line of standard input: no INSTRUCTION, or '-')."""
     from semmem.app import open_store
     from semmem.language.parser import parse
 
     with open_store(memory_options_from(kw)) as store:
         lexicon = store.lexicon()
-    for text in [instruction] if instruction is not None else _stdin_lines():
+    texts: Iterable[str] = (_stdin_lines() if instruction is None or instruction == "-"
+                            else [instruction])
+    for text in texts:
         frame = parse(text, lexicon)
         data = frame.to_json()
         click.echo(json.dumps(data) if as_json else _describe_frame(data))

@@ -148,9 +148,13 @@ def _scene(data: Any, origin: str) -> SceneSpec:
         raise SceneFileError(f"{origin}: 'robot' must be a robot type name, got "
                              f"{shorten(robot)}")
     check_name(robot, f"{origin}: 'robot'")
-    objects = data.get("objects", [])
-    if objects is None:
-        objects = []
+    objects = data.get("objects")
+    if objects is None:  # absent, or YAML's "objects:" with nothing after it
+        # loading a scene removes every individual not in it: an empty scene must be meant
+        raise SceneFileError(
+            f"{origin}: 'objects' is {'empty' if 'objects' in data else 'missing'}; expected "
+            "a list of records (write objects: [] for a scene with no objects, which removes "
+            "every object from the scene graph)")
     if not isinstance(objects, list):
         raise SceneFileError(f"{origin}: 'objects' must be a list, got {type(objects).__name__}")
     if len(objects) > MAX_OBJECTS:

@@ -90,6 +90,16 @@ def test_scene_load_and_validate_read_standard_input(memory: Path) -> None:
                                "problems": []}
 
 
+@pytest.mark.parametrize("args", [(), ("-",)])
+def test_parse_reads_standard_input_without_an_instruction_or_with_a_dash(
+        memory: Path, args: tuple[str, ...]) -> None:
+    code, out, err = invoke("parse", *args, "--json", "--memory", str(memory),
+                            input="pick the green nut\nplace it in the box\n")
+    assert code == 0, err
+    frames = [json.loads(line) for line in out.splitlines()]
+    assert [f["steps"][0]["action"] for f in frames] == ["pick", "place"]
+
+
 def test_validate_json_reports_each_problem(memory: Path) -> None:
     bad = "objects:\n  - {type: Nut, color: plaid, position: [0.3, 0.0, 0.0]}\n"
     code, out, err = invoke("validate", "-", "--json", "--memory", str(memory), input=bad)

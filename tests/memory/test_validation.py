@@ -50,6 +50,10 @@ def test_invalid_records_are_reported_and_nothing_is_written(
     ("objects: [{type: Nut, position: [0.4, 0]}]", "list of 3 numbers"),
     ("objects: [{type: Nut, position: ['a', 0, 0]}]", "must be a number"),
     ("objects: {type: Nut}", "'objects' must be a list"),
+    # loading a scene removes what is not in it: an empty scene must be written as one
+    ("objects:\n", "'objects' is empty; expected a list of records"),
+    ('{"robot": "YuMi", "objects": null}', "'objects' is empty"),
+    ("robot: YuMi\n", "'objects' is missing"),
     ("objects: [{type: Nut, position: [0.4, 0, 0], colour: red}]", "unknown fields"),
     ("- just a list", "expected a mapping"),
     ("objects: [ {type: Nut, position: [0.4, 0, 0]", "not valid YAML"),
