@@ -33,6 +33,7 @@ from semmem.inputs.limits import (
     MAX_NUMBER_CHARS,
     MAX_ONTOLOGY_TRIPLES,
 )
+from semmem.inputs.rdf_count import check_statement_count
 from semmem.inputs.text import bad_iri_reason, check_text, decode, shorten
 
 if TYPE_CHECKING:
@@ -259,6 +260,7 @@ def parse_rdf_syntax(data: bytes, origin: str,
         check_xml_entities(data, origin)
     errors = []
     for fmt in formats:
+        check_statement_count(data, fmt, origin, MAX_ONTOLOGY_TRIPLES)  # at once, if surely
         store = _counting_store_class()(origin)
         graph = rdflib.Graph(store=store)
         try:
