@@ -79,8 +79,9 @@ def test_killed_during_scene_loads(target: dict[str, Any], tmp_path: Path,
         # Seen twice in about six runs on the loaded 2-core machine: after a SIGKILL of the
         # client mid-load, Virtuoso 7.2 held the scene change's removals without its
         # additions (0 objects, the new counter advanced), although the change is one update
-        # request. Oxigraph and the embedded store keep it whole in every run. Not fixed yet:
-        # see docs/servers.md (Virtuoso).
+        # request: Virtuoso commits the operations of a request one by one (the test below).
+        # Oxigraph and the embedded store keep it whole in every run. Not fixed yet: see
+        # docs/servers.md (Virtuoso).
         request.applymarker(pytest.mark.xfail(
             reason="Virtuoso 7.2 can apply part of an update request whose client was killed",
             strict=False))
@@ -122,3 +123,35 @@ def test_killed_during_learning(target: dict[str, Any]) -> None:
                 rdflib.RDFS.subClassOf, rdflib.URIRef(BASE + "Part"))
                 if str(s).rsplit("#", 1)[-1].startswith(f"Crash{r}x"))
             assert in_file == learned
+
+
+@pytest.mark.server
+@pytest.mark.virtuoso
+def test_virtuoso_applies_the_operations_of_one_request_one_by_one(
+        request: pytest.FixtureRequest) -> None:
+    """Why the scene-load crash test is an expected failure on Virtuoso: Virtuoso 7.2 commits
+    each operation of an update request on its own, so when a later operation fails at run
+    time (here a division by zero, which Virtuoso raises where SPARQL leaves a variable
+    unbound; a client that went away mid-request is another such failure) the earlier ones stay
+    applied, whatever ``DEFINE sql:log-enable`` says. A whole request that does not compile is
+    refused before anything runs. Should this test start failing on a newer Virtuoso, requests
+    have become atomic there: drop the xfail above and the note in docs/servers.md."""
+    import json
+    import urllib.error
+
+    srv = fresh_server(request, "virtuoso")
+
+    def triples(graph: str) -> int:
+        raw = srv.query(f"SELECT (COUNT(*) AS ?n) WHERE {{ GRAPH <{graph}> {{ ?s ?p ?o }} }}")
+        return int(json.loads(raw)["results"]["bindings"][0]["n"]["value"])
+
+    first = "INSERT DATA { GRAPH <urn:semmem-test:%s> { <urn:a> <urn:b> <urn:c> } }"
+    for pragma in ("", "DEFINE sql:log-enable 1 ", "DEFINE sql:log-enable 3 "):
+        graph = f"runtime{len(pragma)}"
+        with pytest.raises(urllib.error.HTTPError):
+            srv.update(pragma + first % graph + " ; INSERT { GRAPH <urn:semmem-test:x> { "
+                       "<urn:x> <urn:y> ?z } } WHERE { BIND(1/0 AS ?z) }")
+        assert triples(f"urn:semmem-test:{graph}") == 1, pragma  # the first one stayed
+    with pytest.raises(urllib.error.HTTPError):  # a syntax error: nothing runs
+        srv.update(first % "syntax" + " ; INSERT { GRAPH <urn:x> { <urn:x> <urn:y> ?z } WHERE {")
+    assert triples("urn:semmem-test:syntax") == 0
