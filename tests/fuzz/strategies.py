@@ -239,8 +239,19 @@ def answers_document(draw: st.DrawFn) -> Case:
                                    "action"]))
     forms = [f"{name} is a {parent}", f"a {name}, a kind of {parent}", "washer", "yes", "no",
              "1", "7", "pick_nut", "none", name, f"new {name} under {parent}"]
-    lines = draw(st.lists(st.one_of(st.sampled_from(forms), hostile_text(30),
-                                    st.just("#" + name), st.just("")), min_size=0, max_size=5))
+    if draw(st.booleans()):  # a dialogue that can end done: what it is, then how to act
+        lines = [draw(st.sampled_from([*forms[:3], f"{name} is a part", "washer"])),
+                 draw(st.sampled_from(["pick_nut", "pick_washer", "1", "2", "yes", "no",
+                                       "pick_clip", name])),
+                 *draw(st.lists(st.sampled_from(forms), max_size=2))]
+        if draw(RARELY):  # an empty line, a comment or hostile text in between
+            at = draw(st.integers(0, len(lines)))
+            lines.insert(at, draw(st.one_of(st.just(""), st.just("#" + name),
+                                            hostile_text(30))))
+    else:
+        lines = draw(st.lists(st.one_of(st.sampled_from(forms), hostile_text(30),
+                                        st.just("#" + name), st.just("")), min_size=0,
+                              max_size=5))
     end = draw(st.sampled_from(["\n", "\r\n", "\r", ""]))
     text = end.join(lines) + end
     raw = text.encode("utf-8", "surrogatepass")

@@ -251,9 +251,14 @@ class Target:
             if self._last_kind != "ontology":  # each such case ends with a fresh server
                 self.fresh()  # the case replaces the server's prior; it starts from a fresh one
         elif case.kind == "answers":  # a scene with an unknown object, asked about
-            if not any(o.type == "NewObject" for o in self.store.scene_objects()):
+            for _ in range(2):
+                if any(o.type == "NewObject" for o in self.store.scene_objects()):
+                    break
                 load_scene(self.store, read_scene_file(SCENES / "experiment3.yaml"),
                            self.validator)
+                if not any(o.type == "NewObject" for o in self.store.scene_objects()):
+                    self.learned = 0  # memory has learned what it is (it is recognised now):
+                    self.fresh()  # start again from the prior, so that the question comes
         elif case.kind in ("instruction", "demonstration") and self.count % 50 == 1:
             load_scene(self.store, read_scene_file(SCENES / "experiment1.yaml"), self.validator)
 
