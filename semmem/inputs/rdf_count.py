@@ -5,11 +5,11 @@ rdflib reads some ten thousand triples a second, so a file past ``MAX_ONTOLOGY_T
 few hundred milliseconds for a file at the size limit) and never count more than the
 parser will add, so a file refused by them would have been refused by the parse too:
 
-- Turtle and N-Triples: strings, IRIs and comments are blanked out; then every statement
-  ends with a ``.`` that is followed by white space (a prefixed name or a number cannot end
-  with one), and holds at least one triple; every ``,`` adds an object, and so does every
-  ``;`` that a predicate follows. ``@prefix`` and ``@base`` directives end with a ``.`` too
-  and are taken off.
+- Turtle and N-Triples: strings, IRIs, comments and escapes in names are blanked out; then
+  every statement ends with a ``.`` that is followed by white space (a prefixed name or a
+  number cannot end with one), and holds at least one triple; every ``,`` adds an object,
+  and so does every ``;`` that a predicate follows. ``@prefix`` and ``@base`` directives end
+  with a ``.`` too and are taken off.
 - RDF/XML (a document whose root is ``rdf:RDF``): every property element is one triple (node
   elements and property elements alternate; ``rdf:parseType="Resource"`` holds property
   elements, ``"Collection"`` node elements, ``"Literal"`` XML that is not RDF).
@@ -34,7 +34,8 @@ PREFIX_BYTES = 64 * 1024
 # or quote inside a string or an IRI stays in it)
 _OPAQUE = re.compile(rb'"""(?:[^"\\]|\\.|"(?!""))*"""' rb"|'''(?:[^'\\]|\\.|'(?!''))*'''"
                      rb'|"(?:[^"\\\n\r]|\\.)*"' rb"|'(?:[^'\\\n\r]|\\.)*'"
-                     rb"|<[^<>\"{}|^`\\\s]*>" rb"|#[^\n\r]*", re.DOTALL)
+                     rb"|<[^<>\"{}|^`\\\s]*>" rb"|#[^\n\r]*"
+                     rb"|\\.", re.DOTALL)  # and an escape in a name (ex:a\, ex:b\.)
 _END = re.compile(rb"\.(?=\s|\Z)")
 _MORE_PREDICATES = re.compile(rb";(?=\s*[^\s;.\]])")
 _DIRECTIVE = re.compile(rb"(?<![\w:-])@(?:prefix|base)\b")
@@ -49,6 +50,8 @@ def turtle_lower_bound(data: bytes) -> int:
 
 def _blank(match: re.Match[bytes]) -> bytes:
     first = match.group()[:1]
+    if first == b"\\":
+        return b"x"  # a name's escaped character: part of the name
     return b" " if first == b"#" else first + first  # a comment is white space; "" and <<
 
 

@@ -123,6 +123,11 @@ def test_text_that_is_not_rdf_is_not_called_too_large(monkeypatch: pytest.Monkey
     assert rdfxml_lower_bound(xhtml, 100) is None  # the root is not rdf:RDF
 
 
+def test_escaped_punctuation_in_names_is_not_counted() -> None:
+    data = b"@prefix ex: <http://e.org/> .\nex:a\\, ex:p ex:b\\. .\nex:c ex:q ex:d\\;e, ex:f .\n"
+    assert turtle_lower_bound(data) == 3  # one triple, then two objects
+
+
 def test_the_prefix_ends_after_a_statement_not_inside_a_string() -> None:
     data = (b'<http://e.org/a> <http://e.org/p> """one.\n two. """ .\n'
             b'<http://e.org/b> <http://e.org/p> 1 .\n')
