@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import stat
 import subprocess
 import sys
@@ -167,9 +168,13 @@ def test_gui_without_a_display_exits_2_at_once(memory: Path) -> None:
 def test_ctrl_c_exits_130(memory: Path) -> None:
     # a real process, a real SIGINT, while the command waits for an answer on a pipe
     env = dict(os.environ, PYTHONPATH=str(REPO), SEMMEM_HOME=str(memory.parent))
+    # Ctrl-C as a terminal's foreground process gets it: a test run started in the background
+    # (`pytest &` from a script) ignores SIGINT, its children inherit that, and Python then
+    # keeps ignoring it, as a program should
     proc = subprocess.Popen([sys.executable, "-m", "semmem", "shell", "--no-sim", "--memory",
                              str(memory)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, env=env, text=True)
+                            stderr=subprocess.PIPE, env=env, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     assert proc.stdin is not None and proc.stdout is not None
     proc.stdin.write("pick the screw\n")
     proc.stdin.flush()
