@@ -40,7 +40,7 @@ class Case:
 @cache
 def corpus(kind: str) -> tuple[bytes, ...]:
     """The saved files of ``kind`` (and the cases the campaign found and saved)."""
-    files = sorted((CORPUS / kind).glob("*")) + sorted((CORPUS / "found" / kind).glob("*"))
+    files = sorted((CORPUS / kind).glob("*")) + sorted((CORPUS / "found" / kind).glob("*.case"))
     return tuple(p.read_bytes() for p in files if p.is_file())
 
 
