@@ -103,7 +103,7 @@ def forget(store: KnowledgeStore, validator: Validator, term: str, *, cascade: b
         raise BadInputError(f"forgetting '{term}' would leave memory malformed, so nothing "
                             f"was forgotten: {exc.message}") from None
     _add_restored(remaining, plan.unlearning)
-    report = (consistency or (lambda d: check_bytes(d, ".nt")))(
+    report = (consistency or (lambda d: check_bytes(d, ".nt", store.hermit)))(
         remaining.serialize(format="nt", encoding="utf-8"))
     if not report.consistent:
         raise BadInputError(f"forgetting '{term}' would make memory inconsistent, so nothing "

@@ -71,15 +71,15 @@ class Learner:
     Args:
         store: where knowledge is kept.
         validator: the SHACL validator.
-        consistency: the reasoner check (default: HermiT through the OWL API: consistent,
-            and every named class satisfiable, with the axioms why when not).
+        consistency: the reasoner check (default: HermiT through the OWL API, on the store's
+            JVM: consistent, and every named class satisfiable, with the axioms why when not).
     """
 
     def __init__(self, store: KnowledgeStore, validator: Validator,
                  consistency: ConsistencyCheck | None = None) -> None:
         self.store = store
         self.validator = validator
-        self.consistency = consistency or consistency_report
+        self.consistency = consistency or (lambda data: consistency_report(data, store.hermit))
 
     def commit(self, learning: Learning, source: str = "dialogue") -> list[str]:
         """Validate, check and apply one learning step; returns what was learned, in words.

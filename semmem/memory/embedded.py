@@ -62,6 +62,7 @@ from semmem.memory.terms import BASE, IRI, SCENE_ROOT, SKOS_ALT, scene_graph, sc
 from semmem.reasoner.classification import Classification, classify_cached
 from semmem.reasoner.owl_files import read_ontology
 from semmem.reasoner.queries import load_query
+from semmem.reasoner.server import HermitServer
 from semmem.records import SceneObject, Signature
 
 FORMAT_VERSION = "1"
@@ -81,6 +82,8 @@ class EmbeddedStore(KnowledgeStore):
             file with the suffix ``.owl``. Created from the packaged base ontology if missing.
         cell: the cell whose scene graph this store reads and writes.
         skill_names: the registered skills; an ontology naming any other skill is refused.
+        hermit: a HermiT JVM to share with other stores (default: one of this store's own,
+            started when the reasoner is first needed and stopped by ``close``).
     """
 
     def __init__(
@@ -90,8 +93,9 @@ class EmbeddedStore(KnowledgeStore):
         *,
         cell: str = "default",
         skill_names: Collection[str] | None = None,
+        hermit: HermitServer | None = None,
     ) -> None:
-        super().__init__(cell)
+        super().__init__(cell, hermit)
         scene_graph(cell)  # validates the cell name
         self.memory_path = Path(memory_path).expanduser().resolve()
         self.ontology_path = (
@@ -112,7 +116,7 @@ class EmbeddedStore(KnowledgeStore):
         except OSError as exc:
             raise diagnose_os_error(exc, self.memory_path.parent,
                                     "create the folder of the memory") from None
-        with self._process_lock():
+        with self._process_lock(), self._reasoner_stopped_on_failure():
             if inspect_memory_file(self.memory_path) is not MemoryFileState.MEMORY:
                 create_memory_file(self.memory_path, _new_memory)
             self._open_world()
@@ -185,7 +189,7 @@ class EmbeddedStore(KnowledgeStore):
         if self._meta("ontology_sha256") == sha and self._prior() is not None:
             self._version = sha
             return
-        check_prior_source(source, origin, self.skill_names, key=sha)
+        check_prior_source(source, origin, self.skill_names, key=sha, server=self.hermit)
         # owlready2 loads what was checked, as N-Triples (Turtle and OWL/XML too): entities
         # expanded, empty language tags dropped, the imports merged in and no owl:imports
         # left for it to fetch
@@ -239,8 +243,9 @@ class EmbeddedStore(KnowledgeStore):
     def classification(self, graph: Any, version: str) -> Classification:
         # the version is the SHA-256 of the ontology file (and its imports) the prior was
         # loaded from or saved to: a content key, checked at entry under the same key
-        return classify_cached(graph, version) if version else super().classification(
-            graph, version)
+        if version:
+            return classify_cached(graph, version, server=self.hermit)
+        return super().classification(graph, version)
 
     def scene_version(self) -> object:
         # a revision of this cell's scene, replaced by every transaction that changes it (by
@@ -712,6 +717,7 @@ class EmbeddedStore(KnowledgeStore):
     def close(self) -> None:
         with contextlib.suppress(Exception):
             self.world.close()
+        super().close()
 
 
 def _value(v: Any) -> Any:

@@ -25,6 +25,7 @@ from semmem.memory.validation import Validator
 from semmem.reasoner.checks import check_entailments
 from semmem.reasoner.classification import Classification, with_inferred_hierarchy
 from semmem.reasoner.owl_files import OntologySource, invalid_iris, read_ontology
+from semmem.reasoner.server import HermitServer
 
 REQUIRED_TERMS = ("PhysicalObject", "Part", "Container", "Robot", "Action", "Pick", "Place",
                   "Color", "Size", "Shape", "Pose", "Dimensions", "NewObject", "Scene",
@@ -34,7 +35,7 @@ REQUIRED_TERMS = ("PhysicalObject", "Part", "Container", "Robot", "Action", "Pic
 
 def check_prior_graph(data: bytes, origin: str, skill_names: Collection[str] | None,
                       validator: Validator | None = None, folder: Path | None = None,
-                      ) -> rdflib.Graph:
+                      server: HermitServer | None = None) -> rdflib.Graph:
     """Parse and check an ontology file; returns its graph, merged with its imports.
 
     Args:
@@ -43,6 +44,7 @@ def check_prior_graph(data: bytes, origin: str, skill_names: Collection[str] | N
         skill_names: the registered skills (None: do not check skill names).
         validator: the SHACL validator (default: the packaged shapes).
         folder: the folder that imported files may come from (None: no imports).
+        server: the HermiT JVM to reason with (None: a Java process of its own).
 
     Raises:
         OntologyError: the file does not parse, imports what is not a local file, is not a
@@ -50,14 +52,14 @@ def check_prior_graph(data: bytes, origin: str, skill_names: Collection[str] | N
             skill, or the reasoner finds it inconsistent or a class unsatisfiable.
     """
     source = read_ontology(data, origin, folder)
-    check_prior_source(source, origin, skill_names, validator)
+    check_prior_source(source, origin, skill_names, validator, server=server)
     return source.graph
 
 
 def check_prior_source(source: OntologySource, origin: str,
                        skill_names: Collection[str] | None,
-                       validator: Validator | None = None, key: str | None = None
-                       ) -> Classification:
+                       validator: Validator | None = None, key: str | None = None,
+                       server: HermitServer | None = None) -> Classification:
     """The checks of ``check_prior_graph`` on a file already read; returns what the reasoner
     entails (cached under ``key``, by default the graph's content key).
 
@@ -68,7 +70,7 @@ def check_prior_source(source: OntologySource, origin: str,
     found = structural_problems(source.graph, origin, skill_names, validator, shapes=False)
     if found:
         raise OntologyError(found[0].message, hint=found[0].hint)
-    result = check_entailments(source.graph, origin, key)
+    result = check_entailments(source.graph, origin, key, server)
     # the shapes see the hierarchy HermiT entails: an action for a defined class
     # (WarningPart ≡ Part ⊓ …) is an action for a kind of PhysicalObject
     found = structural_problems(with_inferred_hierarchy(source.graph, result), origin,

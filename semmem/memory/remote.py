@@ -75,6 +75,7 @@ from semmem.memory.terms import (
     scene_iri,
 )
 from semmem.reasoner.queries import load_query
+from semmem.reasoner.server import HermitServer
 from semmem.records import SceneObject, Signature
 
 if TYPE_CHECKING:
@@ -210,6 +211,8 @@ class RemoteStore(KnowledgeStore):
             semmem must replace their revision tokens (graph ``…/semmem/meta``) too.
         outcomes: the journal of changes whose outcome is unknown (default:
             ``$SEMMEM_HOME/remote-outcomes.jsonl``; None: kept in this object only).
+        hermit: a HermiT JVM to share with other stores (default: one of this store's own,
+            started when the reasoner is first needed and stopped by ``close``).
 
     Raises:
         StoreError: the server cannot be reached or refuses.
@@ -229,8 +232,9 @@ class RemoteStore(KnowledgeStore):
         cache_size: int = DEFAULT_CACHE_SIZE,
         auth_scheme: str | None = None,
         outcomes: Path | str | None = "default",
+        hermit: HermitServer | None = None,
     ) -> None:
-        super().__init__(cell)
+        super().__init__(cell, hermit)
         self.graph = scene_graph(cell)  # validates the cell name
         self.skill_names = skill_names
         if auth is None and os.environ.get("SEMMEM_STORE_USER"):
@@ -250,9 +254,10 @@ class RemoteStore(KnowledgeStore):
             default_memory_path().parent / JOURNAL_NAME if outcomes == "default"
             else None if outcomes is None else Path(outcomes))
         self.settled: list[Settled] = []  # what the last settling found out
-        self._settle_outcomes()
-        self._ensure_prior()
-        self.prior_version()
+        with self._reasoner_stopped_on_failure():
+            self._settle_outcomes()
+            self._ensure_prior()
+            self.prior_version()
 
     # ------------------------------------------------------------------ protocol
     def _sparql(self, text: str, *, accept: str = "application/sparql-results+json",
@@ -405,7 +410,8 @@ class RemoteStore(KnowledgeStore):
         if self._ask(f"ASK {{ {present} }}"):
             return
         data = packaged_ontology().read_bytes()
-        graph = check_prior_graph(data, str(packaged_ontology()), self.skill_names)
+        graph = check_prior_graph(data, str(packaged_ontology()), self.skill_names,
+                                  server=self.hermit)
         lines = graph.serialize(format="nt", encoding="utf-8").decode("utf-8").splitlines()
         triples = [t.rstrip().removesuffix(".").rstrip() for t in lines if t.strip()]
         # two cells starting at once: only the first insert applies (the guard)
@@ -415,7 +421,8 @@ class RemoteStore(KnowledgeStore):
         data = self._sparql(f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH {iri_term(BASE_ONTOLOGY)} "
                             f"{{ ?s ?p ?o }} }}", accept="application/n-triples", dataset=False)
         text = _normalised(data, self.url).serialize(format="nt", encoding="utf-8")
-        check_prior_graph(text, f"{BASE_ONTOLOGY} on {self.url}", self.skill_names)
+        check_prior_graph(text, f"{BASE_ONTOLOGY} on {self.url}", self.skill_names,
+                          server=self.hermit)
         self._checked_prior = version
 
     def prior_version(self) -> str:
@@ -861,6 +868,7 @@ class RemoteStore(KnowledgeStore):
             pass
         self._query.close_connection()
         self._update.close_connection()
+        super().close()
 
 
 def _signature_triples(sig: Signature, cls: str, qualities: set[str]) -> list[str]:

@@ -9,8 +9,9 @@ interchangeable.
 
 from __future__ import annotations
 
+import contextlib
 from abc import ABC, abstractmethod
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import replace
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
@@ -25,6 +26,7 @@ from semmem.memory.vocabulary import Vocabulary
 from semmem.reasoner.classification import Classification, classify_cached, content_key
 from semmem.reasoner.properties import property_axioms
 from semmem.reasoner.realise import definitions
+from semmem.reasoner.server import HermitServer
 from semmem.records import SceneObject
 
 if TYPE_CHECKING:
@@ -43,8 +45,11 @@ class KnowledgeStore(ABC):
 
     cell: str
 
-    def __init__(self, cell: str) -> None:
+    def __init__(self, cell: str, hermit: HermitServer | None = None) -> None:
         self.cell = cell
+        # the reasoner's JVM, started when first needed; one given is shared, not closed here
+        self.hermit = hermit if hermit is not None else HermitServer()
+        self._owns_hermit = hermit is None
         self._vocabulary: Vocabulary | None = None
         self._scene_cache: SceneSnapshot | None = None
 
@@ -105,8 +110,20 @@ class KnowledgeStore(ABC):
         kept in place): exactly, unless a store says otherwise."""
         return value
 
-    def close(self) -> None:  # noqa: B027 - optional hook
-        """Release files and connections."""
+    def close(self) -> None:
+        """Release files and connections (subclasses call this last)."""
+        if self._owns_hermit:
+            self.hermit.close()
+
+    @contextlib.contextmanager
+    def _reasoner_stopped_on_failure(self) -> Iterator[None]:
+        """For a constructor: a store that fails to open stops the JVM it started."""
+        try:
+            yield
+        except BaseException:
+            if self._owns_hermit:
+                self.hermit.close()
+            raise
 
     def __enter__(self) -> KnowledgeStore:
         return self
@@ -157,7 +174,7 @@ class KnowledgeStore(ABC):
     def classification(self, graph: rdflib.Graph, version: str) -> Classification:
         """What HermiT entails about the prior ``graph`` (of prior version ``version``),
         cached by content."""
-        return classify_cached(graph, content_key(graph))
+        return classify_cached(graph, content_key(graph), server=self.hermit)
 
     def read_scene_objects(self) -> list[SceneObject]:
         """Every object of this cell's scene graph, read from the store now, sorted by name

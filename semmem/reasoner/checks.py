@@ -10,6 +10,7 @@ from semmem.memory.terms import local_name
 from semmem.reasoner.classification import Classification, classify_cached, content_key
 from semmem.reasoner.explain import explain_inconsistent, explain_unsatisfiable
 from semmem.reasoner.hermit import ConsistencyReport
+from semmem.reasoner.server import HermitServer
 
 REFUSED_HINT = ("change or remove one of the axioms named (in Protégé), then try again; "
                 "nothing was changed")
@@ -35,15 +36,15 @@ def problems(graph: rdflib.Graph, result: Classification) -> list[str]:
     return out
 
 
-def check_entailments(graph: rdflib.Graph, origin: str, key: str | None = None
-                      ) -> Classification:
-    """Classify ``graph`` (cached under ``key``, by default its content key) and refuse it
-    when it is inconsistent or has an unsatisfiable class.
+def check_entailments(graph: rdflib.Graph, origin: str, key: str | None = None,
+                      server: HermitServer | None = None) -> Classification:
+    """Classify ``graph`` (cached under ``key``, by default its content key; on ``server``
+    when one is given) and refuse it when it is inconsistent or has an unsatisfiable class.
 
     Raises:
         OntologyError: with the reasoner's findings and the axioms behind them.
     """
-    result = classify_cached(graph, key or content_key(graph))
+    result = classify_cached(graph, key or content_key(graph), server=server)
     found = problems(graph, result)
     if found:
         raise OntologyError(f"ontology {origin!r} is refused by the reasoner (HermiT): "
@@ -51,10 +52,11 @@ def check_entailments(graph: rdflib.Graph, origin: str, key: str | None = None
     return result
 
 
-def consistency_report(data: bytes) -> ConsistencyReport:
-    """The learner's check: N-Triples of the prior plus what is to be learned, classified."""
+def consistency_report(data: bytes, server: HermitServer | None = None) -> ConsistencyReport:
+    """The learner's check: N-Triples of the prior plus what is to be learned, classified
+    (on ``server`` when one is given)."""
     graph = rdflib.Graph().parse(data=data, format="nt")
-    result = classify_cached(graph, content_key(graph))
+    result = classify_cached(graph, content_key(graph), server=server)
     found = problems(graph, result)
     if found:
         return ConsistencyReport(False, "; ".join(found))

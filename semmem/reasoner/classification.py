@@ -12,7 +12,6 @@ from __future__ import annotations
 import json
 import os
 import re
-import subprocess
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,7 +20,8 @@ import rdflib
 from rdflib import OWL, RDFS, URIRef
 
 from semmem.errors import OntologyError
-from semmem.reasoner.hermit import TIMEOUT_S, hermit_classpath, java_executable
+from semmem.reasoner.hermit import TIMEOUT_S
+from semmem.reasoner.server import HermitServer, run_hermit
 
 CACHE_FORMAT = "2"  # 2: no property edges read from ObjectInverseOf axioms
 _AXIOM = re.compile(r"^(SubClassOf|EquivalentClasses|SubObjectPropertyOf|"
@@ -85,8 +85,9 @@ def reasoner_input(graph: rdflib.Graph) -> bytes:
     return out.serialize(format="nt", encoding="utf-8")
 
 
-def classify(graph: rdflib.Graph) -> Classification:
-    """Classify ``graph`` with HermiT (one Java process, ~1.5 s for the shipped prior).
+def classify(graph: rdflib.Graph, server: HermitServer | None = None) -> Classification:
+    """Classify ``graph`` with HermiT: on ``server`` (a JVM kept running, ~0.1 s for the
+    shipped prior) when one is given, else in a Java process of its own (~1 s more).
 
     Raises:
         OntologyError: HermiT cannot load the ontology, or takes too long.
@@ -94,12 +95,9 @@ def classify(graph: rdflib.Graph) -> Classification:
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "prior.nt"
         path.write_bytes(reasoner_input(graph))
-        cmd = [java_executable(), "-Xmx1g", "-cp", hermit_classpath(),
-               "org.semanticweb.HermiT.cli.CommandLine", "-c", "-O", "-I", path.as_uri()]
         try:
-            done = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S,
-                                  check=False)
-        except subprocess.TimeoutExpired:
+            done = run_hermit(["-c", "-O", "-I", path.as_uri()], server)
+        except OntologyError:
             raise OntologyError(f"HermiT took more than {TIMEOUT_S} s to classify the "
                                 "ontology") from None
     if "InconsistentOntologyException" in done.stderr:
@@ -174,10 +172,10 @@ def content_key(graph: rdflib.Graph) -> str:
     return hashlib.sha256(b"\n".join(lines)).hexdigest()
 
 
-def classify_cached(graph: rdflib.Graph, key: str, folder: Path | None = None
-                    ) -> Classification:
-    """``classify(graph)``, read from / written to the cache under ``key`` (a content key of
-    the ontology: the same key must mean the same triples)."""
+def classify_cached(graph: rdflib.Graph, key: str, folder: Path | None = None,
+                    server: HermitServer | None = None) -> Classification:
+    """``classify(graph, server)``, read from / written to the cache under ``key`` (a content
+    key of the ontology: the same key must mean the same triples)."""
     folder = folder or cache_dir()
     path = folder / f"{key}.json"
     try:
@@ -186,7 +184,7 @@ def classify_cached(graph: rdflib.Graph, key: str, folder: Path | None = None
         cached = None
     if cached is not None:
         return cached
-    result = classify(graph)
+    result = classify(graph, server)
     try:
         folder.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile("w", dir=folder, delete=False, suffix=".tmp",

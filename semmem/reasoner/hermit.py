@@ -9,12 +9,15 @@ from __future__ import annotations
 
 import os
 import shutil
-import subprocess
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from semmem.errors import MissingDependencyError, OntologyError
+
+if TYPE_CHECKING:
+    from semmem.reasoner.server import HermitServer
 
 TIMEOUT_S = 120
 
@@ -52,19 +55,19 @@ def hermit_classpath() -> str:
     return f"{jar.parent}{os.pathsep}{jar}"
 
 
-def check_file(path: str | Path) -> ConsistencyReport:
-    """Load an ontology file with the OWL API and check it with HermiT.
+def check_file(path: str | Path, server: HermitServer | None = None) -> ConsistencyReport:
+    """Load an ontology file with the OWL API and check it with HermiT (on ``server`` when
+    one is given, else in a Java process of its own).
 
     Raises:
         OntologyError: the OWL API cannot load the file.
     """
+    from semmem.reasoner.server import run_hermit
+
     path = Path(path).resolve()
-    cmd = [java_executable(), "-Xmx1g", "-cp", str(hermit_jar()),
-           "org.semanticweb.HermiT.cli.CommandLine", "-k", path.as_uri()]
     try:
-        done = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S,
-                              check=False)
-    except subprocess.TimeoutExpired:
+        done = run_hermit(["-k", path.as_uri()], server)
+    except OntologyError:
         raise OntologyError(f"HermiT took more than {TIMEOUT_S} s on {str(path)!r}") from None
     output = (done.stdout + done.stderr).strip()
     if "is satisfiable" in output and done.returncode == 0:
@@ -75,12 +78,13 @@ def check_file(path: str | Path) -> ConsistencyReport:
         f"the OWL API could not load {str(path)!r}: {_first_line(output) or done.returncode}")
 
 
-def check_bytes(data: bytes, suffix: str = ".owl") -> ConsistencyReport:
+def check_bytes(data: bytes, suffix: str = ".owl", server: HermitServer | None = None
+                ) -> ConsistencyReport:
     """Check ontology text (RDF/XML or N-Triples by ``suffix``) with HermiT."""
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / f"check{suffix}"
         path.write_bytes(data)
-        return check_file(path)
+        return check_file(path, server)
 
 
 def _first_line(text: str) -> str:

@@ -9,9 +9,8 @@ next one. The contract (docs/interfaces.md): the outcome is an exit status 0, 1 
 it was; after an accepted case every export parses in rdflib and in rapper. The time limit is
 kept by the campaign, which runs this in a child process and kills it when a case overruns.
 
-The reasoner (HermiT, a Java process per learning step) checks one accepted learning step in
-``HERMIT_EVERY``; the others are applied after the shapes alone, so that the campaign spends
-its time on input, not on the JVM (the reasoner's own tests are in tests/learning).
+Every learning step is checked by the reasoner as in use (HermiT, on one JVM that the
+worker's stores share, as a memory's stores do: semmem.reasoner.server).
 
 One case in ``CLI_EVERY`` is given to the real command line too (click's runner, the same
 process), after the library call: it must not end in a traceback or an internal error, its
@@ -35,7 +34,6 @@ from typing import Any
 
 from tests.fuzz.strategies import Case
 
-HERMIT_EVERY = 25
 FULL_FINGERPRINT_EVERY = 10  # remote stores: every tenth case compares the triples themselves
 CLI_EVERY = 100
 RESET_EVERY = 400  # cases of a learning kind before the memory is made afresh
@@ -74,8 +72,10 @@ class Target:
     def __post_init__(self) -> None:
         from semmem.memory.files import packaged_shapes
         from semmem.memory.validation import Validator
+        from semmem.reasoner.server import HermitServer
 
         self.validator = Validator(packaged_shapes())
+        self.hermit = HermitServer()  # one JVM for every store this worker opens
         self.count = 0
         self.learned = 0
         self.store: Any = None
@@ -85,7 +85,7 @@ class Target:
         if self.kind == "embedded":
             from semmem.memory.embedded import EmbeddedStore
 
-            EmbeddedStore(self.template, skill_names=SKILLS).close()
+            EmbeddedStore(self.template, skill_names=SKILLS, hermit=self.hermit).close()
         self.fresh()
 
     # ------------------------------------------------------------------ the store
@@ -100,7 +100,7 @@ class Target:
             memory = self.work / "memory.sqlite3"
             shutil.copy(self.template, memory)
             shutil.copy(self.template.with_suffix(".owl"), memory.with_suffix(".owl"))
-            self.store = EmbeddedStore(memory, skill_names=SKILLS)
+            self.store = EmbeddedStore(memory, skill_names=SKILLS, hermit=self.hermit)
         else:
             self._server_update("DROP ALL" if self.kind == "oxigraph" else _virtuoso_drop())
             self.store = self._remote()
@@ -109,7 +109,7 @@ class Target:
         from semmem.memory.remote import RemoteStore
 
         return RemoteStore(str(self.query_url), update_url=self.update_url,
-                           skill_names=SKILLS, outcomes=None)
+                           skill_names=SKILLS, outcomes=None, hermit=self.hermit)
 
     def _server_update(self, text: str) -> None:
         import urllib.parse
@@ -240,7 +240,7 @@ class Target:
         if self.kind == "embedded":
             from semmem.memory.embedded import EmbeddedStore
 
-            return EmbeddedStore(self.store.memory_path, skill_names=SKILLS)
+            return EmbeddedStore(self.store.memory_path, skill_names=SKILLS, hermit=self.hermit)
         return self._remote()
 
     def _prepare(self, case: Case) -> None:
@@ -286,7 +286,7 @@ class Target:
         memory = self.work / "onto-memory.sqlite3"
         shutil.copy(self.template, memory)
         try:
-            opened = EmbeddedStore(memory, path, skill_names=SKILLS)
+            opened = EmbeddedStore(memory, path, skill_names=SKILLS, hermit=self.hermit)
         except Exception:
             if self._memory_digest(memory) != self._memory_digest(self.template):
                 raise ChangedOnRefusal("the memory changed although its ontology file was "
@@ -386,12 +386,8 @@ class Target:
 
     def _learner(self) -> Any:
         from semmem.learning.learner import Learner
-        from semmem.reasoner.hermit import ConsistencyReport
 
-        if self.count % HERMIT_EVERY == 0:
-            return Learner(self.store, self.validator)
-        return Learner(self.store, self.validator,
-                       consistency=lambda data: ConsistencyReport(True, "not checked"))
+        return Learner(self.store, self.validator)
 
     def _memory_digest(self, path: Path) -> str:
         con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
@@ -514,3 +510,4 @@ def serve(connection: Any, kind: str, query_url: str | None, update_url: str | N
             connection.send(target.run(case))
         if target.store is not None:
             target.store.close()
+        target.hermit.close()

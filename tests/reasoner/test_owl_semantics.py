@@ -314,7 +314,8 @@ def test_the_same_ontology_is_classified_once(tmp_path: Path,
     monkeypatch.setenv("SEMMEM_REASONER_CACHE", str(tmp_path / "cache"))
     runs = []
     real = classification.classify
-    monkeypatch.setattr(classification, "classify", lambda g: runs.append(1) or real(g))
+    monkeypatch.setattr(classification, "classify",
+                        lambda g, server=None: runs.append(1) or real(g, server))
     text = with_fragment(DEFINED_RDFXML)
     for i in range(2):
         folder = tmp_path / f"m{i}"

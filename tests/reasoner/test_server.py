@@ -1,0 +1,221 @@
+"""The HermiT server (semmem.reasoner.server): one JVM per memory, answering exactly as a
+process of its own would, and never outliving its owner."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+import rdflib
+
+from semmem.errors import OntologyError
+from semmem.memory.embedded import EmbeddedStore
+from semmem.memory.files import packaged_ontology
+from semmem.reasoner.classification import classify, reasoner_input
+from semmem.reasoner.hermit import hermit_jar
+from semmem.reasoner.server import SERVER_DIR, HermitServer, run_hermit, run_process
+
+ROOT = Path(__file__).resolve().parents[2]
+RDF_TYPE = "<http://www.w3.org/1999/02/22-rdf-syntax-ns#type>"
+OWL = "http://www.w3.org/2002/07/owl#"
+INCONSISTENT = f"""\
+<http://x/a> {RDF_TYPE} <http://x/A> .
+<http://x/a> {RDF_TYPE} <http://x/B> .
+<http://x/A> <{OWL}disjointWith> <http://x/B> .
+<http://x/A> {RDF_TYPE} <{OWL}Class> .
+<http://x/B> {RDF_TYPE} <{OWL}Class> .
+"""
+
+
+@pytest.fixture(scope="module")
+def prior() -> rdflib.Graph:
+    return rdflib.Graph().parse(packaged_ontology(), format="xml")
+
+
+@pytest.fixture
+def server():
+    hermit = HermitServer()
+    yield hermit
+    hermit.close()
+
+
+def _gone(pid: int, within_s: float) -> bool:
+    deadline = time.monotonic() + within_s
+    while time.monotonic() < deadline:
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return True
+        try:  # our own child: reap it, else it stays a zombie that kill(0) still finds
+            if os.waitpid(pid, os.WNOHANG)[0] == pid:
+                return True
+        except ChildProcessError:
+            pass
+        time.sleep(0.1)
+    return False
+
+
+def test_the_server_classifies_as_a_process_of_its_own_and_is_started_once(prior, server):
+    alone = classify(prior)
+    assert alone.consistent and alone.superclasses  # a real classification to compare
+    for _ in range(3):
+        assert classify(prior, server) == alone
+    assert server.started == 1 and server.alive() and server.unavailable is None
+
+
+def test_an_inconsistent_or_unreadable_ontology_is_answered_as_by_a_process(tmp_path, server):
+    bad = tmp_path / "bad.nt"
+    bad.write_text(INCONSISTENT, encoding="utf-8")
+    junk = tmp_path / "junk.nt"
+    junk.write_text("garbage <<<\n", encoding="utf-8")
+    for path in (bad, junk, tmp_path / "missing.nt"):
+        args = ["-c", "-O", "-I", path.as_uri()]
+        served, alone = server.run(args), run_process(args)
+        assert served is not None
+        assert served.returncode == alone.returncode
+        assert served.stdout == alone.stdout
+        # the first lines of what it printed (stack frames differ: the server calls main)
+        assert served.stderr.splitlines()[:1] == alone.stderr.splitlines()[:1]
+    assert classify(rdflib.Graph().parse(bad, format="nt"), server).consistent is False
+    assert server.started == 1  # none of these stopped it
+
+
+def test_a_server_that_died_between_requests_is_started_again(prior, server):
+    classify(prior, server)
+    assert server.pid is not None
+    os.kill(server.pid, signal.SIGKILL)
+    assert classify(prior, server).consistent
+    assert server.started == 2
+
+
+def test_a_request_past_its_time_limit_stops_the_server_and_is_an_error(tmp_path, prior, server):
+    path = tmp_path / "prior.nt"
+    path.write_bytes(reasoner_input(prior))
+    with pytest.raises(OntologyError, match="HermiT took more than"):
+        run_hermit(["-c", "-O", "-I", path.as_uri()], server, timeout_s=0.001)
+    assert not server.alive()
+    assert classify(prior, server).consistent  # the next request starts a fresh one
+    assert server.started == 2
+
+
+def test_without_its_class_every_request_runs_as_a_process_of_its_own(tmp_path, prior):
+    hermit = HermitServer(class_dir=tmp_path)
+    assert classify(prior, hermit) == classify(prior)
+    assert hermit.started == 0
+    assert "SemmemHermitServer.class is missing" in str(hermit.unavailable)
+
+
+def test_the_server_ends_when_it_is_idle(prior):
+    hermit = HermitServer(idle_s=1)
+    try:
+        classify(prior, hermit)
+        pid = hermit.pid
+        assert pid is not None
+        assert _gone(pid, within_s=15)  # ended by itself, not by us
+        assert classify(prior, hermit).consistent
+        assert hermit.started == 2
+    finally:
+        hermit.close()
+
+
+def test_the_server_ends_when_its_owner_dies_without_closing_it(tmp_path):
+    script = textwrap.dedent(f"""
+        import os, sys
+        sys.path.insert(0, {str(ROOT)!r})
+        import rdflib
+        from semmem.memory.files import packaged_ontology
+        from semmem.reasoner.classification import classify
+        from semmem.reasoner.server import HermitServer
+        hermit = HermitServer()
+        classify(rdflib.Graph().parse(packaged_ontology(), format="xml"), hermit)
+        print(hermit.pid, flush=True)
+        os._exit(0)  # no close, no finaliser
+    """)
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          timeout=120, check=True)
+    assert _gone(int(done.stdout.split()[-1]), within_s=15)
+
+
+def test_a_store_stops_its_own_server_and_leaves_a_shared_one(tmp_path, monkeypatch):
+    monkeypatch.setenv("SEMMEM_REASONER_CACHE", str(tmp_path / "cache"))  # so it must reason
+    own = EmbeddedStore(tmp_path / "a.sqlite3")
+    own.vocabulary()
+    assert own.hermit.alive()
+    own.close()
+    assert not own.hermit.alive()
+    shared = HermitServer()
+    try:
+        for name in ("b", "c"):
+            onto = tmp_path / f"{name}.owl"
+            text = packaged_ontology().read_text(encoding="utf-8")
+            onto.write_text(text.replace("</rdf:RDF>", f"<!-- {name} --></rdf:RDF>"),
+                            encoding="utf-8")  # another file, another key: reasoned again
+            store = EmbeddedStore(tmp_path / f"{name}.sqlite3", onto, hermit=shared)
+            store.vocabulary()
+            store.close()
+            assert shared.alive()
+        assert shared.started == 1
+    finally:
+        shared.close()
+
+
+@pytest.mark.skipif(shutil.which("javac") is None,
+                    reason="needs a JDK's javac to compile the server's source (the shipped "
+                           "class is what runs everywhere else)")
+def test_the_shipped_source_compiles_to_a_server_that_answers(tmp_path, prior):
+    subprocess.run(["javac", "--release", "17", "-implicit:none", "-sourcepath", str(SERVER_DIR),
+                    "-cp", str(hermit_jar()), "-d", str(tmp_path),
+                    str(SERVER_DIR / "SemmemHermitServer.java")], check=True, timeout=300)
+    hermit = HermitServer(class_dir=tmp_path)
+    try:
+        assert classify(prior, hermit) == classify(prior)
+        assert hermit.started == 1 and hermit.unavailable is None
+    finally:
+        hermit.close()
+
+
+def _server_children() -> set[int]:
+    """The HermiT server JVMs that are children of this process (from /proc)."""
+    found = set()
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            status = (entry / "status").read_text()
+            cmdline = (entry / "cmdline").read_bytes()
+        except OSError:
+            continue
+        ppid = next(int(x.split()[1]) for x in status.splitlines() if x.startswith("PPid:"))
+        state = next(x.split()[1] for x in status.splitlines() if x.startswith("State:"))
+        if ppid == os.getpid() and state != "Z" and b"SemmemHermitServer" in cmdline:
+            found.add(int(entry.name))
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="reads /proc (Linux)")
+def test_a_store_refused_at_open_stops_the_server_it_started(tmp_path, monkeypatch):
+    monkeypatch.setenv("SEMMEM_REASONER_CACHE", str(tmp_path / "cache"))
+    onto = tmp_path / "memory.owl"
+    text = packaged_ontology().read_text(encoding="utf-8")
+    # an individual of two disjoint classes: HermiT finds the ontology inconsistent
+    onto.write_text(text.replace("</rdf:RDF>", """
+    <owl:Class rdf:about="https://example.org/A"/>
+    <owl:Class rdf:about="https://example.org/B">
+        <owl:disjointWith rdf:resource="https://example.org/A"/>
+    </owl:Class>
+    <owl:NamedIndividual rdf:about="https://example.org/both">
+        <rdf:type rdf:resource="https://example.org/A"/>
+        <rdf:type rdf:resource="https://example.org/B"/>
+    </owl:NamedIndividual>
+</rdf:RDF>"""), encoding="utf-8")
+    before = _server_children()
+    with pytest.raises(OntologyError, match="inconsistent"):
+        EmbeddedStore(tmp_path / "memory.sqlite3", onto)
+    assert _server_children() == before
