@@ -26,9 +26,10 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 # how the cases are shared out among the kinds (the slow ones, which open a memory or learn,
-# get fewer)
-SHARES = {"scene": 0.35, "instruction": 0.30, "demonstration": 0.17, "answers": 0.13,
-          "ontology": 0.05}
+# get fewer: an answers case runs a dialogue and often learns, about 0.4 s; an ontology case
+# opens a memory on the file, on a server twice; a scene or instruction case takes 10-30 ms)
+SHARES = {"scene": 0.40, "instruction": 0.40, "demonstration": 0.10, "answers": 0.06,
+          "ontology": 0.04}
 
 
 def main() -> int:

@@ -76,23 +76,27 @@ def read_json_file(path: str | Path, what: str, limit: int = 4 * 1024 * 1024) ->
 
 def check_shape(data: Any, origin: str) -> None:
     """Refuse parsed data nested deeper than ``MAX_DEPTH`` or with more than ``MAX_NODES``
-    values (walked without recursion).
+    values (walked without recursion; a container's values are counted by its length, and
+    only containers are walked into, so a long list of numbers costs one step).
 
     Raises:
         LimitError: it is.
     """
+    if not isinstance(data, dict | list):
+        return
     stack = [(data, 1)]
-    count = 0
+    count = 1
+    containers = (dict, list)
     while stack:
         value, depth = stack.pop()
-        count += 1
+        if depth > MAX_DEPTH:
+            raise _too_deep(origin)
+        children = value.values() if isinstance(value, dict) else value
+        count += len(children)
         if count > MAX_NODES:
             raise LimitError(f"{origin}: more than {MAX_NODES:,} values in one document")
-        if isinstance(value, dict | list):
-            if depth > MAX_DEPTH:
-                raise _too_deep(origin)
-            children = value.values() if isinstance(value, dict) else value
-            stack.extend((child, depth + 1) for child in children)
+        stack.extend([(child, depth + 1) for child in children
+                      if isinstance(child, containers)])
 
 
 def _too_deep(origin: str) -> LimitError:

@@ -3,6 +3,8 @@ be consistent and every named class satisfiable, else it is refused with the axi
 
 from __future__ import annotations
 
+import hashlib
+
 import rdflib
 
 from semmem.errors import OntologyError
@@ -54,9 +56,13 @@ def check_entailments(graph: rdflib.Graph, origin: str, key: str | None = None,
 
 def consistency_report(data: bytes, server: HermitServer | None = None) -> ConsistencyReport:
     """The learner's check: N-Triples of the prior plus what is to be learned, classified
-    (on ``server`` when one is given)."""
+    (on ``server`` when one is given).
+
+    Cached under the hash of ``data`` itself: the same bytes are the same triples, and it
+    costs nothing next to a content key (blank nodes canonicalised: ~0.3 s for the shipped
+    prior), which only pays when a step is checked twice with other blank-node labels."""
     graph = rdflib.Graph().parse(data=data, format="nt")
-    result = classify_cached(graph, content_key(graph), server=server)
+    result = classify_cached(graph, hashlib.sha256(data).hexdigest(), server=server)
     found = problems(graph, result)
     if found:
         return ConsistencyReport(False, "; ".join(found))

@@ -17,7 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import rdflib
-from rdflib import OWL, RDFS, URIRef
+from rdflib import OWL, RDFS, BNode, URIRef
+from rdflib.term import Node
 
 from semmem.errors import OntologyError
 from semmem.reasoner.hermit import TIMEOUT_S
@@ -162,14 +163,71 @@ def cache_dir() -> Path:
 
 
 def content_key(graph: rdflib.Graph) -> str:
-    """A key that is the same for the same triples, whatever their blank-node labels."""
+    """A key that is the same for the same triples, whatever their blank-node labels.
+
+    OWL's blank nodes are nearly always trees (restrictions, lists, axioms: each the object of
+    at most one triple, no cycles); such a graph is keyed by naming each blank node with the
+    hash of what hangs below it (``_tree_key``, a few milliseconds). Any other graph is
+    canonicalised by rdflib (``to_canonical_graph``: about 0.3 s for the shipped prior)."""
     import hashlib
 
     from rdflib.compare import to_canonical_graph
 
+    tree = _tree_key(graph)
+    if tree is not None:
+        return tree
     canonical = to_canonical_graph(graph)
     lines = sorted(canonical.serialize(format="nt", encoding="utf-8").splitlines())
     return hashlib.sha256(b"\n".join(lines)).hexdigest()
+
+
+def _tree_key(graph: rdflib.Graph) -> str | None:
+    """The content key of a graph whose blank nodes form trees; None for another graph.
+
+    A blank node's name is the hash of the multiset of its (predicate, object) pairs, the
+    objects that are blank nodes by their own names, so two blank nodes share a name exactly
+    when what hangs below them is the same; the key hashes the sorted multiset of every
+    triple so written (a tag keeps it apart from the canonical keys)."""
+    import hashlib
+
+    below: dict[BNode, list[tuple[str, Node]]] = {}
+    above: set[BNode] = set()
+    for s, p, o in graph:
+        if isinstance(o, BNode):
+            if o in above:
+                return None  # the object of two triples: not a tree
+            above.add(o)
+        if isinstance(s, BNode):
+            below.setdefault(s, []).append((p.n3(), o))
+    names: dict[BNode, str] = {}
+    on_path: set[BNode] = set()
+    for start in list(below) + [b for b in above if b not in below]:
+        stack = [start]
+        while stack:
+            node = stack[-1]
+            if node in names:
+                stack.pop()
+                continue
+            waiting = [o for _, o in below.get(node, ()) if isinstance(o, BNode)
+                       and o not in names]
+            if waiting:
+                if node in on_path:
+                    return None  # a cycle of blank nodes
+                on_path.add(node)
+                stack.extend(waiting)
+                continue
+            pairs = sorted(f"{p} {names[o] if isinstance(o, BNode) else o.n3()}"
+                           for p, o in below.get(node, ()))
+            names[node] = "_:t" + hashlib.sha256("\n".join(pairs).encode("utf-8")).hexdigest()
+            on_path.discard(node)
+            stack.pop()
+
+    def term(n: Node) -> str:
+        return names[n] if isinstance(n, BNode) else n.n3()
+
+    lines = sorted(f"{term(s)} {p.n3()} {term(o)}" for s, p, o in graph)
+    text = "semmem-tree-key 1\n" + "\n".join(lines)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
 def classify_cached(graph: rdflib.Graph, key: str, folder: Path | None = None,

@@ -76,10 +76,12 @@ class Target:
 
         self.validator = Validator(packaged_shapes())
         self.hermit = HermitServer()  # one JVM for every store this worker opens
+        self.verified: set[tuple[str, str, str]] = set()  # exports read without a fault
         self.count = 0
         self.learned = 0
         self.store: Any = None
-        self._prior: set[Any] | None = None
+        self._prior: set[Any] | None = None  # the prior whose exports were checked last
+        self._fresh_prior: set[Any] | None = None
         self._last_kind = ""
         self.template = self.work / "template.sqlite3"
         if self.kind == "embedded":
@@ -91,7 +93,6 @@ class Target:
     # ------------------------------------------------------------------ the store
     def fresh(self) -> None:
         """A memory as new (the template copied, or the server emptied)."""
-        self._prior = None
         if self.store is not None:
             self.store.close()
         if self.kind == "embedded":
@@ -104,6 +105,18 @@ class Target:
         else:
             self._server_update("DROP ALL" if self.kind == "oxigraph" else _virtuoso_drop())
             self.store = self._remote()
+        if self._fresh_prior is None:  # the prior of a new memory: its exports read once,
+            import rdflib  # then each learning step's are checked for what it added
+
+            self._fresh_prior = set(self.store.export("prior"))
+            graph = rdflib.Graph()
+            for triple in self._fresh_prior:
+                graph.add(triple)
+            problem = _graph_parses(graph, self.work, "turtle" if self.rapper else None,
+                                    self.verified)
+            if problem:
+                raise AssertionError(f"the exports of a new memory's prior: {problem}")
+        self._prior = self._fresh_prior
 
     def _remote(self) -> Any:
         from semmem.memory.remote import RemoteStore
@@ -304,16 +317,15 @@ class Target:
     def _server_prior(self, case: Case) -> int:
         """The case's graph as the server's prior knowledge (as a hostile server would hold
         it), read by a store that opens on it."""
-        import rdflib
-
         from semmem.memory.terms import BASE_ONTOLOGY
+        from semmem.reasoner.owl_files import read_ontology
 
-        try:
-            graph = rdflib.Graph().parse(data=case.data, format="xml")
+        try:  # read with semmem's limits: a hostile file must not hang the harness itself
+            graph = read_ontology(case.data, "case.owl", None).graph
             triples = graph.serialize(format="nt")
             self._server_update(f"DROP SILENT GRAPH <{BASE_ONTOLOGY}> ; INSERT DATA {{ GRAPH "
                                 f"<{BASE_ONTOLOGY}> {{ {triples} }} }}")
-        except Exception:
+        except Exception:  # refused (the limits, the syntax) or not accepted by the server
             self.fresh()
             return 2  # nothing a server would hold: no case for the remote store
         held = self._server_graphs()
@@ -402,63 +414,83 @@ class Target:
 
         A scene change: the scene graph, in every format. A learning step: the triples it
         added to the prior (every format), and the ontology file itself (the RDF/XML export
-        of the prior). rapper reads one format per case, in turn (it is a process each)."""
+        of the prior). rapper reads one format per case, in turn (it is a process each).
+        Bytes that a reader has read before are not given to it again (``self.verified``)."""
         import rdflib
 
         rapper = list(RAPPER_TURNS)[self.count % len(RAPPER_TURNS)] if self.rapper else None
         if not learned:
-            return _graph_parses(self.store.export("scene"), self.work, rapper)
+            return _graph_parses(self.store.export("scene"), self.work, rapper, self.verified)
         prior = set(self.store.export("prior"))
         added = prior if self._prior is None else prior - self._prior
         self._prior = prior
         graph = rdflib.Graph()
         for triple in added:
             graph.add(triple)
-        problem = _graph_parses(graph, self.work, rapper)
+        problem = _graph_parses(graph, self.work, rapper, self.verified)
         if problem is None and self.kind == "embedded":
-            problem = _file_parses(self.store.ontology_path, self.rapper)
+            problem = _file_parses(self.store.ontology_path, self.rapper, self.verified)
         return problem
 
 
 RAPPER_TURNS = {"turtle": "turtle", "xml": "rdfxml", "nt": "ntriples"}
 
 
-def _graph_parses(graph: Any, work: Path, rapper: str | None) -> str | None:
+def _graph_parses(graph: Any, work: Path, rapper: str | None,
+                  verified: set[tuple[str, str, str]]) -> str | None:
     """None if ``graph`` serialised in every export format parses back (rdflib; and rapper
-    for the format ``rapper``), else what failed."""
+    for the format ``rapper``), else what failed. ``verified``: (reader, format, SHA-256)
+    of the bytes read before without a fault; those are skipped, and the new ones added."""
     import rdflib
 
+    try:  # a graph whose every export was read before (by the same readers) is not again
+        whole = hashlib.sha256(b"\n".join(sorted(
+            graph.serialize(format="nt", encoding="utf-8").splitlines()))).hexdigest()
+    except Exception as exc:
+        return f"the nt export cannot be written: {exc}"
+    if ("graph", str(rapper), whole) in verified:
+        return None
     for fmt in FORMATS:
         try:
             data = graph.serialize(format=fmt, encoding="utf-8")
         except Exception as exc:
             return f"the {fmt} export cannot be written: {exc}"
-        try:
-            rdflib.Graph().parse(data=data, format=fmt)
-        except Exception as exc:
-            return f"rdflib cannot read the {fmt} export: {exc}"
-        if fmt == rapper:
+        digest = hashlib.sha256(data).hexdigest()
+        if ("rdflib", fmt, digest) not in verified:
+            try:
+                rdflib.Graph().parse(data=data, format=fmt)
+            except Exception as exc:
+                return f"rdflib cannot read the {fmt} export: {exc}"
+            verified.add(("rdflib", fmt, digest))
+        if fmt == rapper and ("rapper", fmt, digest) not in verified:
             out = work / f"export.{fmt}"
             out.write_bytes(data)
             done = subprocess.run(["rapper", "-q", "-c", "-i", RAPPER_TURNS[fmt], str(out)],
                                   capture_output=True, text=True, check=False)
             if done.returncode != 0:
                 return f"rapper cannot read the {fmt} export: {done.stderr[:300]}"
+            verified.add(("rapper", fmt, digest))
+    verified.add(("graph", str(rapper), whole))
     return None
 
 
-def _file_parses(path: Path, rapper: bool) -> str | None:
+def _file_parses(path: Path, rapper: bool, verified: set[tuple[str, str, str]]) -> str | None:
     import rdflib
 
-    try:
-        rdflib.Graph().parse(path, format="xml")
-    except Exception as exc:
-        return f"rdflib cannot read the ontology file: {exc}"
-    if rapper:
+    data = path.read_bytes()
+    digest = hashlib.sha256(data).hexdigest()
+    if ("rdflib", "file", digest) not in verified:
+        try:
+            rdflib.Graph().parse(data=data, format="xml")
+        except Exception as exc:
+            return f"rdflib cannot read the ontology file: {exc}"
+        verified.add(("rdflib", "file", digest))
+    if rapper and ("rapper", "file", digest) not in verified:
         done = subprocess.run(["rapper", "-q", "-c", "-i", "rdfxml", str(path)],
                               capture_output=True, text=True, check=False)
         if done.returncode != 0:
             return f"rapper cannot read the ontology file: {done.stderr[:300]}"
+        verified.add(("rapper", "file", digest))
     return None
 
 
