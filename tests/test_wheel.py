@@ -67,7 +67,8 @@ def test_the_wheel_carries_the_ontology_and_no_top_level_cli(installed: dict[str
     names = zipfile.ZipFile(installed["wheel"]).namelist()
     for data in ("semmem/ontology/base.owl", "semmem/ontology/shapes.ttl",
                  "semmem/reasoner/queries/candidates.rq", "semmem/perception/data/classifier.pt",
-                 "semmem/sim/yumi.urdf", "semmem/py.typed", "semmem/data/english_words.txt.gz"):
+                 "semmem/sim/yumi.urdf", "semmem/py.typed", "semmem/data/english_words.txt.gz",
+                 "semmem/reasoner/java/SemmemHermitServer.class"):
         assert data in names, data
     assert not [n for n in names if n.startswith(("cli.py", "ontology/", "tests/"))]
     packaged = (REPO / "ontology" / "base.owl").read_bytes()

@@ -36,7 +36,10 @@ from tests.fuzz.strategies import Case
 
 FULL_FINGERPRINT_EVERY = 10  # remote stores: every tenth case compares the triples themselves
 CLI_EVERY = 100
-RESET_EVERY = 400  # cases of a learning kind before the memory is made afresh
+RESET_EVERY = 400  # learning steps before the memory is made afresh
+FRESH_EVERY = 2000  # cases before it is made afresh anyway (a multiple of 50: see _prepare):
+# every instruction leaves a history episode, and the memory's fingerprint and exports cost
+# what it holds (the campaign of 2026-12-24 slowed from 70 to 130 ms a case over 20,000)
 SKILLS = {"pick", "place", "replay"}
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = ROOT / "tests" / "data" / "scenes"
@@ -162,7 +165,8 @@ class Target:
         from semmem.errors import SemmemError
 
         self.count += 1
-        if case.kind in ("answers", "demonstration") and self.learned >= RESET_EVERY:
+        if ((case.kind in ("answers", "demonstration") and self.learned >= RESET_EVERY)
+                or (self.count % FRESH_EVERY == 1 and self.count > 1)):
             self.learned = 0
             self.fresh()
         try:
