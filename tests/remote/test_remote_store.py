@@ -238,3 +238,36 @@ def test_cached_answers_follow_changes_made_by_another_process(
     assert a.select("candidates", nuts) == []
     a.close()
     b.close()
+
+
+def test_own_learning_is_not_checked_again_but_another_cells_is(
+        server: SparqlServer, monkeypatch: pytest.MonkeyPatch) -> None:
+    from semmem.memory.changes import Learning
+
+    a, b = _remote(server, "a"), _remote(server, "b")
+    checks: list[str] = []
+    check = a._check_prior
+    monkeypatch.setattr(a, "_check_prior", lambda v: (checks.append(v), check(v)))
+    before = a.prior_version()
+    a.apply_learning(Learning(synonyms=(("Screw", "gizmo"),)))
+    # its own step, applied to the prior it checked: the new revision is taken as checked
+    assert a.prior_version() != before and checks == []
+    assert "gizmo" in a.lexicon().all_words()
+    b.apply_learning(Learning(synonyms=(("Nut", "doohickey"),)))
+    assert "doohickey" in a.lexicon().all_words()
+    assert len(checks) == 1  # another cell's step: read and checked
+    # another cell changes the prior between this store's check and its own step: the step
+    # applies (it is guarded on its terms only), and the prior is checked again after it
+    guarded = a._guarded_update
+
+    def after_b(*args: object, **kw: object) -> object:
+        b.apply_learning(Learning(synonyms=(("Nut", "whatsit"),)))
+        return guarded(*args, **kw)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(a, "_guarded_update", after_b)
+    a.apply_learning(Learning(synonyms=(("Screw", "thingamajig"),)))
+    monkeypatch.setattr(a, "_guarded_update", guarded)
+    words = a.lexicon().all_words()
+    assert {"thingamajig", "whatsit"} <= set(words) and len(checks) == 2
+    for s in (a, b):
+        s.close()
