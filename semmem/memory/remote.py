@@ -785,14 +785,11 @@ class RemoteStore(KnowledgeStore):
             [HISTORY_GRAPH] if learning.history is not None else [])
         if learning.relinks:
             self._scene_cache = None
-        checked = self._checked_prior
-        token = self._guarded_update(ops, guards, graphs, what="learning step",
-                                     probe=self._prior_probe(learning.touches_prior()))
-        if token is None:
+        if self._own_update(ops, guards, graphs, "learning step",
+                            learning.touches_prior()) is None:
             raise StoreError("another cell changed the same knowledge while this was learned "
                              "(a term it defines exists now, or an individual it re-links is "
                              "gone); nothing was learned", hint="ask again")
-        self._trust_own_prior_change(learning.touches_prior(), checked, token)
 
     # ------------------------------------------------------------------ history
     def update_history(self, change: HistoryChange) -> bool:
@@ -838,31 +835,25 @@ class RemoteStore(KnowledgeStore):
         ops += _history_ops(unlearning.history)
         if self.graph in graphs:
             self._scene_cache = None  # individuals re-typed: the snapshot is read afresh
-        checked = self._checked_prior
-        token = self._guarded_update(ops, _history_guards(unlearning.history), graphs,
-                                     what="forgetting",
-                                     probe=self._prior_probe(unlearning.touches_prior()))
-        if not token:
+        if not self._own_update(ops, _history_guards(unlearning.history), graphs,
+                                "forgetting", unlearning.touches_prior()):
             raise StoreError("another cell changed the history while this was forgotten; "
                              "nothing was forgotten", hint="try again")
-        self._trust_own_prior_change(unlearning.touches_prior(), checked, token)
 
-    def _prior_probe(self, touches_prior: bool) -> tuple[str, str] | None:
-        """The probe of a change of the prior: was the prior still the revision this store
-        checked when the change was applied."""
-        if not touches_prior or not self._checked_prior:
-            return None
-        return (BASE_ONTOLOGY, self._checked_prior)
-
-    def _trust_own_prior_change(self, touches_prior: bool, checked: str | None,
-                                token: str) -> None:
-        """After this store's own change of the prior: when it was applied to the revision
-        this store checked, the new revision is that checked prior with a change the learner
-        (or forgetting) already checked whole, so it is not read and checked again (pyshacl
-        and HermiT over the whole prior, about half a second); otherwise another cell changed
-        the prior between, and the next ``prior_version()`` checks it."""
-        if touches_prior and checked and self._probe_held and self._checked_prior == checked:
+    def _own_update(self, ops: list[str], guards: Iterable[tuple[str, bool]],
+                    graphs: Sequence[str], what: str, touches_prior: bool) -> str | None:
+        """``_guarded_update`` for a learning or forgetting step, already checked against the
+        prior this store checked: when the step changes the prior and the server shows it was
+        applied to that revision (a probe in the same request), the new revision is taken as
+        checked, so it is not read and checked again (the shapes and HermiT over the whole
+        prior, about half a second); otherwise another cell changed the prior between, and the
+        next ``prior_version()`` checks it."""
+        checked = self._checked_prior if touches_prior else None
+        probe = (BASE_ONTOLOGY, checked) if checked else None
+        token = self._guarded_update(ops, guards, graphs, what=what, probe=probe)
+        if token is not None and probe is not None and self._probe_held:
             self._checked_prior = token
+        return token
 
     def _cells_with(self, classes: Sequence[str]) -> set[str]:
         """The cells whose scene graphs hold individuals of ``classes``."""

@@ -39,7 +39,8 @@ CLI_EVERY = 100
 RESET_EVERY = 400  # learning steps before the memory is made afresh
 FRESH_EVERY = 2000  # cases before it is made afresh anyway (a multiple of 50: see _prepare):
 # every instruction leaves a history episode, and the memory's fingerprint and exports cost
-# what it holds (the campaign of 2026-12-24 slowed from 70 to 130 ms a case over 20,000)
+# what it holds (the stopped campaign of 2026-12-24: instructions from 52 to 117 ms a case
+# over 20,000)
 SKILLS = {"pick", "place", "replay"}
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = ROOT / "tests" / "data" / "scenes"
