@@ -21,13 +21,13 @@ from pathlib import Path
 from types import TracebackType
 from typing import TYPE_CHECKING, Any
 
-from semmem.app import MemoryOptions, open_store, validator
+from semmem.app import MemoryOptions
 from semmem.dialogue.channels import AcceptFirst, Dialogue, NoInput, Scripted
 from semmem.errors import BadInputError
-from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import parse_scene_text, read_scene_file
 from semmem.memory.sightings import load_observation
 from semmem.memory.store import KnowledgeStore
+from semmem.open_memory import CellSettings, OpenMemory
 from semmem.records import SceneObject, SceneSpec
 from semmem.session import RunResult
 
@@ -52,6 +52,10 @@ class HistoryEntry:
 class Memory:
     """A semantic memory, opened for one cell. Use ``Memory.open``; close it (or use ``with``).
 
+    The memory stays open between calls (``semmem.open_memory.OpenMemory``): its store,
+    vocabulary, scene snapshot, validator and, after a simulated run, the simulated cell; an
+    ontology file edited meanwhile (Protégé) is checked and reloaded by the next call.
+
     Attributes:
         options: where the memory is (file or server, cell).
         history: the instructions run through this object, in order.
@@ -59,7 +63,7 @@ class Memory:
 
     options: MemoryOptions
     history: list[HistoryEntry] = field(default_factory=list)
-    _store: KnowledgeStore | None = field(default=None, repr=False)
+    _open: OpenMemory | None = field(default=None, repr=False)
 
     @classmethod
     def open(cls, path: str | Path | None = None, *, store_url: str | None = None,
@@ -84,16 +88,19 @@ class Memory:
         options = MemoryOptions(memory=Path(path) if path is not None else None,
                                 ontology=Path(ontology) if ontology is not None else None,
                                 store_url=store_url, update_url=update_url, cell=cell)
-        memory = cls(options)
-        memory._store = open_store(options)
-        return memory
+        return cls(options, _open=OpenMemory(options))
+
+    @property
+    def opened(self) -> OpenMemory:
+        """The open memory behind this object (store, skills, validator, cell)."""
+        if self._open is None:
+            raise BadInputError("this Memory is closed; open it again with Memory.open")
+        return self._open
 
     @property
     def store(self) -> KnowledgeStore:
         """The knowledge store (embedded or remote) behind this memory."""
-        if self._store is None:
-            raise BadInputError("this Memory is closed")
-        return self._store
+        return self.opened.store
 
     # ------------------------------------------------------------------ instructions
     def run(self, *instructions: str, scene: str | Path | SceneSpec | None = None,
@@ -129,18 +136,11 @@ class Memory:
         Raises:
             SemmemError: bad input (unreadable scene, --gui without display …).
         """
-        from semmem.runner import RunOptions, run_instructions
-
         if not instructions:
             raise BadInputError("expected at least one instruction")
-        spec = read_scene_file(scene) if isinstance(scene, str | Path) else scene
-        self.close()  # the runner opens the memory itself (and the cell beside it)
-        try:
-            results = run_instructions(RunOptions(
-                memory=self.options, instructions=list(instructions), scene=spec,
-                simulate=simulate, seed=seed, dialogue=dialogue or _dialogue(answers, yes)))
-        finally:
-            self._store = open_store(self.options)
+        results = self.opened.run(list(instructions), scene=scene, simulate=simulate,
+                                  dialogue=dialogue or _dialogue(answers, yes),
+                                  cell=CellSettings(seed=seed))
         for r in results:
             self.history.append(HistoryEntry(
                 instruction=r.instruction, status=r.status,
@@ -174,25 +174,26 @@ class Memory:
         Raises:
             MissingDependencyError: the ``sim`` or ``perception`` extra is not installed.
         """
-        from semmem.actions.registry import SkillRegistry
         from semmem.execution import SimExecutor
-        from semmem.runner import _perceiver, demo_scene, scene_of_memory
+        from semmem.runner import demo_scene, perceiver_of, scene_of_memory
 
+        memory = self.opened
+        memory.refresh()
         spec = read_scene_file(scene) if isinstance(scene, str | Path) else scene
         built = spec or scene_of_memory(self.store) or demo_scene()
-        perceiver = _perceiver(self.store)
+        perceiver = perceiver_of(self.store)
         if perceiver is None:
             from semmem.errors import MissingDependencyError
 
             raise MissingDependencyError("open3d", "perception")
         executor = SimExecutor(self.options.sim_state_path(), scene=built,
-                               fallback_scene=built, registry=SkillRegistry.from_entry_points(),
+                               fallback_scene=built, registry=memory.registry,
                                seed=seed, perceiver=perceiver, vocabulary=self.store.vocabulary())
         try:
             seen = executor.observe()
         finally:
             executor.close()
-        load_observation(self.store, seen, validator())
+        load_observation(self.store, seen, memory.validator)
         return seen
 
     def watch(self, rate_hz: float = 10.0, *, frames: int | None = None,
@@ -213,6 +214,7 @@ class Memory:
         from semmem.watch import CellWatch, watch_store
 
         spec = read_scene_file(scene) if isinstance(scene, str | Path) else scene
+        self.opened.forget_cell()  # the watch moves the saved cell on
         return watch_store(self.store, self.options, CellWatch(
             rate_hz=rate_hz, frames=frames, duration_s=duration_s, ground_truth=ground_truth,
             seed=seed, disturb=disturb, step_m=step_m), scene=spec, on_frame=on_frame)
@@ -226,21 +228,17 @@ class Memory:
             spec = read_scene_file(scene)
         else:
             spec = scene
-        load_scene(self.store, spec, validator())
-        from semmem.app import reset_sim_state
-
-        reset_sim_state(self.options)
+        self.opened.load_scene(spec)
         return self.objects()
 
     def objects(self) -> list[SceneObject]:
         """The scene graph's objects."""
+        self.opened.refresh()
         return list(self.store.scene_objects())
 
     def clear_scene(self) -> None:
         """Empty the cell (the robot stays), as ``semmem scene clear``."""
-        from semmem.runner import clear_scene
-
-        clear_scene(self.store, self.options)
+        self.opened.clear_scene()
 
     # ------------------------------------------------------------------ knowledge
     def export(self, graph: str = "all", fmt: str = "turtle", path: str | Path | None = None
@@ -260,6 +258,7 @@ class Memory:
         """The frame of an instruction, as ``semmem parse --json`` prints it."""
         from semmem.language.parser import parse
 
+        self.opened.refresh()
         return parse(instruction, self.store.lexicon()).to_json()
 
     # ------------------------------------------------------------------ the memory's life
@@ -290,11 +289,12 @@ class Memory:
             BadInputError: nothing learned is called so, or later steps build on it (give
                 ``cascade``); nothing is changed.
         """
-        from semmem.actions.registry import SkillRegistry
         from semmem.learning.forgetting import forget
 
-        return list(forget(self.store, validator(), term, cascade=cascade,
-                           skill_names=sorted(SkillRegistry.from_entry_points().names())).facts)
+        memory = self.opened
+        memory.refresh()
+        return list(forget(self.store, memory.validator, term, cascade=cascade,
+                           skill_names=memory.registry.names()).facts)
 
     def keep_history(self, *, max_episodes: int | None = None,
                      unseen_seconds: float | None = None) -> HistorySettings:
@@ -307,10 +307,11 @@ class Memory:
 
     # ------------------------------------------------------------------ lifetime
     def close(self) -> None:
-        """Close the store (the object can be reopened by ``run``)."""
-        if self._store is not None:
-            self._store.close()
-            self._store = None
+        """Close the memory (its store and simulated cell); a closed ``Memory`` refuses
+        further calls."""
+        if self._open is not None:
+            self._open.close()
+            self._open = None
 
     def __enter__(self) -> Memory:
         return self

@@ -8,14 +8,17 @@ from __future__ import annotations
 import contextlib
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from semmem.actions.registry import SkillRegistry
 from semmem.dialogue.channels import AcceptFirst, Dialogue, NoInput, Scripted
 from semmem.errors import BadInputError
-from semmem.memory.embedded import EmbeddedStore, default_memory_path
-from semmem.memory.files import packaged_shapes
+from semmem.memory.files import default_memory_path, packaged_shapes
 from semmem.memory.store import KnowledgeStore
-from semmem.memory.validation import Validator
+
+if TYPE_CHECKING:
+    from semmem.language.lexicon import Lexicon
+    from semmem.memory.validation import Validator
 
 
 @dataclass(frozen=True)
@@ -35,9 +38,7 @@ class MemoryOptions:
     def sim_state_path(self) -> Path:
         """Where the simulated cell's state is kept, beside the memory."""
         if self.store_url is not None:
-            from semmem.memory.embedded import default_memory_path as home
-
-            return home().parent / f"sim-{self.cell}.state"
+            return default_memory_path().parent / f"sim-{self.cell}.state"
         path = self.memory_path
         return path.with_name(f"{path.name}.{self.cell}.simstate")
 
@@ -51,9 +52,27 @@ def open_store(options: MemoryOptions, registry: SkillRegistry | None = None) ->
         except ImportError:
             raise BadInputError("this semmem has no remote store yet (--store)") from None
         return RemoteStore(options.store_url, update_url=options.update_url,
-                           cell=options.cell, skill_names=set(registry.names()))
+                           cell=options.cell, skill_names=registry)
+    from semmem.memory.embedded import EmbeddedStore
+
     return EmbeddedStore(options.memory_path, options.ontology, cell=options.cell,
-                         skill_names=set(registry.names()))
+                         skill_names=registry)
+
+
+def read_lexicon(options: MemoryOptions) -> Lexicon:
+    """The memory's lexicon: from the vocabulary kept on disk when the memory is as it was
+    when last loaded (``semmem.memory.quick_read``: the memory is not opened), else by
+    opening the memory."""
+    if options.store_url is None:
+        from semmem.memory.quick_read import cached_vocabulary
+
+        path = options.memory_path
+        ontology = options.ontology.expanduser().resolve() if options.ontology else None
+        vocab = cached_vocabulary(path, ontology)
+        if vocab is not None:
+            return vocab.lexicon
+    with open_store(options) as store:
+        return store.lexicon()
 
 
 def make_dialogue(*, yes: bool, no_input: bool, answers: Path | str | None,
@@ -104,6 +123,8 @@ def require_display(gui: bool) -> None:
 
 def validator() -> Validator:
     """The SHACL validator of the packaged shapes."""
+    from semmem.memory.validation import Validator
+
     return Validator(packaged_shapes())
 
 

@@ -18,6 +18,7 @@ import os
 import sqlite3
 from collections.abc import Iterable
 from pathlib import Path
+from typing import Any
 
 
 class SemmemError(Exception):
@@ -152,6 +153,39 @@ class SimulationError(SemmemError):
 
 class SkillError(SemmemError):
     """A skill that is not registered or cannot run with the parameters given."""
+
+
+class ServiceError(SemmemError):
+    """An error that a semmem service (``semmem serve``) reported for a request: the
+    service's error class, message, hint and exit status, as the command would have given
+    them on the memory itself."""
+
+    def __init__(self, name: str, message: str, *, hint: str | None = None,
+                 exit_code: int = 2, problems: list[str] | None = None) -> None:
+        super().__init__(message, hint=hint)
+        self.name = name
+        self.exit_code = exit_code
+        self.problems = list(problems or [])
+
+
+class ServiceUnreachableError(SemmemError):
+    """No semmem service answers at the URL given (``--server``, ``SEMMEM_SERVER``)."""
+
+    exit_code = 2
+
+
+def error_json(exc: BaseException, exit_code: int) -> dict[str, Any]:
+    """An error as the JSON object that ``--json`` commands print and the service answers:
+    ``{"status": "error", "error": CLASS, "message": …, "hint": …, "exit_code": N}`` (and
+    ``problems`` for SHACL violations); a service's error keeps the service's class name."""
+    out: dict[str, Any] = {"status": "error",
+                           "error": getattr(exc, "name", None) or type(exc).__name__,
+                           "message": getattr(exc, "message", None) or str(exc),
+                           "hint": getattr(exc, "hint", None), "exit_code": exit_code}
+    problems = getattr(exc, "problems", None)
+    if problems:
+        out["problems"] = list(problems)
+    return out
 
 
 def did_you_mean(word: str, choices: Iterable[str]) -> str | None:

@@ -84,6 +84,14 @@ class SimExecutor:
         self._run: int | None = None
         self.snapshot("before")
 
+    def begin_run(self) -> None:
+        """Another run on this cell (kept open between runs): its snapshots take the next
+        run number, starting with the cell as it is now."""
+        self._run = None
+        self._shots = 0
+        self.unseen_notes = []
+        self.snapshot("before")
+
     def execute(self, step: PlannedStep) -> SkillOutcome:
         request = SkillRequest(
             action=step.action, action_individual=step.action_individual, actor=step.actor,

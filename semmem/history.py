@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from semmem.errors import BadInputError, SemmemError
-from semmem.memory.changes import Learning
+from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.episodes import (
     SETTINGS,
     Episode,
@@ -152,9 +152,12 @@ def summarised(store: KnowledgeStore) -> dict[str, Any]:
 
 
 # ---------------------------------------------------------------------- recording
-def record_run(store: KnowledgeStore, result: RunResult) -> Episode | None:
+def record_run(store: KnowledgeStore, result: RunResult,
+               scene_change: SceneChange | None = None) -> Episode | None:
     """Keep one instruction's episode (and summarise the oldest episodes when the history is
-    full). A history that cannot be written is logged, never fails the run.
+    full), with ``scene_change`` (the objects the run acted on, as the scene's last
+    referents) in the same transaction where the store can. A history that cannot be written
+    is logged, never fails the run; the scene change is applied all the same.
 
     Returns:
         The episode kept, or None when it could not be.
@@ -163,14 +166,50 @@ def record_run(store: KnowledgeStore, result: RunResult) -> Episode | None:
         episode = instruction_episode(store, result)
         change = HistoryChange(add=tuple(episode.triples()))
         for _attempt in range(3):
-            prune = prune_change(store, adding=1)
-            if store.update_history(change + prune if prune is not None else change):
+            limits, held = held_episodes(store)
+            prune = prune_change(store, limits, adding=1, held=held)
+            if store.apply_with_history(scene_change,
+                                        change + prune if prune is not None else change):
+                if prune is None:  # one more episode, and nothing else changed by us
+                    _remember_held(store, limits, held + 1)
                 return episode
         log.warning("the history was not kept for %r: other processes kept summarising it",
                     result.instruction)
     except SemmemError as exc:
         log.warning("the history was not kept for %r: %s", result.instruction, exc)
+    if scene_change is not None:
+        store.apply_scene_change(scene_change)
     return None
+
+
+@dataclass(frozen=True)
+class HeldEpisodes:
+    """The history's settings and how many instruction and forgetting episodes it holds, as
+    read at one state of the history (``KnowledgeStore.history_token``)."""
+
+    token: object
+    limits: HistorySettings
+    held: int
+
+
+def held_episodes(store: KnowledgeStore) -> tuple[HistorySettings, int]:
+    """The history's settings and its count of instruction and forgetting episodes: read
+    from the store, or, while the history is as this process last counted it, remembered
+    (``KnowledgeStore.held_episodes``), so that an instruction does not count them again."""
+    token = store.history_token()
+    memo = store.held_episodes
+    if token is not None and isinstance(memo, HeldEpisodes) and memo.token == token:
+        return memo.limits, memo.held
+    limits = settings(store)
+    held = sum(int(str(row[0])) for kind in (EpisodeKind.INSTRUCTION, EpisodeKind.FORGETTING)
+               for row in store.history_select("history_count", [str(kind)]))
+    _remember_held(store, limits, held)
+    return limits, held
+
+
+def _remember_held(store: KnowledgeStore, limits: HistorySettings, held: int) -> None:
+    token = store.history_token()
+    store.held_episodes = HeldEpisodes(token, limits, held) if token is not None else None
 
 
 def instruction_episode(store: KnowledgeStore, result: RunResult) -> Episode:
@@ -201,13 +240,14 @@ def known_words(text: str, lexicon: Any) -> set[str]:
 
 
 def prune_change(store: KnowledgeStore, limits: HistorySettings | None = None,
-                 adding: int = 0) -> HistoryChange | None:
+                 adding: int = 0, held: int | None = None) -> HistoryChange | None:
     """When the history holds (with ``adding`` more) more instruction and forgetting episodes
     than it keeps, the change that turns the oldest of them (``PRUNE_SHARE`` of the bound, at
-    least the excess) into one summary of counts; None when it is not full."""
-    limits = limits or settings(store)
-    held = sum(int(str(row[0])) for kind in (EpisodeKind.INSTRUCTION, EpisodeKind.FORGETTING)
-               for row in store.history_select("history_count", [str(kind)]))
+    least the excess) into one summary of counts; None when it is not full. ``held``: the
+    count of those episodes, when the caller has it (``held_episodes``)."""
+    if limits is None or held is None:
+        counted_limits, counted = held_episodes(store)
+        limits, held = limits or counted_limits, counted if held is None else held
     if held + adding <= limits.max_episodes:
         return None
     kinds = [(parse_time(t), local_name(str(ep)), str(kind))

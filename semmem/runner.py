@@ -32,10 +32,9 @@ from semmem.inputs.text import decode
 from semmem.memory.files import write_output
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
-from semmem.memory.sightings import load_observation
 from semmem.memory.store import KnowledgeStore
 from semmem.records import SceneSpec
-from semmem.session import RunResult, Session, run_all
+from semmem.session import RunResult
 
 log = logging.getLogger("semmem")
 SKIPPED = "skipped"
@@ -79,8 +78,18 @@ def scene_of_memory(store: KnowledgeStore) -> SceneSpec | None:
                      origin="<memory>")
 
 
+def has_scene(store: KnowledgeStore) -> bool:
+    """Whether the memory ever had a scene (``scene_of_memory`` is not None), without
+    building it."""
+    return bool(store.scene_snapshot()) or bool(store.robots())
+
+
 def run_instructions(options: RunOptions) -> list[RunResult]:
-    """Run the instructions of ``semmem run``; returns one result per instruction run."""
+    """Run the instructions of ``semmem run`` on the memory the options name (opened for
+    this call; ``OpenMemory.run`` runs them on a memory kept open); returns one result per
+    instruction."""
+    from semmem.open_memory import OpenMemory
+
     # read everything that can be wrong before anything is written
     require_display(options.gui and options.simulate)
     scene = (read_scene_file(options.scene) if isinstance(options.scene, str | Path)
@@ -88,31 +97,17 @@ def run_instructions(options: RunOptions) -> list[RunResult]:
     dialogue = options.dialogue or make_dialogue(
         yes=options.yes, no_input=options.no_input, answers=options.answers,
         terminal=options.terminal)
-    registry = SkillRegistry.from_entry_points()
-    check = validator()
-    with open_store(options.memory, registry) as store:
-        if scene is not None:
-            load_scene(store, scene, check)
-            reset_sim_state(options.memory)
-        elif scene_of_memory(store) is None:
-            load_scene(store, demo_scene(), check)
-            reset_sim_state(options.memory)
-        executor = None
-        if options.simulate:
-            executor = cell_executor(options, store, registry, fresh=scene is not None)
-            load_observation(store, executor.observe(), check)
-        try:
-            session = Session(store, check, dialogue, executor=executor,
-                              demonstrator=demonstrator(options.memory, store, registry,
-                                                        options.seed, executor))
-            results = with_skipped(run_all(session, options.instructions),
-                                   options.instructions)
-        finally:
-            if executor is not None:
-                executor.snapshot("after")
-                executor.save()
-                executor.close()
-    return results
+    with OpenMemory(options.memory, progress=options.progress) as memory:
+        return memory.run(options.instructions, scene=scene, simulate=options.simulate,
+                          dialogue=dialogue, cell=settings_of(options))
+
+
+def settings_of(options: RunOptions) -> Any:
+    """The simulated cell's settings of ``semmem run``'s options (``CellSettings``)."""
+    from semmem.open_memory import CellSettings
+
+    return CellSettings(seed=options.seed, gui=options.gui, snapshot_dir=options.snapshot_dir,
+                        ground_truth=options.ground_truth)
 
 
 def with_skipped(results: list[RunResult], instructions: list[str]) -> list[RunResult]:
@@ -127,26 +122,25 @@ def with_skipped(results: list[RunResult], instructions: list[str]) -> list[RunR
                         for text in instructions[len(results):])]
 
 
-def cell_executor(options: RunOptions, store: KnowledgeStore, registry: SkillRegistry,
-                  fresh: bool) -> Any:
+def cell_executor(memory: MemoryOptions, store: KnowledgeStore, registry: SkillRegistry, *,
+                  fresh: bool, seed: int = 0, gui: bool = False,
+                  snapshot_dir: Path | None = None, perceiver: Any = None) -> Any:
     """The memory's simulated cell (``SimExecutor``): built anew from the scene in memory when
     ``fresh``, else continued from the state saved beside the memory; observed through
-    perception unless ``options.ground_truth``."""
+    ``perceiver`` (None: the simulator's object states)."""
     from semmem.execution import SimExecutor
 
     memory_scene = scene_of_memory(store) or demo_scene()
-    perceiver = None if options.ground_truth else _perceiver(store, options.progress)
-    return SimExecutor(options.memory.sim_state_path(),
+    return SimExecutor(memory.sim_state_path(),
                        scene=memory_scene if fresh else None, fallback_scene=memory_scene,
-                       registry=registry, seed=options.seed, gui=options.gui,
-                       snapshot_dir=options.snapshot_dir, perceiver=perceiver,
-                       vocabulary=store.vocabulary())
+                       registry=registry, seed=seed, gui=gui, snapshot_dir=snapshot_dir,
+                       perceiver=perceiver, vocabulary=store.vocabulary())
 
 
-def _perceiver(store: KnowledgeStore, progress: Callable[[int, int], None] | None = None
-               ) -> Any:
-    """Perception of the cell's camera; None (the simulator's object states stand in, with a
-    warning) when the perception extra is not installed."""
+def perceiver_of(store: KnowledgeStore, progress: Callable[[int, int], None] | None = None
+                 ) -> Any:
+    """Perception of the cell's camera, knowing what the memory knows; None (the simulator's
+    object states stand in, with a warning) when the perception extra is not installed."""
     try:
         from semmem.perception.knowledge import PerceptionKnowledge
         from semmem.perception.pipeline import Perceiver
@@ -176,37 +170,33 @@ def _template_progress() -> Callable[[int, int], None]:
 
 
 class InteractiveRunner:
-    """``semmem shell``: one session, many instructions, the cell kept open between them."""
+    """``semmem shell``: one session, many instructions, the memory and the cell kept open
+    between them (``OpenMemory.session``)."""
 
     def __init__(self, memory: MemoryOptions, *, simulate: bool, seed: int,
                  terminal: Dialogue | None, dialogue: Dialogue | None = None,
                  progress: Callable[[int, int], None] | None = None) -> None:
-        self.options = RunOptions(memory=memory, instructions=[], simulate=simulate, seed=seed,
-                                  terminal=terminal, progress=progress)
-        self.registry = SkillRegistry.from_entry_points()
-        self.check = validator()
-        self.store = open_store(memory, self.registry)
-        if scene_of_memory(self.store) is None:
-            load_scene(self.store, demo_scene(), self.check)
-            reset_sim_state(memory)
-        self.executor = cell_executor(self.options, self.store, self.registry, fresh=False) \
-            if simulate else None
-        if self.executor is not None:
-            load_observation(self.store, self.executor.observe(), self.check)
-        dialogue = dialogue or make_dialogue(yes=False, no_input=terminal is None, answers=None,
-                                             terminal=terminal)
-        self.session = Session(self.store, self.check, dialogue, executor=self.executor,
-                               demonstrator=demonstrator(memory, self.store, self.registry,
-                                                         seed, self.executor))
+        from semmem.open_memory import CellSettings, OpenMemory
+
+        self.memory = OpenMemory(memory, progress=progress)
+        try:
+            dialogue = dialogue or make_dialogue(yes=False, no_input=terminal is None,
+                                                 answers=None, terminal=terminal)
+            self.session = self.memory.session(dialogue, simulate=simulate,
+                                               cell=CellSettings(seed=seed))
+        except BaseException:
+            self.memory.close()
+            raise
 
     def run(self, text: str) -> RunResult:
+        self.memory.refresh()
         return self.session.run(text)
 
     def close(self) -> None:
-        if self.executor is not None:
-            self.executor.save()
-            self.executor.close()
-        self.store.close()
+        try:
+            self.memory.save_cell()
+        finally:
+            self.memory.close()
 
 
 def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str,
@@ -251,7 +241,7 @@ def _lesson_objects(store: KnowledgeStore, object_type: str, task: str,
     """The object a scripted lesson is shown on and, for a place, where it is put."""
     vocab = store.vocabulary()
     wanted = vocab.resolve_type(object_type)
-    if scene_of_memory(store) is None:
+    if not has_scene(store):
         load_scene(store, demo_scene(), validator())
     objects = store.scene_objects()
     target = next((o for o in objects if vocab.is_a(o.type, wanted)), None)
@@ -308,8 +298,7 @@ def scripted_demonstration(memory: MemoryOptions, store: KnowledgeStore,
     if live is not None:
         cell = _scratch_copy(live.cell)
     else:
-        cell = cell_executor(RunOptions(memory=memory, instructions=[], seed=seed,
-                                        ground_truth=True), store, registry, fresh=False).cell
+        cell = cell_executor(memory, store, registry, fresh=False, seed=seed).cell
     try:
         demo = run_script(script, cell, part, place_on, parameters)
     finally:

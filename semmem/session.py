@@ -33,7 +33,6 @@ from semmem.grounding.planner import PlanContext, ground
 from semmem.language.frames import Frame
 from semmem.language.parser import parse
 from semmem.learning.learner import Learner, linked_action, new_type, relink
-from semmem.learning.teaching import Lesson, lesson_learning
 from semmem.learning.type_answers import parse_type_answer
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.sightings import load_observation
@@ -174,16 +173,21 @@ class Session:
         self.demonstrator = demonstrator
         self.keep_history = keep_history
         self.last_action: str | None = None
+        self._referents: SceneChange | None = None  # the objects the running step acted on
 
     # ------------------------------------------------------------------ run
     def run(self, instruction: str) -> RunResult:
         """Run one instruction to its end: done, a question left open, a refusal, a failure;
         the memory's history keeps it (``semmem.history``), unless it was bad input."""
+        self._referents = None
         result = self._run(instruction)
+        referents, self._referents = self._referents, None
         if self.keep_history and result.status != "error":  # bad input changes nothing
             from semmem.history import record_run
 
-            record_run(self.store, result)
+            record_run(self.store, result, scene_change=referents)  # in one transaction
+        elif referents is not None:
+            self.store.apply_scene_change(referents)
         return result
 
     def _run(self, instruction: str) -> RunResult:
@@ -274,9 +278,10 @@ class Session:
             explanation.append(f"re-perceived ({self.executor.description}): "
                                + _describe_change(change))
             explanation.extend(getattr(self.executor, "unseen_notes", ()))
-        targets = [r.step.target.name for r in results]
-        if targets:
-            self.store.apply_scene_change(SceneChange(last_referents=tuple(dict.fromkeys(targets))))
+        targets = tuple(dict.fromkeys(r.step.target.name for r in results))
+        if targets and sorted(targets) != self.store.last_referents():
+            # written with the run's history episode (``run``); the same ones again: no write
+            self._referents = SceneChange(last_referents=targets)
         steps_actions = [r.step.action for r in results]
         if steps_actions:
             self.last_action = steps_actions[-1]
@@ -364,6 +369,8 @@ class Session:
         if self.demonstrator is None:
             raise BadInputError("I cannot be shown a task without the simulated cell",
                                 hint="answer with an action's name, or run without --no-sim")
+        from semmem.learning.teaching import Lesson, lesson_learning
+
         task = str(question.context.get("action_class", "pick")).lower()
         target = question.subject or ""
         destination = question.context.get("destination")
@@ -406,7 +413,7 @@ class Session:
     def _result(self, instruction: str, status: str, **kw: Any) -> RunResult:
         result = RunResult(instruction=instruction, status=status, **kw)
         try:
-            result.scene = [o.to_json() for o in self.store.scene_objects()]
+            result.scene = list(self.store.scene().json_rows())
         except SemmemError:
             result.scene = []
         return result

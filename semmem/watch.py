@@ -292,17 +292,16 @@ def watch_store(store: KnowledgeStore, memory: MemoryOptions, watch: CellWatch, 
     from semmem.actions.registry import SkillRegistry
     from semmem.app import reset_sim_state, validator
     from semmem.memory.scenefile import read_scene_file
-    from semmem.runner import RunOptions, cell_executor, demo_scene, scene_of_memory
+    from semmem.runner import cell_executor, demo_scene, has_scene, perceiver_of
 
     spec = read_scene_file(scene) if isinstance(scene, Path) else scene
     check = validator()
-    if spec is not None or scene_of_memory(store) is None:
+    if spec is not None or not has_scene(store):
         load_scene(store, spec or demo_scene(), check)
         reset_sim_state(memory)
-    options = RunOptions(memory=memory, instructions=[], seed=watch.seed,
-                         ground_truth=watch.ground_truth)
-    executor = cell_executor(options, store, SkillRegistry.from_entry_points(),
-                             fresh=spec is not None)
+    executor = cell_executor(memory, store, SkillRegistry.from_entry_points(),
+                             fresh=spec is not None, seed=watch.seed,
+                             perceiver=None if watch.ground_truth else perceiver_of(store))
     try:
         load_scene(store, executor.observe(), check)  # the first look, before the clock
         return watch_cell(store, check, executor, watch, on_frame)

@@ -22,6 +22,7 @@ from semmem.cli.parse import parse_cmd
 from semmem.cli.perception import perceive, perception
 from semmem.cli.run import run, shell
 from semmem.cli.scene import scene, validate
+from semmem.cli.serve import serve
 from semmem.cli.teach import teach
 from semmem.cli.watch import watch
 
@@ -42,7 +43,7 @@ def main() -> None:
 
 
 for _command in (run, shell, parse_cmd, scene, validate, export, show, teach, perceive,
-                 perception, history, forget, watch, check):
+                 perception, history, forget, watch, check, serve):
     main.add_command(_command)
 
 __all__ = ["main"]

@@ -26,6 +26,7 @@ from typing import Any
 import click
 
 from semmem.errors import SemmemError, diagnose_os_error, diagnose_sqlite_error
+from semmem.errors import error_json as library_error_json
 
 INTERRUPTED = 130
 INTERNAL_ERROR = 70  # EX_SOFTWARE of sysexits.h
@@ -33,14 +34,10 @@ log = logging.getLogger("semmem")
 
 
 def error_json(exc: BaseException, exit_code: int) -> dict[str, Any]:
-    """An error as the JSON object that ``--json`` commands print."""
-    message = getattr(exc, "message", None) or (
-        exc.format_message() if isinstance(exc, click.ClickException) else str(exc))
-    out: dict[str, Any] = {"status": "error", "error": type(exc).__name__, "message": message,
-                           "hint": getattr(exc, "hint", None), "exit_code": exit_code}
-    problems = getattr(exc, "problems", None)
-    if problems:
-        out["problems"] = list(problems)
+    """An error as the JSON object that ``--json`` commands print (``semmem.errors``)."""
+    out = library_error_json(exc, exit_code)
+    if isinstance(exc, click.ClickException) and not getattr(exc, "message", None):
+        out["message"] = exc.format_message()
     return out
 
 

@@ -8,7 +8,7 @@ from typing import Any
 import click
 
 from semmem.cli.conventions import RDF_FORMATS, epilog, quiet
-from semmem.cli.options import memory_options, memory_options_from
+from semmem.cli.options import memory_options, memory_options_from, server_option, service_client
 
 
 @click.command(epilog=epilog("semmem export --graph prior --format xml -o prior.owl",
@@ -20,13 +20,20 @@ from semmem.cli.options import memory_options, memory_options_from
 @click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
               help="The file to write (mode 0644; default: standard output).")
 @memory_options
+@server_option
 def export(fmt: str, graph: str, output: Path | None, **kw: Any) -> None:
     """Write the knowledge as RDF (--format xml --graph prior: an OWL file for Protégé)."""
-    from semmem.app import open_store
-    from semmem.export import export_text
+    client = service_client(kw)
+    if client is not None:
+        from semmem.cli.remote import export_on_service
 
-    with open_store(memory_options_from(kw)) as store:
-        data = export_text(store, graph=graph, fmt=fmt)
+        data = export_on_service(client, graph, fmt)
+    else:
+        from semmem.app import open_store
+        from semmem.export import export_text
+
+        with open_store(memory_options_from(kw)) as store:
+            data = export_text(store, graph=graph, fmt=fmt)
     if output is None:
         click.echo(data.decode("utf-8"), nl=False)
     else:

@@ -10,12 +10,13 @@ long the history is (``--keep``) and how long unseen scene individuals are kept
 from __future__ import annotations
 
 import json
+import sys
 from typing import Any
 
 import click
 
 from semmem.cli.conventions import epilog
-from semmem.cli.options import memory_options, memory_options_from
+from semmem.cli.options import memory_options, memory_options_from, server_option, service_client
 from semmem.errors import BadInputError
 from semmem.inputs.reading import read_input
 from semmem.inputs.text import decode
@@ -50,6 +51,7 @@ MAX_QUERY_CHARS = 20000
               help="Keep a scene individual perception stopped seeing for SECONDS before it "
                    "is dropped (default 0: at once).")
 @memory_options
+@server_option
 def history(as_json: bool, kind: str | None, from_cell: str | None, last: int | None,
             learned: bool, unused: bool, show_experience: bool, query_file: str | None,
             keep: int | None, keep_unseen: float | None, **kw: Any) -> None:
@@ -62,6 +64,19 @@ def history(as_json: bool, kind: str | None, from_cell: str | None, last: int | 
                               ("--sparql", query_file is not None)) if on]
     if len(chosen) > 1:
         raise BadInputError(f"{' and '.join(chosen)} exclude each other; give at most one")
+    client = service_client(kw)
+    if client is not None:
+        others = [*(n for n in chosen if n != "--learned"),
+                  *(["--keep"] if keep is not None else []),
+                  *(["--keep-unseen"] if keep_unseen is not None else [])]
+        if others:
+            raise BadInputError(f"{', '.join(others)} with --server is not served yet: the "
+                                "service lists episodes (--kind, --from-cell, --last, "
+                                "--learned)", hint="leave out --server for the others")
+        from semmem.cli.remote import history_on_service
+
+        sys.exit(history_on_service(client, as_json, kind=kind, cell=from_cell, last=last,
+                                    learned=learned))
     query = _query_text(query_file) if query_file is not None else None
     with open_store(memory_options_from(kw)) as store:
         if keep is not None or keep_unseen is not None:
@@ -88,28 +103,29 @@ def history(as_json: bool, kind: str | None, from_cell: str | None, last: int | 
 @click.option("--dry-run", is_flag=True, help="Say what would be forgotten; change nothing.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
 @memory_options
+@server_option
 def forget(term: str, cascade: bool, dry_run: bool, as_json: bool, **kw: Any) -> None:
     """Undo the learning step that taught TERM (a word, a type, an action, a signature or a
     step's id from `semmem history --learned`): memory answers as it did before it."""
+    client = service_client(kw)
+    if client is not None:
+        from semmem.cli.remote import forget_on_service
+
+        sys.exit(forget_on_service(client, term, cascade=cascade, dry_run=dry_run,
+                                   as_json=as_json))
     from semmem.actions.registry import SkillRegistry
     from semmem.app import open_store, validator
     from semmem.learning.forgetting import forget as undo
     from semmem.learning.forgetting import plan_forgetting
+    from semmem.reports import forget_json, forget_text
 
     registry = SkillRegistry.from_entry_points()
     with open_store(memory_options_from(kw), registry) as store:
         plan = (plan_forgetting(store, term, cascade=cascade) if dry_run
                 else undo(store, validator(), term, cascade=cascade,
                           skill_names=sorted(registry.names())))
-    facts, steps = list(plan.facts), [e.id for e in plan.steps]
-    if as_json:
-        click.echo(json.dumps({"term": term, "dry_run": dry_run, "steps": steps,
-                               "forgotten": facts}))
-        return
-    verb = "would forget" if dry_run else "forgot"
-    click.echo(f"{verb} step{'s' if len(steps) > 1 else ''} {', '.join(steps)}:")
-    for fact in facts:
-        click.echo(f"  {fact}")
+    data = forget_json(term, dry_run, plan)
+    click.echo(json.dumps(data) if as_json else forget_text(data))
 
 
 # ---------------------------------------------------------------------- pieces
@@ -184,42 +200,11 @@ def _set(store: Any, keep: int | None, keep_unseen: float | None, as_json: bool)
 
 def _print_episodes(store: Any, as_json: bool, *, kind: str | None, cell: str | None,
                     last: int | None, active_only: bool) -> None:
-    from semmem.history import episodes, settings, summarised
+    from semmem.reports import history_episodes, history_json, history_text
 
-    found = [e for e in episodes(store) if (kind is None or e.kind == kind)
-             and (cell is None or e.cell == cell)
-             and not (active_only and e.undone_by is not None)]
-    if last is not None:
-        found = found[-last:]
-    if as_json:
-        limits = settings(store)
-        click.echo(json.dumps({
-            "episodes": [e.to_json() for e in found], "summarised": summarised(store),
-            "settings": {"max_episodes": limits.max_episodes,
-                         "unseen_seconds": limits.unseen_seconds}}))
-        return
-    if not found:
-        click.echo("no episodes" + (" of that kind" if kind or cell else ""))
-    for e in found:
-        click.echo(_line(e))
-    held = summarised(store)
-    if held["episodes"]:
-        click.echo(f"(and {held['episodes']} older episodes, {held['from']} to "
-                   f"{held['until']}, summarised into counts)")
-
-
-def _line(e: Any) -> str:
-    stamp = e.time.strftime("%Y-%m-%d %H:%M:%S")
-    head = f"{stamp}  {e.cell}  {e.id}  {e.kind}"
-    if e.kind == "instruction":
-        plan = ", ".join(
-            f"{s.action}({s.target})" + ("" if not s.executed else
-                                         " ok" if s.success else f" failed: {s.cause}")
-            for s in e.steps)
-        text = f"{head}  {e.status}  {e.instruction!r}" + (f"  {plan}" if plan else "")
-        return text + "".join(f"\n    learned: {f}" for f in e.facts)
-    undone = f"  (undone by {e.undone_by})" if e.undone_by else ""
-    return head + undone + "".join(f"\n    {f}" for f in e.facts)
+    found = history_episodes(store, kind=kind, cell=cell, last=last, active_only=active_only)
+    click.echo(json.dumps(history_json(store, found)) if as_json
+               else history_text(store, found, filtered=bool(kind or cell)))
 
 
 def _print_unused(store: Any, as_json: bool) -> None:

@@ -48,3 +48,38 @@ def memory_options_from(kw: dict[str, Any]) -> MemoryOptions:
     return MemoryOptions(memory=kw.pop("memory"), ontology=kw.pop("ontology"),
                          store_url=kw.pop("store_url"), update_url=kw.pop("update_url"),
                          cell=kw.pop("cell"))
+
+
+def server_option(func: F) -> F:
+    """Add ``--server URL`` (``SEMMEM_SERVER``): the command is answered by a running ``semmem
+    serve`` instead of opening the memory itself."""
+    return click.option(
+        "--server", "server_url", metavar="URL", envvar="SEMMEM_SERVER",
+        help="Ask the semmem service at URL (semmem serve) instead of opening the memory; "
+             "its token comes from SEMMEM_TOKEN.")(func)
+
+
+def service_client(kw: dict[str, Any]) -> Any:
+    """The client of ``--server`` (None: the command opens the memory itself), taking it out
+    of the keyword arguments; refuses memory options beside it.
+
+    Raises:
+        BadInputError: ``--server`` with ``--memory``, ``--ontology``, ``--store`` or
+            ``--cell`` given on the command line (the service has its memory).
+    """
+    url = kw.pop("server_url", None)
+    if not url:
+        return None
+    ctx = click.get_current_context()
+    given = [f"--{name.replace('_url', '').replace('_', '-')}"
+             for name in ("memory", "ontology", "store_url", "update_url", "cell")
+             if ctx.get_parameter_source(name) == click.core.ParameterSource.COMMANDLINE]
+    if given:
+        from semmem.errors import BadInputError
+
+        raise BadInputError(f"--server and {', '.join(given)} exclude each other: the service "
+                            "answers from the memory it holds",
+                            hint="leave out --server (or unset SEMMEM_SERVER) to use that memory")
+    from semmem.service.client import ServiceClient
+
+    return ServiceClient(url)

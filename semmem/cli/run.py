@@ -11,7 +11,7 @@ from typing import Any
 import click
 
 from semmem.cli.conventions import epilog, progress_bar, stdin_is_piped
-from semmem.cli.options import memory_options, memory_options_from
+from semmem.cli.options import memory_options, memory_options_from, server_option, service_client
 
 
 @click.command(epilog=epilog(
@@ -39,6 +39,7 @@ from semmem.cli.options import memory_options, memory_options_from
               help="Keep before/after PNG images of every run's cell in this folder.")
 @click.option("--ground-truth", is_flag=True,
               help="Observe the cell through the simulator's object states, not perception.")
+@server_option
 def run(instructions: tuple[str, ...], scene: str | None, no_sim: bool, yes: bool,
         no_input: bool, answers: str | None, as_json: bool, explain: bool, seed: int,
         gui: bool, snapshot: Path | None, ground_truth: bool, **kw: Any) -> None:
@@ -47,16 +48,24 @@ def run(instructions: tuple[str, ...], scene: str | None, no_sim: bool, yes: boo
     Instructions after one that does not end done are not run; they are reported with
     status skipped.
     """
-    from semmem.cli.scene import read_scene_arg
-    from semmem.runner import RunOptions, run_instructions
-
-    scene_spec = read_scene_arg(scene) if scene is not None else None
     if answers is not None:
         answers_from: Path | str | None = answers if answers == "-" else Path(answers)
     elif not (yes or no_input) and scene != "-" and stdin_is_piped():
         answers_from = "-"  # piped answers: echo "sprocket is a part" | semmem run …
     else:
         answers_from = None
+    client = service_client(kw)
+    if client is not None:
+        from semmem.cli.remote import run_on_service
+
+        sys.exit(run_on_service(client, instructions, scene=scene, simulate=not no_sim,
+                                yes=yes, no_input=no_input, answers=answers_from,
+                                as_json=as_json, explain=explain, seed=seed, gui=gui,
+                                snapshot=snapshot, ground_truth=ground_truth))
+    from semmem.cli.scene import read_scene_arg
+    from semmem.runner import RunOptions, run_instructions
+
+    scene_spec = read_scene_arg(scene) if scene is not None else None
     options = memory_options_from(kw)
     results = run_instructions(RunOptions(
         memory=options, instructions=list(instructions), scene=scene_spec,
@@ -66,11 +75,10 @@ def run(instructions: tuple[str, ...], scene: str | None, no_sim: bool, yes: boo
         terminal=None if (as_json or yes or no_input or answers_from) else _terminal(),
         progress=progress_bar("building the perception template database (first run only)"),
     ))
+    from semmem.reports import run_json, run_text
+
     for result in results:
-        if as_json:
-            click.echo(json.dumps(result.to_json(explain=True)))
-        else:
-            click.echo(describe_result(result, explain))
+        click.echo(json.dumps(run_json(result)) if as_json else run_text(result, explain))
     sys.exit(max((r.exit_code for r in results), default=0))
 
 
@@ -84,26 +92,10 @@ def _terminal() -> Any:
 
 
 def describe_result(result: Any, explain: bool) -> str:
-    """A run's result as text for the terminal."""
-    lines = [f"{result.instruction}: {result.status}"]
-    for s in result.steps:
-        step = s.step
-        where = f" -> {step.relation} {step.destination.name}" if step.destination else ""
-        run_state = ("executed, " + ("success" if s.success else f"failed ({s.cause})")
-                     if s.executed else "planned, not executed")
-        lines.append(f"  {step.action} {step.target.name}{where} by {step.actor} "
-                     f"[{step.action_individual}, skill {step.skill}]: {run_state}")
-    if result.question is not None:
-        lines.append(f"  {result.question.text}")
-        for p in result.question.proposals:
-            lines.append(f"    - {p.answer}: {p.reason}")
-    if result.message:
-        lines.append(f"  {result.message}")
-    for fact in result.learned:
-        lines.append(f"  learned: {fact}")
-    if explain:
-        lines.extend(f"  because: {e}" for e in result.explanation)
-    return "\n".join(lines)
+    """A run's result as text for the terminal (``semmem.reports.run_text``)."""
+    from semmem.reports import run_text
+
+    return run_text(result, explain)
 
 
 @click.command(epilog=epilog("semmem shell", "printf 'pick the new object\\nsprocket is a "

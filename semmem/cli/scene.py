@@ -9,7 +9,7 @@ from typing import Any
 import click
 
 from semmem.cli.conventions import epilog
-from semmem.cli.options import memory_options, memory_options_from
+from semmem.cli.options import memory_options, memory_options_from, server_option, service_client
 
 SCENE_FILE = click.Path(dir_okay=False, allow_dash=True)
 
@@ -30,60 +30,69 @@ def scene() -> None:
 @scene.command("load", epilog=epilog("semmem scene load tests/data/scenes/experiment2.yaml",
                                      "semmem perceive | semmem scene load -"))
 @click.argument("file", type=SCENE_FILE)
+@click.option("--json", "as_json", is_flag=True,
+              help="Print {origin, added, updated, removed, objects} as one JSON object.")
 @memory_options
-def scene_load(file: str, **kw: Any) -> None:
+@server_option
+def scene_load(file: str, as_json: bool, **kw: Any) -> None:
     """Validate FILE ('-': standard input) and merge it into the scene graph, keeping
     identities."""
-    from semmem.app import open_store, reset_sim_state, validator
-    from semmem.memory.scene_update import load_scene
+    from semmem.reports import scene_load_json, scene_load_text
+
+    client = service_client(kw)
+    if client is not None:
+        from semmem.cli.remote import scene_load_on_service
+
+        sys.exit(scene_load_on_service(client, file, as_json))
+    from semmem.open_memory import OpenMemory
 
     options = memory_options_from(kw)
     spec = read_scene_arg(file)
-    with open_store(options) as store:
-        change = load_scene(store, spec, validator())
-        reset_sim_state(options)
-        click.echo(f"loaded {spec.origin}: {len(change.add)} new, {len(change.update)} "
-                   f"updated, {len(change.remove)} removed; {len(store.scene_objects())} "
-                   "objects")
+    with OpenMemory(options) as memory:
+        change = memory.load_scene(spec)
+        data = scene_load_json(spec.origin, change, len(memory.store.scene_snapshot()))
+    click.echo(json.dumps(data) if as_json else scene_load_text(data))
 
 
 @scene.command("show", epilog=epilog("semmem scene show", "semmem scene show --json"))
 @click.option("--json", "as_json", is_flag=True, help="Print the objects as one JSON list.")
 @memory_options
+@server_option
 def scene_show(as_json: bool, **kw: Any) -> None:
     """Print the scene graph."""
     from semmem.app import open_store
+    from semmem.reports import scene_json, scene_text
 
+    client = service_client(kw)
+    if client is not None:
+        from semmem.cli.remote import scene_show_on_service
+
+        sys.exit(scene_show_on_service(client, as_json))
     with open_store(memory_options_from(kw)) as store:
-        objects = [o.to_json() for o in store.scene_objects()]
-        robots = store.robots()
-    if as_json:
-        click.echo(json.dumps(objects))
-        return
-    for name, cls in sorted(robots.items()):
-        click.echo(f"{name}: {cls}")
-    for o in objects:
-        attrs = ", ".join(f"{k} {o[k]}" for k in ("color", "size", "shape") if o.get(k))
-        x, y, z = o["position"]
-        click.echo(f"{o['name']}: {o['type']}" + (f" ({attrs})" if attrs else "")
-                   + f" at ({x:.3f}, {y:.3f}, {z:.3f})")
-    if not objects:
-        click.echo("the scene graph is empty")
+        click.echo(json.dumps(scene_json(store)) if as_json else scene_text(store))
 
 
 @scene.command("clear", epilog=epilog("semmem scene clear --memory cell.sqlite3"))
+@click.option("--json", "as_json", is_flag=True, help="Print {objects: 0} as one JSON object.")
 @memory_options
-def scene_clear(**kw: Any) -> None:
+@server_option
+def scene_clear(as_json: bool, **kw: Any) -> None:
     """Empty the cell: every object leaves the scene graph, the robot stays, and the
     simulated cell is forgotten. The next run finds an empty cell (the demo cell is used only
     by a memory that never had a scene)."""
+    client = service_client(kw)
+    if client is not None:
+        from semmem.cli.remote import scene_clear_on_service
+
+        sys.exit(scene_clear_on_service(client, as_json))
     from semmem.app import open_store
     from semmem.runner import clear_scene
 
     options = memory_options_from(kw)
     with open_store(options) as store:
         clear_scene(store, options)
-    click.echo("the scene graph is empty")
+        count = len(store.scene_snapshot())
+    click.echo(json.dumps({"objects": count}) if as_json else "the scene graph is empty")
 
 
 @click.command(epilog=epilog("semmem validate my-scene.yaml",

@@ -30,12 +30,14 @@ import contextlib
 import errno
 import fcntl
 import io
+import json
+import os
 import sqlite3
 import time
 import types
 from collections.abc import Collection, Iterator, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import owlready2
 
@@ -49,21 +51,25 @@ from semmem.errors import (
     diagnose_os_error,
     diagnose_sqlite_error,
 )
+from semmem.inputs.limits import MAX_ONTOLOGY_BYTES
+from semmem.inputs.reading import read_input
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.episodes import HISTORY_GRAPH
 from semmem.memory.files import default_memory_path, packaged_ontology
 from semmem.memory.history_changes import HistoryChange, Unlearning
 from semmem.memory.memory_file import MemoryFileState, create_memory_file, inspect_memory_file
 from semmem.memory.ontology_file import OntologyFile, digest
-from semmem.memory.prior_check import check_prior_source
 from semmem.memory.signatures import signature_label
+from semmem.memory.sparql_parser import import_sparql_engine
 from semmem.memory.store import KnowledgeStore, Param, Row
 from semmem.memory.terms import BASE, IRI, SCENE_ROOT, SKOS_ALT, scene_graph, scene_iri
-from semmem.reasoner.classification import Classification, classify_cached
-from semmem.reasoner.owl_files import read_ontology
+from semmem.memory.vocabulary_cache import VocabularyCache
 from semmem.reasoner.queries import load_query
 from semmem.reasoner.server import HermitServer
 from semmem.records import SceneObject, Signature
+
+if TYPE_CHECKING:
+    from semmem.reasoner.classification import Classification
 
 FORMAT_VERSION = "1"
 TURTLE_SUFFIXES = (".ttl", ".turtle")
@@ -71,6 +77,8 @@ LOCK_WAIT_S = 30.0  # how long a command waits for another process's write
 __all__ = ["EmbeddedStore", "default_memory_path"]
 _META_DDL = "CREATE TABLE IF NOT EXISTS semmem_meta (key TEXT PRIMARY KEY, value TEXT)"
 XSD_DOUBLE = "http://www.w3.org/2001/XMLSchema#double"
+PAGE_SIZE = 4096  # bytes, of a new memory's SQLite pages (``_new_memory``)
+SYNCHRONOUS = "NORMAL"  # of a scene or history commit (use_write_ahead_log)
 
 
 class EmbeddedStore(KnowledgeStore):
@@ -97,6 +105,7 @@ class EmbeddedStore(KnowledgeStore):
     ) -> None:
         super().__init__(cell, hermit)
         scene_graph(cell)  # validates the cell name
+        self.vocabulary_cache = VocabularyCache()
         self.memory_path = Path(memory_path).expanduser().resolve()
         self.ontology_path = (
             Path(ontology_path).expanduser().resolve() if ontology_path is not None
@@ -107,6 +116,10 @@ class EmbeddedStore(KnowledgeStore):
         self.ontology = OntologyFile(self.ontology_path)
         self.pending_path = self.ontology.pending
         self._prepared: dict[str, Any] = {}
+        self._property_ids: dict[str, int] = {}  # property IRI -> the World's number for it
+        self._generation = 0  # how many times the World was opened
+        self._sources_seen: tuple[tuple[int, int, int] | None, ...] | None = None
+        self._refused: tuple[object, OntologyError] | None = None
         self._writes = 0
         self._version = ""
         self._lock_depth = 0
@@ -138,7 +151,9 @@ class EmbeddedStore(KnowledgeStore):
                     f"memory file {str(self.memory_path)!r} has format {version}; "
                     f"this semmem reads format {FORMAT_VERSION}"
                 )
+            self._generation += 1
             self._prepared.clear()
+            self._property_ids.clear()  # a new World may number them anew
             self.scene_onto = self.world.get_ontology(scene_graph(self.cell) + "#")
             # the history's graph exists from the start: reading it (GRAPH <…/history>) would
             # otherwise create it, a write in a read
@@ -148,6 +163,7 @@ class EmbeddedStore(KnowledgeStore):
                 # write transaction would lock every other process out of the file for as
                 # long as this store lives
                 self.world.graph.db.commit()
+            use_write_ahead_log(self.world.graph.db)
             self._seen_data_version = self._data_version()
         except sqlite3.Error as exc:
             with contextlib.suppress(Exception):
@@ -179,16 +195,60 @@ class EmbeddedStore(KnowledgeStore):
             self._open_world()
             self._version = self._meta("ontology_sha256") or self._version
 
+    def sync_prior(self) -> None:
+        """Take an edit of the ontology file (or of a file it imports) made since the store
+        last looked, e.g. in Protégé: the files are looked at (``os.stat``) and, only when
+        they changed, read, hashed and, only when the content changed, checked and reloaded
+        as at opening (``_sync_prior``).
+
+        Raises:
+            OntologyError: the edited file does not pass the checks; the memory keeps the
+                knowledge it had, and the same file is refused again at once.
+        """
+        state = self._source_state()
+        if state == self._sources_seen:
+            return
+        refused = self._refused
+        if refused is not None and refused[0] == state:
+            raise refused[1]
+        with self._process_lock():
+            self._refresh()
+            try:
+                self._sync_prior()
+            except OntologyError as exc:
+                self._refused = (state, exc)
+                raise
+        self._refused = None
+
     def _sync_prior(self) -> None:
-        """Load the ontology file into the World if it changed since it was last loaded."""
+        """Load the ontology file into the World if it changed since it was last loaded.
+
+        The file's bytes (and those of the files it imports, which the memory records) are
+        hashed first: the same content as the memory loaded is not parsed again; other
+        content is parsed, checked (``check_prior_source``) and loaded.
+        """
+        state = self._source_state()
         data = self.ontology.read()  # bounded (semmem.inputs)
         origin = str(self.ontology_path)
+        unchanged = self._unchanged_digest(data)
+        if unchanged is not None and self._prior() is not None:
+            self._version = unchanged
+            self._sources_seen = state
+            return
         # read safely with the input layer's limits; local imports merged in
+        from semmem.reasoner.owl_files import read_ontology
+
         source = read_ontology(data, origin, self.ontology_path.parent)
         sha = digest(b"".join([data, *source.imported_bytes]))  # the file's when no imports
+        sources = _sources_record(source.imported, self.ontology_path.parent)
         if self._meta("ontology_sha256") == sha and self._prior() is not None:
+            self._set_meta("ontology_sources", sources)  # a memory of an older semmem
+            self.world.graph.db.commit()
             self._version = sha
+            self._sources_seen = self._source_state()
             return
+        from semmem.memory.prior_check import check_prior_source
+
         check_prior_source(source, origin, self.skill_names, key=sha, server=self.hermit)
         # owlready2 loads what was checked, as N-Triples (Turtle and OWL/XML too): entities
         # expanded, empty language tags dropped, the imports merged in and no owl:imports
@@ -201,6 +261,7 @@ class EmbeddedStore(KnowledgeStore):
             onto = self.world.get_ontology(self.ontology_path.as_uri())
             onto.load(fileobj=io.BytesIO(triples), reload=True, format="ntriples")
             self._set_meta("ontology_sha256", sha)
+            self._set_meta("ontology_sources", sources)
             self.world.save()
         except SemmemError:
             self._rollback()
@@ -217,6 +278,42 @@ class EmbeddedStore(KnowledgeStore):
         self.world.close()
         self._open_world()
         self._version = sha
+        self._sources_seen = state
+
+    def _imports_recorded(self) -> list[Path] | None:
+        """The files the loaded ontology file imports, as the memory recorded them (None:
+        not recorded, by an older semmem)."""
+        text = self._meta("ontology_sources")
+        if text is None:
+            return None
+        try:
+            names = json.loads(text)["imports"]
+            return [self.ontology_path.parent / str(n) for n in names]
+        except (ValueError, KeyError, TypeError):
+            return None
+
+    def _unchanged_digest(self, data: bytes) -> str | None:
+        """The memory's digest of its prior when ``data`` and the imported files it recorded
+        hash to it (the content it loaded); else None."""
+        imports = self._imports_recorded()
+        if imports is None:
+            return None
+        try:
+            imported = [read_input(p, "ontology file", MAX_ONTOLOGY_BYTES) for p in imports]
+        except SemmemError:
+            return None  # gone or unreadable: parsed again, and refused with the reason
+        sha = digest(b"".join([data, *imported]))
+        return sha if sha == self._meta("ontology_sha256") else None
+
+    def _source_state(self) -> tuple[tuple[int, int, int] | None, ...]:
+        """The ontology file's and its recorded imports' identity, size and modification
+        time (a few ``stat`` calls): what ``sync_prior`` compares."""
+        paths = [self.ontology_path, *(self._imports_recorded() or [])]
+        if len(paths) > 1:
+            from semmem.reasoner.owl_files import CATALOG
+
+            paths.append(self.ontology_path.parent / CATALOG)
+        return tuple(_stat_key(p) for p in paths)
 
     def _prior(self) -> Any:
         return self.world.ontologies.get(BASE)
@@ -244,6 +341,8 @@ class EmbeddedStore(KnowledgeStore):
         # the version is the SHA-256 of the ontology file (and its imports) the prior was
         # loaded from or saved to: a content key, checked at entry under the same key
         if version:
+            from semmem.reasoner.classification import classify_cached
+
             return classify_cached(graph, version, server=self.hermit)
         return super().classification(graph, version)
 
@@ -277,6 +376,7 @@ class EmbeddedStore(KnowledgeStore):
         (inside a transaction, the transaction commits it): processes that prepare at once do
         not race for the row, and no write stays open to lock the others out.
         """
+        import_sparql_engine()  # its parse table from the cache
         db = self.world.graph.db
         with self._process_lock():
             was_open = db.in_transaction
@@ -321,9 +421,15 @@ class EmbeddedStore(KnowledgeStore):
                 fcntl.flock(handle, fcntl.LOCK_UN)
 
     @contextlib.contextmanager
-    def _transaction(self) -> Iterator[None]:
+    def _transaction(self, *, durable: bool = False) -> Iterator[None]:
+        """One write transaction under the process lock; ``durable``: its commit is synced
+        to disk before it returns (learning and forgetting, whose ontology file is replaced
+        with it), where a scene or history change is synced at the next checkpoint
+        (``use_write_ahead_log``)."""
         with self._process_lock():
             self._refresh()
+            if durable:
+                _synchronous(self.world.graph.db, "FULL")
             try:
                 yield
                 self.ontology.swap()  # before the commit: a file that cannot be replaced
@@ -337,6 +443,10 @@ class EmbeddedStore(KnowledgeStore):
                 if isinstance(exc, OSError):
                     raise diagnose_os_error(exc, self.memory_path, "write the memory") from None
                 raise
+            finally:
+                if durable:
+                    with contextlib.suppress(sqlite3.Error):
+                        _synchronous(self.world.graph.db, SYNCHRONOUS)
             self.ontology.finish()
 
     def _rollback(self) -> None:
@@ -375,6 +485,22 @@ class EmbeddedStore(KnowledgeStore):
             held = snap.objects if snap is not None and snap.version == before else {}
             self._write_scene_change(change, held)
         self._commit_to_snapshot(change, before, after)
+
+    def apply_with_history(self, change: SceneChange | None, history: HistoryChange) -> bool:
+        if change is None or change.is_empty():
+            return self.update_history(history)
+        try:
+            with self._transaction():
+                before, after = self._bump_scene_revision(change.basis)
+                snap = self._scene_cache
+                held = snap.objects if snap is not None and snap.version == before else {}
+                self._write_scene_change(change, held)
+                if not self._write_history(history):
+                    raise _HistoryGone
+        except _HistoryGone:
+            return False
+        self._commit_to_snapshot(change, before, after)
+        return True
 
     def _write_scene_change(self, change: SceneChange, held: Mapping[str, SceneObject]
                             ) -> None:
@@ -511,7 +637,7 @@ class EmbeddedStore(KnowledgeStore):
                 owlready2.destroy_entity(old)
 
     def apply_learning(self, learning: Learning) -> None:
-        with self._transaction():
+        with self._transaction(durable=True):
             prior = self._prior()
             learned = self._entity("learned")
             alt = self.world[SKOS_ALT]
@@ -602,9 +728,15 @@ class EmbeddedStore(KnowledgeStore):
             data = graph.serialize(format="turtle", encoding="utf-8")
         self.ontology.stage(data)  # renamed over the file by the transaction, before it commits
         self._set_meta("ontology_sha256", digest(data))
+        self._set_meta("ontology_sources", _sources_record([], self.ontology_path.parent))
         self._version = digest(data)
 
     # ------------------------------------------------------------------ history
+    def history_token(self) -> object:
+        # this store's own writes, and SQLite's count of other connections' commits
+        self._ensure_open()
+        return (self._generation, self._writes, self._data_version())
+
     def update_history(self, change: HistoryChange) -> bool:
         if change.is_empty():
             return True
@@ -627,6 +759,14 @@ class EmbeddedStore(KnowledgeStore):
         a subject it requires is gone."""
         onto = self.world.get_ontology(HISTORY_GRAPH)
         sid = self.world._abbreviate
+        known = self._property_ids
+
+        def pid(prop: str) -> int:  # properties are never destroyed: their numbers are kept
+            number = known.get(prop)
+            if number is None:
+                number = known[prop] = sid(prop)
+            return int(number)
+
         for node in change.require:
             if not onto._has_obj_triple_spo(sid(node), None, None):
                 return False
@@ -634,18 +774,22 @@ class EmbeddedStore(KnowledgeStore):
             onto._del_obj_triple_spo(sid(node), None, None)
             onto._del_data_triple_spod(sid(node), None, None, None)
         for subject, prop, _ in change.replace:
-            onto._del_obj_triple_spo(sid(subject), sid(prop), None)
-            onto._del_data_triple_spod(sid(subject), sid(prop), None, None)
+            onto._del_obj_triple_spo(sid(subject), pid(prop), None)
+            onto._del_data_triple_spod(sid(subject), pid(prop), None, None)
+        subjects: dict[str, int] = {}
         for subject, prop, value in (*change.replace, *change.add):
+            s_id = subjects.get(subject)
+            if s_id is None:
+                s_id = subjects[subject] = sid(subject)
             if isinstance(value, IRI):
-                onto._add_obj_triple_spo(sid(subject), sid(prop), sid(value))
+                onto._add_obj_triple_spo(s_id, pid(prop), sid(value))
             else:
                 literal, datatype = owlready2.base.to_literal(value)
-                onto._add_data_triple_spod(sid(subject), sid(prop), literal, datatype)
+                onto._add_data_triple_spod(s_id, pid(prop), literal, datatype)
         return True
 
     def apply_unlearning(self, unlearning: Unlearning) -> None:
-        with self._transaction():
+        with self._transaction(durable=True):
             if not self._write_history(unlearning.history):
                 raise SceneConflictError("another process changed the history while this was "
                                          "forgotten; nothing was forgotten", hint="try again")
@@ -720,6 +864,24 @@ class EmbeddedStore(KnowledgeStore):
         super().close()
 
 
+class _HistoryGone(Exception):
+    """A history change's required subject is gone: its transaction is rolled back."""
+
+
+def _sources_record(imported: Sequence[Path], folder: Path) -> str:
+    """What the memory records of the files an ontology file imports (JSON: their names,
+    relative to the ontology's folder, where imports must lie)."""
+    return json.dumps({"imports": [str(p.relative_to(folder.resolve())) for p in imported]})
+
+
+def _stat_key(path: Path) -> tuple[int, int, int] | None:
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_ino, st.st_size, st.st_mtime_ns)
+
+
 def _value(v: Any) -> Any:
     if v is None or isinstance(v, bool | int | float):
         return v
@@ -771,6 +933,34 @@ def _lock(handle: Any, lock_path: Path) -> None:
             time.sleep(0.02)
 
 
+def use_write_ahead_log(db: sqlite3.Connection) -> None:
+    """Put a memory's connection in SQLite's write-ahead-log mode, commits synced at
+    checkpoints (``synchronous = NORMAL``).
+
+    A commit then costs about 10 µs instead of the 0.8 ms of a rollback journal synced at
+    every commit (measured here), which an instruction pays twice (its history episode, the
+    scene's last referents). A committed transaction survives a crash of the process; a power
+    loss may undo the last scene and history changes before the next checkpoint, but never
+    leaves the file corrupt. Learning and forgetting are synced at their commit
+    (``EmbeddedStore._transaction(durable=True)``). The mode is kept in the file; the WAL and
+    its index (``-wal``, ``-shm``) lie beside it while it is open.
+    """
+    if db.in_transaction:
+        db.commit()  # owlready2's own rows of a new or reopened World
+    mode = db.execute("PRAGMA journal_mode").fetchone()[0]
+    if str(mode).lower() != "wal":
+        db.execute("PRAGMA journal_mode = WAL")  # stays "delete" while another process reads
+    _synchronous(db, SYNCHRONOUS)
+
+
+def _synchronous(db: sqlite3.Connection, level: str) -> None:
+    """Set when commits are synced; only between transactions (SQLite refuses it inside
+    one), so a transaction opened implicitly by a read is ended first (it wrote nothing)."""
+    if db.in_transaction:
+        db.commit()
+    db.execute(f"PRAGMA synchronous = {level}")
+
+
 def _new_memory(path: Path) -> None:
     """Make an empty memory in ``path`` (owlready2's tables and semmem's, and the format)."""
     world = owlready2.World(filename=str(path), exclusive=False)
@@ -782,3 +972,12 @@ def _new_memory(path: Path) -> None:
         db.commit()
     finally:
         world.close()
+    # owlready2 makes 32 KiB pages; a memory's transactions are small (an instruction's
+    # history episode: about 20 triples), and each writes every page it touches to the WAL
+    con = sqlite3.connect(str(path), isolation_level=None)
+    try:
+        con.execute(f"PRAGMA page_size = {PAGE_SIZE}")
+        con.execute("VACUUM")  # rebuilt with that page size (the file is still empty)
+        use_write_ahead_log(con)
+    finally:
+        con.close()

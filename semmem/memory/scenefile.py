@@ -55,9 +55,14 @@ def read_scene_file(path: str | Path) -> SceneSpec:
         text = decode(data, "scene file", name)
     except BadInputError as exc:
         raise SceneFileError(exc.message, hint=exc.hint) from None
+    return parse_scene_text(text, origin=name, fmt=scene_format(name))
+
+
+def scene_format(name: str) -> str | None:
+    """The syntax a scene file's name says: ``json`` (``.json``), ``yaml`` (``.yaml``,
+    ``.yml``), or None (JSON if it parses as JSON, else YAML)."""
     suffix = Path(name).suffix.lower()
-    fmt = "json" if suffix == ".json" else "yaml" if suffix in (".yaml", ".yml") else None
-    return parse_scene_text(text, origin=name, fmt=fmt)
+    return "json" if suffix == ".json" else "yaml" if suffix in (".yaml", ".yml") else None
 
 
 def parse_scene_text(text: str, origin: str = "<text>", fmt: str | None = None) -> SceneSpec:

@@ -24,7 +24,7 @@ from __future__ import annotations
 import operator
 from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field, fields
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from semmem.memory.scene_index import EntailedIndex, SceneIndex, order_key
 from semmem.memory.terms import local_name
@@ -97,6 +97,8 @@ class SceneSnapshot:
         records_key: what the remembered records were checked against (the prior knowledge's
             version and the shapes' fingerprint); records remembered under another key are
             not recognised.
+        last_referents: the objects the previous instruction acted on, sorted (an object
+            that leaves the scene leaves them).
     """
 
     version: object
@@ -105,6 +107,7 @@ class SceneSnapshot:
     robots: dict[str, str] = field(default_factory=dict)
     prior: str = ""
     records_key: str | None = None
+    last_referents: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         objects, self.objects = self.objects, {}
@@ -118,11 +121,20 @@ class SceneSnapshot:
         self._entailed: EntailedIndex | None = None
         self._records: dict[Hashable, str] = {}
         self._record_of: dict[str, Hashable] = {}
+        self._rows: list[dict[str, Any]] | None = None
 
     # ------------------------------------------------------------------ reading
     def sorted_objects(self) -> list[SceneObject]:
         """Every object, in the scene's natural order."""
         return [self.objects[n] for n in self.index.all.names]
+
+    def json_rows(self) -> list[dict[str, Any]]:
+        """Every object's JSON form (``SceneObject.to_json``), in natural order: what ``scene``
+        of ``run --json`` and ``scene show --json`` print. Kept until an object changes, so
+        a run that moved nothing does not convert the scene again; do not change it."""
+        if self._rows is None:
+            self._rows = [self.objects[n].to_json() for n in self.index.all.names]
+        return self._rows
 
     def order_key(self, name: str) -> tuple[str, int, str]:
         """Where ``name`` stands in the natural order (a sort key)."""
@@ -180,10 +192,16 @@ class SceneSnapshot:
               number: Callable[[float], float] = float) -> None:
         """Apply a change the store has committed (see ``SceneChange``), in place; ``number``:
         how the store reads a number back (``stored_form``)."""
+        if change.clear or change.add or change.update or change.remove:
+            self._rows = None
         if change.clear:
             self._reset()
             self.counters.clear()
             self.robots.clear()
+            self.last_referents = ()
+        if change.remove:
+            gone = set(change.remove)
+            self.last_referents = tuple(n for n in self.last_referents if n not in gone)
         if change.seen is not None and change.seen.key != self.records_key:
             self._records.clear()
             self._record_of.clear()
@@ -208,6 +226,9 @@ class SceneSnapshot:
                     self._entailed.add(new)
         for name, robot_class in change.robots.items():
             self.robots.setdefault(name, robot_class)
+        if change.last_referents is not None:  # those the scene holds, as the stores keep
+            self.last_referents = tuple(sorted(
+                n for n in set(change.last_referents) if n in self.objects or n in self.robots))
         self.counters.update({t: int(n) for t, n in change.counters.items()})
         if change.seen is not None:
             for name, record in change.seen.records.items():

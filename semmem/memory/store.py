@@ -23,7 +23,7 @@ from semmem.memory.scene_index import natural_key
 from semmem.memory.snapshot import SceneSnapshot, most_specific, quality_term
 from semmem.memory.terms import IRI, base, local_name, scene_iri
 from semmem.memory.vocabulary import Vocabulary
-from semmem.reasoner.classification import Classification, classify_cached, content_key
+from semmem.memory.vocabulary_cache import VocabularyCache
 from semmem.reasoner.properties import property_axioms
 from semmem.reasoner.realise import definitions
 from semmem.reasoner.server import HermitServer
@@ -31,6 +31,8 @@ from semmem.records import SceneObject
 
 if TYPE_CHECKING:
     import rdflib
+
+    from semmem.reasoner.classification import Classification
 
 Param = IRI | str | float | int | bool
 Row = tuple[Any, ...]
@@ -44,6 +46,9 @@ class KnowledgeStore(ABC):
     """
 
     cell: str
+    # vocabularies kept between processes, by prior version; only for a store whose prior
+    # version is a content key (the embedded store's: the ontology file's SHA-256)
+    vocabulary_cache: VocabularyCache | None = None
 
     def __init__(self, cell: str, hermit: HermitServer | None = None) -> None:
         self.cell = cell
@@ -52,6 +57,8 @@ class KnowledgeStore(ABC):
         self._owns_hermit = hermit is None
         self._vocabulary: Vocabulary | None = None
         self._scene_cache: SceneSnapshot | None = None
+        # the history's settings and size as last counted (``semmem.history.held_episodes``)
+        self.held_episodes: object = None
 
     # ------------------------------------------------------------------ to implement
     @abstractmethod
@@ -93,6 +100,19 @@ class KnowledgeStore(ABC):
             False (and nothing written) when a subject the change requires is gone.
         """
 
+    def apply_with_history(self, change: SceneChange | None, history: HistoryChange) -> bool:
+        """Apply a scene change and a history change together: in one transaction where the
+        store can (the embedded store), else one after the other.
+
+        Returns:
+            False when a subject the history change requires is gone: the history is not
+            written (nor, in one transaction, the scene change; one after the other, the
+            scene change is; a retry applies it again).
+        """
+        if change is not None and not change.is_empty():
+            self.apply_scene_change(change)
+        return self.update_history(history)
+
     @abstractmethod
     def apply_unlearning(self, unlearning: Unlearning) -> None:
         """Undo learning steps (prior knowledge, ontology file, scene re-links) and record it
@@ -101,6 +121,11 @@ class KnowledgeStore(ABC):
     @abstractmethod
     def history_graph(self) -> rdflib.Graph:
         """The history graph (episodes, summaries, settings) as an rdflib graph."""
+
+    def history_token(self) -> object:
+        """A token that stays the same exactly while the history does not change (None: this
+        store cannot tell), so that what was read of it can be kept."""
+        return None
 
     def history_select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
         """Run a query of ``queries/`` that reads the history graph (``GRAPH <…/history>``)."""
@@ -138,10 +163,18 @@ class KnowledgeStore(ABC):
         return scene_iri(self.cell, "Scene")
 
     def vocabulary(self) -> Vocabulary:
-        """The prior knowledge as a ``Vocabulary`` (cached per prior version)."""
+        """The prior knowledge as a ``Vocabulary`` (cached per prior version: in this
+        process, and, where the version is a content key, on disk in
+        ``vocabulary_cache``)."""
         version = self.prior_version()
         if self._vocabulary is None or self._vocabulary.version != version:
-            self._vocabulary = self._build_vocabulary(version)
+            cache = self.vocabulary_cache
+            vocab = cache.load(version) if cache is not None and version else None
+            if vocab is None:
+                vocab = self._build_vocabulary(version)
+                if cache is not None and version:
+                    cache.save(vocab)
+            self._vocabulary = vocab
         return self._vocabulary
 
     def lexicon(self) -> Lexicon:
@@ -174,6 +207,8 @@ class KnowledgeStore(ABC):
     def classification(self, graph: rdflib.Graph, version: str) -> Classification:
         """What HermiT entails about the prior ``graph`` (of prior version ``version``),
         cached by content."""
+        from semmem.reasoner.classification import classify_cached, content_key
+
         return classify_cached(graph, content_key(graph), server=self.hermit)
 
     def read_scene_objects(self) -> list[SceneObject]:
@@ -236,10 +271,11 @@ class KnowledgeStore(ABC):
             counters = {local_name(t): int(n)
                         for t, n in self.select("scene_counters", [self.scene_node])}
             robots = self._read_robots()
+            referents = self._read_last_referents()
             if before is None or self.scene_version() == before:
                 break
         return SceneSnapshot(before, {o.name: o for o in objects}, counters, robots,
-                             prior=vocab.version)
+                             prior=vocab.version, last_referents=tuple(referents))
 
     def _commit_to_snapshot(self, change: SceneChange, before: object, after: object) -> None:
         """Keep the snapshot current after this store committed ``change``, which took the
@@ -292,6 +328,9 @@ class KnowledgeStore(ABC):
 
     def last_referents(self) -> list[str]:
         """The objects the previous instruction acted on."""
+        return list(self.scene().last_referents)
+
+    def _read_last_referents(self) -> list[str]:
         return sorted(local_name(o) for (o,) in self.select("last_referents", [self.scene_node]))
 
     def action_parameters(self, action: str) -> dict[str, float | int | str]:

@@ -29,12 +29,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
-
-import rdflib
-from rdflib import OWL, RDF, BNode, URIRef
+from typing import TYPE_CHECKING
 
 from semmem.memory.terms import local_name
 from semmem.reasoner.realise import property_expression
+
+if TYPE_CHECKING:  # rdflib is imported where a graph is read, not by every command
+    import rdflib
 
 INVERSE = "^"
 Edge = tuple[str, str]  # (property expression, individual's local name)
@@ -67,6 +68,10 @@ class PropertyAxioms:
 def property_axioms(graph: rdflib.Graph) -> PropertyAxioms:
     """Read the characteristics of object properties and the assertions between named
     individuals from the prior ``graph``."""
+    from rdflib import OWL, RDF, URIRef
+
+    schema_types = (OWL.ObjectProperty, OWL.DatatypeProperty, OWL.AnnotationProperty,
+                    OWL.Ontology, OWL.Restriction, RDF.Property)
     inverses: dict[str, set[str]] = {}
     for a, b in graph.subject_objects(OWL.inverseOf):
         if isinstance(a, URIRef) and isinstance(b, URIRef):
@@ -87,7 +92,7 @@ def property_axioms(graph: rdflib.Graph) -> PropertyAxioms:
                    if isinstance(i, URIRef)}
     individuals.update(i for i in graph.subjects(RDF.type, None) if isinstance(i, URIRef)
                        and (i, RDF.type, OWL.Class) not in graph
-                       and not any(graph.triples((i, RDF.type, t)) for t in _SCHEMA_TYPES))
+                       and not any(graph.triples((i, RDF.type, t)) for t in schema_types))
     assertions = sorted(
         (local_name(str(s)), local_name(str(p)), local_name(str(o)))
         for p in object_properties for s, o in graph.subject_objects(p)
@@ -97,11 +102,8 @@ def property_axioms(graph: rdflib.Graph) -> PropertyAxioms:
                           chains=tuple(sorted(chains)), assertions=tuple(assertions))
 
 
-_SCHEMA_TYPES = (OWL.ObjectProperty, OWL.DatatypeProperty, OWL.AnnotationProperty,
-                 OWL.Ontology, OWL.Restriction, RDF.Property)
-
-
 def _items(graph: rdflib.Graph, head: object) -> list[object]:
+    from rdflib import BNode, URIRef
     from rdflib.collection import Collection
 
     if not isinstance(head, (BNode, URIRef)):

@@ -23,13 +23,11 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-import rdflib
-from rdflib import OWL, BNode, Literal, URIRef
-from rdflib.collection import Collection
-
 from semmem.memory.terms import local_name
 
 if TYPE_CHECKING:
+    import rdflib
+
     from semmem.reasoner.properties import PropertyReasoner
 
 
@@ -84,6 +82,8 @@ THING = Named("Thing")
 
 
 def _items(graph: rdflib.Graph, head: object) -> list[object]:
+    from rdflib.collection import Collection
+
     try:
         return list(Collection(graph, head))  # type: ignore[arg-type]
     except Exception:  # a malformed list
@@ -94,6 +94,8 @@ def property_expression(graph: rdflib.Graph, node: object, depth: int = 0) -> st
     """A property expression: a property's local name, or ``^`` and it for its inverse
     (``[ owl:inverseOf :colourOf ]``, as Protégé writes ``inverse (colourOf)``); None when
     ``node`` is neither."""
+    from rdflib import OWL, BNode, URIRef
+
     if isinstance(node, URIRef):
         return local_name(str(node))
     if isinstance(node, BNode) and depth < 10:
@@ -105,6 +107,8 @@ def property_expression(graph: rdflib.Graph, node: object, depth: int = 0) -> st
 
 def parse_expression(graph: rdflib.Graph, node: object, depth: int = 0) -> ClassExpr:
     """The class expression at ``node`` (an IRI or the blank node Protégé writes)."""
+    from rdflib import OWL, BNode, Literal, URIRef
+
     if isinstance(node, URIRef):
         return Named(local_name(str(node)))
     if not isinstance(node, BNode) or depth > 20:
@@ -149,6 +153,8 @@ def parse_expression(graph: rdflib.Graph, node: object, depth: int = 0) -> Class
 def definitions(graph: rdflib.Graph) -> dict[str, tuple[ClassExpr, ...]]:
     """Named class -> the class expressions it is equivalent to (named equivalents are the
     classification's business and left out)."""
+    from rdflib import OWL, BNode, URIRef
+
     out: dict[str, list[ClassExpr]] = {}
     pairs = [*graph.subject_objects(OWL.equivalentClass),
              *((b, a) for a, b in graph.subject_objects(OWL.equivalentClass))]
