@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import signal
+import sys
 from pathlib import Path
 from typing import Any
 
 import click
 
 from semmem.cli.conventions import epilog
+from semmem.cli.errors import INTERRUPTED
 from semmem.cli.options import memory_options, memory_options_from
 
 
@@ -48,5 +51,9 @@ def serve(host: str, port: int, token: str | None, url_file: Path | None, poll_s
         where = memory.options.store_url or str(memory.options.memory_path)
         click.echo(f"semmem: serving {where} (cell {memory.options.cell}) on {url}", err=True)
 
-    run_service(service, ServeOptions(host=host, port=port, token=token, poll_s=poll_s,
-                                      url_file=url_file), ready=ready)
+    stopped_by = run_service(service, ServeOptions(host=host, port=port, token=token,
+                                                   poll_s=poll_s, url_file=url_file),
+                             ready=ready)
+    click.echo("semmem: stopped; the memory is closed", err=True)
+    if stopped_by == signal.SIGINT:
+        sys.exit(INTERRUPTED)  # Ctrl-C, as every command

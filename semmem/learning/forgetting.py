@@ -29,11 +29,12 @@ from semmem.errors import BadInputError, OntologyError
 from semmem.history import episodes
 from semmem.memory.episodes import Episode, EpisodeKind, new_id, now
 from semmem.memory.history_changes import HistoryChange, Restore, Unlearning
-from semmem.memory.prior_check import check_prior_graph
+from semmem.memory.prior_check import check_prior_source
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import BASE, SKOS_ALT, scene_iri
 from semmem.memory.validation import Validator
 from semmem.reasoner.hermit import ConsistencyReport, check_bytes
+from semmem.reasoner.owl_files import OntologyFormat, OntologySource
 
 SEMMEM = rdflib.Namespace(BASE)
 ConsistencyCheck = Callable[[bytes], ConsistencyReport]
@@ -96,19 +97,23 @@ def forget(store: KnowledgeStore, validator: Validator, term: str, *, cascade: b
     """
     plan = plan_forgetting(store, term, cascade=cascade)
     remaining = _prior_without(store, plan.unlearning)
-    data = remaining.serialize(format="xml", encoding="utf-8")
-    try:
-        check_prior_graph(data, "the prior knowledge after forgetting", skill_names, validator)
+    try:  # the prior knowledge as it will be, checked as an ontology file is (on its JVM)
+        entailed = check_prior_source(
+            OntologySource(graph=remaining, format=OntologyFormat.RDFXML),
+            "the prior knowledge after forgetting", skill_names, validator,
+            server=store.hermit)
     except OntologyError as exc:
         raise BadInputError(f"forgetting '{term}' would leave memory malformed, so nothing "
                             f"was forgotten: {exc.message}") from None
-    _add_restored(remaining, plan.unlearning)
-    report = (consistency or (lambda d: check_bytes(d, ".nt", store.hermit)))(
-        remaining.serialize(format="nt", encoding="utf-8"))
-    if not report.consistent:
-        raise BadInputError(f"forgetting '{term}' would make memory inconsistent, so nothing "
-                            f"was forgotten: {report.message}")
+    if plan.unlearning.restores:  # and the individuals it puts back, beside it
+        _add_restored(remaining, plan.unlearning)
+        report = (consistency or (lambda d: check_bytes(d, ".nt", store.hermit)))(
+            remaining.serialize(format="nt", encoding="utf-8"))
+        if not report.consistent:
+            raise BadInputError(f"forgetting '{term}' would make memory inconsistent, so "
+                                f"nothing was forgotten: {report.message}")
     store.apply_unlearning(plan.unlearning)
+    store.remember_classification(entailed)  # the new prior's, so it is not classified again
     return plan
 
 

@@ -20,7 +20,7 @@ from semmem.memory.changes import Learning, NewAction, NewClass, Relink
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import BASE, scene_iri
 from semmem.memory.validation import Validator
-from semmem.reasoner.checks import consistency_report
+from semmem.reasoner.checks import consistency_report, scene_consistency_report
 from semmem.reasoner.hermit import ConsistencyReport
 from semmem.records import Signature
 
@@ -68,18 +68,31 @@ def linked_action(store: KnowledgeStore, source_action: str, object_type: str) -
 class Learner:
     """Validates, checks and applies learning steps.
 
+    A step that changes the prior is checked as the new prior (the prior plus what the step
+    adds): consistent, every named class satisfiable — HermiT's classification, which the
+    next vocabulary then takes instead of classifying the new prior again. A step that
+    re-links scene individuals is also checked with them (consistency of the new prior with
+    the individuals as they will be).
+
     Args:
         store: where knowledge is kept.
         validator: the SHACL validator.
-        consistency: the reasoner check (default: HermiT through the OWL API, on the store's
-            JVM: consistent, and every named class satisfiable, with the axioms why when not).
+        consistency: the reasoner check of the new prior (default: HermiT through the OWL
+            API, on the store's JVM: consistent, and every named class satisfiable, with the
+            axioms why when not).
+        scene_consistency: the check with the re-linked individuals (default: HermiT's
+            consistency check on the store's JVM, explained as ``consistency`` explains when
+            it fails; with ``consistency`` given: ``consistency``).
     """
 
     def __init__(self, store: KnowledgeStore, validator: Validator,
-                 consistency: ConsistencyCheck | None = None) -> None:
+                 consistency: ConsistencyCheck | None = None,
+                 scene_consistency: ConsistencyCheck | None = None) -> None:
         self.store = store
         self.validator = validator
         self.consistency = consistency or (lambda data: consistency_report(data, store.hermit))
+        self.scene_consistency = scene_consistency or consistency or (
+            lambda data: scene_consistency_report(data, store.hermit))
 
     def commit(self, learning: Learning, source: str = "dialogue") -> list[str]:
         """Validate, check and apply one learning step; returns what was learned, in words.
@@ -100,20 +113,35 @@ class Learner:
         if problems:
             raise ValidationError("what I was told does not fit the ontology; nothing was learned",
                                   [str(p) for p in problems])
+        classified = None
         if learning.touches_prior() or learning.relinks:
             graph = self.store.export("prior")
             self._add_learning(graph, learning)
-            report = self.consistency(graph.serialize(format="nt", encoding="utf-8"))
-            if not report.consistent:
-                raise OntologyError(
-                    f"what I was told makes memory inconsistent, so nothing was learned: "
-                    f"{report.message}")
+            prior = graph.serialize(format="nt", encoding="utf-8")
+            if learning.touches_prior():
+                report = self._checked(self.consistency, prior)
+                classified = report.classification
+            if learning.relinks:
+                individuals = rdflib.Graph()
+                self._add_relinked(individuals, learning)
+                self._checked(self.scene_consistency,
+                              prior + individuals.serialize(format="nt", encoding="utf-8"))
         facts = describe(learning)
         from semmem.history import learning_history
 
         self.store.apply_learning(replace(learning, history=learning_history(
             self.store, learning, facts, source)))
+        if classified is not None:
+            self.store.remember_classification(classified)  # what the new prior entails
         return facts
+
+    @staticmethod
+    def _checked(check: ConsistencyCheck, data: bytes) -> ConsistencyReport:
+        report = check(data)
+        if not report.consistent:
+            raise OntologyError(f"what I was told makes memory inconsistent, so nothing was "
+                                f"learned: {report.message}")
+        return report
 
     def _add_learning(self, g: rdflib.Graph, learning: Learning) -> None:
         for c in learning.classes:
@@ -126,7 +154,13 @@ class Learner:
             g.add((node, RDF.type, SEMMEM[a.action_class]))
             g.add((node, SEMMEM.actorType, SEMMEM[a.actor_type]))
             g.add((node, SEMMEM.objectType, SEMMEM[a.object_type]))
+            if a.destination_type:
+                g.add((node, SEMMEM.destinationType, SEMMEM[a.destination_type]))
             g.add((node, SEMMEM.skillName, Literal(a.skill, datatype=XSD.string)))
+            for key, value in a.parameters.items():
+                g.add((node, SEMMEM[key], Literal(value, datatype=XSD.string)
+                       if isinstance(value, str) else Literal(float(value),
+                                                              datatype=XSD.double)))
         for sig in learning.signatures:
             node = SEMMEM[sig.name]
             g.add((node, RDF.type, OWL.NamedIndividual))
@@ -139,6 +173,12 @@ class Learner:
                 g.add((node, SEMMEM.seenColor, SEMMEM[sig.color]))
             if sig.shape:
                 g.add((node, SEMMEM.seenShape, SEMMEM[sig.shape]))
+            g.add((node, SEMMEM.signatureSource, Literal(sig.source, datatype=XSD.string)))
+            if sig.view is not None:
+                g.add((node, SEMMEM.viewDescriptor, Literal(sig.view, datatype=XSD.string)))
+
+    def _add_relinked(self, g: rdflib.Graph, learning: Learning) -> None:
+        """The re-linked scene individuals as they will be: the new type, their values."""
         snapshot = self.store.scene_snapshot()
         for r in learning.relinks:
             node = rdflib.URIRef(scene_iri(self.store.cell, r.individual))

@@ -346,6 +346,13 @@ class EmbeddedStore(KnowledgeStore):
             return classify_cached(graph, version, server=self.hermit)
         return super().classification(graph, version)
 
+    def remember_classification(self, result: Classification) -> None:
+        from semmem.reasoner.classification import store_classification
+
+        version = self.prior_version()
+        if version:
+            store_classification(version, result)
+
     def scene_version(self) -> object:
         # a revision of this cell's scene, replaced by every transaction that changes it (by
         # any process), so that it can also serve as the basis of a planned change

@@ -204,6 +204,13 @@ class KnowledgeStore(ABC):
             return vocab
         return replace(vocab, lexicon=Lexicon.from_rows([*rows, *inferred]))
 
+    def remember_classification(self, result: Classification) -> None:
+        """What HermiT found the current prior to entail, classified by a check (a learning
+        step's, a forgetting's) before it became the prior: kept where the prior version is a
+        content key (the embedded store), so that its vocabulary does not classify it again;
+        else nothing."""
+        return
+
     def classification(self, graph: rdflib.Graph, version: str) -> Classification:
         """What HermiT entails about the prior ``graph`` (of prior version ``version``),
         cached by content."""

@@ -9,7 +9,12 @@ import rdflib
 
 from semmem.errors import OntologyError
 from semmem.memory.terms import local_name
-from semmem.reasoner.classification import Classification, classify_cached, content_key
+from semmem.reasoner.classification import (
+    Classification,
+    classify_cached,
+    classify_ntriples,
+    content_key,
+)
 from semmem.reasoner.explain import explain_inconsistent, explain_unsatisfiable
 from semmem.reasoner.hermit import ConsistencyReport
 from semmem.reasoner.server import HermitServer
@@ -61,9 +66,24 @@ def consistency_report(data: bytes, server: HermitServer | None = None) -> Consi
     Cached under the hash of ``data`` itself: the same bytes are the same triples, and it
     costs nothing next to a content key (blank nodes canonicalised: ~0.3 s for the shipped
     prior), which only pays when a step is checked twice with other blank-node labels."""
-    graph = rdflib.Graph().parse(data=data, format="nt")
-    result = classify_cached(graph, hashlib.sha256(data).hexdigest(), server=server)
-    found = problems(graph, result)
+    result = classify_ntriples(data, hashlib.sha256(data).hexdigest(), server=server)
+    if not result.consistent or result.unsatisfiable:  # only then: which axioms, and why
+        found = problems(rdflib.Graph().parse(data=data, format="nt"), result)
+    else:
+        found = []
     if found:
         return ConsistencyReport(False, "; ".join(found))
-    return ConsistencyReport(True, "consistent, every class satisfiable (HermiT)")
+    return ConsistencyReport(True, "consistent, every class satisfiable (HermiT)",
+                             classification=result)
+
+
+def scene_consistency_report(data: bytes, server: HermitServer | None = None
+                             ) -> ConsistencyReport:
+    """The learner's check of the new prior with the scene individuals a step re-links:
+    HermiT's consistency check (on ``server``), explained as ``consistency_report`` explains
+    when it fails."""
+    from semmem.reasoner.hermit import check_bytes
+
+    if check_bytes(data, ".nt", server).consistent:
+        return ConsistencyReport(True, "consistent with the scene's individuals (HermiT)")
+    return consistency_report(data, server)

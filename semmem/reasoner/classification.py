@@ -13,7 +13,7 @@ import json
 import os
 import re
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import rdflib
@@ -96,11 +96,15 @@ def classify(graph: rdflib.Graph, server: HermitServer | None = None) -> Classif
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "prior.nt"
         path.write_bytes(reasoner_input(graph))
-        try:
-            done = run_hermit(["-c", "-O", "-I", path.as_uri()], server)
-        except OntologyError:
-            raise OntologyError(f"HermiT took more than {TIMEOUT_S} s to classify the "
-                                "ontology") from None
+        return _classified(path, server)
+
+
+def _classified(path: Path, server: HermitServer | None) -> Classification:
+    try:
+        done = run_hermit(["-c", "-O", "-I", path.as_uri()], server)
+    except OntologyError:
+        raise OntologyError(f"HermiT took more than {TIMEOUT_S} s to classify the "
+                            "ontology") from None
     if "InconsistentOntologyException" in done.stderr:
         return Classification(consistent=False)
     if done.returncode != 0:
@@ -108,6 +112,21 @@ def classify(graph: rdflib.Graph, server: HermitServer | None = None) -> Classif
         raise OntologyError(f"HermiT could not classify the ontology: "
                             f"{lines[0] if lines else done.returncode}")
     return parse_hermit_output(done.stdout)
+
+
+def classify_ntriples(data: bytes, key: str, server: HermitServer | None = None
+                      ) -> Classification:
+    """``classify_cached`` of N-Triples that semmem wrote itself (no ``owl:imports``): read
+    from the cache under ``key``, else handed to HermiT as they are (no graph is built)."""
+    cached = _cached(key)
+    if cached is not None:
+        return cached
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "check.nt"
+        path.write_bytes(data)
+        result = _classified(path, server)
+    store_classification(key, result)
+    return result
 
 
 def parse_hermit_output(text: str) -> Classification:
@@ -234,24 +253,48 @@ def classify_cached(graph: rdflib.Graph, key: str, folder: Path | None = None,
                     server: HermitServer | None = None) -> Classification:
     """``classify(graph, server)``, read from / written to the cache under ``key`` (a content
     key of the ontology: the same key must mean the same triples)."""
-    folder = folder or cache_dir()
-    path = folder / f"{key}.json"
-    try:
-        cached = Classification.from_json(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError, KeyError):
-        cached = None
+    cached = _cached(key, folder)
     if cached is not None:
         return cached
     result = classify(graph, server)
+    store_classification(key, result, folder)
+    return result
+
+
+def _cached(key: str, folder: Path | None = None) -> Classification | None:
+    path = (folder or cache_dir()) / f"{key}.json"
+    try:
+        return Classification.from_json(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError, KeyError):
+        return None
+
+
+def store_classification(key: str, result: Classification, folder: Path | None = None
+                         ) -> None:
+    """Keep ``result`` in the cache under ``key`` (a content key of what was classified)."""
+    folder = folder or cache_dir()
     try:
         folder.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile("w", dir=folder, delete=False, suffix=".tmp",
                                          encoding="utf-8") as handle:
             handle.write(result.to_json())
-        os.replace(handle.name, path)
+        os.replace(handle.name, folder / f"{key}.json")
     except OSError:
         pass  # a read-only cache costs a classification per open, nothing else
-    return result
+
+
+def prior_part(result: Classification, checked: rdflib.Graph, scene_root: str
+               ) -> Classification | None:
+    """What the classification of ``checked`` (a prior with scene individuals added, as the
+    learner checks a step) says of the prior alone — its class and property hierarchy and
+    its own individuals' types — or None where the scene's individuals may bear on those
+    (through nominals or inverse properties, the only ways an ABox changes what a
+    consistent ontology entails of its classes and other individuals)."""
+    if any(True for _ in checked.triples((None, OWL.oneOf, None))) or any(
+            True for _ in checked.triples((None, OWL.inverseOf, None))):
+        return None
+    return replace(result, instance_types={
+        i: t for i, t in result.instance_types.items() if not i.startswith(scene_root)})
 
 
 def with_inferred_hierarchy(graph: rdflib.Graph, result: Classification) -> rdflib.Graph:

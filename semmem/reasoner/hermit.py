@@ -12,7 +12,7 @@ import shutil
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from semmem.errors import MissingDependencyError, OntologyError
 
@@ -24,10 +24,12 @@ TIMEOUT_S = 120
 
 @dataclass(frozen=True)
 class ConsistencyReport:
-    """What HermiT said about an ontology."""
+    """What HermiT said about an ontology (and, where the check classified it, what it
+    entails: ``semmem.reasoner.classification.Classification``)."""
 
     consistent: bool
     message: str
+    classification: Any = None
 
 
 def java_executable() -> str:

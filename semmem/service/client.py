@@ -86,6 +86,10 @@ class ServiceClient:
                 return Answer(response.read(), int(response.headers.get(EXIT_HEADER, 0)),
                               response.headers.get("Content-Type", ""))
         except urllib.error.HTTPError as exc:
+            if EXIT_HEADER in exc.headers and not _is_error_body(exc):
+                # an answer with a bad exit status (a run refused as bad input): the answer
+                return Answer(exc.read(), int(exc.headers[EXIT_HEADER]),
+                              exc.headers.get("Content-Type", ""))
             raise _error_of(exc) from None
         except (urllib.error.URLError, OSError) as exc:
             reason = getattr(exc, "reason", exc)
@@ -136,6 +140,18 @@ class ServiceClient:
 
 def _query_value(value: Any) -> str:
     return ("true" if value else "false") if isinstance(value, bool) else str(value)
+
+
+def _is_error_body(exc: urllib.error.HTTPError) -> bool:
+    """Whether the answer is an error object (else it is a command's answer, e.g. a run
+    whose result is ``error``); the body is kept for reading again."""
+    body = exc.read()
+    exc.read = lambda *a: body  # type: ignore[method-assign]
+    try:
+        data = json.loads(body)
+    except ValueError:
+        return not (exc.headers.get("Content-Type") or "").startswith("text/plain")
+    return isinstance(data, dict) and data.get("status") == "error" and "error" in data
 
 
 def _error_of(exc: urllib.error.HTTPError) -> ServiceError:

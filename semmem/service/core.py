@@ -75,8 +75,12 @@ class MemoryService:
         self.events = events or EventBus()
         self.questions = OpenQuestions(self.events)
         self._lock = threading.Lock()
-        self._scene_seen: object = None
         self._closed = False
+        self._scene_seen: object = self._scene_key()  # only changes are published
+
+    def _scene_key(self) -> object:
+        store = self.memory.store
+        return (store.scene().version, store.prior_version())
 
     # ------------------------------------------------------------------ the memory, one at a time
     @contextlib.contextmanager
@@ -260,7 +264,7 @@ class MemoryService:
 
         store = self.memory.store
         snapshot = store.scene()
-        key = (snapshot.version, store.prior_version())
+        key = self._scene_key()
         if key == self._scene_seen:
             return
         self._scene_seen = key

@@ -140,9 +140,10 @@ def create_app(service: MemoryService, policy: AccessPolicy) -> FastAPI:
             no_input=body.no_input, answers=body.answers, ask=body.ask,
             answer_timeout=body.answer_timeout, seed=body.seed,
             ground_truth=body.ground_truth, run_id=body.run_id, explain=body.explain))
+        status = 400 if answer.exit_code == 2 else 200  # bad input: the result says why
         if _wants_text(request):
-            return _text(answer.text, exit_code=answer.exit_code)
-        return _json(answer.results[0] if single else answer.results,
+            return _text(answer.text, exit_code=answer.exit_code, status=status)
+        return _json(answer.results[0] if single else answer.results, status,
                      exit_code=answer.exit_code)
 
     @app.get("/questions", summary="The questions runs wait on")
@@ -274,10 +275,10 @@ def _json(data: Any, status: int = 200, *, exit_code: int = 0) -> Response:
                     headers={EXIT_HEADER: str(exit_code)})
 
 
-def _text(text: str, *, exit_code: int = 0) -> Response:
+def _text(text: str, *, exit_code: int = 0, status: int = 200) -> Response:
     body = text if text.endswith("\n") or not text else text + "\n"
-    return Response(body.encode("utf-8"), media_type="text/plain; charset=utf-8",
-                    headers={EXIT_HEADER: str(exit_code)})
+    return Response(body.encode("utf-8"), status_code=status,
+                    media_type="text/plain; charset=utf-8", headers={EXIT_HEADER: str(exit_code)})
 
 
 def _error(exc: SemmemError, exit_code: int) -> Response:

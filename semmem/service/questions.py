@@ -90,7 +90,8 @@ class OpenQuestions:
 
     def pending(self, run: str | None = None) -> list[dict[str, Any]]:
         with self._lock:
-            return [q.to_json() for q in self._open.values() if run is None or q.run == run]
+            return [q.to_json() for q in self._open.values()
+                    if (run is None or q.run == run) and not q.answered.is_set()]
 
     def stop(self) -> None:
         """Give up every wait (the service stops)."""

@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import signal
 import socket
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -68,8 +69,9 @@ def url_of(sock: socket.socket) -> str:
 
 
 def serve(service: MemoryService, options: ServeOptions,
-          ready: Callable[[str], None] | None = None) -> None:
-    """Serve ``service`` until SIGTERM or SIGINT; then close it.
+          ready: Callable[[str], None] | None = None) -> int | None:
+    """Serve ``service`` until SIGTERM or SIGINT; then close it. Returns the signal that
+    stopped it.
 
     Raises:
         BadInputError: another address than loopback without a token, or the port is taken.
@@ -95,6 +97,7 @@ def serve(service: MemoryService, options: ServeOptions,
         if ready is not None:
             ready(url)
         server.run(sockets=[sock])
+        stopped_by = server.stopped_by
     finally:
         stop_polling.set()
         service.events.close()
@@ -104,19 +107,39 @@ def serve(service: MemoryService, options: ServeOptions,
         if options.url_file is not None:
             with contextlib.suppress(OSError):
                 options.url_file.unlink()
+    return stopped_by
 
 
 class _Server:
     """uvicorn's server, which also ends waiting questions and event streams when told to
-    stop (else a stream open in a browser would hold the shutdown for its whole grace)."""
+    stop (else a stream open in a browser would hold the shutdown for its whole grace), and
+    which does not raise the signal again once it has stopped (uvicorn does, and the process
+    would die of it before the memory is closed): ``stopped_by`` says which signal it was."""
 
     def __new__(cls, config: Any, on_exit: Callable[[], None]) -> Any:
         import uvicorn
 
         class Server(uvicorn.Server):
+            stopped_by: int | None = None
+
             def handle_exit(self, sig: int, frame: Any) -> None:
+                if self.stopped_by is None:
+                    self.stopped_by = sig
                 on_exit()
                 super().handle_exit(sig, frame)
+
+            @contextlib.contextmanager
+            def capture_signals(self) -> Iterator[None]:
+                if threading.current_thread() is not threading.main_thread():
+                    yield
+                    return
+                handled = (signal.SIGINT, signal.SIGTERM)
+                before = {sig: signal.signal(sig, self.handle_exit) for sig in handled}
+                try:
+                    yield
+                finally:
+                    for sig, handler in before.items():
+                        signal.signal(sig, handler)
 
         return Server(config)
 

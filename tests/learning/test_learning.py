@@ -108,6 +108,28 @@ def test_learning_the_reasoner_rejects_changes_nothing(exp3: EmbeddedStore,
                         relinks=(relink("new_obj_1", "Sprocket"),))
     with pytest.raises(OntologyError, match="inconsistent"):
         Learner(exp3, validator, consistency=inconsistent).commit(learning)
-    assert b"Sprocket" in seen[0] and b"new_obj_1" in seen[0]   # the reasoner saw both
+    assert b"Sprocket" in seen[0]   # the new prior was checked first, and refused
+    assert onto.read_bytes() == before
+    assert {o.name: o.type for o in exp3.scene_objects()}["new_obj_1"] == "NewObject"
+
+
+def test_the_relinked_individual_is_checked_beside_the_new_prior(exp3: EmbeddedStore,
+                                                                 validator: Validator,
+                                                                 memory_path: Path) -> None:
+    seen: list[bytes] = []
+
+    def prior_only(data: bytes) -> ConsistencyReport:  # refuses what holds the individual
+        seen.append(data)
+        inconsistent = b"new_obj_1" in data
+        return ConsistencyReport(not inconsistent, "new_obj_1 cannot be a Sprocket")
+
+    onto = memory_path.with_suffix(".owl")
+    before = onto.read_bytes()
+    learning = Learning(classes=(new_type("sprocket", "Sprocket", "Part"),),
+                        relinks=(relink("new_obj_1", "Sprocket"),))
+    with pytest.raises(OntologyError, match="new_obj_1 cannot be a Sprocket"):
+        Learner(exp3, validator, consistency=prior_only).commit(learning)
+    assert [b"Sprocket" in d for d in seen] == [True, True]
+    assert [b"new_obj_1" in d for d in seen] == [False, True]   # the prior, then beside it
     assert onto.read_bytes() == before
     assert {o.name: o.type for o in exp3.scene_objects()}["new_obj_1"] == "NewObject"
