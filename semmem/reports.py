@@ -23,6 +23,17 @@ def run_json(result: RunResult) -> dict[str, Any]:
     return result.to_json(explain=True)
 
 
+def run_json_text(result: RunResult) -> str:
+    """``json.dumps(run_json(result))``, with the scene's part taken as the snapshot keeps it
+    encoded (the same bytes, without encoding a large scene again for every answer)."""
+    data = run_json(result)
+    scene = result.scene_text
+    if scene is None:
+        return json.dumps(data)
+    return "{" + ", ".join(f"{json.dumps(k)}: {scene if k == 'scene' else json.dumps(v)}"
+                           for k, v in data.items()) + "}"
+
+
 def run_text(result: RunResult, explain: bool) -> str:
     """A run's result as text for the terminal."""
     lines = [f"{result.instruction}: {result.status}"]

@@ -101,6 +101,8 @@ class RunResult:
     scene: list[dict[str, Any]] = field(default_factory=list)
     message: str | None = None
     frame: Frame | None = None
+    scene_text: str | None = field(default=None, repr=False, compare=False)
+    """``json.dumps(scene)`` where it was at hand (the snapshot keeps it), for the service."""
 
     @property
     def exit_code(self) -> int:
@@ -413,7 +415,9 @@ class Session:
     def _result(self, instruction: str, status: str, **kw: Any) -> RunResult:
         result = RunResult(instruction=instruction, status=status, **kw)
         try:
-            result.scene = list(self.store.scene().json_rows())
+            snapshot = self.store.scene()
+            result.scene = list(snapshot.json_rows())
+            result.scene_text = snapshot.json_text()
         except SemmemError:
             result.scene = []
         return result

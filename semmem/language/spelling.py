@@ -28,9 +28,10 @@ two letters deleted), so a look-up costs a few dictionary probes, not a scan.
 from __future__ import annotations
 
 import gzip
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from functools import lru_cache
 from importlib import resources
+from types import MappingProxyType
 
 
 @lru_cache(maxsize=1)
@@ -84,6 +85,19 @@ def _deletions(word: str, depth: int) -> set[str]:
     return out
 
 
+@lru_cache(maxsize=8)
+def _deletion_index(words: frozenset[str]) -> Mapping[str, frozenset[str]]:
+    """Every string two deletions or fewer away from a word -> those words (a pure function of
+    the words, kept for the few word sets a process uses)."""
+    index: dict[str, set[str]] = {}
+    for word in words:
+        if len(word) < 2 or not word.isalpha():
+            continue
+        for key in _deletions(word, 2):
+            index.setdefault(key, set()).add(word)
+    return MappingProxyType({k: frozenset(v) for k, v in index.items()})
+
+
 class SpellingCorrector:
     """Corrects words against the domain words and the function words.
 
@@ -106,13 +120,9 @@ class SpellingCorrector:
         targets = self._domain | self._function
         self._known = targets | frozenset(known_only)
         self._common = frozenset(common_words)
-        self._index: dict[str, set[str]] = {}
+        # the grammar's words are the same for every lexicon: their index is made once
+        self._indexes = (_deletion_index(self._domain), _deletion_index(self._function))
         self._longest = max((len(w) for w in self._known), default=0)
-        for word in targets:
-            if len(word) < 2 or not word.isalpha():
-                continue
-            for key in _deletions(word, 2):
-                self._index.setdefault(key, set()).add(word)
 
     def is_known(self, word: str) -> bool:
         """True when ``word`` is in the vocabulary as it stands."""
@@ -148,9 +158,10 @@ class SpellingCorrector:
         limit = 1 if n < 8 else 2
         candidates: set[str] = set()
         for key in _deletions(word, limit):
-            found = self._index.get(key)
-            if found:
-                candidates |= found
+            for index in self._indexes:
+                found = index.get(key)
+                if found:
+                    candidates |= found
         best: tuple[int, int, int, int, str] | None = None
         for cand in candidates:
             if abs(len(cand) - n) > limit:

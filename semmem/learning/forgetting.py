@@ -106,14 +106,16 @@ def forget(store: KnowledgeStore, validator: Validator, term: str, *, cascade: b
         raise BadInputError(f"forgetting '{term}' would leave memory malformed, so nothing "
                             f"was forgotten: {exc.message}") from None
     if plan.unlearning.restores:  # and the individuals it puts back, beside it
-        _add_restored(remaining, plan.unlearning)
+        beside = rdflib.Graph()
+        _add_restored(beside, plan.unlearning)
         report = (consistency or (lambda d: check_bytes(d, ".nt", store.hermit)))(
-            remaining.serialize(format="nt", encoding="utf-8"))
+            remaining.serialize(format="nt", encoding="utf-8")
+            + beside.serialize(format="nt", encoding="utf-8"))
         if not report.consistent:
             raise BadInputError(f"forgetting '{term}' would make memory inconsistent, so "
                                 f"nothing was forgotten: {report.message}")
     store.apply_unlearning(plan.unlearning)
-    store.remember_classification(entailed)  # the new prior's, so it is not classified again
+    store.remember_checked_prior(remaining, entailed)  # the new prior, as it was checked
     return plan
 
 

@@ -113,7 +113,7 @@ class Learner:
         if problems:
             raise ValidationError("what I was told does not fit the ontology; nothing was learned",
                                   [str(p) for p in problems])
-        classified = None
+        classified = graph = None
         if learning.touches_prior() or learning.relinks:
             graph = self.store.export("prior")
             self._add_learning(graph, learning)
@@ -131,8 +131,8 @@ class Learner:
 
         self.store.apply_learning(replace(learning, history=learning_history(
             self.store, learning, facts, source)))
-        if classified is not None:
-            self.store.remember_classification(classified)  # what the new prior entails
+        if classified is not None and graph is not None:  # the new prior, as it was checked
+            self.store.remember_checked_prior(graph, classified)
         return facts
 
     @staticmethod

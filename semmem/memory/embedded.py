@@ -346,11 +346,12 @@ class EmbeddedStore(KnowledgeStore):
             return classify_cached(graph, version, server=self.hermit)
         return super().classification(graph, version)
 
-    def remember_classification(self, result: Classification) -> None:
+    def remember_checked_prior(self, graph: Any, result: Classification) -> None:
         from semmem.reasoner.classification import store_classification
 
+        super().remember_checked_prior(graph, result)
         version = self.prior_version()
-        if version:
+        if version:  # the prior's content key: what HermiT entails of it, kept
             store_classification(version, result)
 
     def scene_version(self) -> object:

@@ -122,6 +122,7 @@ class SceneSnapshot:
         self._records: dict[Hashable, str] = {}
         self._record_of: dict[str, Hashable] = {}
         self._rows: list[dict[str, Any]] | None = None
+        self._rows_text: str | None = None
 
     # ------------------------------------------------------------------ reading
     def sorted_objects(self) -> list[SceneObject]:
@@ -135,6 +136,15 @@ class SceneSnapshot:
         if self._rows is None:
             self._rows = [self.objects[n].to_json() for n in self.index.all.names]
         return self._rows
+
+    def json_text(self) -> str:
+        """``json.dumps(json_rows())``, kept as long as the rows are."""
+        rows = self.json_rows()
+        if self._rows_text is None:
+            import json
+
+            self._rows_text = json.dumps(rows)
+        return self._rows_text
 
     def order_key(self, name: str) -> tuple[str, int, str]:
         """Where ``name`` stands in the natural order (a sort key)."""
@@ -194,6 +204,7 @@ class SceneSnapshot:
         how the store reads a number back (``stored_form``)."""
         if change.clear or change.add or change.update or change.remove:
             self._rows = None
+            self._rows_text = None
         if change.clear:
             self._reset()
             self.counters.clear()

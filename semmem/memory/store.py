@@ -59,6 +59,7 @@ class KnowledgeStore(ABC):
         self._scene_cache: SceneSnapshot | None = None
         # the history's settings and size as last counted (``semmem.history.held_episodes``)
         self.held_episodes: object = None
+        self._prior_as_checked: tuple[str, rdflib.Graph] | None = None
 
     # ------------------------------------------------------------------ to implement
     @abstractmethod
@@ -182,7 +183,9 @@ class KnowledgeStore(ABC):
         return self.vocabulary().lexicon
 
     def _build_vocabulary(self, version: str) -> Vocabulary:
-        graph = self.export("prior")
+        checked, self._prior_as_checked = self._prior_as_checked, None
+        graph = checked[1] if checked is not None and checked[0] == version else (
+            self.export("prior"))
         classification = self.classification(graph, version)
         rows = [(str(kind), local_name(term), str(word))
                 for query in ("lexicon", "lexicon_extra")
@@ -204,12 +207,13 @@ class KnowledgeStore(ABC):
             return vocab
         return replace(vocab, lexicon=Lexicon.from_rows([*rows, *inferred]))
 
-    def remember_classification(self, result: Classification) -> None:
-        """What HermiT found the current prior to entail, classified by a check (a learning
-        step's, a forgetting's) before it became the prior: kept where the prior version is a
-        content key (the embedded store), so that its vocabulary does not classify it again;
-        else nothing."""
-        return
+    def remember_checked_prior(self, graph: rdflib.Graph, result: Classification) -> None:
+        """The current prior as a check (a learning step's, a forgetting's) saw it before it
+        became the prior — the same axioms as the prior, as an rdflib graph — and what HermiT
+        found it to entail: the next vocabulary reads its class expressions and property
+        axioms from that graph instead of serialising and parsing the prior again, and (where
+        the prior version is a content key: the embedded store) takes the classification."""
+        self._prior_as_checked = (self.prior_version(), graph)
 
     def classification(self, graph: rdflib.Graph, version: str) -> Classification:
         """What HermiT entails about the prior ``graph`` (of prior version ``version``),

@@ -53,10 +53,11 @@ class RunRequest:
 
 @dataclass
 class RunAnswer:
-    """A run's results, as JSON (one object per instruction) and as text."""
+    """A run's results: each as JSON (the object ``--json`` prints, encoded), and all as
+    text."""
 
     run_id: str
-    results: list[dict[str, Any]]
+    results: list[str]
     text: str
     exit_code: int
     status: list[str] = field(default_factory=list)
@@ -144,12 +145,13 @@ class MemoryService:
                                  cell=CellSettings(seed=request.seed,
                                                    ground_truth=request.ground_truth))
         answer = RunAnswer(
-            run_id=run_id, results=[reports.run_json(r) for r in results],
+            run_id=run_id, results=[reports.run_json_text(r) for r in results],
             text="\n".join(reports.run_text(r, request.explain) for r in results),
             exit_code=max((r.exit_code for r in results), default=0),
             status=[r.status for r in results])
-        for result, data in zip(results, answer.results, strict=True):
-            self.events.publish("run", {"run": run_id, **data})
+        for result in results:
+            if self.events.listeners:
+                self.events.publish("run", {"run": run_id, **reports.run_json(result)})
             if result.learned:
                 self.events.publish("learned", {"run": run_id, "facts": list(result.learned)})
         return answer

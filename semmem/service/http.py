@@ -143,8 +143,9 @@ def create_app(service: MemoryService, policy: AccessPolicy) -> FastAPI:
         status = 400 if answer.exit_code == 2 else 200  # bad input: the result says why
         if _wants_text(request):
             return _text(answer.text, exit_code=answer.exit_code, status=status)
-        return _json(answer.results[0] if single else answer.results, status,
-                     exit_code=answer.exit_code)
+        encoded = answer.results[0] if single else "[" + ", ".join(answer.results) + "]"
+        return Response(encoded.encode("utf-8"), status_code=status, media_type=JSON,
+                        headers={EXIT_HEADER: str(answer.exit_code)})
 
     @app.get("/questions", summary="The questions runs wait on")
     def questions(run: str | None = None) -> Response:
