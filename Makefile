@@ -1,14 +1,27 @@
 # The two commands of the README: `make demo` and `make test` (each sets everything up first).
-.PHONY: setup demo test lint bench fuzz mutation reasoner-server
+# Setup runs again only when what it installs from changed (a stamp in .venv): the second
+# `make demo` goes straight to the cell.
+.PHONY: setup demo test test-all lint bench bench-surface fuzz mutation reasoner-server
 
-setup:
+STAMP = .venv/.semmem-setup
+PYTEST = .venv/bin/python -m pytest -q -n 2
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml setup.py scripts/setup.sh
 	./scripts/setup.sh
+	touch $(STAMP)
 
 demo: setup
 	.venv/bin/semmem run --scene tests/data/scenes/experiment1.yaml "YuMi, pick the screw!" "YuMi, pick the green nut!" --memory .semmem/demo.sqlite3 --explain
 
+# The suite without the slowest tests (simulated pick sweeps, real SPARQL servers, the fuzzing
+# campaign, the wheel build): about ten minutes on two cores. `make test-all` runs every test.
 test: setup
-	.venv/bin/python -m pytest -q
+	$(PYTEST) -m "not slow and not server"
+
+test-all: setup
+	$(PYTEST)
 
 lint: setup
 	.venv/bin/ruff check .
@@ -16,6 +29,9 @@ lint: setup
 
 bench: setup
 	.venv/bin/python bench/bench_plan.py
+
+bench-surface: setup
+	.venv/bin/python bench/bench_surface.py
 
 fuzz: setup
 	.venv/bin/python bench/fuzz.py --jobs 2

@@ -1,10 +1,11 @@
 """Third-party noise kept off the user's terminal.
 
-PyBullet prints ``pybullet build time: …`` on the C level's standard output when it is
-imported, and open3d and owlready2 can print or warn too. ``quiet_import`` imports a module
-with the C-level standard output sent to ``/dev/null`` (to standard error instead when the
-``semmem`` logger is at DEBUG, i.e. ``--verbose``), so that ``--json`` output stays one JSON
-document and a plain run prints only what semmem says. ``silence_warnings`` turns the
+PyBullet prints ``pybullet build time: …`` from C when it is imported (on standard error, as
+measured here with 3.2.7), and open3d and owlready2 can print or warn too. ``quiet_import``
+imports a module with the C-level standard output and standard error sent to ``/dev/null``
+(both to standard error instead when the ``semmem`` logger is at DEBUG, i.e. ``--verbose``),
+so that ``--json`` output stays one JSON document and a plain run prints only what semmem
+says. ``silence_warnings`` turns the
 Python warnings of those packages into log records.
 """
 
@@ -57,15 +58,41 @@ def _flush_c_stdio() -> None:
 
 
 def quiet_import(module: str) -> ModuleType:
-    """Import ``module`` without its import-time prints reaching standard output.
+    """Import ``module`` without its import-time prints reaching the terminal (standard
+    output and, unless ``--verbose``, standard error).
 
     Raises:
         ImportError: as ``importlib.import_module``.
     """
     if module in sys.modules:
         return sys.modules[module]
-    with c_stdout_muted():
+    with c_stdout_muted(), _c_stderr_muted():
         return importlib.import_module(module)
+
+
+@contextlib.contextmanager
+def _c_stderr_muted() -> Iterator[None]:
+    """Meanwhile, what C code writes to standard error goes to ``/dev/null`` (kept while the
+    ``semmem`` logger is at DEBUG)."""
+    if log.isEnabledFor(logging.DEBUG):
+        yield
+        return
+    try:
+        sys.stderr.flush()
+        fd = sys.stderr.fileno()
+    except (AttributeError, OSError, ValueError):  # no real stderr (captured, closed)
+        yield
+        return
+    saved = os.dup(fd)
+    target = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(target, fd)
+        yield
+    finally:
+        _flush_c_stdio()
+        os.dup2(saved, fd)
+        os.close(saved)
+        os.close(target)
 
 
 def silence_warnings() -> None:

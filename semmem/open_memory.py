@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
 from semmem.actions.registry import SkillRegistry
+from semmem.activity import Activity, no_activity
 from semmem.app import MemoryOptions, open_store, require_display, reset_sim_state
 from semmem.app import validator as shapes_validator
 from semmem.dialogue.channels import Dialogue, NoInput
@@ -71,17 +72,20 @@ class OpenMemory:
         registry: the skills (default: the installed ``semmem.skills`` entry points).
         validator: the SHACL validator (default: the packaged shapes).
         progress: called with (done, total) while perception builds its template database.
+        activity: says what takes long (``semmem.activity``; default: nothing is shown).
 
     Raises:
         SemmemError: the memory cannot be opened (corrupt file, bad ontology, server down …).
     """
 
     def __init__(self, options: MemoryOptions, *, registry: SkillRegistry | None = None,
-                 validator: Validator | None = None, progress: Progress | None = None) -> None:
+                 validator: Validator | None = None, progress: Progress | None = None,
+                 activity: Activity = no_activity) -> None:
         self.options = options
         self.registry = registry or SkillRegistry.from_entry_points()
         self._validator = validator
         self.progress = progress
+        self.activity = activity
         self.store: KnowledgeStore = open_store(options, self.registry)
         self.last_action: str | None = None  # the previous instruction's action
         self._cell: _KeptCell | None = None
@@ -123,12 +127,14 @@ class OpenMemory:
             self.load_scene(demo_scene())
         executor = None
         if simulate:
-            executor = self._executor(settings, fresh=spec is not None)
-            load_observation(self.store, executor.observe(), self.validator)
+            with self.activity("building and perceiving the simulated cell"):
+                executor = self._executor(settings, fresh=spec is not None)
+                load_observation(self.store, executor.observe(), self.validator)
         session = Session(self.store, self._lazy_validator(), dialogue or NoInput(),
                           executor=executor,
                           demonstrator=demonstrator(self.options, self.store, self.registry,
-                                                    settings.seed, executor))
+                                                    settings.seed, executor),
+                          activity=self.activity)
         session.last_action = self.last_action
         try:
             return with_skipped(run_all(session, instructions), list(instructions))
@@ -150,11 +156,13 @@ class OpenMemory:
             self.load_scene(demo_scene())
         executor = None
         if simulate:
-            executor = self._executor(settings, fresh=False)
-            load_observation(self.store, executor.observe(), self.validator)
+            with self.activity("building and perceiving the simulated cell"):
+                executor = self._executor(settings, fresh=False)
+                load_observation(self.store, executor.observe(), self.validator)
         return Session(self.store, self._lazy_validator(), dialogue, executor=executor,
                        demonstrator=demonstrator(self.options, self.store, self.registry,
-                                                 settings.seed, executor))
+                                                 settings.seed, executor),
+                       activity=self.activity)
 
     def save_cell(self) -> None:
         """Keep the simulated cell's state beside the memory (after a shell's instructions)."""

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from semmem.actions.registry import SkillRegistry
+from semmem.activity import Activity, no_activity
 from semmem.app import (
     MemoryOptions,
     make_dialogue,
@@ -58,6 +59,7 @@ class RunOptions:
     terminal: Dialogue | None = field(default=None, repr=False)
     progress: Callable[[int, int], None] | None = field(default=None, repr=False)
     dialogue: Dialogue | None = field(default=None, repr=False)  # overrides the four above
+    activity: Activity = field(default=no_activity, repr=False)
 
 
 def demo_scene() -> SceneSpec:
@@ -97,7 +99,8 @@ def run_instructions(options: RunOptions) -> list[RunResult]:
     dialogue = options.dialogue or make_dialogue(
         yes=options.yes, no_input=options.no_input, answers=options.answers,
         terminal=options.terminal)
-    with OpenMemory(options.memory, progress=options.progress) as memory:
+    with OpenMemory(options.memory, progress=options.progress,
+                    activity=options.activity) as memory:
         return memory.run(options.instructions, scene=scene, simulate=options.simulate,
                           dialogue=dialogue, cell=settings_of(options))
 
@@ -175,10 +178,11 @@ class InteractiveRunner:
 
     def __init__(self, memory: MemoryOptions, *, simulate: bool, seed: int,
                  terminal: Dialogue | None, dialogue: Dialogue | None = None,
-                 progress: Callable[[int, int], None] | None = None) -> None:
+                 progress: Callable[[int, int], None] | None = None,
+                 activity: Activity = no_activity) -> None:
         from semmem.open_memory import CellSettings, OpenMemory
 
-        self.memory = OpenMemory(memory, progress=progress)
+        self.memory = OpenMemory(memory, progress=progress, activity=activity)
         try:
             dialogue = dialogue or make_dialogue(yes=False, no_input=terminal is None,
                                                  answers=None, terminal=terminal)

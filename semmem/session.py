@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
 from semmem.actions.base import SkillOutcome
+from semmem.activity import Activity, no_activity
 from semmem.dialogue.answers import interpret
 from semmem.dialogue.channels import Dialogue
 from semmem.errors import (
@@ -162,11 +163,13 @@ class Session:
             individual, destination individual or None -> demonstration JSON): with it, "show
             me" answers a missing action. None: "show me" is not offered.
         keep_history: keep an episode of every instruction in the memory's history.
+        activity: says what takes long (``semmem.activity``; default: nothing is shown).
     """
 
     def __init__(self, store: KnowledgeStore, validator: Validator, dialogue: Dialogue,
                  executor: Executor | None = None, learner: Learner | None = None,
-                 demonstrator: Demonstrator | None = None, keep_history: bool = True) -> None:
+                 demonstrator: Demonstrator | None = None, keep_history: bool = True,
+                 activity: Activity = no_activity) -> None:
         self.store = store
         self.validator = validator
         self.dialogue = dialogue
@@ -174,6 +177,7 @@ class Session:
         self.learner = learner or Learner(store, validator)
         self.demonstrator = demonstrator
         self.keep_history = keep_history
+        self.activity = activity
         self.last_action: str | None = None
         self._referents: SceneChange | None = None  # the objects the running step acted on
 
@@ -260,7 +264,9 @@ class Session:
         if self.executor is not None:
             for result in results:
                 started = time.perf_counter()
-                outcome = self.executor.execute(result.step)
+                with self.activity(f"{result.step.skill} {result.step.target.name} in the "
+                                   f"simulated cell"):
+                    outcome = self.executor.execute(result.step)
                 result.executed = True
                 result.success = outcome.success
                 result.message = outcome.message
@@ -275,7 +281,8 @@ class Session:
             acted_on = frozenset(r.step.target.name for r in results if r.executed)
             expected = {o.name: o.to_perceived() for o in self.store.scene_objects()
                         if o.name not in acted_on}  # what the robot moved is no news
-            observed = self.executor.observe(expected)
+            with self.activity("looking at the cell again"):
+                observed = self.executor.observe(expected)
             change = load_observation(self.store, observed, self.validator, moved=acted_on)
             explanation.append(f"re-perceived ({self.executor.description}): "
                                + _describe_change(change))
@@ -289,6 +296,10 @@ class Session:
             self.last_action = steps_actions[-1]
         return self._result(instruction, status, steps=results, explanation=explanation,
                             learned=learned, frame=frame)
+
+    def _commit(self, learning: Learning, source: str = "dialogue") -> list[str]:
+        with self.activity("learning it: the shapes and HermiT check the step"):
+            return self.learner.commit(learning, source=source)
 
     # ------------------------------------------------------------------ answers
     def _apply_answer(self, question: Question, raw: str, frame: Frame,
@@ -315,7 +326,7 @@ class Session:
                 learning = Learning(
                     relinks=tuple(relink(t, str(named_type)) for t in unknown),
                     signatures=self._signatures([(t, str(named_type)) for t in unknown]))
-                return _Outcome(learned=self.learner.commit(learning))
+                return _Outcome(learned=self._commit(learning))
             return _Outcome()
         vocab = self.store.vocabulary()
         if kind == q.UNKNOWN_OBJECT:
@@ -324,7 +335,7 @@ class Session:
             learning = self._type_learning(typed, subject, str(question.context.get("observed",
                                                                                       "")))
             context.chosen_objects[question.step] = [subject]
-            return _Outcome(learned=self.learner.commit(learning))
+            return _Outcome(learned=self._commit(learning))
         if kind == q.UNKNOWN_NOUN:
             noun = question.subject or ""
             typed = parse_type_answer(answer.proposal.answer if answer.proposal else raw, vocab)
@@ -334,19 +345,19 @@ class Session:
                 assert typed.parent is not None
                 learning = Learning(classes=(new_type(noun, typed.class_name or noun.title(),
                                                       typed.parent),))
-            return _Outcome(learned=self.learner.commit(learning), reparse=True)
+            return _Outcome(learned=self._commit(learning), reparse=True)
         if kind == q.MISSING_ACTION:
             object_type = str(question.context.get("object_type"))
             name = answer.proposal.answer if answer.proposal else answer.text
             if name.lower() in SHOW_ME:
-                return _Outcome(learned=self.learner.commit(self._shown(question),
+                return _Outcome(learned=self._commit(self._shown(question),
                                                             source="show me"))
             if name.lower() not in {a.name for a in vocab.actions}:
                 raise BadInputError(
                     f"{raw!r} is not an action I know; expected one of "
                     f"{', '.join(p.answer for p in question.proposals)} or 'none'")
             action = linked_action(self.store, name.lower(), object_type)
-            return _Outcome(learned=self.learner.commit(Learning(actions=(action,))))
+            return _Outcome(learned=self._commit(Learning(actions=(action,))))
         raise BadInputError(f"I cannot take an answer to a question of kind {kind!r}")
 
     def _type_learning(self, typed: Any, individual: str, observed: str) -> Learning:
@@ -377,8 +388,9 @@ class Session:
         target = question.subject or ""
         destination = question.context.get("destination")
         try:
-            demonstration = self.demonstrator(task, target, str(destination) if destination
-                                              else None)
+            with self.activity(f"recording a demonstration of {task} on {target}"):
+                demonstration = self.demonstrator(task, target,
+                                                  str(destination) if destination else None)
         except (SkillError, SimulationError, MissingDependencyError) as exc:
             raise BadInputError(f"the demonstration of {task} on {target} did not work: "
                                 f"{exc.message}", hint=exc.hint) from None

@@ -33,8 +33,11 @@ def check(as_json: bool, **kw: Any) -> None:
         from semmem.memory.files import packaged_ontology
 
         path = packaged_ontology()  # what a new memory starts from
-    report = check_ontology_file(Path(path).expanduser(),
-                                 set(SkillRegistry.from_entry_points().names()))
+    from semmem.cli.conventions import terminal_activity
+
+    with terminal_activity()(f"checking {path} (the shapes, then HermiT)"):
+        report = check_ontology_file(Path(path).expanduser(),
+                                     set(SkillRegistry.from_entry_points().names()))
     if as_json:
         click.echo(json.dumps(report.to_json()))
     else:

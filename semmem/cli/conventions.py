@@ -137,3 +137,51 @@ def progress_bar(label: str) -> Callable[[int, int], None]:
                        + f"semmem: {label}: done in {seconds:.1f} s", err=True)
 
     return report
+
+
+# ---------------------------------------------------------------------- activity
+SHOW_AFTER_S = 2.0
+
+
+def terminal_activity() -> Callable[[str], Any]:
+    """An ``Activity`` (``semmem.activity``) for the command line: on a terminal, once the
+    work has taken ``SHOW_AFTER_S`` seconds, ``semmem: LABEL … N s`` on standard error,
+    counting, and the time it took at its end; elsewhere (a pipe, a file, ``--quiet``)
+    nothing."""
+    if quiet() or not sys.stderr.isatty():
+        from semmem.activity import no_activity
+
+        return no_activity
+    return _TerminalActivity
+
+
+class _TerminalActivity:
+    def __init__(self, label: str) -> None:
+        import threading
+
+        self.label = label
+        self.started = 0.0
+        self.shown = False
+        self.stop = threading.Event()
+        self.ticker = threading.Thread(target=self._tick, daemon=True)
+
+    def __enter__(self) -> None:
+        self.started = time.monotonic()
+        self.ticker.start()
+
+    def _tick(self) -> None:
+        if self.stop.wait(SHOW_AFTER_S):
+            return
+        self.shown = True
+        while True:
+            seconds = time.monotonic() - self.started
+            click.echo(f"\rsemmem: {self.label} … {seconds:.0f} s", err=True, nl=False)
+            if self.stop.wait(1.0):
+                return
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop.set()
+        self.ticker.join()
+        if self.shown:
+            seconds = time.monotonic() - self.started
+            click.echo(f"\rsemmem: {self.label}: {seconds:.1f} s", err=True)

@@ -10,7 +10,7 @@ from typing import Any
 
 import click
 
-from semmem.cli.conventions import epilog, progress_bar, stdin_is_piped
+from semmem.cli.conventions import epilog, progress_bar, stdin_is_piped, terminal_activity
 from semmem.cli.options import memory_options, memory_options_from, server_option, service_client
 
 
@@ -74,6 +74,7 @@ def run(instructions: tuple[str, ...], scene: str | None, no_sim: bool, yes: boo
         snapshot_dir=snapshot, ground_truth=ground_truth,
         terminal=None if (as_json or yes or no_input or answers_from) else _terminal(),
         progress=progress_bar("building the perception template database (first run only)"),
+        activity=terminal_activity(),
     ))
     from semmem.reports import run_json, run_text
 
@@ -119,7 +120,8 @@ def shell(no_sim: bool, seed: int, as_json: bool, **kw: Any) -> None:
     runner = InteractiveRunner(
         memory_options_from(kw), simulate=not no_sim, seed=seed,
         terminal=None if piped else _terminal(), dialogue=lines,
-        progress=progress_bar("building the perception template database (first run only)"))
+        progress=progress_bar("building the perception template database (first run only)"),
+        activity=terminal_activity())
     worst = 0
     if not piped and not as_json:
         click.echo("semmem shell — type an instruction, or 'quit'.")

@@ -36,10 +36,13 @@ from semmem.cli.options import memory_options, memory_options_from
 def teach(object_type: str, task: str, destination: str | None, synonyms: tuple[str, ...],
           demo_file: Path | None, save_file: Path | None, seed: int, **kw: Any) -> None:
     """Teach a task for OBJECT_TYPE by demonstration; it is stored in the ontology as data."""
+    from semmem.cli.conventions import terminal_activity
     from semmem.runner import teach_by_demonstration
 
-    facts = teach_by_demonstration(memory_options_from(kw), object_type=object_type, task=task,
-                                   synonyms=synonyms, demo_file=demo_file,
-                                   save_file=save_file, seed=seed, destination=destination)
+    how = "reading the demonstration" if demo_file else "demonstrating it in the simulated cell"
+    with terminal_activity()(f"teaching {task} for {object_type}: {how}, then checking it"):
+        facts = teach_by_demonstration(memory_options_from(kw), object_type=object_type,
+                                       task=task, synonyms=synonyms, demo_file=demo_file,
+                                       save_file=save_file, seed=seed, destination=destination)
     for fact in facts:
         click.echo(f"learned: {fact}")

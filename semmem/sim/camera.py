@@ -97,8 +97,10 @@ class CellCamera:
         Raises:
             MissingDependencyError: when pybullet is not installed.
         """
+        from semmem.noise import quiet_import
+
         try:
-            import pybullet as p
+            p = quiet_import("pybullet")  # its build-time banner is written from C at import
         except ImportError as exc:  # pragma: no cover - depends on the installation
             raise MissingDependencyError("pybullet", "sim") from exc
         view = p.computeViewMatrix(

@@ -35,8 +35,9 @@ def connect(gui: bool = False) -> int:
     Raises:
         SimulationError: no GUI can be opened (no display).
     """
-    import pybullet as p
+    from semmem.noise import quiet_import
 
+    p = quiet_import("pybullet")  # its build-time banner is written from C at import
     client = p.connect(p.GUI if gui else p.DIRECT)
     if client < 0:
         raise SimulationError(
