@@ -133,10 +133,18 @@ class EmbeddedStore(KnowledgeStore):
             if inspect_memory_file(self.memory_path) is not MemoryFileState.MEMORY:
                 create_memory_file(self.memory_path, _new_memory)
             self._open_world()
-            self.ontology.recover(self._meta("ontology_sha256"))
-            if not self.ontology.exists():
-                self.ontology.create(packaged_ontology().read_bytes())
-            self._sync_prior()
+            try:
+                self.ontology.recover(self._meta("ontology_sha256"))
+                if not self.ontology.exists():
+                    self.ontology.create(packaged_ontology().read_bytes())
+                self._sync_prior()
+            except BaseException:
+                # a memory that fails to open lets its file go at once (its write-ahead log
+                # folded in and removed), not when the garbage collector gets to it
+                with contextlib.suppress(Exception):
+                    self.world.close()
+                self._closed = True
+                raise
 
     # ------------------------------------------------------------------ opening
     def _open_world(self) -> None:

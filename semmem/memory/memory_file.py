@@ -118,6 +118,11 @@ def create_memory_file(path: Path, build: Callable[[Path], None]) -> None:
     try:
         build(temp)
         _fsync(temp)
+        # a write-ahead log (and its index) left beside a memory file that is gone would be
+        # read as the new memory's: it belongs to no memory now
+        for stale in (path.with_name(path.name + "-wal"), path.with_name(path.name + "-shm")):
+            with contextlib.suppress(FileNotFoundError):
+                stale.unlink()
         os.replace(temp, path)
         _fsync(path.parent)
     except sqlite3.Error as exc:
@@ -125,7 +130,8 @@ def create_memory_file(path: Path, build: Callable[[Path], None]) -> None:
     except OSError as exc:
         raise diagnose_os_error(exc, path, "create the memory file") from None
     finally:
-        for leftover in (temp, temp.with_name(temp.name + "-journal")):
+        for leftover in (temp, *(temp.with_name(temp.name + suffix)
+                                 for suffix in ("-journal", "-wal", "-shm"))):
             with contextlib.suppress(OSError):
                 leftover.unlink()
     log.debug("created the memory %s", path)
