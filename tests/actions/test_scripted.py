@@ -14,6 +14,7 @@ from semmem.records import PerceivedObject, SceneSpec
 from tests.actions.skill_helpers import PICK_PARAMETERS, scene_object
 
 pytest.importorskip("pybullet")
+pytestmark = pytest.mark.slow  # scripted demonstrations and replays in the simulated cell
 
 
 def _part(type_name: str, x: float, y: float, yaw: float) -> PerceivedObject:

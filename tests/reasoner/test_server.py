@@ -22,6 +22,8 @@ from semmem.reasoner.classification import classify, reasoner_input
 from semmem.reasoner.hermit import hermit_jar
 from semmem.reasoner.server import SERVER_DIR, HermitServer, run_hermit, run_process
 
+pytestmark = pytest.mark.slow  # HermiT JVMs started, killed and timed out
+
 ROOT = Path(__file__).resolve().parents[2]
 RDF_TYPE = "<http://www.w3.org/1999/02/22-rdf-syntax-ns#type>"
 OWL = "http://www.w3.org/2002/07/owl#"
