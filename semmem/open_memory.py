@@ -33,9 +33,6 @@ from semmem.app import MemoryOptions, open_store, require_display, reset_sim_sta
 from semmem.app import validator as shapes_validator
 from semmem.dialogue.channels import Dialogue, NoInput
 from semmem.memory.changes import SceneChange
-from semmem.memory.scene_update import load_scene
-from semmem.memory.scenefile import read_scene_file
-from semmem.memory.sightings import load_observation
 from semmem.memory.store import KnowledgeStore
 
 if TYPE_CHECKING:
@@ -115,6 +112,7 @@ class OpenMemory:
         Raises:
             SemmemError: bad input (an unreadable scene, ``--gui`` without a display …).
         """
+        from semmem.memory.scenefile import read_scene_file
         from semmem.runner import demo_scene, demonstrator, has_scene, with_skipped
 
         settings = cell or CellSettings()
@@ -127,6 +125,8 @@ class OpenMemory:
             self.load_scene(demo_scene())
         executor = None
         if simulate:
+            from semmem.memory.sightings import load_observation
+
             with self.activity("building and perceiving the simulated cell"):
                 executor = self._executor(settings, fresh=spec is not None)
                 load_observation(self.store, executor.observe(), self.validator)
@@ -156,6 +156,8 @@ class OpenMemory:
             self.load_scene(demo_scene())
         executor = None
         if simulate:
+            from semmem.memory.sightings import load_observation
+
             with self.activity("building and perceiving the simulated cell"):
                 executor = self._executor(settings, fresh=False)
                 load_observation(self.store, executor.observe(), self.validator)
@@ -173,6 +175,8 @@ class OpenMemory:
     def load_scene(self, spec: SceneSpec) -> SceneChange:
         """Validate a scene and merge it into the scene graph; the simulated cell starts
         afresh from it at the next simulated run; returns the change applied."""
+        from semmem.memory.scene_update import load_scene
+
         self.refresh()
         report = load_scene(self.store, spec, self.validator)
         self.forget_cell()

@@ -31,8 +31,6 @@ from semmem.inputs.limits import MAX_DEMONSTRATION_BYTES
 from semmem.inputs.reading import read_input
 from semmem.inputs.text import decode
 from semmem.memory.files import write_output
-from semmem.memory.scene_update import load_scene
-from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
 from semmem.records import SceneSpec
 from semmem.session import RunResult
@@ -90,6 +88,7 @@ def run_instructions(options: RunOptions) -> list[RunResult]:
     """Run the instructions of ``semmem run`` on the memory the options name (opened for
     this call; ``OpenMemory.run`` runs them on a memory kept open); returns one result per
     instruction."""
+    from semmem.memory.scenefile import read_scene_file
     from semmem.open_memory import OpenMemory
 
     # read everything that can be wrong before anything is written
@@ -243,6 +242,8 @@ def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str
 def _lesson_objects(store: KnowledgeStore, object_type: str, task: str,
                     destination: str | None) -> tuple[Any, Any]:
     """The object a scripted lesson is shown on and, for a place, where it is put."""
+    from semmem.memory.scene_update import load_scene
+
     vocab = store.vocabulary()
     wanted = vocab.resolve_type(object_type)
     if not has_scene(store):
@@ -336,6 +337,8 @@ def demonstrator(memory: MemoryOptions, store: KnowledgeStore, registry: SkillRe
 def clear_scene(store: KnowledgeStore, memory: MemoryOptions) -> None:
     """Empty the cell: every object leaves the scene graph, the robot stays (so the next run
     finds an empty cell, not the demo cell), and the simulated cell is forgotten."""
+    from semmem.memory.scene_update import load_scene
+
     robot = next(iter(store.robots().values()), "YuMi")
     load_scene(store, SceneSpec(objects=(), robot=robot, origin="<scene clear>"), validator())
     reset_sim_state(memory)

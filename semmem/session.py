@@ -13,7 +13,7 @@ import re
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from semmem.actions.base import SkillOutcome
 from semmem.activity import Activity, no_activity
@@ -33,14 +33,15 @@ from semmem.grounding.model import Grounding, PlannedStep, Proposal, Question
 from semmem.grounding.planner import PlanContext, ground
 from semmem.language.frames import Frame
 from semmem.language.parser import parse
-from semmem.learning.learner import Learner, linked_action, new_type, relink
 from semmem.learning.type_answers import parse_type_answer
 from semmem.memory.changes import Learning, SceneChange
-from semmem.memory.sightings import load_observation
 from semmem.memory.signatures import MAX_OBSERVED, observed_signature
 from semmem.memory.store import KnowledgeStore
-from semmem.memory.validation import Validator
 from semmem.records import PerceivedObject, SceneSpec, Signature
+
+if TYPE_CHECKING:  # the learner and the shapes (rdflib, the reasoner): when they are used
+    from semmem.learning.learner import Learner
+    from semmem.memory.validation import Validator
 
 MAX_INSTRUCTION_CHARS = 2000
 SHOW_ME_ANSWER = "show me"
@@ -174,7 +175,7 @@ class Session:
         self.validator = validator
         self.dialogue = dialogue
         self.executor = executor
-        self.learner = learner or Learner(store, validator)
+        self._learner = learner
         self.demonstrator = demonstrator
         self.keep_history = keep_history
         self.activity = activity
@@ -283,6 +284,8 @@ class Session:
                         if o.name not in acted_on}  # what the robot moved is no news
             with self.activity("looking at the cell again"):
                 observed = self.executor.observe(expected)
+            from semmem.memory.sightings import load_observation
+
             change = load_observation(self.store, observed, self.validator, moved=acted_on)
             explanation.append(f"re-perceived ({self.executor.description}): "
                                + _describe_change(change))
@@ -297,6 +300,15 @@ class Session:
         return self._result(instruction, status, steps=results, explanation=explanation,
                             learned=learned, frame=frame)
 
+    @property
+    def learner(self) -> Learner:
+        """What applies learning steps (made at the first one: HermiT's check by default)."""
+        if self._learner is None:
+            from semmem.learning.learner import Learner
+
+            self._learner = Learner(self.store, self.validator)
+        return self._learner
+
     def _commit(self, learning: Learning, source: str = "dialogue") -> list[str]:
         with self.activity("learning it: the shapes and HermiT check the step"):
             return self.learner.commit(learning, source=source)
@@ -304,6 +316,8 @@ class Session:
     # ------------------------------------------------------------------ answers
     def _apply_answer(self, question: Question, raw: str, frame: Frame,
                       context: PlanContext) -> _Outcome | None:
+        from semmem.learning.learner import linked_action, new_type, relink
+
         answer = interpret(question, raw)
         if answer.declined:
             return None
@@ -361,6 +375,8 @@ class Session:
         raise BadInputError(f"I cannot take an answer to a question of kind {kind!r}")
 
     def _type_learning(self, typed: Any, individual: str, observed: str) -> Learning:
+        from semmem.learning.learner import new_type, relink
+
         if typed.existing is not None:
             # the operator's word wins over what perception made of it: take the type's values
             obj = self.store.scene_snapshot().get(individual)

@@ -27,6 +27,7 @@ two letters deleted), so a look-up costs a few dictionary probes, not a scan.
 
 from __future__ import annotations
 
+import functools
 import gzip
 from collections.abc import Iterable, Mapping
 from functools import lru_cache
@@ -120,9 +121,14 @@ class SpellingCorrector:
         targets = self._domain | self._function
         self._known = targets | frozenset(known_only)
         self._common = frozenset(common_words)
-        # the grammar's words are the same for every lexicon: their index is made once
-        self._indexes = (_deletion_index(self._domain), _deletion_index(self._function))
         self._longest = max((len(w) for w in self._known), default=0)
+
+    @functools.cached_property
+    def _indexes(self) -> tuple[Mapping[str, frozenset[str]], ...]:
+        """The deletion indexes, made when a word first needs correcting (an instruction of
+        known words needs none); the grammar's words are the same for every lexicon, so
+        their index is made once per process."""
+        return (_deletion_index(self._domain), _deletion_index(self._function))
 
     def is_known(self, word: str) -> bool:
         """True when ``word`` is in the vocabulary as it stands."""

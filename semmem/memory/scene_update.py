@@ -31,16 +31,18 @@ import math
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from semmem.errors import SceneConflictError, ValidationError
 from semmem.memory.add_object import UNKNOWN_TYPE, Namer, resolve_record, robot_individuals
 from semmem.memory.changes import SceneChange, SeenRecords
 from semmem.memory.snapshot import SceneSnapshot, record_identity
 from semmem.memory.store import KnowledgeStore
-from semmem.memory.validation import Validator
 from semmem.memory.vocabulary import Vocabulary
 from semmem.records import SceneObject, SceneSpec
+
+if TYPE_CHECKING:  # the validator is made by the caller; rdflib is imported with it
+    from semmem.memory.validation import Validator
 
 MATCH_DISTANCE = 0.03  # metres: a record this close to an individual of its type is the same
 LOAD_ATTEMPTS = 3  # a load that lost a race with another process is planned afresh this often

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import datetime as dt
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 from semmem.memory.changes import SceneChange
 from semmem.memory.episodes import h, now, parse_time, sm
@@ -22,8 +23,10 @@ from semmem.memory.history_changes import HistoryChange, HistoryTriple
 from semmem.memory.scene_update import load_scene, plan_scene_load, validate_scene
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import IRI, RDF_TYPE, local_name
-from semmem.memory.validation import Validator
 from semmem.records import SceneSpec
+
+if TYPE_CHECKING:  # the validator is made by the caller; rdflib is imported with it
+    from semmem.memory.validation import Validator
 
 
 def unseen_seconds(store: KnowledgeStore) -> float:
