@@ -271,11 +271,12 @@ def watch_cell(store: KnowledgeStore, validator: Validator, executor: Any, watch
 
 def watch_memory(memory: MemoryOptions, watch: CellWatch, *, scene: Path | None = None,
                  on_frame: Callable[[FrameReport], None] | None = None) -> WatchReport:
-    """``semmem watch``: open the memory, watch its simulated cell (``watch_store``)."""
-    from semmem.app import open_store
+    """``semmem watch``: open the memory (``OpenMemory``, as the API and the shell do), watch
+    its simulated cell (``watch_store``)."""
+    from semmem.open_memory import OpenMemory
 
-    with open_store(memory) as store:
-        return watch_store(store, memory, watch, scene=scene, on_frame=on_frame)
+    with OpenMemory(memory) as opened:
+        return watch_store(opened.store, memory, watch, scene=scene, on_frame=on_frame)
 
 
 def watch_store(store: KnowledgeStore, memory: MemoryOptions, watch: CellWatch, *,
