@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from semmem.language.frames import NounPhrase, Relation, Step
 from semmem.language.nounphrase import (
     NP_START,
+    POSSESSIVES,
     Cursor,
     NounPhraseReader,
     negate,
@@ -99,6 +100,11 @@ class ClauseReader:
             cur.i += 1  # "take off the top clip"
         if cur.kind() == "me" and cur.kind(1) in NP_START:
             cur.i += 1
+            return True
+        if (cur.kind() == "me" and cur.kind(1) == "filler"
+                and cur.peek(1).words[0] in POSSESSIVES  # type: ignore[union-attr]
+                and cur.kind(2) in NP_START):
+            cur.i += 2  # "bring me my clip"
             return True
         if cur.kind() == "me" and _is_colon(cur.peek(1)) and cur.kind(2) in NP_START:
             cur.i += 2
@@ -191,6 +197,11 @@ class ClauseReader:
                 "two destinations for the same objects ('me' and another place): say where "
                 "they go"
             )
+        if (locative is not None and destination is None and not recipient
+                and action in self._placing
+                and not any(_destination_in(obj, cur.fixed) for obj in objects)):
+            # "underneath the clip, place the nut": a placing verb that names no destination
+            destination, locative = locative, None
         if locative is not None:
             for obj in objects:
                 _locate(obj, copy.deepcopy(locative), cur.fixed)
@@ -421,6 +432,17 @@ def _detach_destinations(objects: list[NounPhrase], fixed: set[int]) -> list[Rel
     out.reverse()
     return out
 
+
+
+def _destination_in(np: NounPhrase, fixed: set[int]) -> bool:
+    """Whether a placing verb would take a destination from ``np``'s relations (the test of
+    ``_detach_destination``, changing nothing)."""
+    holder: NounPhrase | None = np
+    while holder is not None and holder.relation is not None:
+        if id(holder.relation) not in fixed:
+            return True
+        holder = holder.relation.object
+    return False
 
 
 def _detach_destination(np: NounPhrase, fixed: set[int]) -> Relation | None:

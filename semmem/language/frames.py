@@ -65,6 +65,28 @@ class Ordinal:
 
 
 @dataclass
+class Proximity:
+    """A superlative over distance: "the bolt nearest you", "the clip furthest from the box".
+
+    Attributes:
+        relation: ``nearest`` or ``furthest``.
+        object: the anchor: a phrase, or a participant (``{"pronoun": "you"}``: the robot, the
+            anchor when none is said; ``{"pronoun": "me"}``: the operator).
+        rank: 1 for the nearest (furthest), 2 for the second nearest …
+    """
+
+    relation: str
+    object: NounPhrase
+    rank: int = 1
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"relation": self.relation, "object": self.object.to_json()}
+        if self.rank != 1:
+            out["rank"] = self.rank
+        return out
+
+
+@dataclass
 class NounPhrase:
     """A reference to objects: every field optional, None when not said.
 
@@ -76,9 +98,11 @@ class NounPhrase:
         quantity: 1, an integer, or ``"all"``; None for a pronoun.
         superlative: ``"biggest"`` or ``"smallest"``.
         relation: a relation to an anchor noun phrase.
-        pronoun: ``"it"``, ``"them"``, ``"that one"`` … when the phrase refers back; ``"you"``
-            (the robot), ``"me"`` (the operator) and ``"table"`` (the work table) for the
-            known referents that are no scene objects.
+        pronoun: ``"it"``, ``"them"`` when the phrase refers back; ``"that one"`` (a
+            demonstrative: "this nut", "that one"; ``"them"`` with a type or attributes:
+            "those screws"), ``"same"`` ("the same box"); ``"you"`` (the robot), ``"me"``
+            (the operator) and ``"table"`` (the work table) for the known referents that are
+            no scene objects.
         negated: what must not hold, e.g. ``{"color": "blue"}``; also ``relation`` (a
             ``Relation``), ``colors`` and ``types`` (lists: "neither red nor blue").
         noun: the noun as written (lowercased), kept for questions about unknown nouns.
@@ -87,6 +111,8 @@ class NounPhrase:
         ordinal: a position in a row ("the second nut from the left", "the leftmost clip").
         relations: further relations that must hold too ("the object left of the nut from
             the tray": ``relation`` left of the nut, ``relations`` in the tray).
+        proximity: the nearest or furthest of what fits, from an anchor ("the nut closest to
+            you").
     """
 
     type: str | None = None
@@ -102,9 +128,11 @@ class NounPhrase:
     colors: list[str] | None = None
     ordinal: Ordinal | None = None
     relations: list[Relation] | None = None
+    proximity: Proximity | None = None
 
     def to_json(self) -> dict[str, Any]:
-        """The JSON form of docs/interfaces.md: a pronoun phrase is ``{"pronoun": …}`` only."""
+        """The JSON form of docs/interfaces.md: a pronoun phrase is ``{"pronoun": …}`` with
+        what was said about it (attributes, a type, a number: "these three nuts")."""
         if self.pronoun is not None:
             out: dict[str, Any] = {"pronoun": self.pronoun}
             if self.negated:
@@ -113,6 +141,8 @@ class NounPhrase:
                 value = getattr(self, key)
                 if value is not None:
                     out[key] = value
+            if isinstance(self.quantity, int) and self.quantity > 1:
+                out["quantity"] = self.quantity  # "these three nuts"
             return out
         out = {"type": self.type}
         if self.color is not None:
@@ -132,6 +162,8 @@ class NounPhrase:
             out["relation"] = self.relation.to_json()
         if self.relations:
             out["relations"] = [r.to_json() for r in self.relations]
+        if self.proximity is not None:
+            out["proximity"] = self.proximity.to_json()
         if self.negated:
             out["negated"] = _negated_json(self.negated)
         return out

@@ -138,6 +138,11 @@ for _side, _rname in (("left", "left_of"), ("right", "right_of")):
                 "{s} side of",
                 "to the {s}-hand side of",
                 "on the {s}-hand side of",
+                "on the {s}hand side of",
+                "to the {s}hand side of",
+                "{s}hand side of",
+                "to the immediate {s} of",
+                "on the immediate {s} of",
             )
         ),
     )
@@ -145,7 +150,6 @@ _rel(
     "next_to",
     "at",
     "next to|beside|by|near|near to|close to|nearby|alongside|"
-    "closest to|nearest to|nearest|the closest to|the nearest to|"
     "by the side of|adjacent to|right next to|close by|at the side of|neighbouring|"
     "neighboring",
 )
@@ -154,7 +158,7 @@ _rel("behind", "at", "behind|in back of|at the back of|back of|right behind|to t
 _rel("in_front_of", "at", "in front of|right in front of|ahead of|to the front of|"
      "at the front of|in the front of|on the front side of")
 _rel("in", "at", "in|inside|inside of|within|in the inside of")
-_rel("between", "at", "between|in between|in the middle of|in the middle between|midway between")
+_rel("between", "at", "between|in between|in the middle between|midway between")
 _rel("under", "at", "under|below|beneath|underneath|under neath|right under|right below")
 _rel("above", "at", "above|right above|over the top of|hovering above")
 _rel("on", "at", "on|on top of|upon|atop|on the top of")
@@ -165,6 +169,12 @@ _rel("in", "dest", "back into|over into|back inside")
 _rel("on", "dest", "back onto|back on top of")
 _rel("in", "src", "from|out of|from inside|from within|from inside of|out from")
 _rel("on", "src", "off|off of|from on top of|from the top of")
+#: Words before a relation that only stress it: "directly behind the box" is behind the box.
+INTENSIFIERS = ("directly", "right", "just", "immediately", "exactly", "straight")
+for _phrase, (_relname, _mode) in list(_RELATIONS.items()):
+    if _mode in ("at", "dest") and _phrase.split()[0] not in INTENSIFIERS:
+        for _word in INTENSIFIERS:
+            _RELATIONS.setdefault(f"{_word} {_phrase}", (_relname, _mode))
 # "from" before a relation: where the object is taken from ("from the left side of the box",
 # "from behind the tray"); the relation is the one of the phrase after "from"
 for _phrase, (_relname, _mode) in list(_RELATIONS.items()):
@@ -189,6 +199,14 @@ for _side, _rname in (("left", "left_of"), ("right", "right_of")):
         "to your {s}",
         "on your {s} side",
         "at your {s}",
+        "on your {s} hand side",
+        "on your {s}-hand side",
+        "to your {s} side",
+        "to your {s} hand side",
+        "on the {s}hand side",
+        "on your {s}hand side",
+        "directly to your {s}",
+        "directly on your {s}",
     ):
         _SIDES[_tmpl.format(s=_side)] = (_rname, "you", None)
     for _tmpl in (
@@ -250,13 +268,51 @@ _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", 
 
 #: Words for the side a row is counted from, and the words that name its first member.
 _SIDES_OF_ROW = {
-    "left": ("leftmost", "left most", "left-most", "furthest left", "far left"),
-    "right": ("rightmost", "right most", "right-most", "furthest right", "far right"),
+    "left": ("leftmost", "left most", "left-most", "furthest left", "far left", "farthest left",
+             "furthest to the left", "farthest to the left", "furthest to your left",
+             "farthest to your left", "most to the left"),
+    "right": ("rightmost", "right most", "right-most", "furthest right", "far right",
+              "farthest right", "furthest to the right", "farthest to the right",
+              "furthest to your right", "farthest to your right", "most to the right"),
     "top": ("top", "topmost", "top most", "uppermost", "highest", "upper"),
-    "bottom": ("bottom", "bottommost", "bottom most", "lowest", "lowermost"),
-    "front": ("frontmost", "front most", "foremost", "nearest"),
-    "back": ("rearmost", "backmost", "back most", "hindmost", "furthest", "farthest"),
+    "bottom": ("bottom", "bottommost", "bottom most", "lowest", "lowermost", "lower"),
+    "front": ("frontmost", "front most", "foremost"),
+    "back": ("rearmost", "backmost", "back most", "hindmost"),
 }
+
+#: Proximity, a superlative over distance ("the nut closest to you", "the furthest clip"):
+#: ``(relation, preposition)``, the preposition being what introduces the anchor (None: the
+#: anchor, if any, follows as "to X" / "from X", or is the robot).
+_PROXIMITY: dict[str, tuple[str, str | None]] = {}
+for _word in ("closest", "nearest", "closer", "nearer", "most close"):
+    _PROXIMITY[_word] = ("nearest", None)  # "the nut nearest the box": the anchor follows
+    _PROXIMITY[f"{_word} to"] = ("nearest", "to")
+for _word in ("furthest", "farthest", "further", "farther", "most far", "most distant",
+              "fartherest", "furtherest"):
+    for _tail in ("", " away"):
+        _PROXIMITY[f"{_word}{_tail}"] = ("furthest", None)
+        _PROXIMITY[f"{_word}{_tail} from"] = ("furthest", "from")
+
+#: A part of an object, or the middle of a group: no place semmem can find ("the top of the
+#: bolt", "in the middle of the row", "the corner of the table", "the center nut").
+_REGIONS = (
+    "the top of|the bottom of|top of|bottom of|the middle of|middle of|the middle|middle|"
+    "the center of|the centre of|center of|centre of|the center|the centre|center|centre|"
+    "central|the corner of|corner of|corner|the corners of|corners|the edge of|edge of|edge|"
+    "the end of|end of|the side of|side of|at the top of|at the bottom of|at the end of|"
+    "in the middle|in the center|in the centre|in the middle of|in the center of|"
+    "in the centre of|to the top of|to the bottom of|the very middle|the exact center"
+)
+#: Directions of a board, or two directions at once ("southwest of", "to the upper left of",
+#: "diagonally"): one direction at a time, in the cell's words.
+_COMPOUND = (
+    "north|south|east|west|northeast|northwest|southeast|southwest|north-east|north-west|"
+    "south-east|south-west|north east|north west|south east|south west|northern|southern|"
+    "eastern|western|diagonally|diagonal|diagonally above|diagonally below|"
+    "upper left|upper right|lower left|lower right|top left|top right|bottom left|"
+    "bottom right|top-left|top-right|bottom-left|bottom-right|upper-left|upper-right|"
+    "lower-left|lower-right"
+)
 
 #: "the washer at the back": the first of a row counted from that side (an ordinal).
 _ROW_ENDS = {
@@ -277,7 +333,7 @@ _VAGUE = (
 )
 #: Words that stand for objects nobody named ("whatever you find"), or ask a question.
 _WH = (
-    "what|whatever|which one|whichever|anything|something|everything|nothing|"
+    "what|whatever|which one|whichever|anything|something|nothing|everything else|"
     "where|wherever|when|how|why|whoever|whom|whose"
 )
 #: Words that point at a place only the operator sees ("put it there").
@@ -342,6 +398,17 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
         table[word] = ("num", tens)
     table["hundred"] = ("mult", 100)
     table["thousand"] = ("mult", 1000)
+    for phrase, entry in _PROXIMITY.items():
+        table[phrase] = ("prox", entry)
+    for phrase in _REGIONS.split("|"):
+        table[phrase] = ("region", phrase)
+    for phrase in _COMPOUND.split("|"):
+        table[phrase] = ("compound", phrase)
+    for phrase in ("away from", "far from", "far away from", "away"):
+        table[phrase] = ("away", phrase) if phrase != "away" else ("particle", None)
+    table["everything"] = ("everything", None)
+    for phrase in ("the same", "same"):
+        table[phrase] = ("same", None)
     for phrase in ("let go", "let go of", "let it go", "let them go"):
         table[phrase] = ("unknown", phrase)  # no skill of the lexicon: asked, never a motion
     table["neither"] = ("neither", None)
@@ -384,12 +451,12 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
         ("that one", "that one"),
         ("this one", "that one"),
         ("the same one", "it"),
+        ("the very same one", "it"),
         ("those ones", "them"),
         ("these ones", "them"),
         ("all of them", "them"),
         ("both of them", "them"),
         ("they", "them"),
-        ("the same", "it"),
     ):
         table[phrase] = ("pron", value)
     for phrase, value in (("that", "sg"), ("this", "sg"), ("those", "pl"), ("these", "pl")):
@@ -449,6 +516,7 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
         "with the exception of",
         "leave out",
         "but leave",
+        "aside from",
     ):
         table[phrase] = ("except", None)
     for phrase in _CORRECTIONS.split("|"):

@@ -2,7 +2,8 @@
 
 Owns what is done to the raw characters before any word is looked up: Unicode
 normalisation (NFKC), case folding, typographic apostrophes, English contractions
-("I'd" -> "i would", "isn't" -> "is not"), chat abbreviations ("u" -> "you"), and
+("I'd" -> "i would", "isn't" -> "is not"), chat abbreviations ("u" -> "you", "pickup" ->
+"pick up"; ``normalise`` also says which it expanded), and
 splitting into words and the punctuation marks the grammar uses as boundaries (``,`` and
 ``;`` and ``:`` inside a sentence, ``.``, ``!`` and ``?`` at its end, and parentheses).
 Every other character (quotes included) separates words and is otherwise ignored.
@@ -62,13 +63,15 @@ _CONTRACTIONS: dict[str, tuple[str, ...]] = {
 }
 
 
-#: Chat abbreviations read as the words they stand for.
-_ABBREVIATIONS: dict[str, str] = {
-    "u": "you",
-    "ur": "your",
-    "thx": "thanks",
-    "pls": "please",
-    "plz": "please",
+#: Chat abbreviations and run-together spellings read as the words they stand for; each one
+#: a reading uses is stated in the frame (``Frame.corrections``), like a spelling correction.
+ABBREVIATIONS: dict[str, tuple[str, ...]] = {
+    "u": ("you",),
+    "ur": ("your",),
+    "thx": ("thanks",),
+    "pls": ("please",),
+    "plz": ("please",),
+    "pickup": ("pick", "up"),
 }
 
 
@@ -83,8 +86,15 @@ def tokenize(text: str) -> list[str]:
         ``ring-shaped``) and the marks ``, ; : . ! ?``. A word with a possessive ``'s`` loses
         it; other apostrophes are expanded as contractions or dropped.
     """
+    return normalise(text)[0]
+
+
+def normalise(text: str) -> tuple[list[str], list[tuple[str, str]]]:
+    """``tokenize``, and the abbreviations it expanded: ``(as written, read as)`` pairs, in
+    order ("u" -> "you", "pickup" -> "pick up"), for the frame to state them."""
     folded = unicodedata.normalize("NFKC", text).translate(_APOSTROPHES).lower()
     tokens: list[str] = []
+    expanded: list[tuple[str, str]] = []
     for match in _TOKEN.finditer(folded):
         token = match.group(0)
         if "'" in token:
@@ -97,5 +107,10 @@ def tokenize(text: str) -> list[str]:
             token = token.replace("'", "")
             if not token:
                 continue
-        tokens.append(_ABBREVIATIONS.get(token, token))
-    return tokens
+        words = ABBREVIATIONS.get(token)
+        if words is None:
+            tokens.append(token)
+        else:
+            tokens.extend(words)
+            expanded.append((token, " ".join(words)))
+    return tokens, expanded

@@ -21,13 +21,20 @@ grammar of ``parser``.
 
 from __future__ import annotations
 
+import copy
 from typing import Any
 
 from semmem.language import morphology
-from semmem.language.frames import NounPhrase, Ordinal, Relation
+from semmem.language.frames import NounPhrase, Ordinal, Proximity, Relation
 from semmem.language.tagger import Tag
 
 ATTRS = ("color", "size", "shape")
+#: The type of "everything": every object ("everything on the tray").
+EVERYTHING = "PhysicalObject"
+#: Words that may stand inside a noun phrase without a role ("the only nut", "the very top").
+_INSIDE_FILLERS = frozenset({("only",), ("very",)})
+#: Possessives, fillers of the grammar: "my box" is the box (as "the box").
+POSSESSIVES = frozenset({"my", "your", "our", "his", "her", "their", "its"})
 VIEW_RELATIONS = frozenset({"left_of", "right_of", "behind", "in_front_of"})
 NP_START = frozenset(
     {
@@ -52,6 +59,8 @@ NP_START = frozenset(
         "extreme",
         "held",
         "vague",
+        "everything",
+        "same",
     }
 )
 #: The words that name a side a row may be counted from.
@@ -79,6 +88,9 @@ class Cursor:
         #: why the instruction cannot be carried out as said, in words ("'some' is no
         #: number"): the frame is not ok and the first note is its error
         self.notes: list[str] = []
+        #: ids of the proximities whose anchor was not said ("the furthest clip"): the
+        #: robot's, unless "from you" / "to me" follows the head
+        self.defaulted: set[int] = set()
 
     def peek(self, ahead: int = 0) -> Tag | None:
         """The tag ``ahead`` places after the cursor, or None past the end."""
@@ -118,6 +130,13 @@ class NounPhraseReader:
         tag = cur.peek()
         if tag is None:
             return None
+        if (tag.kind == "filler" and tag.words[0] in POSSESSIVES and len(tag.words) == 1
+                and cur.kind(1) in NP_START and cur.kind(1) != "me"):
+            cur.i += 1  # "to my box": the box
+            found = self.read(cur)
+            if found is None:
+                cur.i = start
+            return found
         if tag.kind == "pron":
             cur.i += 1
             np = NounPhrase(pronoun=tag.value, quantity=None)
@@ -136,10 +155,18 @@ class NounPhraseReader:
         if tag.kind == "unknown_robot":
             cur.i += 1
             return self.postmodifiers(cur, NounPhrase(pronoun="you", quantity=None))
-        if tag.kind == "dem":
+        if tag.kind == "everything":
+            cur.i += 1
+            return self.postmodifiers(cur, NounPhrase(type=EVERYTHING, quantity="all"))
+        if tag.kind in ("dem", "same"):
             cur.i += 1
             plural = tag.value == "pl"
-            np = NounPhrase(pronoun="them" if plural else "that one", quantity=None)
+            if tag.kind == "same":  # "the same box": the box mentioned last
+                np = NounPhrase(pronoun="same", quantity=None)
+            else:
+                np = NounPhrase(pronoun="them" if plural else "that one", quantity=None)
+            if plural and cur.kind() == "num":  # "these three nuts"
+                np.quantity = cur.take().value
             self.modifiers(cur, np)
             head = cur.peek()
             if head is not None and head.kind == "type":
@@ -215,9 +242,11 @@ class NounPhraseReader:
         elif not modifiers and not seen_det and quantity is None:
             cur.i = start
             return None
-        elif not modifiers and quantity is None and cur.kind() not in ("rel", "side"):
+        elif not modifiers and quantity is None and cur.kind() not in ("rel", "side", "prox"):
             # "the" and nothing a phrase can rest on: not a reference to anything
             cur.unread.append(cur.i - 1)
+        else:
+            _headless(cur, modifiers)
         if quantity is None:
             quantity = "all" if plural else 1
         np.quantity = quantity
@@ -232,6 +261,14 @@ class NounPhraseReader:
                              "the left')")
         if both and not plural and np.pronoun is None and _is_and_tag(cur.peek()):
             np.quantity = 1  # "both the nut and the washer": one of each
+        if (np.proximity is not None and np.quantity not in (1, None)
+                and "I pick out one object" not in " ".join(cur.notes)):
+            cur.notes.append("I pick out one object by distance ('the nut closest to you'), not "
+                             "several: name them one by one")
+        if (any(t.kind == "other" and "different" in t.words for t in modifiers)
+                and (plural or np.quantity not in (1, None))):
+            cur.notes.append("'different' parts: different in what? name them ('a red nut and a "
+                             "blue nut')")
         return np
 
     def modifiers(self, cur: Cursor, np: NounPhrase) -> list[Tag]:
@@ -260,11 +297,30 @@ class NounPhraseReader:
                 if np.ordinal is not None and np.ordinal.side is None:
                     np.ordinal.side = tag.value
                 else:
+                    if np.ordinal is not None and np.ordinal.side != tag.value:
+                        cur.notes.append(
+                            f"'{seen[-1].text} {tag.text}': two directions at once; say one "
+                            "('the leftmost nut', 'the nut at the back')")
                     np.ordinal = Ordinal(1, tag.value)
+            elif tag.kind == "prox" and tag.value[1] is None and cur.kind(1) not in (
+                    "you", "me"):
+                # "the nearest nut", "the second closest clip", "the furthest away washer"
+                rank = 1
+                if np.ordinal is not None and np.ordinal.side is None and seen \
+                        and seen[-1].kind == "ordnum":
+                    rank, np.ordinal = np.ordinal.rank, None
+                np.proximity = Proximity(tag.value[0], _robot(), rank)
+                cur.defaulted.add(id(np.proximity))
+            elif tag.kind == "filler" and tag.words in _INSIDE_FILLERS and seen:
+                cur.i += 1
+                continue
             elif tag.kind == "held":
                 pass
             elif tag.kind == "paren":  # "the (green) nut"
                 cur.i += 1
+                continue
+            elif tag.kind == "filler" and tag.words in _INSIDE_FILLERS:
+                cur.i += 1  # "the only green nut"
                 continue
             elif tag.kind == "other":
                 np.negated = {**(np.negated or {}), "pronoun": "that one"}
@@ -303,7 +359,13 @@ class NounPhraseReader:
             tag = cur.peek()
             if tag is None:
                 break
-            if (
+            if (tag.kind == "rel" and np.proximity is not None
+                    and id(np.proximity) in cur.defaulted
+                    and tag.words in (("from",), ("to",))):
+                # "the farthest clip from you": the anchor after the head
+                if not self.late_anchor(cur, np):
+                    break
+            elif (
                 tag.kind == "rel"
                 and tag.value[1] == "src"
                 and np.relation is not None
@@ -356,6 +418,9 @@ class NounPhraseReader:
             elif tag.kind == "paren" and tag.value == "(":
                 if not self.apposition(cur, np):
                     break
+            elif tag.kind in ("prox", "ordnum", "extreme") and np.pronoun is None:
+                if not self.ranked(cur, np):
+                    break
             elif tag.kind == "side" and np.relation is None:
                 cur.i += 1
                 np.relation = self.side(tag)
@@ -391,6 +456,8 @@ class NounPhraseReader:
                 second = self.read(cur)
                 if second is None:
                     cur.i = keep
+            if relation == "between":
+                anchor, second = _two_anchors(anchor, second)
         finally:
             cur.depth -= 1
         if anchor.pronoun == "table" and relation == "in":
@@ -398,6 +465,95 @@ class NounPhraseReader:
         out = self.relation(relation, anchor)
         out.second = second
         return out
+
+    def ranked(self, cur: Cursor, np: NounPhrase) -> bool:
+        """A rank said after the head or in a relative clause, with its optional ordinal:
+        "closest to you", "the second furthest from you", "second from your left",
+        "furthest to the right". Returns False (cursor unmoved) when none is said here."""
+        save = cur.i
+        rank: int | None = None
+        tag = cur.peek()
+        if tag is not None and tag.kind == "ordnum" and isinstance(tag.value, int):
+            rank = tag.value
+            cur.i += 1
+            tag = cur.peek()
+        if tag is None:
+            cur.i = save
+            return False
+        if tag.kind == "prox":
+            return self.proximity(cur, np, rank or 1)
+        if tag.kind == "fromside" and rank is not None:
+            cur.i += 1  # "second from your left"
+            ordinal = Ordinal(rank)
+            self._count_from(ordinal, tag.value)
+            return self._set_ordinal(cur, np, ordinal)
+        if tag.kind == "extreme" and (rank is not None or _is_extreme_after_head(tag)):
+            cur.i += 1  # "furthest to your right", "the second leftmost"
+            return self._set_ordinal(cur, np, Ordinal(rank or 1, tag.value))
+        cur.i = save
+        return False
+
+    @staticmethod
+    def _set_ordinal(cur: Cursor, np: NounPhrase, ordinal: Ordinal) -> bool:
+        if np.ordinal is not None and np.ordinal.side not in (None, ordinal.side):
+            cur.notes.append("two ranks for one object ('the leftmost … second from the "
+                             "right'): say one")
+        np.ordinal = ordinal
+        return True
+
+    def proximity(self, cur: Cursor, np: NounPhrase, rank: int = 1) -> bool:
+        """ "closest to you", "nearest the tray", "furthest away": the proximity tag at the
+        cursor and its anchor (the robot when none is said) into ``np``."""
+        tag = cur.take()
+        relation, preposition = tag.value
+        anchor: NounPhrase | None = None
+        defaulted = False
+        if preposition is not None or cur.kind() in ("you", "me") or (
+                relation == "nearest" and cur.kind() in NP_START):
+            anchor = self._anchor(cur)
+            if anchor is None:
+                cur.notes.append(f"'{tag.text}' what? say 'closest to you', 'furthest from the "
+                                 "box'")
+                return True
+        else:
+            anchor, defaulted = _robot(), True
+        if np.proximity is not None and id(np.proximity) not in cur.defaulted:
+            cur.notes.append("two distances for one object ('closest to you … furthest from "
+                             "the box'): say one")
+        np.proximity = Proximity(relation, anchor, rank)
+        if defaulted:
+            cur.defaulted.add(id(np.proximity))
+        return True
+
+    def late_anchor(self, cur: Cursor, np: NounPhrase) -> bool:
+        """ "the farthest clip from you", "the nearest nut to me": the anchor of a proximity
+        said before the head. Only a participant is taken: "the closest nut to the box" may
+        be a destination ("take … to the box") or the anchor, and is refused."""
+        assert np.proximity is not None
+        tag = cur.peek()
+        assert tag is not None
+        wanted = ("from",) if np.proximity.relation == "furthest" else ("to",)
+        if tag.words != wanted:
+            return False
+        if cur.kind(1) in ("you", "me"):
+            cur.i += 1
+            anchor = self._anchor(cur)
+            assert anchor is not None
+            cur.defaulted.discard(id(np.proximity))
+            np.proximity.object = anchor
+            return True
+        if cur.kind(1) in NP_START:
+            said = "closest to" if wanted == ("to",) else "furthest from"
+            cur.notes.append(f"'{np.proximity.relation} … {tag.text} …': the anchor, or where "
+                             f"it goes? say 'the nut {said} the box'")
+        return False
+
+    def _anchor(self, cur: Cursor) -> NounPhrase | None:
+        cur.depth += 1
+        try:
+            return self.read(cur)
+        finally:
+            cur.depth -= 1
 
     def apposition(self, cur: Cursor, np: NounPhrase) -> bool:
         """ "the nut (the green one)": what the parentheses say about ``np``. Reads up to the
@@ -443,6 +599,7 @@ class NounPhraseReader:
         said = False
         negate = False
         fresh = False  # a negation that has not yet applied to anything
+        joined = False  # "… and": a further relation may follow
         while True:
             tag = cur.peek()
             if tag is None:
@@ -465,11 +622,20 @@ class NounPhraseReader:
             elif tag.kind == "super" and not negate:
                 np.superlative = tag.value
                 said = True
+            elif tag.kind in ("prox", "ordnum", "extreme") and not negate:
+                # "that is closest to you", "that is the second furthest from you", "that
+                # is second from the right", "that is the furthest to the right"
+                if not self.ranked(cur, np):
+                    break
+                said = True
+                continue
+            elif tag.kind == "det" and cur.kind(1) in ("rel", "side"):
+                cur.unread.append(cur.i)  # "that is the to the right of …": a stray "the"
             elif tag.kind in ("det", "one", "filler"):
                 pass
             elif (
                 tag.kind in ("rel", "side")
-                and (fresh or (not negate and np.relation is None))
+                and (fresh or (not negate and (np.relation is None or joined)))
                 and (tag.kind == "side" or tag.value[1] in ("at", "src"))
             ):
                 cur.i += 1
@@ -479,21 +645,26 @@ class NounPhraseReader:
                     relation = self.read_relation(cur, tag.value[0])
                 if relation is None:
                     return said
+                cur.fixed.add(id(relation))
                 if fresh:
                     np.negated = {**(np.negated or {}), "relation": relation}
-                else:
+                elif np.relation is None:
                     np.relation = relation
-                    cur.fixed.add(id(np.relation))
+                else:  # "that is behind the clip and next to the washer"
+                    np.relations = [*(np.relations or []), relation]
                 said = True
-                fresh = False
+                fresh = joined = False
                 continue
+            elif tag.kind == "participle" and cur.kind(1) in ("rel", "side", "prox"):
+                pass  # "that is located on your left and positioned closest to me"
             elif (
                 tag.kind in ("comma", "conj", "except")
                 and tag.value in (None, "and")
                 and said
-                and cur.kind(1) in ("neg", "cop", *ATTRS)
+                and cur.kind(1) in ("neg", "cop", "rel", "side", "prox", "participle", *ATTRS)
             ):
                 negate = False
+                joined = True
             elif tag.kind == "cop" and said:
                 pass
             else:
@@ -562,6 +733,48 @@ def pronoun_with_relation(np: NounPhrase | None, fixed: set[int]) -> bool:
         return True
     return any(pronoun_with_relation(r.object, fixed) or pronoun_with_relation(r.second, fixed)
                for r in np.all_relations())
+
+
+def _robot() -> NounPhrase:
+    """The robot as an anchor: the participant a proximity is measured from when none is
+    said ("the nearest nut")."""
+    return NounPhrase(pronoun="you", quantity=None)
+
+
+def _is_extreme_after_head(tag: Tag) -> bool:
+    """ "the screw furthest to your right", "the nut far left": extremes that may follow
+    their head (one-word ones, "top", "left", only stand before it)."""
+    return len(tag.words) > 1 and tag.words[0] in ("furthest", "farthest", "far", "most")
+
+
+def _headless(cur: Cursor, modifiers: list[Tag]) -> None:
+    """A phrase without a head may rest on an adjective ("the red", "the biggest", "the
+    leftmost"); a word that also names a part of something ("the top", "the upper", "the
+    left", "the first") is no object."""
+    if any(t.kind in ("color", "size", "shape", "super", "prox", "unknown") for t in modifiers):
+        return
+    loose = [t for t in modifiers if t.kind in ("extreme", "ordnum")
+             and not t.words[-1].endswith("most") and not _is_extreme_after_head(t)]
+    if loose:
+        cur.notes.append(f"'the {' '.join(w for t in modifiers for w in t.words)}' names no "
+                         "object: say which one ('the top nut', 'the leftmost one')")
+
+
+def _two_anchors(first: NounPhrase, second: NounPhrase | None
+                 ) -> tuple[NounPhrase, NounPhrase | None]:
+    """The anchors of "between": "between the green and blue screws" is a green screw and a
+    blue one; "between a yellow and an orange clip" gives the first the second's head."""
+    if second is None and first.colors and len(first.colors) == 2 and first.pronoun is None:
+        one, two = copy.deepcopy(first), copy.deepcopy(first)
+        one.colors = two.colors = None
+        one.color, two.color = first.colors
+        one.quantity = two.quantity = 1
+        return one, two
+    if second is not None:
+        for a, b in ((first, second), (second, first)):
+            if a.type is None and a.noun is None and a.pronoun is None and b.type is not None:
+                a.type = b.type
+    return first, second
 
 
 def _is_and_tag(tag: Tag | None) -> bool:

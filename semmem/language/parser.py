@@ -81,12 +81,14 @@ compiled again; the cache holds no other state and parsing never changes it othe
 
 from __future__ import annotations
 
+import copy
 from collections import OrderedDict
 
+from semmem.language.checks import problems
 from semmem.language.clause import PRONOUN_RELATION, ClauseReader, is_plain_pronoun
 from semmem.language.frames import Frame, NounPhrase, Relation, Step
 from semmem.language.lexicon import Lexicon
-from semmem.language.normalize import MAX_CHARS, tokenize
+from semmem.language.normalize import MAX_CHARS, normalise
 from semmem.language.nounphrase import (
     NP_START,
     Cursor,
@@ -101,8 +103,19 @@ _CONTENT = frozenset({
     "type", "color", "size", "shape", "super", "num", "det", "quant", "one", "ones", "pron",
     "dem", "rel", "side", "me", "table", "unknown_robot", "ordnum", "extreme", "held", "with",
     "other", "fromside", "neither", "nor", "or", "either", "wh", "deictic", "exist",
-    "reciprocal", "vague", "rowend", "mult",
+    "reciprocal", "vague", "rowend", "mult", "prox", "everything", "same", "region",
+    "compound", "away",
 })
+#: Words that no reading takes, each with what to say instead (docs/language.md, "Refused").
+_REFUSED = {
+    "region": "'{}': a part of an object, or the middle of a group, is no place I can find; "
+              "name an object and a relation ('on the bolt', 'between the nut and the "
+              "screw', 'left of the box')",
+    "compound": "'{}': one direction at a time, in the cell's words: left of, right of, "
+                "behind, in front of, on, in, next to",
+    "away": "'{}' says where it must not be, not where it goes: say where to put it ('next "
+            "to the box', 'in the tray')",
+}
 _CACHE_SIZE = 8
 
 
@@ -161,11 +174,14 @@ class Parser:
                 ok=False,
                 error="empty instruction: expected a sentence such as 'YuMi, pick the green nut!'",
             )
-        words, written = self.vocabulary.normalise_words(tokenize(text))
+        tokens, expanded = normalise(text)
+        words, written = self.vocabulary.normalise_words(tokens)
         tags = self.vocabulary.tag(words, written)
         corrections, suggestions = self._spelling_notes(tags, written)
+        corrections = [*expanded, *corrections]
         actor, tags = self._addressee(tags)
         cur = Cursor(tags)
+        cur.notes.extend(_REFUSED[t.kind].format(t.value) for t in tags if t.kind in _REFUSED)
         for idx, tag in enumerate(tags):
             if tag.kind == "unknown":
                 cur.unknown[idx] = tag.value
@@ -213,7 +229,7 @@ class Parser:
                 error=f"no action recognised: expected a verb such as 'pick' or 'place'{said}",
                 **notes,  # type: ignore[arg-type]
             )
-        return Frame(
+        frame = Frame(
             instruction=text,
             ok=True,
             actor=actor,
@@ -222,6 +238,10 @@ class Parser:
             correction=correction,
             **notes,  # type: ignore[arg-type]
         )
+        wrong = problems(frame)
+        if wrong and not unknown:
+            frame.ok, frame.error, frame.steps = False, wrong[0], []
+        return frame
 
     def _spelling_notes(self, tags: list[Tag], written: list[str]
                         ) -> tuple[list[tuple[str, str]], dict[str, str]]:
@@ -303,6 +323,17 @@ class Parser:
                 context = self._motion(cur, find=kind == "find", went=went) or context
                 went = went or kind != "find"
                 last_action = None
+            elif kind == "action" and self._shares_object(cur):
+                # "grasp and move all parts into the bin": the first verb acts on the
+                # second's object
+                first = tag.value
+                cur.i += 1
+                cur.skip(frozenset({"particle", "filler"}))
+                cur.i += 1  # past "and", to the second verb
+                last_action = cur.peek().value  # type: ignore[union-attr]
+                new = self._clause(cur, context=context, locative=locative)
+                _add_steps(steps, _shared(first, new))
+                context = locative = None
             elif kind == "action":
                 last_action = tag.value
                 _add_steps(steps, self._clause(cur, context=context, locative=locative))
@@ -313,7 +344,8 @@ class Parser:
                     _add_steps(steps, gapped)
                 else:
                     cur.i += 1
-            elif kind == "rel" and tag.value[1] in ("at", "src") and last_action is None:
+            elif ((kind == "rel" and tag.value[1] in ("at", "src")) or kind == "side") \
+                    and last_action is None:
                 locative = self._fronted_locative(cur) or locative
             else:
                 if (kind in _CONTENT and (steps or kind not in ("pron", "ordnum"))
@@ -356,11 +388,22 @@ class Parser:
             cur.i += 1
         return found
 
+    def _shares_object(self, cur: Cursor) -> bool:
+        """ "grasp and move …", "pick up and place …": a verb, "and", and another verb."""
+        j = 1
+        while cur.kind(j) in ("particle", "filler"):
+            j += 1
+        if cur.kind(j) != "conj" or cur.peek(j).value != "and":  # type: ignore[union-attr]
+            return False
+        return cur.kind(j + 1) == "action"
+
     def _fronted_locative(self, cur: Cursor) -> Relation | None:
-        """ "in the tray, pick up the nut": the relation, when a verb follows it."""
+        """ "in the tray, pick up the nut", "on the left side, pick …": the relation, when a
+        verb follows it."""
         start = cur.i
         tag = cur.take()
-        relation = self._nps.read_relation(cur, tag.value[0])
+        relation = (self._nps.side(tag) if tag.kind == "side"
+                    else self._nps.read_relation(cur, tag.value[0]))
         cur.skip(frozenset({"comma", "filler"}))
         if relation is None or cur.kind() != "action":
             cur.unread.append(start)
@@ -425,6 +468,22 @@ class Parser:
         for neg in negatives:
             negate(target, neg)
         return Step(action=None, object=target, destination=None)
+
+
+def _shared(first: str, new: list[Step]) -> list[Step]:
+    """The steps of "V1 and V2 OBJECT …": V1 on the object, then V2's steps on "it"/"them"
+    (one step when both verbs are the same action)."""
+    if not new or new[0].object is None:
+        return new
+    if new[0].action == first:
+        return new
+    obj = new[0].object
+    plural = obj.quantity == "all" or (isinstance(obj.quantity, int) and obj.quantity > 1) \
+        or obj.pronoun == "them"
+    head = Step(action=first, object=copy.deepcopy(obj), destination=None)
+    new[0] = Step(action=new[0].action, object=NounPhrase(
+        pronoun="them" if plural else "it", quantity=None), destination=new[0].destination)
+    return [head, *new]
 
 
 def _add_steps(steps: list[Step], new: list[Step]) -> None:

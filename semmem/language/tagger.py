@@ -239,7 +239,9 @@ def _in_context(tags: list[Tag]) -> list[Tag]:
     - a verb of the lexicon after a possessive or an article is a noun nobody defined ("put
       it in my hand");
     - "wait" opening an instruction before a comma is a correction marker ("wait, not the
-      nut, the washer").
+      nut, the washer");
+    - "the same" before a noun or an adjective is ``same`` ("the same box"), else the pronoun
+      "it" ("do the same", "pick the same").
     """
     out: list[Tag] = []
     i = 0
@@ -275,6 +277,21 @@ def _in_context(tags: list[Tag]) -> list[Tag]:
         if (not out and tag.kind == "unknown" and tag.value == "wait" and nxt is not None
                 and nxt.kind == "comma"):
             out.append(Tag("corr", None, tag.words))
+            i += 1
+            continue
+        if (tag.kind == "rel" and len(tag.words) > 1 and tag.words[0] == "right" and out
+                and out[-1].kind in ("extreme", "rowend")
+                and out[-1].value in ("top", "bottom", "front", "back")):
+            # "at the very top right above the washer": "top right" is two directions, not
+            # the top and "right above"
+            out.append(Tag("compound", f"{out[-1].words[-1]} right", tag.words[:1]))
+            out.append(Tag("rel", tag.value, tag.words[1:]))
+            i += 1
+            continue
+        if tag.kind == "same" and (nxt is None or nxt.kind not in _NOUN_CONTINUES):
+            # "the same" alone is "it"; "the same box" keeps its noun (grounding: the box
+            # mentioned last)
+            out.append(Tag("pron", "it", tag.words))
             i += 1
             continue
         out.append(tag)

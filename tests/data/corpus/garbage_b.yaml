@@ -1,7 +1,7 @@
 category: garbage
 cases:
   - {text: "what is this", ok: false}
-  - {text: "pick", steps: [{action: pick, object: null}]}
+  - {text: "pick", ok: false, steps: []}
   - {text: "nut nut nut", ok: false}
   - {text: "go", ok: false}
   - {text: "%%%%", ok: false}

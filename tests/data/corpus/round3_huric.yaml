@@ -540,11 +540,11 @@ cases:
             relation: 'on'
             object: {type: Tray, quantity: 1}
     destination: null
-- text: bring me the nut from the box
+- text: bring me the bolt from the box
   steps:
   - action: place
     object:
-      type: Nut
+      type: Bolt
       quantity: 1
       relation:
         relation: in
@@ -612,10 +612,10 @@ cases:
   steps: []
   ok: false
   refuse: unknown
-- text: bring the screw to the bin
+- text: bring the clip to the bin
   steps:
   - action: place
-    object: {type: Screw, quantity: 1}
+    object: {type: Clip, quantity: 1}
     destination:
       relation: to
       object: {type: Bin, quantity: 1}
