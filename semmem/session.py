@@ -104,6 +104,12 @@ class RunResult:
     frame: Frame | None = None
 
     @property
+    def corrected(self) -> dict[str, str]:
+        """The words the reading took as others, as written -> as read: spelling corrections
+        ("pikc" -> "pick") and abbreviations ("u" -> "you"); stated in every result."""
+        return dict(self.frame.corrections) if self.frame is not None else {}
+
+    @property
     def exit_code(self) -> int:
         if self.status == "done":
             return 0
@@ -118,6 +124,7 @@ class RunResult:
             "proposals": [p.to_json() for p in self.question.proposals] if self.question else [],
             "explanation": list(self.explanation) if explain else [],
             "scene": self.scene,
+            "corrected": self.corrected,
         }
         if self.learned:
             out["learned"] = list(self.learned)
@@ -243,6 +250,7 @@ class Session:
         else:
             return self._result(instruction, "needs_answer", question=grounding.question,
                                 explanation=grounding.explanation, learned=learned,
+                                frame=frame,
                                 message=f"still unresolved after {MAX_ROUNDS} questions")
         return self._execute(instruction, frame, grounding, learned)
 

@@ -86,6 +86,9 @@ def _terminal() -> Any:
 def describe_result(result: Any, explain: bool) -> str:
     """A run's result as text for the terminal."""
     lines = [f"{result.instruction}: {result.status}"]
+    if result.corrected:
+        lines.append("  read " + ", ".join(f"'{w}' as '{r}'" for w, r in result.corrected.items())
+                     + " (spelling, abbreviations)")
     for s in result.steps:
         step = s.step
         where = f" -> {step.relation} {step.destination.name}" if step.destination else ""

@@ -96,6 +96,18 @@ def holds(relation: str, a: SceneObject, b: SceneObject, frame: str | None = Non
     raise ValueError(f"unknown relation {relation!r}")
 
 
+#: Where the participants are, in the table plane (robot base frame): the robot at its base;
+#: the operator across the table, facing the robot (docs/interfaces.md, conventions), taken
+#: 0.25 m beyond the far edge of the cell's table (x = 0.95 m).
+ROBOT_XY = (0.0, 0.0)
+OPERATOR_XY = (1.2, 0.0)
+
+
+def plane_distance(obj: SceneObject, xy: tuple[float, float]) -> float:
+    """Distance in the table plane from ``obj``'s centre to the point ``xy``."""
+    return math.hypot(obj.position[0] - xy[0], obj.position[1] - xy[1])
+
+
 PLACE_GAP = 0.02
 """Metres between the footprints of a part placed beside an object and the object (expected)."""
 _DIRECTIONS = {"left_of": (0, 1), "right_of": (0, -1), "behind": (1, 0), "in_front_of": (-1, 0)}

@@ -27,6 +27,7 @@ from semmem.grounding.references import (
     SceneView,
     describe_object,
 )
+from semmem.language.checks import problems
 from semmem.language.frames import Frame, NounPhrase, Relation, Step
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.vocabulary import Vocabulary
@@ -86,6 +87,7 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
     robot_name, robot_type = robot
     out.explanation.append(f"actor: {robot_name} ({robot_type})")
     previous: list[str] = list(context.last_referents)
+    resolver.mentioned = list(context.last_referents)
     for index, step in enumerate(frame.steps):
         term = step.action or context.last_action or "pick"
         if step.destination is not None and step.destination.object.pronoun == "me":
@@ -151,6 +153,9 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             ))
             _apply_effect(view, term, target, destination, relation, vocab)
         previous = [t.name for t in targets]
+        resolver.mentioned.extend(previous)
+        if destination is not None:
+            resolver.mentioned.append(destination.name)
     _mark_holding(out.steps)
     return out
 
@@ -174,6 +179,10 @@ def check_frame(frame: Frame, view: SceneView, vocab: Vocabulary) -> Question | 
             text=f"I do not understand '{said}' in '{frame.instruction}', so I will not act "
                  "on it" + (f"; {'; '.join(hints)}" if hints else "") + ". Say it with words "
                  "I know, or teach me the word first.")
+    wrong = problems(frame)  # the parser's own check, made again: a slip never reaches a skill
+    if wrong:
+        return Question(kind=AMBIGUOUS, status="refused", subject=frame.instruction,
+                        text=f"I will not act on '{frame.instruction}': {wrong[0]}.")
 
     def physical() -> int:  # counted only for a number asked for: a pass over the scene
         return sum(1 for o in view.objects.values() if vocab.is_a(o.type, "PhysicalObject"))
@@ -225,6 +234,8 @@ def _phrases_of(np: NounPhrase | None) -> list[NounPhrase]:
             stack.append(rel.object)
             if rel.second is not None:
                 stack.append(rel.second)
+        if cur.proximity is not None:
+            stack.append(cur.proximity.object)
     return out
 
 
@@ -301,7 +312,7 @@ def _destination(step: Step, index: int, resolver: ReferenceResolver, context: P
         out.explanation.append(f"destination: {chosen} (chosen by the operator)")
         return found[0] if found else None
     np = replace(step.destination.object, quantity=1)
-    resolved = resolver.resolve(np, referents=previous, step=index)
+    resolved = resolver.resolve(np, referents=previous, step=index, anchor=True)
     if resolved.question is not None:
         resolved.question = replace(resolved.question, context={"role": "destination"})
     objects = _take(resolved, out)

@@ -23,7 +23,7 @@ from semmem.grounding.model import (
     Proposal,
     Question,
 )
-from semmem.language.frames import NounPhrase, Relation
+from semmem.language.frames import NounPhrase, Proximity, Relation
 from semmem.memory.snapshot import SceneSnapshot
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.vocabulary import Vocabulary
@@ -96,10 +96,13 @@ class ReferenceResolver:
         self.store = store
         self.vocab = vocab
         self.view = view
+        #: the objects mentioned so far, oldest first: the previous instruction's, then this
+        #: plan's objects and destinations ("the same box" is the last box among them)
+        self.mentioned: list[str] = []
 
     # ------------------------------------------------------------------ public
     def resolve(self, np: NounPhrase, *, referents: Sequence[str] = (), step: int = 0,
-                want_one: bool | None = None) -> Resolved:
+                want_one: bool | None = None, anchor: bool = False) -> Resolved:
         """Resolve ``np`` to scene objects.
 
         Args:
@@ -108,10 +111,22 @@ class ReferenceResolver:
             step: the step index, for questions.
             want_one: force a reference to exactly one object (destinations, anchors: False
                 lets an anchor match several).
+            anchor: ``np`` is what a relation or a destination is said of: "another nut"
+                there is another than the object placed or related, which the relation
+                ensures, so it needs nothing referred to before.
         """
         phrase = describe_phrase(np, self.vocab)
+        if is_demonstrative(np):
+            return self._resolve_demonstrative(np, phrase, step)
+        if np.pronoun == "same":
+            return self._resolve_same(np, phrase, step)
         if np.pronoun is not None:
             return self._resolve_pronoun(np, referents, phrase, step)
+        if (np.negated or {}).get("pronoun") and not referents and not anchor:
+            return Resolved(question=Question(
+                kind=AMBIGUOUS, step=step, subject=phrase, status="refused",
+                text=f"'{phrase}': other than which? Nothing was mentioned before; name the one "
+                     "you mean ('the red nut', 'the nut on the left')."))
         if np.type is None and np.noun:
             unknown = self._query("NewObject", NounPhrase())
             seen = (" I also see objects I do not know: " + "; ".join(
@@ -143,6 +158,9 @@ class ReferenceResolver:
             if isinstance(kept, Resolved):
                 return kept
             found = kept
+        if found and np.proximity is not None:
+            return self._proximity(np, np.proximity, found, referents, phrase, step,
+                                   explanation)
         if not found:
             return self._closest(np, type_name, phrase, step, explanation)
         if np.ordinal is not None:
@@ -164,6 +182,13 @@ class ReferenceResolver:
             kept = [o for o in found if geometry.on_table(o)]
             explanation.append(f"on the table: {_names(kept) or 'none'}")
             return kept
+        if anchor_np.pronoun in ("me", "you") and relation.relation == "next_to":
+            who = "me" if anchor_np.pronoun == "you" else "you"
+            return Resolved(question=Question(
+                kind=AMBIGUOUS, step=step, subject=anchor_np.pronoun, status="refused",
+                text=f"I cannot tell what is near {who}: everything on the table is within "
+                     f"reach. Say 'the nut closest to {who}' or name an object it is next to."),
+                explanation=explanation)
         if anchor_np.pronoun in ("me", "you") and relation.relation not in (
                 "between", "above", "under"):
             kept = [o for o in found if geometry.side_of_table(
@@ -176,9 +201,10 @@ class ReferenceResolver:
                 text=f"I cannot tell what is {words} "
                      f"{'you' if anchor_np.pronoun == 'me' else 'me'}: name an object."),
                 explanation=explanation)
-        anchor = self.resolve(anchor_np, referents=referents, step=step, want_one=False)
+        anchor = self.resolve(anchor_np, referents=referents, step=step, want_one=False,
+                              anchor=True)
         if anchor.question is not None:
-            return anchor
+            return _about_anchor(anchor)
         explanation.extend(anchor.explanation)
         if relation.relation == "between":
             return self._between(relation, found, anchor.objects, referents, step, explanation)
@@ -193,9 +219,9 @@ class ReferenceResolver:
                  explanation: list[str]) -> list[SceneObject] | Resolved:
         if relation.second is not None:
             other = self.resolve(relation.second, referents=referents, step=step,
-                                 want_one=False)
+                                 want_one=False, anchor=True)
             if other.question is not None:
-                return other
+                return _about_anchor(other)
             explanation.extend(other.explanation)
             pairs = [(b, c) for b in first for c in other.objects]
         else:  # "between the two nuts"
@@ -204,6 +230,112 @@ class ReferenceResolver:
         explanation.append(f"between {', '.join(f'{b.name} and {c.name}' for b, c in pairs)}: "
                            f"{_names(kept) or 'none'}")
         return kept
+
+    def _proximity(self, np: NounPhrase, proximity: Proximity, found: list[SceneObject],
+                   referents: Sequence[str], phrase: str, step: int,
+                   explanation: list[str]) -> Resolved:
+        """ "the nut closest to you", "the second furthest from the box": what fits, ranked by
+        distance in the table plane from the anchor (the robot's base, the operator across the
+        table, or the nearest of the anchor's objects); asked when two are level there."""
+        target = proximity.object
+        points: list[tuple[float, float]]
+        if target.pronoun == "you":
+            points, where = [geometry.ROBOT_XY], "me (the robot)"
+        elif target.pronoun == "me":
+            points, where = [geometry.OPERATOR_XY], "you (across the table)"
+        elif target.pronoun == "table":
+            return Resolved(question=Question(
+                kind=AMBIGUOUS, step=step, subject="table", status="refused",
+                text="Everything lies on the table: closest to which part of it? Name an object "
+                     "or say 'closest to you'."), explanation=explanation)
+        else:
+            anchors = self.resolve(target, referents=referents, step=step, want_one=False,
+                                   anchor=True)
+            if anchors.question is not None:
+                return _about_anchor(anchors)
+            explanation.extend(anchors.explanation)
+            taken = {a.name for a in anchors.objects}
+            found = [o for o in found if o.name not in taken]
+            points = [(a.position[0], a.position[1]) for a in anchors.objects]
+            where = _names(anchors.objects)
+            if not found:
+                return self._closest(np, np.type or "PhysicalObject", phrase, step,
+                                     explanation)
+        nearest = proximity.relation == "nearest"
+
+        def distance(obj: SceneObject) -> float:
+            return min(geometry.plane_distance(obj, xy) for xy in points)
+
+        row = sorted(found, key=lambda o: (distance(o) if nearest else -distance(o),
+                                           _natural(o.name)))
+        words = "closest to" if nearest else "furthest from"
+        rank = proximity.rank
+        if rank > len(row):
+            return Resolved(question=Question(
+                kind=CLOSEST_MATCH, step=step, subject=phrase, status="no_match",
+                text=f"There is no {_ordinal_word(rank)} {self._noun(np)} {words} {where}: only "
+                     f"{len(row)} fit ({_names(row)})."), explanation=explanation)
+        chosen = row[rank - 1]
+        level = [o for o in row if o is not chosen
+                 and abs(distance(o) - distance(chosen)) < ROW_GAP]
+        explanation.append(f"{'' if rank == 1 else _ordinal_word(rank) + ' '}{words} {where}: "
+                           + ", ".join(f"{o.name} {distance(o):.2f} m" for o in row[:MAX_LISTED])
+                           + f" -> {chosen.name}")
+        if level:
+            return self._ambiguous(np, [chosen, *level], phrase, step, explanation)
+        return Resolved(objects=[chosen], explanation=explanation)
+
+    def _resolve_demonstrative(self, np: NounPhrase, phrase: str, step: int) -> Resolved:
+        """ "this nut", "that one", "these three screws": semmem sees no pointing gesture, so
+        a demonstrative is taken only when exactly the objects it asks for fit its words (a
+        single salient object); otherwise the question lists what fits. It never refers to
+        an earlier instruction."""
+        words = replace(np, pronoun=None, quantity=1)
+        type_name = np.type or "PhysicalObject"
+        found = self._query(type_name, words)
+        if np.colors:
+            found = [o for o in found if o.color in np.colors]
+        explanation = [f"'{phrase}' -> {type_name}{_attribute_words(np)}: "
+                       f"candidates {_names(found) or 'none'} (I cannot see where you point)"]
+        if not found:
+            return self._closest(words, type_name, describe_phrase(words, self.vocab), step,
+                                 explanation)
+        wanted = (np.quantity if isinstance(np.quantity, int)
+                  else 1 if np.pronoun == "that one" else None)
+        if wanted is not None and len(found) == wanted:
+            explanation.append(f"'{phrase}': {_names(found)}, the only "
+                               f"{self._noun(np, plural=wanted > 1)} that fit")
+            return Resolved(objects=found, explanation=explanation)
+        shown = found[:MAX_LISTED]
+        differing = _differing(found)
+        proposals = [self._proposal(o, differing) for o in shown] if wanted == 1 else []
+        if wanted is None:
+            proposals.insert(0, Proposal(answer="all", targets=tuple(o.name for o in found),
+                                         reason=f"all {len(found)} that fit"))
+        count = "which one" if wanted == 1 else (
+            f"which {wanted}" if wanted is not None else "which ones")
+        return Resolved(question=Question(
+            kind=AMBIGUOUS, step=step, subject=phrase,
+            text=f"I cannot see where you point: {count} do you mean by '{phrase}'? "
+                 f"{len(found)} fit: {_names(shown)}"
+                 + (f" and {len(found) - len(shown)} more" if len(found) > len(shown) else "")
+                 + ".",
+            proposals=tuple(proposals)), explanation=explanation)
+
+    def _resolve_same(self, np: NounPhrase, phrase: str, step: int) -> Resolved:
+        """ "the same box": the last object mentioned (this instruction's, then the previous
+        one's) that fits the phrase's words."""
+        words = replace(np, pronoun=None, quantity=1)
+        type_name = np.type or "PhysicalObject"
+        fitting = {o.name for o in self._query(type_name, words)}
+        for name in reversed(self.mentioned):
+            if name in fitting:
+                return Resolved(objects=self.view.known([name]),
+                                explanation=[f"'{phrase}' -> {name} (mentioned before)"])
+        return Resolved(question=Question(
+            kind=AMBIGUOUS, step=step, subject=phrase, status="no_match",
+            text=f"The same {self._noun(np)} as what? No {self._noun(np)} was mentioned before; "
+                 "name the one you mean."))
 
     def _ordinal(self, np: NounPhrase, found: list[SceneObject], phrase: str, step: int,
                  explanation: list[str]) -> Resolved:
@@ -457,6 +589,28 @@ class ReferenceResolver:
         return noun + ("s" if plural and not noun.endswith("s") else "")
 
 
+def is_demonstrative(np: NounPhrase) -> bool:
+    """ "this nut", "that one", "those screws", "these three nuts": a demonstrative, not the
+    plain back-reference "it" / "them"."""
+    if np.pronoun == "that one":
+        return True
+    return np.pronoun == "them" and (
+        np.type is not None or isinstance(np.quantity, int)
+        or any(getattr(np, a) for a in ATTRIBUTES))
+
+
+def _about_anchor(resolved: Resolved) -> Resolved:
+    """A question about the anchor of a relation: the answer cannot be taken as the step's
+    object, so the question has no proposals and asks for the instruction again."""
+    assert resolved.question is not None
+    if resolved.question.kind not in (AMBIGUOUS, CLOSEST_MATCH, QUANTITY):
+        return resolved  # an unknown word of the anchor is taught as any other
+    question = replace(resolved.question, proposals=(),
+                       text=resolved.question.text + " Say the instruction again naming the "
+                       "one you mean.", context={"role": "anchor"})
+    return Resolved(question=question, explanation=resolved.explanation)
+
+
 def _ordinal_word(rank: int) -> str:
     return _ORDINAL_WORDS[rank - 1] if 0 < rank <= len(_ORDINAL_WORDS) else f"#{rank}"
 
@@ -481,7 +635,16 @@ def describe_object(obj: SceneObject, vocab: Vocabulary) -> str:
 
 
 def describe_phrase(np: NounPhrase, vocab: Vocabulary) -> str:
-    """The noun phrase in words: ``green nut``, ``biggest clip``, ``it``."""
+    """The noun phrase in words: ``green nut``, ``biggest clip``, ``it``, ``that nut``,
+    ``those 3 screws``, ``the same box``."""
+    said = [w for w in (np.color, " or ".join(np.colors or []), np.size, np.shape) if w]
+    if np.pronoun in ("that one", "them", "same") and (
+            np.type is not None or said or isinstance(np.quantity, int)):
+        noun = vocab.labels.get(np.type, np.type) if np.type else "one"
+        if np.pronoun == "them":
+            count = [str(np.quantity)] if isinstance(np.quantity, int) else []
+            return " ".join(["those", *count, *said, noun + "s"])
+        return " ".join(["the same" if np.pronoun == "same" else "that", *said, noun])
     if np.pronoun is not None:
         return np.pronoun
     words = []

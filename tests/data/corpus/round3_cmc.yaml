@@ -223,9 +223,23 @@ cases:
         rank: 2
     destination: null
 - text: Pick up the blue screw between 2 other blue screws on the left.
-  steps: []
-  ok: false
-  refuse: unknown
+  steps:
+  - action: pick
+    object:
+      type: Screw
+      quantity: 1
+      color: blue
+      relation:
+        relation: between
+        object:
+          type: Screw
+          quantity: 2
+          color: blue
+          relation:
+            relation: left_of
+            object: {pronoun: you}
+          negated: {pronoun: that one}
+    destination: null
 - text: Narrow search to only green nuts. Look at the left side of the table. Find the green nut that is fourth-closest to the left side of the table. Pick it up.
   steps: []
   ok: false
