@@ -14,7 +14,8 @@ tagger matches them, longest first, beside the lexicon's domain phrases. Kinds:
 ``you``       the robot as an anchor ("in front of you"); a filler elsewhere
 ``rel``       spatial prepositions; value ``(relation, mode)`` with mode ``at`` (where an
               object is), ``dest`` (where it goes: "into", "onto", "to") or ``src`` (where it
-              comes from: "from" and "out of" read as ``in``, "off" as ``on``)
+              comes from: "from" and "out of" read as ``in``, "off" as ``on``); after an
+              intensifier ("directly", "right", "just" …) the same relation
 ``side``      a side without an anchor: value ``(relation, anchor pronoun, frame)``:
               "on the left" is left of the robot ("you"); "on my left" is left of the
               operator ("me") in the operator's frame
@@ -28,7 +29,7 @@ tagger matches them, longest first, beside the lexicon's domain phrases. Kinds:
 ``conj``      ``and`` (value ``"and"``) and step sequencers ``then``, "and then", "after
               that", "afterwards", "next", "finally" (value ``"then"``)
 ``other``     "other", "another", "different": not the one referred to before, read as
-              ``negated: {"pronoun": "that one"}``
+              ``negated: {"pronoun": "that one"}`` ("different" with several: refused)
 ``participle`` "lying", "sitting", "located" … between a noun and its relation
 ``of``        ``of``
 ``particle``  verb particles left behind ("pick it up", "put the nut down")
@@ -52,6 +53,15 @@ tagger matches them, longest first, beside the lexicon's domain phrases. Kinds:
               clause went to
 ``exist``     "there is/are"; ``reciprocal`` "each other", "one another"; ``either``
 ``mult``      "hundred", "thousand" in a number written in words ("one hundred")
+``prox``      "closest (to)", "nearest", "furthest (away) (from)", "closer", "farther" …:
+              proximity, a superlative over distance; value ``(relation, preposition)``
+``region``    "the top of", "in the middle of", "the corner of", "center" …: a part of
+              an object or the middle of a group, no place (refused)
+``compound``  "north", "southwest", "diagonally", "upper left", "top right" …: a board's
+              directions or two at once (refused)
+``away``      "away from", "far from": where a part must not be (refused)
+``everything`` every object ("everything on the tray")
+``same``      "the same" before a noun ("the same box"); alone it is the pronoun "it"
 ``filler``    politeness, greetings, adverbs and auxiliaries that carry no role ("could you",
               "please", "I'd like you to", "hey", "carefully", "for me")
 """

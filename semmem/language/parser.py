@@ -69,10 +69,18 @@ How an instruction is read (the grammar is in code, the domain words in the lexi
    that no destination takes ("pick them in the box"), "me" and another destination ("bring
    me the nut to the tray"), and "the last nut" with no side.
 12. Odds and ends: a shape word used as a noun ("the blue cylinder", "the ball") gives
-   ``type: null`` with the shape and nothing unknown; "closest to"/"nearest" read as
-   ``next_to``; a verb with no object ("pick") gives a step whose ``object`` is null; a
-   spelling correction is kept only where it makes a phrase the parser knows, else the word
-   is reported in ``unknown`` as written.
+   ``type: null`` with the shape and nothing unknown; a spelling correction is kept only
+   where it makes a phrase the parser knows, else the word is reported in ``unknown`` as
+   written; corrections and expanded abbreviations ("pickup", "u") are listed in
+   ``corrections``.
+13. Issue 25 (docs/language.md has every construction with its frame): "closest to you",
+   "nearest the box", "the furthest clip", "the second closest nut" are ``proximity``;
+   "directly behind" is "behind"; "these three nuts", "the same box", "everything"; "grasp
+   and move all parts into the bin" is a pick and a place of "them"; parts of objects ("the
+   top of the bolt", "in the middle of the row"), two directions at once ("to the upper
+   left of", "the top left nut", "southwest of"), "away from", "three different parts", a
+   verb with no object ("pick") and a destination that names nothing are refused, each with
+   what to say instead. ``checks.problems`` checks every frame before it is ok.
 
 Compiled parsers are cached per lexicon (``parser_for``): a few at most, keyed by the
 lexicon object and a fingerprint of its words, so that a lexicon changed in place is
@@ -106,6 +114,19 @@ _CONTENT = frozenset({
     "reciprocal", "vague", "rowend", "mult", "prox", "everything", "same", "region",
     "compound", "away",
 })
+#: Why a word no rule could place cannot be read, by its kind, the most telling first
+#: (docs/language.md, "Refused").
+_UNPLACED = {
+    "or": "'or' asks me to choose: name the one you mean",
+    "either": "'either … or' asks me to choose: name the one you mean",
+    "reciprocal": "'each other': say where each part goes ('put the nut next to the screw')",
+    "wh": "it names no object: say which ones ('the red nuts')",
+    "exist": "'there is …' describes the table: say what to do ('pick the nut next to the box')",
+    "deictic": "'there'/'here' is a place only you see: name it ('in the box')",
+    "rel": "a relation without its object: say what it is said of ('in the box')",
+    "prox": "'closest'/'furthest' of what? say 'the nut closest to you'",
+    "neg": "'not' without what is not meant: say 'not the red one'",
+}
 #: Words that no reading takes, each with what to say instead (docs/language.md, "Refused").
 _REFUSED = {
     "region": "'{}': a part of an object, or the middle of a group, is no place I can find; "
@@ -206,17 +227,22 @@ class Parser:
                    and pronoun_with_relation(step.destination.object, cur.fixed))
                for step in steps):
             cur.notes.append(PRONOUN_RELATION)
-        if steps and cur.notes and not unknown:
-            return Frame(instruction=text, ok=False, actor=actor, error=cur.notes[0],
-                         **notes)  # type: ignore[arg-type]
+        if steps and cur.notes:
+            # a construction no reading takes: teaching an unknown word would not make the
+            # instruction readable, so it is refused whatever else it holds
+            return Frame(instruction=text, ok=False, actor=actor, unknown=unknown,
+                         error=cur.notes[0], **notes)  # type: ignore[arg-type]
         if steps and cur.unread and not unknown:
             unplaced = " ".join(tags[i].text for i in sorted(set(cur.unread)))
+            kinds = {tags[i].kind for i in cur.unread}
+            why = next((reason for kind, reason in _UNPLACED.items() if kind in kinds),
+                       "expected one action per clause, such as 'pick the green nut' or 'put "
+                       "it in the box'")
             return Frame(
                 instruction=text,
                 ok=False,
                 actor=actor,
-                error=f"I could not place '{unplaced}' in the instruction: expected one action "
-                "per clause, such as 'pick the green nut' or 'put it in the box'",
+                error=f"I could not place '{unplaced}' in the instruction: {why}",
                 **notes,  # type: ignore[arg-type]
             )
         if not steps:

@@ -241,7 +241,10 @@ def _in_context(tags: list[Tag]) -> list[Tag]:
     - "wait" opening an instruction before a comma is a correction marker ("wait, not the
       nut, the washer");
     - "the same" before a noun or an adjective is ``same`` ("the same box"), else the pronoun
-      "it" ("do the same", "pick the same").
+      "it" ("do the same", "pick the same");
+    - "and next to …" is "and" and the relation "next to", not "and next" (then) and "to";
+    - "right" of a relation after "top", "bottom", "front", "back" is the direction "top
+      right" (refused), not "right above".
     """
     out: list[Tag] = []
     i = 0
@@ -287,6 +290,13 @@ def _in_context(tags: list[Tag]) -> list[Tag]:
             out.append(Tag("compound", f"{out[-1].words[-1]} right", tag.words[:1]))
             out.append(Tag("rel", tag.value, tag.words[1:]))
             i += 1
+            continue
+        if (tag.kind == "conj" and tag.words[-1] == "next" and nxt is not None
+                and nxt.kind == "rel" and nxt.words[0] == "to"):
+            # "… and next to the washer": "and" and the relation "next to", not "and next"
+            out.append(Tag("conj", "and", tag.words[:-1]))
+            out.append(Tag("rel", ("next_to", "at"), ("next", *nxt.words)))
+            i += 2
             continue
         if tag.kind == "same" and (nxt is None or nxt.kind not in _NOUN_CONTINUES):
             # "the same" alone is "it"; "the same box" keeps its noun (grounding: the box
