@@ -112,7 +112,8 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             # the skill places in the robot's frame: the operator's left is the robot's right
             relation = geometry.robot_relation(step.destination.relation,
                                                step.destination.frame)
-            dest = _destination(step, index, resolver, context, previous, out)
+            dest = _destination(step, index, resolver, context, previous, out,
+                                others=[t.name for t in targets])
             if dest is None:
                 return out
             destination = dest
@@ -304,7 +305,8 @@ def _targets(step: Step, index: int, frame: Frame, resolver: ReferenceResolver,
 
 
 def _destination(step: Step, index: int, resolver: ReferenceResolver, context: PlanContext,
-                 previous: Sequence[str], out: Grounding) -> SceneObject | None:
+                 previous: Sequence[str], out: Grounding, others: Sequence[str] = ()
+                 ) -> SceneObject | None:
     assert step.destination is not None
     chosen = context.chosen_destinations.get(index)
     if chosen is not None:
@@ -312,7 +314,8 @@ def _destination(step: Step, index: int, resolver: ReferenceResolver, context: P
         out.explanation.append(f"destination: {chosen} (chosen by the operator)")
         return found[0] if found else None
     np = replace(step.destination.object, quantity=1)
-    resolved = resolver.resolve(np, referents=previous, step=index, anchor=True)
+    resolved = resolver.resolve(np, referents=previous, step=index, anchor=True,
+                                others=others)
     if resolved.question is not None:
         resolved.question = replace(resolved.question, context={"role": "destination"})
     objects = _take(resolved, out)

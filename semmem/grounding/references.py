@@ -102,7 +102,8 @@ class ReferenceResolver:
 
     # ------------------------------------------------------------------ public
     def resolve(self, np: NounPhrase, *, referents: Sequence[str] = (), step: int = 0,
-                want_one: bool | None = None, anchor: bool = False) -> Resolved:
+                want_one: bool | None = None, anchor: bool = False,
+                others: Sequence[str] = ()) -> Resolved:
         """Resolve ``np`` to scene objects.
 
         Args:
@@ -114,6 +115,8 @@ class ReferenceResolver:
             anchor: ``np`` is what a relation or a destination is said of: "another nut"
                 there is another than the object placed or related, which the relation
                 ensures, so it needs nothing referred to before.
+            others: the objects an "other" of ``np`` excludes when nothing was referred to
+                before (a destination's: the objects placed).
         """
         phrase = describe_phrase(np, self.vocab)
         if is_demonstrative(np):
@@ -144,7 +147,7 @@ class ReferenceResolver:
             found = [o for o in found if o.color in np.colors]
         explanation = [f"'{phrase}' -> {type_name}{_attribute_words(np)}: "
                        f"candidates {_names(found) or 'none'}"]
-        found = self._apply_negation(np, found, explanation, referents)
+        found = self._apply_negation(np, found, explanation, referents or others)
         negated_relation = (np.negated or {}).get("relation")
         if isinstance(negated_relation, Relation):
             fitting = self._filter(negated_relation, found, referents, step, explanation)
