@@ -206,3 +206,33 @@ def test_nothing_changes_when_a_misreading_is_refused(cell: Any, tmp_path: Path)
                               "--memory", str(memory))
         assert code in (1, 2) and '"status": "done"' not in out, (text, out)
     assert digest(memory, memory.with_suffix(".owl")) == before
+
+
+#: The silent misreadings of the new corpus's development part on its first run (a wrong frame,
+#: ok, nothing unknown) whose right reading is a refusal, and those found while fixing: each
+#: ends in a question or a refusal. (The others are now read as their gold frames, checked by
+#: tests/language/test_corpus.py, and their classes are the tests above.)
+FOUND = [
+    "Pick up the second yellow washer to your left, the one in the middle of three green nuts "
+    "and one blue screw.",
+    "Pick up the orange clip that is in the middle of the three orange clips.",
+    "Pick up the blue screw that is the to the right of the leftmost blue screw from your "
+    "perspective.",
+    "Pick up the green nut that is in the middle of the five green nuts that are on the left "
+    "side of the table.",
+    "Grab the green nut at the very top right above yellow washer.",
+    "Pick up the green nut in the middle of the five green nut on your left.",
+    "robot move to your left and find a red washer please",
+    "robot could you move near the table",
+    "please move to the front of the crate",
+    "robot move to your right and find the box",
+    "take the closest nut to the box",
+    "put the washer on the upper side of the box",
+    "pick the top left nut",
+    "pick the nut far from the box",
+]
+
+
+@pytest.mark.parametrize("text", FOUND)
+def test_a_misreading_found_on_the_way_is_not_done(cell: Any, text: str) -> None:
+    not_done(cell(text)[0])
