@@ -11,7 +11,11 @@ letters swapped, or one inner letter dropped; seeded) and the frame compared wit
 expected one.
 
     .venv/bin/python bench/bench_parse.py [--corpus tests/data/corpus] [--repeat 20]
-        [--ontology ontology/base.owl] [--show-failures]
+        [--ontology ontology/base.owl] [--show-failures] [--baseline REV]
+
+With ``--baseline REV`` the parser of git revision REV (``bench/baseline_parser.py``) is scored
+on the same corpus and timed side by side with the current one, in one process on one lexicon:
+every instruction is parsed by both, in alternating order, ``--repeat`` times.
 """
 
 from __future__ import annotations
@@ -26,7 +30,8 @@ from collections import defaultdict
 from collections.abc import Callable
 from pathlib import Path
 
-from semmem.language.corpus import compare, frame_json, load_corpus, silently_wrong
+from semmem.language.corpus import CorpusCase, compare, frame_json, load_corpus, silently_wrong
+from semmem.language.frames import Frame
 from semmem.language.lexicon import lexicon_from_ontology_file
 from semmem.language.parser import Parser, parse, parser_for
 
@@ -46,6 +51,8 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=20)
     ap.add_argument("--show-failures", action="store_true")
     ap.add_argument("--seed", type=int, default=0, help="seed of the typo check")
+    ap.add_argument("--baseline", metavar="REV",
+                    help="also score and time the parser of this git revision, side by side")
     args = ap.parse_args()
 
     lexicon = lexicon_from_ontology_file(args.ontology)
@@ -68,22 +75,33 @@ def main() -> None:
             failures.append((case, frame))
             silent[key] += silently_wrong(case, frame)
 
-    times: list[float] = []
-    for _ in range(args.repeat):
-        for case in cases:
-            t = time.perf_counter()
-            parse(case.text, lexicon)
-            times.append((time.perf_counter() - t) * 1e6)
+    parsers: dict[str, Callable[[str], Frame]] = {"current": lambda text: parse(text, lexicon)}
+    if args.baseline:
+        from baseline_parser import load  # bench/, the folder of this script
+
+        old = load(args.baseline)
+        parsers[f"baseline {args.baseline}"] = lambda text: old.parse(text, lexicon)
+    times = _timed(parsers, cases, args.repeat)
 
     _table("category", total, right, silent, lambda key: key[1])
     print()
     _table("source corpus", total, right, silent, lambda key: key[0])
     print()
+    if args.baseline:
+        old_parse = parsers[f"baseline {args.baseline}"]
+        print(f"baseline {args.baseline}, scored on the same corpus (its frames compared with "
+              "the same expectations):")
+        _table("source corpus", total, *_scores(cases, old_parse), lambda key: key[0])
+        print()
     print(f"{'parse time (µs)':<22} {'median':>8} {'p95':>8} {'max':>8}   n")
-    print(
-        f"{'per instruction':<22} {statistics.median(times):>8.1f} "
-        f"{_percentile(times, 0.95):>8.1f} {max(times):>8.1f}   {len(times)}"
-    )
+    for name, values in times.items():
+        print(f"{name:<22} {statistics.median(values):>8.1f} "
+              f"{_percentile(values, 0.95):>8.1f} {max(values):>8.1f}   {len(values)}")
+    if args.baseline:
+        base = times[f"baseline {args.baseline}"]
+        print(f"p95 current / baseline: "
+              f"{_percentile(times['current'], 0.95) / _percentile(base, 0.95):.2f} "
+              "(side by side, alternating)")
     print(f"compiling the lexicon (once per lexicon): {compile_ms:.1f} ms")
 
     known = parser_for(lexicon).vocabulary.speller.is_known
@@ -126,6 +144,36 @@ def main() -> None:
         for kind, text, got, case in typo_failures:
             print(f"\ntypo ({kind}) {text!r}  [from {case.source}]")
             print(f"  got:      {json.dumps(got)}")
+
+
+def _timed(parsers: dict[str, Callable[[str], Frame]], cases: list[CorpusCase],
+           repeat: int) -> dict[str, list[float]]:
+    """Microseconds per parse of every case by every parser, the parsers taking turns (their
+    order reversed every case), so that both see the same machine load."""
+    times: dict[str, list[float]] = {name: [] for name in parsers}
+    order = list(parsers.items())
+    for _ in range(repeat):
+        for case in cases:
+            order.reverse()
+            for name, run in order:
+                t = time.perf_counter()
+                run(case.text)
+                times[name].append((time.perf_counter() - t) * 1e6)
+    return times
+
+
+def _scores(cases: list[CorpusCase], run: Callable[[str], Frame]
+            ) -> tuple[dict[tuple[str, str], int], dict[tuple[str, str], int]]:
+    right: dict[tuple[str, str], int] = defaultdict(int)
+    silent: dict[tuple[str, str], int] = defaultdict(int)
+    for case in cases:
+        frame = run(case.text)
+        key = (case.corpus, case.category)
+        if compare(case, frame):
+            right[key] += 1
+        else:
+            silent[key] += silently_wrong(case, frame)
+    return right, silent
 
 
 def _table(title: str, total: dict[tuple[str, str], int], right: dict[tuple[str, str], int],
