@@ -31,6 +31,7 @@ from semmem.language.nounphrase import (
     Cursor,
     NounPhraseReader,
     negate,
+    not_negated,
     operator_frame,
 )
 from semmem.language.tagger import Tag
@@ -197,6 +198,11 @@ class ClauseReader:
                 "two destinations for the same objects ('me' and another place): say where "
                 "they go"
             )
+        if destination is None and action in self._placing and any(
+                obj.proximity is not None and id(obj.proximity) in cur.comparative
+                for obj in objects):
+            cur.notes.append("'closer to …' / 'further from …' says which way, not where: name "
+                             "the place it goes ('next to the box', 'in the tray')")
         if (locative is not None and destination is None and not recipient
                 and action in self._placing
                 and not any(_destination_in(obj, cur.fixed) for obj in objects)):
@@ -279,8 +285,22 @@ class ClauseReader:
                 cur.notes.append("I cannot tell what 'but …' says about the object after "
                                  "'not …': say it again as one phrase")
         else:
-            negate(target, other)
+            not_negated(cur, other, negate(target, other))
+            self._more_negated(cur, target)
         return True, moved
+
+    def _more_negated(self, cur: Cursor, target: NounPhrase) -> None:
+        """ "except the red one and the blue one": a phrase with no head of its own after
+        "and" is left out too (one with a head is the next object: "… and the screw")."""
+        while _is_and(cur.peek()):
+            save = cur.i
+            cur.i += 1
+            other = self._nps.read(cur) if cur.kind() in NP_START else None
+            if other is None or other.type is not None or other.noun is not None or (
+                    other.pronoun is not None and other.pronoun not in ("that one", "them")):
+                cur.i = save
+                return
+            not_negated(cur, other, negate(target, other))
 
     def _objects(self, cur: Cursor) -> tuple[list[NounPhrase], Relation | None]:
         """The objects of a clause: ``NP {("," | "and") NP}``.

@@ -60,6 +60,7 @@ tagger matches them, longest first, beside the lexicon's domain phrases. Kinds:
 ``compound``  "north", "southwest", "diagonally", "upper left", "top right" …: a board's
               directions or two at once (refused)
 ``away``      "away from", "far from": where a part must not be (refused)
+``amount``    "a bit", "slightly", "a little": a distance nobody measured (refused)
 ``everything`` every object ("everything on the tray")
 ``same``      "the same" before a noun ("the same box"); alone it is the pronoun "it"
 ``filler``    politeness, greetings, adverbs and auxiliaries that carry no role ("could you",
@@ -108,7 +109,7 @@ immediately|hey there|hi there|hello there|now then|then please|as well|
 if you can|if possible|if you could|when you can|asap|with care|would|could|can|will|
 need|want|like|i|we|to|yes|sure|great|good|fine|very|really|only|exactly|other|
 same|hand side|front|back|mine|my|your|
-our|its|their|a bit|little bit|oh|hmm|er|okay then|and please|please and|
+our|its|their|oh|hmm|er|okay then|and please|please and|
 of course|at once|straight away|maybe|perhaps|possibly|probably|possible|
 do me a favour and|do me a favor and|if you would|if you do not mind|can i ask you to|
 may i ask you to|i ask you to|ask|be careful and|be careful|careful|be quick and|
@@ -313,6 +314,9 @@ _REGIONS = (
     "in the middle|in the center|in the centre|in the middle of|in the center of|"
     "in the centre of|to the top of|to the bottom of|the very middle|the exact center"
 )
+#: A distance nobody measured ("move the clip a bit to the left"): refused.
+_AMOUNTS = ("a bit|a little|a little bit|little bit|slightly|a tad|a touch|somewhat|a bit more|"
+            "a little more|a few centimeters|a few centimetres|a few cm")
 #: Directions of a board, or two directions at once ("southwest of", "to the upper left of",
 #: "diagonally"): one direction at a time, in the cell's words.
 _COMPOUND = (
@@ -414,8 +418,10 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
         table[phrase] = ("region", phrase)
     for phrase in _COMPOUND.split("|"):
         table[phrase] = ("compound", phrase)
-    for phrase in ("away from", "far from", "far away from", "away"):
-        table[phrase] = ("away", phrase) if phrase != "away" else ("particle", None)
+    for phrase in ("away from", "far from", "far away from"):
+        table[phrase] = ("away", phrase)
+    for phrase in _AMOUNTS.split("|"):
+        table[phrase] = ("amount", phrase)
     table["everything"] = ("everything", None)
     for phrase in ("the same", "same"):
         table[phrase] = ("same", None)

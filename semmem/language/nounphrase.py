@@ -33,6 +33,9 @@ ATTRS = ("color", "size", "shape")
 EVERYTHING = "PhysicalObject"
 #: Words that may stand inside a noun phrase without a role ("the only nut", "the very top").
 _INSIDE_FILLERS = frozenset({("only",), ("very",)})
+#: Comparatives of distance: "the nut closer to you" is the nearest (and "move the nut closer
+#: to the box" says where it goes, refused).
+_COMPARATIVES = frozenset({"closer", "nearer", "further", "farther"})
 #: Possessives, fillers of the grammar: "my box" is the box (as "the box").
 POSSESSIVES = frozenset({"my", "your", "our", "his", "her", "their", "its"})
 VIEW_RELATIONS = frozenset({"left_of", "right_of", "behind", "in_front_of"})
@@ -91,6 +94,9 @@ class Cursor:
         #: ids of the proximities whose anchor was not said ("the furthest clip"): the
         #: robot's, unless "from you" / "to me" follows the head
         self.defaulted: set[int] = set()
+        #: ids of the proximities said by a comparative ("closer to the box"): after a
+        #: placing verb with no destination they say where it goes, which no relation says
+        self.comparative: set[int] = set()
 
     def peek(self, ahead: int = 0) -> Tag | None:
         """The tag ``ahead`` places after the cursor, or None past the end."""
@@ -523,6 +529,8 @@ class NounPhraseReader:
         np.proximity = Proximity(relation, anchor, rank)
         if defaulted:
             cur.defaulted.add(id(np.proximity))
+        if tag.words[0] in _COMPARATIVES:
+            cur.comparative.add(id(np.proximity))
         return True
 
     def late_anchor(self, cur: Cursor, np: NounPhrase) -> bool:
@@ -700,14 +708,21 @@ def add_negated(np: NounPhrase, key: str, value: str) -> None:
     np.negated = negated
 
 
-def negate(target: NounPhrase, other: NounPhrase) -> None:
-    """Put what ``other`` says into ``target.negated``."""
-    if (
-        other.pronoun is not None
-        and other.type is None
-        and not any(getattr(other, a) for a in ATTRS)
-    ):
-        target.negated = {**(target.negated or {}), "pronoun": other.pronoun}
+def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
+    """Put what ``other`` says into ``target.negated``.
+
+    Returns what of ``other`` a negation cannot say ("a rank": "except the leftmost one", "a
+    distance": "not the one closest to the box", "a second place"), for the caller to refuse:
+    leaving it out would leave out too little.
+    """
+    lost = []
+    if other.pronoun is not None and other.type is None and not any(
+            getattr(other, a) for a in ATTRS):
+        if other.relation is not None and other.pronoun in ("them", "that one"):
+            # "except those in the box": what is in the box
+            target.negated = {**(target.negated or {}), "relation": other.relation}
+        else:
+            target.negated = {**(target.negated or {}), "pronoun": other.pronoun}
     for key in ATTRS:
         value = getattr(other, key)
         if value is not None:
@@ -718,8 +733,25 @@ def negate(target: NounPhrase, other: NounPhrase) -> None:
         add_negated(target, "type", other.type)
     if other.superlative is not None:
         target.negated = {**(target.negated or {}), "superlative": other.superlative}
-    if other.relation is not None and other.type is None and other.pronoun is None:
-        target.negated = {**(target.negated or {}), "relation": other.relation}
+    if other.relation is not None and other.pronoun is None:
+        if other.type in (None, target.type):  # "except the nut in the box"
+            target.negated = {**(target.negated or {}), "relation": other.relation}
+        else:
+            lost.append("a type and a place together")
+    if other.ordinal is not None:
+        lost.append("a rank")
+    if other.proximity is not None:
+        lost.append("a distance")
+    if other.relations:
+        lost.append("a second place")
+    return lost
+
+
+def not_negated(cur: Cursor, other: NounPhrase, lost: list[str]) -> None:
+    """The note for what ``negate`` could not leave out."""
+    if lost:
+        cur.notes.append(f"I cannot leave out an object by {lost[0]}: say which ones to take "
+                         "instead ('the nuts on the tray')")
 
 
 def pronoun_with_relation(np: NounPhrase | None, fixed: set[int]) -> bool:

@@ -102,6 +102,7 @@ from semmem.language.nounphrase import (
     Cursor,
     NounPhraseReader,
     negate,
+    not_negated,
     pronoun_with_relation,
 )
 from semmem.language.tagger import Tag, Vocabulary
@@ -112,7 +113,7 @@ _CONTENT = frozenset({
     "dem", "rel", "side", "me", "table", "unknown_robot", "ordnum", "extreme", "held", "with",
     "other", "fromside", "neither", "nor", "or", "either", "wh", "deictic", "exist",
     "reciprocal", "vague", "rowend", "mult", "prox", "everything", "same", "region",
-    "compound", "away",
+    "compound", "away", "amount",
 })
 #: Why a word no rule could place cannot be read, by its kind, the most telling first
 #: (docs/language.md, "Refused").
@@ -136,6 +137,7 @@ _REFUSED = {
                 "behind, in front of, on, in, next to",
     "away": "'{}' says where it must not be, not where it goes: say where to put it ('next "
             "to the box', 'in the tray')",
+    "amount": "'{}': a distance I cannot measure; say where it goes ('left of the box')",
 }
 _CACHE_SIZE = 8
 
@@ -492,7 +494,7 @@ class Parser:
             return None
         target = positive if positive is not None else NounPhrase()
         for neg in negatives:
-            negate(target, neg)
+            not_negated(cur, neg, negate(target, neg))
         return Step(action=None, object=target, destination=None)
 
 
