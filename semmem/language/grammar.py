@@ -335,9 +335,11 @@ _ROW_ENDS = {
     "top": ("at the top", "at the very top"),
     "bottom": ("at the bottom", "at the very bottom"),
     "left": ("on the far left", "at the far left", "to the far left", "on the very left",
-             "at the very left", "on the extreme left"),
+             "at the very left", "on the extreme left", "on your far left", "to your far left",
+             "at your far left"),
     "right": ("on the far right", "at the far right", "to the far right", "on the very right",
-              "at the very right", "on the extreme right"),
+              "at the very right", "on the extreme right", "on your far right",
+              "to your far right", "at your far right"),
 }
 
 #: Words that say no number ("some nuts"): the robot asks how many.

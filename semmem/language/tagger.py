@@ -33,6 +33,9 @@ _NOUN_CONTINUES = frozenset({"type", "color", "size", "shape", "one", "ones", "s
 #: ("back" is a particle, "front" a filler): before a noun they name the end of a row.
 _ROW_WORDS = {"front": "front", "back": "back", "rear": "back"}
 
+#: Kinds of function words that turn an instruction's meaning around: no misspelt word is
+#: corrected into one of them (it stays unknown, and is asked about).
+_LOGIC_KINDS = frozenset({"neg", "but", "corr", "except", "or", "nor", "either", "neither"})
 #: Words after which a word is a noun: possessives and articles ("my hand", "the lift").
 _BEFORE_NOUNS = frozenset({"my", "your", "his", "her", "its", "our", "their", "the", "a", "an"})
 
@@ -120,7 +123,12 @@ class Vocabulary:
         self.max_len = max(len(k) for k in (*domain, *self.function))
         domain_words = {w for key in domain for w in key} - gerunds
         function_words = {w for key in self.function for w in key}
-        self.speller = SpellingCorrector(domain_words, function_words, gerunds,
+        # the short words of negation, choice and correction turn an instruction's meaning
+        # around: a misspelt word is never read as one ("abut" is no "but", "nto" no "not")
+        logic = {w for key, (kind, _) in self.function.items()
+                 if kind in _LOGIC_KINDS and len(key) == 1 for w in key if len(w) <= 4}
+        logic -= domain_words
+        self.speller = SpellingCorrector(domain_words, function_words - logic, gerunds | logic,
                                          common_english_words())
         filler_words = {w for key, (kind, _) in self.function.items()
                         if kind in ("filler", "cop", "relpron", "opframe") for w in key}
