@@ -230,6 +230,7 @@ FOUND = [
     "put the washer on the upper side of the box",
     "pick the top left nut",
     "pick the nut far from the box",
+    "pick up the next to the farthest blue screw",  # the held-back part's one, after its look
 ]
 
 

@@ -248,7 +248,7 @@ class NounPhraseReader:
         elif not modifiers and not seen_det and quantity is None:
             cur.i = start
             return None
-        elif not modifiers and quantity is None and cur.kind() not in ("rel", "side", "prox"):
+        elif not modifiers and quantity is None and cur.kind() != "prox":
             # "the" and nothing a phrase can rest on: not a reference to anything
             cur.unread.append(cur.i - 1)
         else:
