@@ -141,12 +141,7 @@ class ReferenceResolver:
                      f"word for (e.g. 'nut'), or say what kind of thing it is: "
                      f"'a {np.noun} is a part'.{seen}",
             ))
-        type_name = np.type or "PhysicalObject"
-        found = self._query(type_name, np)
-        if np.colors:
-            found = [o for o in found if o.color in np.colors]
-        explanation = [f"'{phrase}' -> {type_name}{_attribute_words(np)}: "
-                       f"candidates {_names(found) or 'none'}"]
+        type_name, found, explanation = self._words(np, phrase)
         found = self._apply_negation(np, found, explanation, referents or others)
         negated_relation = (np.negated or {}).get("relation")
         if isinstance(negated_relation, Relation):
@@ -234,6 +229,17 @@ class ReferenceResolver:
                            f"{_names(kept) or 'none'}")
         return kept
 
+    def _words(self, np: NounPhrase, phrase: str
+               ) -> tuple[str, list[SceneObject], list[str]]:
+        """What fits the type and attributes of ``np`` (its colours among them): the type
+        asked for, the candidates, and the explanation's first line."""
+        type_name = np.type or "PhysicalObject"
+        found = self._query(type_name, np)
+        if np.colors:
+            found = [o for o in found if o.color in np.colors]
+        return type_name, found, [f"'{phrase}' -> {type_name}{_attribute_words(np)}: "
+                                  f"candidates {_names(found) or 'none'}"]
+
     def _proximity(self, np: NounPhrase, proximity: Proximity, found: list[SceneObject],
                    referents: Sequence[str], phrase: str, step: int,
                    explanation: list[str]) -> Resolved:
@@ -294,12 +300,8 @@ class ReferenceResolver:
         single salient object); otherwise the question lists what fits. It never refers to
         an earlier instruction."""
         words = replace(np, pronoun=None, quantity=1)
-        type_name = np.type or "PhysicalObject"
-        found = self._query(type_name, words)
-        if np.colors:
-            found = [o for o in found if o.color in np.colors]
-        explanation = [f"'{phrase}' -> {type_name}{_attribute_words(np)}: "
-                       f"candidates {_names(found) or 'none'} (I cannot see where you point)"]
+        type_name, found, explanation = self._words(words, phrase)
+        explanation[-1] += " (I cannot see where you point)"
         if not found:
             return self._closest(words, type_name, describe_phrase(words, self.vocab), step,
                                  explanation)

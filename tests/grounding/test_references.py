@@ -9,7 +9,6 @@ nut_3 blue (0.40, 0.05), screw_1 blue (0.36, -0.05), screw_2 blue (0.30, 0.02), 
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -18,21 +17,11 @@ from semmem.grounding.model import Grounding
 from semmem.grounding.planner import PlanContext, ground, similar_types
 from semmem.language.parser import parse
 from semmem.memory.embedded import EmbeddedStore
-from semmem.memory.files import packaged_shapes
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.validation import Validator
 from semmem.records import SceneObject
 from tests.conftest import SCENES, SKILLS
-
-
-@pytest.fixture(scope="module")
-def table(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedStore]:
-    store = EmbeddedStore(Path(tmp_path_factory.mktemp("refs")) / "m.sqlite3",
-                          skill_names=SKILLS)
-    load_scene(store, read_scene_file(SCENES / "workbench.yaml"), Validator(packaged_shapes()))
-    yield store
-    store.close()
 
 
 def plan(table: EmbeddedStore, text: str, *previous: str) -> Grounding:
