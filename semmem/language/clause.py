@@ -285,7 +285,7 @@ class ClauseReader:
                 cur.notes.append("I cannot tell what 'but …' says about the object after "
                                  "'not …': say it again as one phrase")
         else:
-            not_negated(cur, other, negate(target, other))
+            not_negated(cur, negate(target, other))
             self._more_negated(cur, target)
         return True, moved
 
@@ -300,7 +300,7 @@ class ClauseReader:
                     other.pronoun is not None and other.pronoun not in ("that one", "them")):
                 cur.i = save
                 return
-            not_negated(cur, other, negate(target, other))
+            not_negated(cur, negate(target, other))
 
     def _objects(self, cur: Cursor) -> tuple[list[NounPhrase], Relation | None]:
         """The objects of a clause: ``NP {("," | "and") NP}``.

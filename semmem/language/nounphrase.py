@@ -268,7 +268,7 @@ class NounPhraseReader:
         if both and not plural and np.pronoun is None and _is_and_tag(cur.peek()):
             np.quantity = 1  # "both the nut and the washer": one of each
         if (np.proximity is not None and np.quantity not in (1, None)
-                and "I pick out one object" not in " ".join(cur.notes)):
+                and np.ordinal is None and np.superlative is None):  # else said just above
             cur.notes.append("I pick out one object by distance ('the nut closest to you'), not "
                              "several: name them one by one")
         if (any(t.kind == "other" and "different" in t.words for t in modifiers)
@@ -317,9 +317,6 @@ class NounPhraseReader:
                     rank, np.ordinal = np.ordinal.rank, None
                 np.proximity = Proximity(tag.value[0], _robot(), rank)
                 cur.defaulted.add(id(np.proximity))
-            elif tag.kind == "filler" and tag.words in _INSIDE_FILLERS and seen:
-                cur.i += 1
-                continue
             elif tag.kind == "held":
                 pass
             elif tag.kind == "paren":  # "the (green) nut"
@@ -747,7 +744,7 @@ def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
     return lost
 
 
-def not_negated(cur: Cursor, other: NounPhrase, lost: list[str]) -> None:
+def not_negated(cur: Cursor, lost: list[str]) -> None:
     """The note for what ``negate`` could not leave out."""
     if lost:
         cur.notes.append(f"I cannot leave out an object by {lost[0]}: say which ones to take "

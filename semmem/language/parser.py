@@ -267,7 +267,7 @@ class Parser:
             **notes,  # type: ignore[arg-type]
         )
         wrong = problems(frame)
-        if wrong and not unknown:
+        if wrong:  # the unknown words stay listed: teaching them would not mend the frame
             frame.ok, frame.error, frame.steps = False, wrong[0], []
         return frame
 
@@ -494,7 +494,7 @@ class Parser:
             return None
         target = positive if positive is not None else NounPhrase()
         for neg in negatives:
-            not_negated(cur, neg, negate(target, neg))
+            not_negated(cur, negate(target, neg))
         return Step(action=None, object=target, destination=None)
 
 
