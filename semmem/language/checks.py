@@ -4,7 +4,8 @@ reach the robot.
 
 A step of an action has an object; a destination names a thing by a type, a word, an
 attribute or a referent; every phrase inside a frame (anchors of relations, of proximities,
-the second anchor of "between") names something; relations and proximities are ones grounding
+the second anchor of "between") names something, and ranks its objects at most once (a row, a
+size or a distance: grounding applies one); relations and proximities are ones grounding
 evaluates. ``problems`` lists what is wrong, in words the operator can act on.
 """
 
@@ -58,6 +59,8 @@ def _phrase_problems(np: NounPhrase, where: str, role: str) -> Iterator[str]:
         yield f"a phrase in {where} names no object (the {role} of nothing): name it"
     if np.pronoun is not None and np.pronoun not in PRONOUNS:
         yield f"'{np.pronoun}' in {where} refers to nothing I know"
+    if sum(x is not None for x in (np.ordinal, np.superlative, np.proximity)) > 1:
+        yield f"a phrase in {where} ranks its object twice (by row, size or distance): say one"
     for relation in np.all_relations():
         yield from _relation_problems(relation, where)
     negated = (np.negated or {}).get("relation")

@@ -267,6 +267,10 @@ class NounPhraseReader:
                              "the left')")
         if both and not plural and np.pronoun is None and _is_and_tag(cur.peek()):
             np.quantity = 1  # "both the nut and the washer": one of each
+        if sum(x is not None for x in (np.ordinal, np.superlative, np.proximity)) > 1:
+            cur.notes.append("two ranks for one object ('the leftmost nut closest to you'): say "
+                             "one, and the other as a place ('the nut closest to you on the "
+                             "left')")
         if (np.proximity is not None and np.quantity not in (1, None)
                 and np.ordinal is None and np.superlative is None):  # else said just above
             cur.notes.append("I pick out one object by distance ('the nut closest to you'), not "

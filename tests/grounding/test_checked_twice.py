@@ -36,6 +36,8 @@ SLIPS = {
     "a proximity it cannot evaluate": Step("pick", nut(proximity=Proximity(
         "beside", NounPhrase(pronoun="you", quantity=None)))),
     "a phrase that names nothing": Step("pick", nut(relation=Relation("next_to", NounPhrase()))),
+    "two ranks for one object": Step("pick", nut(ordinal=Ordinal(1, "left"), proximity=Proximity(
+        "nearest", NounPhrase(pronoun="you", quantity=None)))),
 }
 
 
