@@ -158,11 +158,24 @@ def test_generated_sentences_keep_the_properties(sentence: Sentence, lexicon: Le
     _check(sentence, lexicon)
 
 
+def _readable(sentence: Sentence) -> bool:
+    """Whether the grammar takes the sentence: an object, no trap, one rank at most."""
+    s = sentence.slots
+    return s["object"] == "np" and not s["trap"] and not (s["rank"] and s["proximity"]) \
+        and not (s["proximity"] and s["number"])
+
+
 def test_most_generated_sentences_are_read_and_keep_the_properties(lexicon: Lexicon) -> None:
-    """A seeded sweep: the properties hold, and they are not kept by refusing everything."""
+    """A seeded sweep: the properties hold, and they are not kept by refusing everything:
+    nearly all the sentences the grammar takes are read."""
     rng = random.Random(25)
-    read = sum(_check(drawn(rng), lexicon) for _ in range(300))
-    assert read >= 120, f"only {read} of 300 generated sentences were read"
+    sweep = [drawn(rng) for _ in range(600)]
+    read = {id(s) for s in sweep if _check(s, lexicon)}
+    readable = [s for s in sweep if _readable(s)]
+    taken = sum(id(s) in read for s in readable)
+    assert len(readable) >= 60 and taken >= 0.9 * len(readable), (
+        f"{taken} of {len(readable)} readable sentences read: "
+        + "; ".join(s.text() for s in readable if id(s) not in read)[:2000])
 
 
 def test_the_traps_are_refused(lexicon: Lexicon) -> None:
