@@ -29,7 +29,7 @@ from semmem.errors import (
 )
 from semmem.grounding import model as q
 from semmem.grounding.model import Grounding, PlannedStep, Proposal, Question
-from semmem.grounding.planner import PlanContext, ground
+from semmem.grounding.planner import PlanContext, ground, unknown_words_question
 from semmem.language.frames import Frame
 from semmem.language.parser import parse
 from semmem.learning.learner import Learner, linked_action, new_type, relink
@@ -206,7 +206,8 @@ class Session:
             if frame.suggestions:
                 message += "; " + "; ".join(f"'{w}' is not '{s}'"
                                             for w, s in frame.suggestions.items())
-            return self._result(instruction, status, frame=frame, message=message)
+            return self._result(instruction, status, frame=frame, message=message,
+                                question=unknown_words_question(frame))
         context = PlanContext(last_referents=self.store.last_referents(),
                               last_action=self.last_action)
         learned: list[str] = []

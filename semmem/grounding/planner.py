@@ -169,17 +169,9 @@ def check_frame(frame: Frame, view: SceneView, vocab: Vocabulary) -> Question | 
     Returns:
         The refusal (a question with status ``unknown_concept`` or ``refused``), or None.
     """
-    nouns = {np.noun for np in _phrases(frame) if np.type is None and np.noun}
-    words = [w for w in frame.unknown if w not in nouns]
-    if words:
-        hints = [f"did you mean '{frame.suggestions[w]}'? ('{w}' is another word)"
-                 for w in words if w in frame.suggestions]
-        said = "', '".join(words)
-        return Question(
-            kind=UNKNOWN_WORD, status="unknown_concept", subject=words[0],
-            text=f"I do not understand '{said}' in '{frame.instruction}', so I will not act "
-                 "on it" + (f"; {'; '.join(hints)}" if hints else "") + ". Say it with words "
-                 "I know, or teach me the word first.")
+    unknown = unknown_words_question(frame)
+    if unknown is not None:
+        return unknown
     wrong = problems(frame)  # the parser's own check, made again: a slip never reaches a skill
     if wrong:
         return Question(kind=AMBIGUOUS, status="refused", subject=frame.instruction,
@@ -218,6 +210,23 @@ def check_frame(frame: Frame, view: SceneView, vocab: Vocabulary) -> Question | 
                 text=f"I cannot put things {dest.relation.replace('_', ' ')} objects; I can "
                      "put them in, on, next to, left or right of, behind or in front of one.")
     return None
+
+
+def unknown_words_question(frame: Frame) -> Question | None:
+    """The question about the words of ``frame`` that are not understood (other than nouns
+    its phrases rest on, which grounding asks about with the scene), or None."""
+    nouns = {np.noun for np in _phrases(frame) if np.type is None and np.noun}
+    words = [w for w in frame.unknown if w not in nouns]
+    if not words:
+        return None
+    hints = [f"did you mean '{frame.suggestions[w]}'? ('{w}' is another word)"
+             for w in words if w in frame.suggestions]
+    said = "', '".join(words)
+    return Question(
+        kind=UNKNOWN_WORD, status="unknown_concept", subject=words[0],
+        text=f"I do not understand '{said}' in '{frame.instruction}', so I will not act "
+             "on it" + (f"; {'; '.join(hints)}" if hints else "") + ". Say it with words "
+             "I know, or teach me the word first.")
 
 
 def _phrases_of(np: NounPhrase | None) -> list[NounPhrase]:
