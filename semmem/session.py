@@ -30,7 +30,7 @@ from semmem.errors import (
 )
 from semmem.grounding import model as q
 from semmem.grounding.model import Grounding, PlannedStep, Proposal, Question
-from semmem.grounding.planner import PlanContext, ground
+from semmem.grounding.planner import PlanContext, ground, unknown_words_question
 from semmem.language.frames import Frame
 from semmem.language.parser import parse
 from semmem.learning.type_answers import parse_type_answer
@@ -107,6 +107,12 @@ class RunResult:
     """``json.dumps(scene)`` where it was at hand (the snapshot keeps it), for the service."""
 
     @property
+    def corrected(self) -> dict[str, str]:
+        """The words the reading took as others, as written -> as read: spelling corrections
+        ("pikc" -> "pick") and abbreviations ("u" -> "you"); stated in every result."""
+        return dict(self.frame.corrections) if self.frame is not None else {}
+
+    @property
     def exit_code(self) -> int:
         if self.status == "done":
             return 0
@@ -121,6 +127,7 @@ class RunResult:
             "proposals": [p.to_json() for p in self.question.proposals] if self.question else [],
             "explanation": list(self.explanation) if explain else [],
             "scene": self.scene,
+            "corrected": self.corrected,
         }
         if self.learned:
             out["learned"] = list(self.learned)
@@ -210,7 +217,8 @@ class Session:
             if frame.suggestions:
                 message += "; " + "; ".join(f"'{w}' is not '{s}'"
                                             for w, s in frame.suggestions.items())
-            return self._result(instruction, status, frame=frame, message=message)
+            return self._result(instruction, status, frame=frame, message=message,
+                                question=unknown_words_question(frame))
         context = PlanContext(last_referents=self.store.last_referents(),
                               last_action=self.last_action)
         learned: list[str] = []
@@ -254,6 +262,7 @@ class Session:
         else:
             return self._result(instruction, "needs_answer", question=grounding.question,
                                 explanation=grounding.explanation, learned=learned,
+                                frame=frame,
                                 message=f"still unresolved after {MAX_ROUNDS} questions")
         return self._execute(instruction, frame, grounding, learned)
 

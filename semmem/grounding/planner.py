@@ -27,6 +27,7 @@ from semmem.grounding.references import (
     SceneView,
     describe_object,
 )
+from semmem.language.checks import problems
 from semmem.language.frames import Frame, NounPhrase, Relation, Step
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.vocabulary import Vocabulary
@@ -86,6 +87,7 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
     robot_name, robot_type = robot
     out.explanation.append(f"actor: {robot_name} ({robot_type})")
     previous: list[str] = list(context.last_referents)
+    resolver.mentioned = list(context.last_referents)
     for index, step in enumerate(frame.steps):
         term = step.action or context.last_action or "pick"
         if step.destination is not None and step.destination.object.pronoun == "me":
@@ -110,7 +112,8 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             # the skill places in the robot's frame: the operator's left is the robot's right
             relation = geometry.robot_relation(step.destination.relation,
                                                step.destination.frame)
-            dest = _destination(step, index, resolver, context, previous, out)
+            dest = _destination(step, index, resolver, context, previous, out,
+                                others=[t.name for t in targets])
             if dest is None:
                 return out
             destination = dest
@@ -151,6 +154,9 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             ))
             _apply_effect(view, term, target, destination, relation, vocab)
         previous = [t.name for t in targets]
+        resolver.mentioned.extend(previous)
+        if destination is not None:
+            resolver.mentioned.append(destination.name)
     _mark_holding(out.steps)
     return out
 
@@ -163,17 +169,13 @@ def check_frame(frame: Frame, view: SceneView, vocab: Vocabulary) -> Question | 
     Returns:
         The refusal (a question with status ``unknown_concept`` or ``refused``), or None.
     """
-    nouns = {np.noun for np in _phrases(frame) if np.type is None and np.noun}
-    words = [w for w in frame.unknown if w not in nouns]
-    if words:
-        hints = [f"did you mean '{frame.suggestions[w]}'? ('{w}' is another word)"
-                 for w in words if w in frame.suggestions]
-        said = "', '".join(words)
-        return Question(
-            kind=UNKNOWN_WORD, status="unknown_concept", subject=words[0],
-            text=f"I do not understand '{said}' in '{frame.instruction}', so I will not act "
-                 "on it" + (f"; {'; '.join(hints)}" if hints else "") + ". Say it with words "
-                 "I know, or teach me the word first.")
+    unknown = unknown_words_question(frame)
+    if unknown is not None:
+        return unknown
+    wrong = problems(frame)  # the parser's own check, made again: a slip never reaches a skill
+    if wrong:
+        return Question(kind=AMBIGUOUS, status="refused", subject=frame.instruction,
+                        text=f"I will not act on '{frame.instruction}': {wrong[0]}.")
 
     def physical() -> int:  # counted only for a number asked for: a pass over the scene
         return sum(1 for o in view.objects.values() if vocab.is_a(o.type, "PhysicalObject"))
@@ -210,6 +212,23 @@ def check_frame(frame: Frame, view: SceneView, vocab: Vocabulary) -> Question | 
     return None
 
 
+def unknown_words_question(frame: Frame) -> Question | None:
+    """The question about the words of ``frame`` that are not understood (other than nouns
+    its phrases rest on, which grounding asks about with the scene), or None."""
+    nouns = {np.noun for np in _phrases(frame) if np.type is None and np.noun}
+    words = [w for w in frame.unknown if w not in nouns]
+    if not words:
+        return None
+    hints = [f"did you mean '{frame.suggestions[w]}'? ('{w}' is another word)"
+             for w in words if w in frame.suggestions]
+    said = "', '".join(words)
+    return Question(
+        kind=UNKNOWN_WORD, status="unknown_concept", subject=words[0],
+        text=f"I do not understand '{said}' in '{frame.instruction}', so I will not act "
+             "on it" + (f"; {'; '.join(hints)}" if hints else "") + ". Say it with words "
+             "I know, or teach me the word first.")
+
+
 def _phrases_of(np: NounPhrase | None) -> list[NounPhrase]:
     """``np`` and every phrase inside it (anchors, second anchors, negated relations)."""
     out: list[NounPhrase] = []
@@ -225,6 +244,8 @@ def _phrases_of(np: NounPhrase | None) -> list[NounPhrase]:
             stack.append(rel.object)
             if rel.second is not None:
                 stack.append(rel.second)
+        if cur.proximity is not None:
+            stack.append(cur.proximity.object)
     return out
 
 
@@ -293,7 +314,8 @@ def _targets(step: Step, index: int, frame: Frame, resolver: ReferenceResolver,
 
 
 def _destination(step: Step, index: int, resolver: ReferenceResolver, context: PlanContext,
-                 previous: Sequence[str], out: Grounding) -> SceneObject | None:
+                 previous: Sequence[str], out: Grounding, others: Sequence[str] = ()
+                 ) -> SceneObject | None:
     assert step.destination is not None
     chosen = context.chosen_destinations.get(index)
     if chosen is not None:
@@ -301,7 +323,8 @@ def _destination(step: Step, index: int, resolver: ReferenceResolver, context: P
         out.explanation.append(f"destination: {chosen} (chosen by the operator)")
         return found[0] if found else None
     np = replace(step.destination.object, quantity=1)
-    resolved = resolver.resolve(np, referents=previous, step=index)
+    resolved = resolver.resolve(np, referents=previous, step=index, anchor=True,
+                                others=others)
     if resolved.question is not None:
         resolved.question = replace(resolved.question, context={"role": "destination"})
     objects = _take(resolved, out)

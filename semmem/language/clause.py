@@ -27,9 +27,11 @@ from dataclasses import dataclass
 from semmem.language.frames import NounPhrase, Relation, Step
 from semmem.language.nounphrase import (
     NP_START,
+    POSSESSIVES,
     Cursor,
     NounPhraseReader,
     negate,
+    not_negated,
     operator_frame,
 )
 from semmem.language.tagger import Tag
@@ -99,6 +101,11 @@ class ClauseReader:
             cur.i += 1  # "take off the top clip"
         if cur.kind() == "me" and cur.kind(1) in NP_START:
             cur.i += 1
+            return True
+        if (cur.kind() == "me" and cur.kind(1) == "filler"
+                and cur.peek(1).words[0] in POSSESSIVES  # type: ignore[union-attr]
+                and cur.kind(2) in NP_START):
+            cur.i += 2  # "bring me my clip"
             return True
         if cur.kind() == "me" and _is_colon(cur.peek(1)) and cur.kind(2) in NP_START:
             cur.i += 2
@@ -191,6 +198,16 @@ class ClauseReader:
                 "two destinations for the same objects ('me' and another place): say where "
                 "they go"
             )
+        if destination is None and action in self._placing and any(
+                obj.proximity is not None and id(obj.proximity) in cur.comparative
+                for obj in objects):
+            cur.notes.append("'closer to …' / 'further from …' says which way, not where: name "
+                             "the place it goes ('next to the box', 'in the tray')")
+        if (locative is not None and destination is None and not recipient
+                and action in self._placing
+                and not any(_destination_in(obj, cur.fixed) for obj in objects)):
+            # "underneath the clip, place the nut": a placing verb that names no destination
+            destination, locative = locative, None
         if locative is not None:
             for obj in objects:
                 _locate(obj, copy.deepcopy(locative), cur.fixed)
@@ -268,8 +285,22 @@ class ClauseReader:
                 cur.notes.append("I cannot tell what 'but …' says about the object after "
                                  "'not …': say it again as one phrase")
         else:
-            negate(target, other)
+            not_negated(cur, negate(target, other))
+            self._more_negated(cur, target)
         return True, moved
+
+    def _more_negated(self, cur: Cursor, target: NounPhrase) -> None:
+        """ "except the red one and the blue one": a phrase with no head of its own after
+        "and" is left out too (one with a head is the next object: "… and the screw")."""
+        while _is_and(cur.peek()):
+            save = cur.i
+            cur.i += 1
+            other = self._nps.read(cur) if cur.kind() in NP_START else None
+            if other is None or other.type is not None or other.noun is not None or (
+                    other.pronoun is not None and other.pronoun not in ("that one", "them")):
+                cur.i = save
+                return
+            not_negated(cur, negate(target, other))
 
     def _objects(self, cur: Cursor) -> tuple[list[NounPhrase], Relation | None]:
         """The objects of a clause: ``NP {("," | "and") NP}``.
@@ -421,6 +452,17 @@ def _detach_destinations(objects: list[NounPhrase], fixed: set[int]) -> list[Rel
     out.reverse()
     return out
 
+
+
+def _destination_in(np: NounPhrase, fixed: set[int]) -> bool:
+    """Whether a placing verb would take a destination from ``np``'s relations (the test of
+    ``_detach_destination``, changing nothing)."""
+    holder: NounPhrase | None = np
+    while holder is not None and holder.relation is not None:
+        if id(holder.relation) not in fixed:
+            return True
+        holder = holder.relation.object
+    return False
 
 
 def _detach_destination(np: NounPhrase, fixed: set[int]) -> Relation | None:

@@ -33,6 +33,9 @@ _NOUN_CONTINUES = frozenset({"type", "color", "size", "shape", "one", "ones", "s
 #: ("back" is a particle, "front" a filler): before a noun they name the end of a row.
 _ROW_WORDS = {"front": "front", "back": "back", "rear": "back"}
 
+#: Kinds of function words that turn an instruction's meaning around: no misspelt word is
+#: corrected into one of them (it stays unknown, and is asked about).
+_LOGIC_KINDS = frozenset({"neg", "but", "corr", "except", "or", "nor", "either", "neither"})
 #: Words after which a word is a noun: possessives and articles ("my hand", "the lift").
 _BEFORE_NOUNS = frozenset({"my", "your", "his", "her", "its", "our", "their", "the", "a", "an"})
 
@@ -120,7 +123,12 @@ class Vocabulary:
         self.max_len = max(len(k) for k in (*domain, *self.function))
         domain_words = {w for key in domain for w in key} - gerunds
         function_words = {w for key in self.function for w in key}
-        self.speller = SpellingCorrector(domain_words, function_words, gerunds,
+        # the short words of negation, choice and correction turn an instruction's meaning
+        # around: a misspelt word is never read as one ("abut" is no "but", "nto" no "not")
+        logic = {w for key, (kind, _) in self.function.items()
+                 if kind in _LOGIC_KINDS and len(key) == 1 for w in key if len(w) <= 4}
+        logic -= domain_words
+        self.speller = SpellingCorrector(domain_words, function_words - logic, gerunds | logic,
                                          common_english_words())
         filler_words = {w for key, (kind, _) in self.function.items()
                         if kind in ("filler", "cop", "relpron", "opframe") for w in key}
@@ -239,7 +247,12 @@ def _in_context(tags: list[Tag]) -> list[Tag]:
     - a verb of the lexicon after a possessive or an article is a noun nobody defined ("put
       it in my hand");
     - "wait" opening an instruction before a comma is a correction marker ("wait, not the
-      nut, the washer").
+      nut, the washer");
+    - "the same" before a noun or an adjective is ``same`` ("the same box"), else the pronoun
+      "it" ("do the same", "pick the same");
+    - "and next to …" is "and" and the relation "next to", not "and next" (then) and "to";
+    - "right" of a relation after "top", "bottom", "front", "back" is the direction "top
+      right" (refused), not "right above".
     """
     out: list[Tag] = []
     i = 0
@@ -275,6 +288,28 @@ def _in_context(tags: list[Tag]) -> list[Tag]:
         if (not out and tag.kind == "unknown" and tag.value == "wait" and nxt is not None
                 and nxt.kind == "comma"):
             out.append(Tag("corr", None, tag.words))
+            i += 1
+            continue
+        if (tag.kind == "rel" and len(tag.words) > 1 and tag.words[0] == "right" and out
+                and out[-1].kind in ("extreme", "rowend")
+                and out[-1].value in ("top", "bottom", "front", "back")):
+            # "at the very top right above the washer": "top right" is two directions, not
+            # the top and "right above"
+            out.append(Tag("compound", f"{out[-1].words[-1]} right", tag.words[:1]))
+            out.append(Tag("rel", tag.value, tag.words[1:]))
+            i += 1
+            continue
+        if (tag.kind == "conj" and tag.words[-1] == "next" and nxt is not None
+                and nxt.kind == "rel" and nxt.words[0] == "to"):
+            # "… and next to the washer": "and" and the relation "next to", not "and next"
+            out.append(Tag("conj", "and", tag.words[:-1]))
+            out.append(Tag("rel", ("next_to", "at"), ("next", *nxt.words)))
+            i += 2
+            continue
+        if tag.kind == "same" and (nxt is None or nxt.kind not in _NOUN_CONTINUES):
+            # "the same" alone is "it"; "the same box" keeps its noun (grounding: the box
+            # mentioned last)
+            out.append(Tag("pron", "it", tag.words))
             i += 1
             continue
         out.append(tag)
