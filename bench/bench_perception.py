@@ -11,12 +11,15 @@ rendering).
 
     .venv/bin/python bench/bench_perception.py --scenes 200 --seed 0
 
-With ``--real DIR`` it scores labelled real frames instead (``bench/real_frames.py``): every
-``*.pcd`` (an organised, labelled cloud such as mOSD's) and every RGB-D ``*.json`` with a
-``labels`` image in DIR, perceived twice by two perceivers: labelled objects found, false parts,
-size errors and whether the two runs gave the same records.
+With ``--real DIR [DIR ...]`` it scores labelled real frames instead (``bench/real_frames.py``):
+every ``*.pcd`` (an organised, labelled cloud such as mOSD's) and every RGB-D ``*.json`` with a
+``labels`` image in each DIR (a data set, one table each), perceived twice by two perceivers:
+labelled objects found, false parts, merged objects, detections off every labelled object,
+size errors, refused frames and whether the two runs gave the same records; ``--pose given``
+hands each frame over as RGB-D files with the pose of its labelled table.
 
     .venv/bin/python bench/bench_perception.py --real /tmp/mosd/learn
+    .venv/bin/python bench/bench_perception.py --real /tmp/mosd/learn --pose given
 
 With ``--learned`` it scores the recognition of types learned from named objects
 (``bench/learned_types.py``): unknown solids named once (or three times, or from a scene
@@ -180,8 +183,12 @@ def main() -> None:
     parser.add_argument("--no-classifier", action="store_true")
     parser.add_argument("--depth-sigma", type=float, default=CameraNoise().depth_sigma,
                         help="depth noise (m at 0.62 m) of the noisy frames")
-    parser.add_argument("--real", type=Path, default=None,
-                        help="score the labelled real frames in this folder instead")
+    parser.add_argument("--real", type=Path, nargs="+", default=None, metavar="DIR",
+                        help="score the labelled real frames in these folders instead (one "
+                        "table per folder: a data set)")
+    parser.add_argument("--pose", choices=("fitted", "given"), default="fitted",
+                        help="real frames: the pose semmem fits (default), or the pose of "
+                        "each frame's labelled table, handed over in RGB-D files")
     parser.add_argument("--verbose", action="store_true", help="one line per real frame")
     parser.add_argument("--learned", action="store_true",
                         help="score the recognition of types learned from named objects "
@@ -199,7 +206,8 @@ def main() -> None:
     if args.real is not None:
         from real_frames import run_real
 
-        run_real(args.real, fusion=args.fusion, seed=args.seed, verbose=args.verbose)
+        run_real(args.real, fusion=args.fusion, seed=args.seed, verbose=args.verbose,
+                 route=args.pose)
         return
 
     knowledge = PerceptionKnowledge.from_ontology_file(packaged_ontology())

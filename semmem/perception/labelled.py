@@ -10,6 +10,12 @@ by ten). A labelled object is found when a detection's centre lies within
 ``max(2 cm, half its shorter side)`` of the centre of the object's seen points (one detection
 per object). Nothing in a labelled data set of real objects is one of the cell's parts, so a
 detection given any type is a false part.
+
+With the detections' pixels (``DetectionPixels``), two more counts come from the label image
+itself: a detection holding at least ``MERGE_SHARE`` of the pixels of two or more labelled
+objects has merged them (each object beyond the first counts as merged), and a detection of
+which less than half the pixels lie on any labelled object stands on no labelled object (a
+phantom, or a piece of the table).
 """
 
 from __future__ import annotations
@@ -27,6 +33,13 @@ from semmem.records import PerceivedObject
 
 FIRST_OBJECT_LABEL = 20
 FOUND_DISTANCE = 0.02
+MERGE_SHARE = 0.3
+"""Share of a labelled object's pixels a detection must hold to count as covering it."""
+ON_OBJECT_SHARE = 0.5
+"""Share of a detection's pixels that must lie on labelled objects for it to stand on one."""
+
+DetectionPixels = tuple[NDArray[np.intp], NDArray[np.intp]]
+"""The image rows and columns of one detection's pixels."""
 
 
 @dataclass(frozen=True)
@@ -93,6 +106,10 @@ class FrameScore:
         detections: detections.
         false_parts: detections given a type (nothing labelled is a part of the cell).
         size_errors: ``(long, short, height)`` absolute errors of each found object, metres.
+        merged: labelled objects that share a detection with another labelled object (each
+            object beyond the first under one detection); 0 when no pixels were given.
+        off_object: detections with less than half their pixels on labelled objects; 0 when
+            no pixels were given.
     """
 
     objects: int
@@ -100,12 +117,25 @@ class FrameScore:
     detections: int
     false_parts: int
     size_errors: tuple[tuple[float, float, float], ...]
+    merged: int = 0
+    off_object: int = 0
 
 
 def score_frame(truth: Sequence[LabelledObject],
-                detections: Sequence[PerceivedObject]) -> FrameScore:
+                detections: Sequence[PerceivedObject], *,
+                labels: NDArray[np.int64] | None = None,
+                pixels: Sequence[DetectionPixels] | None = None,
+                merge_segments: bool = True) -> FrameScore:
     """Pair detections with labelled objects (Hungarian assignment on centre distance, each
-    pair within the object's ``found_radius``) and count what was found and what was typed."""
+    pair within the object's ``found_radius``) and count what was found and what was typed.
+
+    Args:
+        truth: the labelled objects (``labelled_objects``).
+        detections: the records perceived.
+        labels: the frame's label image, to count merges and detections off every object.
+        pixels: each detection's pixels, in the order of ``detections``.
+        merge_segments: whether ``truth`` holds objects (label // 10) or segments.
+    """
     linear_sum_assignment = require("scipy.optimize").linear_sum_assignment
 
     errors = []
@@ -126,5 +156,28 @@ def score_frame(truth: Sequence[LabelledObject],
             errors.append((abs(seen_long - t.long_side), abs(seen_short - t.short_side),
                            abs(dims[2] - t.height)))
     typed = sum(1 for d in detections if d.type is not None)
+    merged = off_object = 0
+    if labels is not None and pixels is not None:
+        merged, off_object = _overlaps(truth, labels, pixels, merge_segments)
     return FrameScore(objects=len(truth), found=found, detections=len(detections),
-                      false_parts=typed, size_errors=tuple(errors))
+                      false_parts=typed, size_errors=tuple(errors), merged=merged,
+                      off_object=off_object)
+
+
+def _overlaps(truth: Sequence[LabelledObject], labels: NDArray[np.int64],
+              pixels: Sequence[DetectionPixels], merge_segments: bool) -> tuple[int, int]:
+    """``(merged, off_object)`` of ``FrameScore`` from the label image."""
+    keys = np.where(labels >= FIRST_OBJECT_LABEL, labels // 10 if merge_segments else labels, 0)
+    wanted = {t.label: t.pixels for t in truth}
+    sizes = {int(k): int(n) for k, n in zip(*np.unique(keys, return_counts=True), strict=True)}
+    merged = off_object = 0
+    for rows, cols in pixels:
+        under = keys[rows, cols]
+        if len(under) == 0 or np.mean(under > 0) < ON_OBJECT_SHARE:
+            off_object += 1
+            continue
+        found, counts = np.unique(under[under > 0], return_counts=True)
+        covered = [int(k) for k, n in zip(found, counts, strict=True)
+                   if int(k) in wanted and n >= MERGE_SHARE * sizes[int(k)]]
+        merged += max(len(covered) - 1, 0)
+    return merged, off_object
