@@ -22,7 +22,7 @@ from semmem.errors import BadInputError
 from semmem.perception.colour import ColourNamer, srgb255_to_lab, srgb_to_linear
 from semmem.perception.descriptor import Description, describe
 from semmem.perception.evidence import EvidenceConfig, missing_evidence
-from semmem.perception.frame import PoseSource, RGBDFrame
+from semmem.perception.frame import RGBDFrame
 from semmem.perception.knowledge import PerceptionKnowledge
 from semmem.perception.recognition import MatchConfig, PoseEstimate, TemplateMatcher
 from semmem.perception.segmentation import Cluster, SegmentationConfig, TablePlane, segment
@@ -334,15 +334,15 @@ class Perceiver:
         """The stated objects (a scene file's) that no detection of ``result`` stands for,
         each with its reason (``accounting``)."""
         from semmem.perception.accounting import account
-        from semmem.perception.segmentation import workspace_mask
+        from semmem.perception.segmentation import height_image
+        from semmem.perception.workspace import workspace
 
         frame = result.frame
         if frame is None:
             raise BadInputError("expected a frame result from Perceiver.perceive, got one "
                                 "without its frame")
-        area = self.config.segmentation.workspace
-        mask = (workspace_mask(frame, result.plane, area)
-                if area is not None and frame.pose_source != PoseSource.FITTED else None)
+        mask = workspace(frame, result.plane, height_image(frame, result.plane),
+                         self.config.segmentation)
         return account(stated, result.objects,
                        [(d.cluster.rows, d.cluster.cols) for d in result.detections],
                        frame, mask)

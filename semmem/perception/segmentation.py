@@ -28,6 +28,7 @@ from semmem.perception.frame import FloatArray, PoseSource, RGBDFrame
 from semmem.perception.occlusion import join_occluded
 from semmem.perception.plane import fit_plane
 from semmem.perception.surfaces import support_pieces
+from semmem.perception.workspace import workspace
 
 
 @dataclass(frozen=True)
@@ -123,8 +124,10 @@ class SegmentationConfig:
         ransac_samples: points given to RANSAC.
         smooth_residual: when the table's residual exceeds this (a noisy sensor), the depth
             image is median-filtered (5 x 5) before segmentation, metres.
-        workspace: ``(x_min, x_max, y_min, y_max)`` of the table area perceived, base frame
-            (the cell's output bin, in front of the robot, lies outside), or None for all.
+        workspace: ``(x_min, x_max, y_min, y_max)`` of the table area perceived in the
+            simulated cell's frames, base frame (the cell's output bin, in front of the robot,
+            lies outside), or None for all; a real frame's work area is the table seen in it
+            (``workspace``).
         drop_border: leave out candidates that touch the image border (cut off: the robot's
             grippers at rest, objects half out of view).
         uniform_table: the table's ``colour_spread`` below which colour alone makes a pixel
@@ -206,21 +209,6 @@ def fit_table(frame: RGBDFrame, config: SegmentationConfig,
                       depth_step=step)
 
 
-def workspace_mask(frame: RGBDFrame, plane: TablePlane,
-                   area: tuple[float, float, float, float]) -> NDArray[np.bool_]:
-    """Pixels whose ray meets the table inside ``area`` (x_min, x_max, y_min, y_max)."""
-    cv2 = require("cv2")
-
-    x0, x1, y0, y1 = area
-    corners = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=np.float64)
-    n = plane.normal
-    z = -(plane.offset + corners @ n[:2]) / n[2]
-    pixels = frame.project(np.column_stack([corners, z]))
-    mask = np.zeros(frame.depth.shape, dtype=np.uint8)
-    cv2.fillConvexPoly(mask, np.round(pixels).astype(np.int32), 1)
-    return mask.astype(bool)
-
-
 def smooth_depth(frame: RGBDFrame) -> RGBDFrame:
     """The frame with its depth median-filtered (5 x 5); pixels without depth stay so."""
     cv2 = require("cv2")
@@ -272,8 +260,9 @@ def foreground(frame: RGBDFrame, plane: TablePlane, height: NDArray[np.float32],
     tall = (valid & (height >= ceiling)).astype(np.uint8)
     if tall.any():
         fg &= cv2.dilate(tall, np.ones((9, 9), np.uint8)) == 0
-    if config.workspace is not None and frame.pose_source != PoseSource.FITTED:
-        fg &= workspace_mask(frame, plane, config.workspace)
+    area = workspace(frame, plane, height, config, candidates=fg)
+    if area is not None:
+        fg &= area
     return np.asarray(fg)
 
 

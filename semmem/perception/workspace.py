@@ -1,0 +1,119 @@
+"""The part of a frame that is perceived: the cell's work area, or the table actually seen.
+
+In the simulated cell (``PoseSource.CELL``) the work area is the configured rectangle of the
+table (the output bin, in front of the robot, lies outside it): a pixel is kept when its ray
+meets the table inside it. A real frame (a pose given with the file, or fitted to its support
+plane) has no such rectangle: the work area is the support surface seen in it, the convex hull
+of the pixels that lie on the table plane, and a pixel is kept when the point it sees stands
+above that area (its foot, straight down on the plane, within ``TABLE_MARGIN`` of the hull).
+So an object seen obliquely keeps its top, which the image shows beyond the table's edge, and
+what lies beside the table (a floor, a wall, the next bench) is left out.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from semmem.perception.deps import require
+from semmem.perception.frame import PoseSource, RGBDFrame
+
+if TYPE_CHECKING:
+    from semmem.perception.segmentation import SegmentationConfig, TablePlane
+
+TABLE_MARGIN = 0.03
+"""How far beyond the seen table's hull an object's foot may stand, metres (an object at the
+table's edge hides the edge behind it)."""
+
+MIN_TABLE_PIXELS = 200
+"""Fewer table pixels than this give no hull: the whole frame is kept."""
+
+
+def rectangle_mask(frame: RGBDFrame, plane: TablePlane,
+                   area: tuple[float, float, float, float]) -> NDArray[np.bool_]:
+    """Pixels whose ray meets the table inside ``area`` (x_min, x_max, y_min, y_max)."""
+    cv2 = require("cv2")
+
+    x0, x1, y0, y1 = area
+    corners = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=np.float64)
+    n = plane.normal
+    z = -(plane.offset + corners @ n[:2]) / n[2]
+    pixels = frame.project(np.column_stack([corners, z]))
+    mask = np.zeros(frame.depth.shape, dtype=np.uint8)
+    cv2.fillConvexPoly(mask, np.round(pixels).astype(np.int32), 1)
+    return mask.astype(bool)
+
+
+def table_hull(frame: RGBDFrame, plane: TablePlane,
+               height: NDArray[np.float32]) -> NDArray[np.float64] | None:
+    """The convex hull ``(K, 2)`` (x, y in the table plane's frame, counter-clockwise) of the
+    pixels within three noise deviations (at least 4 mm) of the plane, or None when too few
+    are."""
+    cv2 = require("cv2")
+
+    valid = height > -0.5
+    depth = np.where(valid, frame.depth, 0.0)
+    band = np.maximum(0.004, 3.0 * plane.noise_at(depth))
+    on = valid & (np.abs(height) < band)
+    step = 2 if on.sum() > 20 * MIN_TABLE_PIXELS else 1
+    rows, cols = np.nonzero(on[::step, ::step])
+    if len(rows) < MIN_TABLE_PIXELS:
+        return None
+    xy = _in_plane(frame.points_at(rows * step, cols * step), plane)
+    hull = cv2.convexHull(np.ascontiguousarray(xy, dtype=np.float32))[:, 0, :]
+    if len(hull) < 3:
+        return None
+    return np.asarray(hull, dtype=np.float64)
+
+
+def inside_hull(xy: NDArray[np.float64], hull: NDArray[np.float64],
+                margin: float) -> NDArray[np.bool_]:
+    """Which points lie within ``margin`` of a convex polygon (either orientation)."""
+    a, b = hull, np.roll(hull, -1, axis=0)
+    edge = b - a
+    cross = edge[:, 0] * (xy[:, None, 1] - a[None, :, 1]) - \
+        edge[:, 1] * (xy[:, None, 0] - a[None, :, 0])
+    signed = cross / np.maximum(np.linalg.norm(edge, axis=1), 1e-12)[None, :]
+    area2 = float(np.sum(a[:, 0] * b[:, 1] - b[:, 0] * a[:, 1]))
+    if area2 < 0:
+        signed = -signed
+    return np.asarray(np.all(signed >= -margin, axis=1))
+
+
+def workspace(frame: RGBDFrame, plane: TablePlane, height: NDArray[np.float32],
+              config: SegmentationConfig,
+              candidates: NDArray[np.bool_] | None = None) -> NDArray[np.bool_] | None:
+    """The pixels perceived, or None for all of them.
+
+    Args:
+        frame: the frame.
+        plane: its table plane.
+        height: every pixel's height above the plane (``segmentation.height_image``).
+        config: ``workspace`` is the cell's rectangle.
+        candidates: only these pixels need an answer (the foreground); others come back
+            False. All pixels when None.
+    """
+    if frame.pose_source == PoseSource.CELL:
+        return None if config.workspace is None else rectangle_mask(frame, plane,
+                                                                     config.workspace)
+    hull = table_hull(frame, plane, height)
+    if hull is None:
+        return None
+    ask = (height > -0.5) if candidates is None else candidates
+    rows, cols = np.nonzero(ask)
+    mask = np.zeros(frame.depth.shape, dtype=bool)
+    if len(rows):
+        xy = _in_plane(frame.points_at(rows, cols), plane)
+        mask[rows, cols] = inside_hull(xy, hull, TABLE_MARGIN)
+    return mask
+
+
+def _in_plane(points: NDArray[np.float64], plane: TablePlane) -> NDArray[np.float64]:
+    """Points' feet on the plane, as 2D coordinates of an orthonormal basis of the plane."""
+    n = np.asarray(plane.normal, dtype=np.float64)
+    u = np.cross(n, [0.0, 1.0, 0.0] if abs(n[1]) < 0.9 else [1.0, 0.0, 0.0])
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    return np.column_stack([points @ u, points @ v])
