@@ -14,7 +14,7 @@ what stands on that surface becomes a candidate of its own (``surfaces``).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -23,6 +23,8 @@ from numpy.typing import NDArray
 from semmem.errors import BadInputError
 from semmem.perception.colour import srgb255_to_lab
 from semmem.perception.deps import require
+from semmem.perception.interiors import rejoin_interiors
+from semmem.perception.patches import PatchConfig, split_convex
 from semmem.perception.edges import cut_components
 from semmem.perception.frame import FloatArray, PoseSource, RGBDFrame
 from semmem.perception.occlusion import join_occluded
@@ -141,6 +143,10 @@ class SegmentationConfig:
             surface inside them (a container's floor, a box's top) and for the objects
             standing on it.
         support_share: the share of a candidate's pixels that a support surface must hold.
+        patches: how real frames' regions are split where surfaces meet concavely
+            (``patches``), or None for no split.
+        resolvable_pixels: in a real frame, the smallest longer side (pixels at the
+            candidate's distance) of an object a depth sensor resolves (``_resolvable``).
     """
 
     plane_threshold: float = 0.0015
@@ -160,6 +166,8 @@ class SegmentationConfig:
     noise_sigmas: float = 4.0
     support_min_pixels: int = 1500
     support_share: float = 0.2
+    patches: PatchConfig | None = field(default_factory=PatchConfig)
+    resolvable_pixels: int = 8
 
 
 def fit_table(frame: RGBDFrame, config: SegmentationConfig,
@@ -287,6 +295,12 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
     fg = foreground(frame, plane, height, config)
     depth = np.where(frame.valid_mask(), frame.depth, 0.0).astype(np.float32)
     count, labels = cut_components(depth, fg, plane, config.jump_fraction)
+    if config.patches is not None and frame.pose_source != PoseSource.CELL:
+        # a real frame's touching and stacked objects meet in concave folds; the cell's
+        # containers (a box's floor and walls) do too, and are found by ``surfaces`` instead
+        parents = labels
+        count, labels = split_convex(frame, depth, labels, count, config.patches)
+        labels = rejoin_interiors(labels, parents, count, frame, height)
     maps = _Maps(frame=frame, plane=plane, height=height, fg=fg, valid=frame.valid_mask())
     h_img, w_img = fg.shape
     flat = labels.ravel()
@@ -362,6 +376,8 @@ def _cluster(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], support: f
     _, sides, _ = cv2.minAreaRect(np.ascontiguousarray(pts[:, :2], dtype=np.float32))
     if min(sides) < config.min_width:  # a streak: a shadow edge or a gripper's rim
         return None
+    if frame.pose_source != PoseSource.CELL and not _resolvable(frame, rr, sides, depth, config):
+        return None
     colours = frame.rgb[rr, cc].astype(np.float64)
     if not _rises(maps, rr, cc, pts, hts, noise, config) and \
             not _distinct_colour(frame, plane, colours, config):
@@ -369,6 +385,18 @@ def _cluster(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], support: f
     return Cluster(rows=rr, cols=cc, points=pts, colors=colours,
                    heights=np.maximum(hts, 0.0), touches_border=border,
                    support_height=support, noise=noise, depth=depth)
+
+
+def _resolvable(frame: RGBDFrame, rr: NDArray[np.intp], sides: tuple[float, float],
+                depth: float, config: SegmentationConfig) -> bool:
+    """Whether a real sensor can resolve a candidate this size at its distance: its longer
+    side at least ``resolvable_pixels`` pixels, its shorter side at least a third of that,
+    and at least half of ``resolvable_pixels`` squared pixels in all (a depth camera's
+    correlation window, 7-11 pixels, smears anything smaller into its surroundings)."""
+    pixel = depth / max(frame.intrinsics.fx, 1e-6)
+    n = config.resolvable_pixels
+    return (max(sides) >= n * pixel and min(sides) >= n / 3 * pixel
+            and len(rr) >= n * n / 2)
 
 
 def _rises(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], pts: FloatArray,

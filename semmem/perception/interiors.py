@@ -1,0 +1,109 @@
+"""Pieces of one object that a concave fold split apart: a container's inside.
+
+``patches`` cuts a region where its surfaces meet concavely, which is where one object stands
+on or against another, and also where a bowl's or a pot's inside turns into its rim. Such an
+inside is told apart by how it lies among the other pieces of its region: it is enclosed by
+them — nearly all around each of its points (in at least ``ENCLOSED_AXES`` of four directions,
+both ways) stand points of the other pieces higher than it, within ``reach`` — and its top is
+no higher than theirs. A box beside a taller one has the taller box on one side only; a box
+under a smaller one is higher nowhere than it; a box on another is above it. An enclosed
+piece is given the label of the piece that holds most of the higher points around it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from semmem.perception.frame import RGBDFrame
+
+ENCLOSED_AXES = 3
+"""Of four directions (both ways each), how many must hold higher points of the others."""
+ENCLOSED_SHARE = 0.7
+"""Share of a piece's points that must be enclosed for the piece to be an inside."""
+SAMPLE = 120
+"""Points of a piece looked at (evenly strided)."""
+
+
+@dataclass(frozen=True)
+class _Piece:
+    """One piece: its label, sampled points (x, y, height above the table) and top."""
+
+    label: int
+    xyh: NDArray[np.float64]
+    top: float
+
+
+def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], count: int,
+                     frame: RGBDFrame, height: NDArray[np.float32], *, reach: float = 0.25,
+                     rest: float = 0.02) -> NDArray[np.int32]:
+    """The pieces of each region of ``parents`` that are another piece's inside, joined to it.
+
+    Args:
+        labels: the pieces (0 none, 1..count-1).
+        parents: the regions they were cut from.
+        count: ``labels``' count.
+        frame: the frame (its points, base frame).
+        height: every pixel's height above the table.
+        reach: how far around a point the enclosing points may stand, metres.
+        rest: how much higher than the others' top an inside may reach, metres.
+
+    Returns:
+        The labels, insides given their container's label.
+    """
+    flat = labels.ravel()
+    order = np.argsort(flat, kind="stable")
+    starts = np.searchsorted(flat[order], np.arange(count + 1))
+    w = labels.shape[1]
+    regions: dict[int, list[_Piece]] = {}
+    for label in range(1, count):
+        idx = order[starts[label]:starts[label + 1]]
+        if len(idx) < 20:
+            continue
+        rr, cc = np.divmod(idx[:: max(1, len(idx) // SAMPLE)], w)
+        parent = int(np.bincount(parents[rr, cc]).argmax())
+        if parent == 0:
+            continue
+        xyh = np.column_stack([frame.points_at(rr, cc)[:, :2], height[rr, cc]])
+        regions.setdefault(parent, []).append(
+            _Piece(label, xyh, float(np.percentile(xyh[:, 2], 95))))
+    remap = np.arange(count, dtype=np.int32)
+    for pieces in regions.values():
+        if len(pieces) < 2:
+            continue
+        for piece in pieces:
+            others = [p for p in pieces if p.label != piece.label]
+            if piece.top > max(p.top for p in others) + rest:
+                continue
+            holder = _enclosed_by(piece, others, reach)
+            if holder is not None:
+                remap[piece.label] = holder
+    for _ in range(count):  # follow chains (an inside of an inside)
+        followed = remap[remap]
+        if np.array_equal(followed, remap):
+            break
+        remap = followed
+    return remap[labels]
+
+
+def _enclosed_by(piece: _Piece, others: list[_Piece], reach: float) -> int | None:
+    """The label of the piece that encloses ``piece`` most, or None when it is not enclosed."""
+    pts = piece.xyh
+    around = np.concatenate([o.xyh for o in others])
+    owner = np.concatenate([np.full(len(o.xyh), o.label) for o in others])
+    d = around[None, :, :2] - pts[:, None, :2]
+    dist = np.linalg.norm(d, axis=2)
+    higher = (around[None, :, 2] > pts[:, None, 2]) & (dist <= reach) & (dist > 1e-9)
+    sector = (np.floor((np.arctan2(d[:, :, 1], d[:, :, 0]) + np.pi) / (np.pi / 4))
+              .astype(np.int64) % 8)
+    has = np.zeros((len(pts), 8), dtype=bool)
+    for k in range(8):
+        has[:, k] = np.any(higher & (sector == k), axis=1)
+    axes = sum((has[:, k] & has[:, k + 4]).astype(np.int64) for k in range(4))
+    if float(np.mean(axes >= ENCLOSED_AXES)) < ENCLOSED_SHARE:
+        return None
+    counts = np.bincount(np.searchsorted(np.unique(owner), owner[np.any(higher, axis=0)]),
+                         minlength=len(np.unique(owner)))
+    return int(np.unique(owner)[int(np.argmax(counts))])
