@@ -25,7 +25,6 @@ from numpy.typing import NDArray
 from semmem.perception.deps import require
 from semmem.perception.frame import RGBDFrame
 
-
 CONCAVE = 0.15
 """A pixel pair across a border whose convexity is below minus this is clearly concave."""
 

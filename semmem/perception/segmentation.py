@@ -23,11 +23,11 @@ from numpy.typing import NDArray
 from semmem.errors import BadInputError
 from semmem.perception.colour import srgb255_to_lab
 from semmem.perception.deps import require
-from semmem.perception.interiors import rejoin_interiors
-from semmem.perception.patches import PatchConfig, split_convex
 from semmem.perception.edges import cut_components
 from semmem.perception.frame import FloatArray, PoseSource, RGBDFrame
+from semmem.perception.interiors import rejoin_interiors
 from semmem.perception.occlusion import join_occluded
+from semmem.perception.patches import PatchConfig, split_convex
 from semmem.perception.plane import fit_plane
 from semmem.perception.surfaces import support_pieces
 from semmem.perception.workspace import workspace
