@@ -152,7 +152,8 @@ def score_folder(folder: Path, first: Perceiver, second: Perceiver, *, route: st
                 s, o = out.segments[-1], out.objects[-1]
                 print(f"{path.name:16} segments {s.found}/{s.objects} objects {o.found}/"
                       f"{o.objects} detections {o.detections} typed {o.false_parts} merged "
-                      f"{o.merged} off {o.off_object} {'same' if same else 'DIFFERENT'} "
+                      f"{o.merged} off {o.off_object} extra {o.extra} "
+                      f"{'same' if same else 'DIFFERENT'} "
                       f"{out.times[-1] * 1000:.0f} ms", file=sys.stderr)
     return out
 
@@ -162,8 +163,8 @@ def print_table(score: DataSetScore) -> None:
     perceived = len(score.objects)
     print(f"# {score.folder}: {perceived + len(score.refused)} frames, route '{score.route}', "
           f"{len(score.refused)} refused")
-    print("| labelled  |   n | found |  rate | detections | false parts | merged | off labels | "
-          "long mm | short mm | height mm |")
+    print("| labelled  |   n | found |  rate | detections | false parts | merged       | "
+          "off labels   | extra        | long mm | short mm | height mm |")
     for key in ("segments", "objects"):
         scores: list[FrameScore] = getattr(score, key)
         n = sum(s.objects for s in scores)
@@ -171,15 +172,17 @@ def print_table(score: DataSetScore) -> None:
         dets = sum(s.detections for s in scores)
         merged = sum(s.merged for s in scores)
         off = sum(s.off_object for s in scores)
+        extra = sum(s.extra for s in scores)
         errs = np.array([e for s in scores for e in s.size_errors]).reshape(-1, 3) * 1000
         med = np.median(errs, axis=0) if len(errs) else np.full(3, np.nan)
         print(f"| {key:9} | {n:3d} | {found:5d} | {found / max(n, 1):5.3f} | {dets:10d} | "
-              f"{sum(s.false_parts for s in scores):11d} | {merged:3d} {merged / max(n, 1):5.1%}"
-              f"| {off:3d} {off / max(dets, 1):6.1%} | {med[0]:7.1f} | {med[1]:8.1f} | "
-              f"{med[2]:9.1f} |")
+              f"{sum(s.false_parts for s in scores):11d} | {merged:4d} {merged / max(n, 1):6.1%} "
+              f"| {off:4d} {off / max(dets, 1):6.1%} | {extra:4d} {extra / max(dets, 1):6.1%} "
+              f"| {med[0]:7.1f} | {med[1]:8.1f} | {med[2]:9.1f} |")
     print("(merged: labelled objects under another's detection, share of objects; off labels: "
           "detections with less than half their pixels on labelled objects, share of "
-          "detections; size errors: medians of found objects' seen extents)")
+          "detections; extra: detections mostly on an object a larger detection is mostly on, "
+          "share of detections; size errors: medians of found objects' seen extents)")
     for name, reason in score.refused:
         print(f"refused {name}: {reason}")
     print(f"run-to-run: {score.stable}/{perceived} frames gave exactly the same records from "

@@ -359,7 +359,7 @@ def convert(cloud: str, stem: str, pose_file: str | None, units: str | None) -> 
     pose = read_pose_file(pose_file) if pose_file else None
     with native_stdout_to_stderr():
         data = read_cloud(cloud, units=UNITS[units or "m"])
-        frame = frame_from_organised(data, cloud, "--units")
+        frame = frame_from_organised(data, cloud, "--units", UNITS[units or "m"])
         if pose is not None:
             frame = replace(frame, camera_to_base=pose, pose_source=PoseSource.GIVEN)
         else:

@@ -90,7 +90,7 @@ def read_cloud(path: str | Path, units: float = 1.0) -> PointCloud:
 
 
 def frame_from_organised(cloud: PointCloud, where: str = "the cloud",
-                         units_name: str = "--units") -> RGBDFrame:
+                         units_name: str = "--units", unit: float = 1.0) -> RGBDFrame:
     """The RGB-D frame of an organised cloud in its camera's coordinates (z forward).
 
     The pinhole intrinsics are fitted to the points (x / z against the column, y / z against
@@ -111,7 +111,9 @@ def frame_from_organised(cloud: PointCloud, where: str = "the cloud",
         raise BadInputError(f"expected at least 100 points in front of the camera in {where}, "
                             f"got {int(valid.sum())}")
     depth = np.where(valid, pts[:, :, 2], 0.0)
-    check_depth_range(depth, where, units_name, 1.0)
+    from semmem.perception.sources import UNITS
+
+    check_depth_range(depth, where, units_name, unit, UNITS)
     rows, cols = np.nonzero(valid)
     z = pts[rows, cols, 2]
     fx, cx, rx = _fit_axis(cols, pts[rows, cols, 0] / z)

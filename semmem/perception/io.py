@@ -43,7 +43,7 @@ MAX_DEPTH = 5.0
 
 
 def check_depth_range(depth: NDArray[np.floating[Any]], where: str, unit_name: str,
-                      unit: float) -> None:
+                      unit: float, choices: dict[str, float] | None = None) -> None:
     """Refuse depths no tabletop camera gives, naming the unit that would make them right.
 
     Args:
@@ -51,6 +51,9 @@ def check_depth_range(depth: NDArray[np.floating[Any]], where: str, unit_name: s
         where: the file, for the message.
         unit_name: what sets the unit (``depth_scale in X.json``, ``--units``).
         unit: metres per unit as used.
+        choices: the unit names ``unit_name`` accepts and their metres (``--units``' m, cm,
+            mm), or None when it takes a number; the fix names one of them, or says that
+            none fits.
 
     Raises:
         BadInputError: the median depth lies outside ``MIN_DEPTH`` .. ``MAX_DEPTH``.
@@ -64,10 +67,19 @@ def check_depth_range(depth: NDArray[np.floating[Any]], where: str, unit_name: s
         return
     power = round(math.log10(0.8 / median))
     fixed = unit * 10.0 ** power
-    raise BadInputError(
-        f"expected a median depth of {MIN_DEPTH}-{MAX_DEPTH} m in {where}, got {median:.4g} m "
-        f"with {unit_name} = {unit:g} m per unit",
-        hint=f"set {unit_name} to {fixed:g} (median depth {median * 10.0 ** power:.2f} m)")
+    problem = (f"expected a median depth of {MIN_DEPTH}-{MAX_DEPTH} m in {where}, got "
+               f"{median:.4g} m with {unit_name} = {unit:g} m per unit")
+    then = f"median depth {median * 10.0 ** power:.2f} m"
+    if choices is None:
+        raise BadInputError(problem, hint=f"set {unit_name} to {fixed:g} ({then})")
+    named = [name for name, metres in choices.items() if math.isclose(metres, fixed)]
+    if named:
+        hint = (f"give {unit_name} {named[0]} ({then})" if not math.isclose(fixed, 1.0)
+                else f"leave out {unit_name}: the file is in metres ({then})")
+        raise BadInputError(problem, hint=hint)
+    raise BadInputError(problem, hint=(
+        f"its unit would be {fixed:g} m, which {unit_name} ({', '.join(choices)}) does not "
+        f"offer: scale the file's coordinates to metres, centimetres or millimetres"))
 
 
 def write_rgbd(frame: RGBDFrame, stem: str | Path, depth_scale: float = 0.0001, *,

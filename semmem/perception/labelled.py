@@ -110,6 +110,8 @@ class FrameScore:
             object beyond the first under one detection); 0 when no pixels were given.
         off_object: detections with less than half their pixels on labelled objects; 0 when
             no pixels were given.
+        extra: detections lying mostly on a labelled object that a larger detection lies
+            mostly on already (a piece of an object cut off: the object seen twice).
     """
 
     objects: int
@@ -119,6 +121,7 @@ class FrameScore:
     size_errors: tuple[tuple[float, float, float], ...]
     merged: int = 0
     off_object: int = 0
+    extra: int = 0
 
 
 def score_frame(truth: Sequence[LabelledObject],
@@ -156,28 +159,32 @@ def score_frame(truth: Sequence[LabelledObject],
             errors.append((abs(seen_long - t.long_side), abs(seen_short - t.short_side),
                            abs(dims[2] - t.height)))
     typed = sum(1 for d in detections if d.type is not None)
-    merged = off_object = 0
+    merged = off_object = extra = 0
     if labels is not None and pixels is not None:
-        merged, off_object = _overlaps(truth, labels, pixels, merge_segments)
+        merged, off_object, extra = _overlaps(truth, labels, pixels, merge_segments)
     return FrameScore(objects=len(truth), found=found, detections=len(detections),
                       false_parts=typed, size_errors=tuple(errors), merged=merged,
-                      off_object=off_object)
+                      off_object=off_object, extra=extra)
 
 
 def _overlaps(truth: Sequence[LabelledObject], labels: NDArray[np.int64],
-              pixels: Sequence[DetectionPixels], merge_segments: bool) -> tuple[int, int]:
-    """``(merged, off_object)`` of ``FrameScore`` from the label image."""
+              pixels: Sequence[DetectionPixels], merge_segments: bool) -> tuple[int, int, int]:
+    """``(merged, off_object, extra)`` of ``FrameScore`` from the label image."""
     keys = np.where(labels >= FIRST_OBJECT_LABEL, labels // 10 if merge_segments else labels, 0)
     wanted = {t.label: t.pixels for t in truth}
     sizes = {int(k): int(n) for k, n in zip(*np.unique(keys, return_counts=True), strict=True)}
-    merged = off_object = 0
-    for rows, cols in pixels:
+    merged = off_object = extra = 0
+    claimed: set[int] = set()
+    for rows, cols in sorted(pixels, key=lambda p: -len(p[0])):
         under = keys[rows, cols]
         if len(under) == 0 or np.mean(under > 0) < ON_OBJECT_SHARE:
             off_object += 1
             continue
         found, counts = np.unique(under[under > 0], return_counts=True)
+        main = int(found[int(np.argmax(counts))])
+        extra += int(main in claimed)
+        claimed.add(main)
         covered = [int(k) for k, n in zip(found, counts, strict=True)
                    if int(k) in wanted and n >= MERGE_SHARE * sizes[int(k)]]
         merged += max(len(covered) - 1, 0)
-    return merged, off_object
+    return merged, off_object, extra

@@ -34,6 +34,10 @@ UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
 MAX_BASE_COORDINATE = 20.0
 """A base-frame cloud whose coordinates reach beyond this (metres) is not in metres."""
 
+MIN_SEEN_PIXELS = 100
+"""Fewer pixels of the cell camera's view holding a base-frame cloud's points: not a view of
+the cell (the table's plane needs at least this many)."""
+
 
 @dataclass(frozen=True)
 class LoadedFrame:
@@ -91,7 +95,7 @@ def frame_from_files(files: Sequence[str | Path], camera: CellCamera, *,
     scale = UNITS[units or "m"]
     cloud = read_cloud(paths[0], units=scale)
     if cloud.shape is not None:
-        frame = frame_from_organised(cloud, str(paths[0]), "--units")
+        frame = frame_from_organised(cloud, str(paths[0]), "--units", scale)
         frame = (with_pose(frame, camera_to_base, PoseSource.GIVEN)
                  if camera_to_base is not None else with_fitted_pose(frame))
         labels = None if cloud.labels is None else cloud.labels.reshape(cloud.shape)
@@ -109,8 +113,27 @@ def frame_from_files(files: Sequence[str | Path], camera: CellCamera, *,
         pose = np.asarray(camera_to_base, dtype=np.float64)  # the cloud is in camera axes
         points = points @ pose[:3, :3].T + pose[:3, 3]
     colours = None if cloud.colours is None else cloud.colours[keep]
-    return LoadedFrame(frame=frame_from_points(points, colours, camera), labels=None,
-                       source=str(paths[0]))
+    frame = frame_from_points(points, colours, camera)
+    seen = int(frame.valid_mask().sum())
+    if seen < MIN_SEEN_PIXELS:
+        raise BadInputError(
+            f"expected the points of {paths[0]} (a cloud without an image grid) in the robot "
+            f"base frame, where the cell camera sees them; {seen} pixels of its view hold any "
+            f"of its {len(points)} points"
+            + (" (its points lie in front of the origin, as a camera's own coordinates do)"
+               if _camera_coordinates(points) else ""),
+            hint="give the camera's pose with --camera-to-base FILE (the cloud is then read in "
+            "the camera's coordinates), or perceive the organised cloud (a PCD with HEIGHT > 1) "
+            "or RGB-D files the camera wrote")
+    return LoadedFrame(frame=frame, labels=None, source=str(paths[0]))
+
+
+def _camera_coordinates(points: FloatArray) -> bool:
+    """Whether a cloud looks like a camera's own view: nearly all points at positive z, well in
+    front of the origin, spread around the z axis."""
+    z = points[:, 2]
+    return bool(np.mean(z > 0.05) > 0.95 and abs(float(np.median(points[:, 0]))) <
+                float(np.median(z)) and abs(float(np.median(points[:, 1]))) < float(np.median(z)))
 
 
 def _label_image(paths: Sequence[Path], frame: RGBDFrame) -> NDArray[np.int64] | None:
