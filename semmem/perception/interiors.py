@@ -21,7 +21,7 @@ from semmem.perception.frame import RGBDFrame
 
 ENCLOSED_AXES = 3
 """Of four directions (both ways each), how many must hold higher points of the others."""
-ENCLOSED_SHARE = 0.7
+ENCLOSED_SHARE = 0.35
 """Share of a piece's points that must be enclosed for the piece to be an inside."""
 SAMPLE = 120
 """Points of a piece looked at (evenly strided)."""
@@ -77,7 +77,7 @@ def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], coun
             others = [p for p in pieces if p.label != piece.label]
             if piece.top > max(p.top for p in others) + rest:
                 continue
-            holder = _enclosed_by(piece, others, reach)
+            holder = _enclosed_by(piece, pieces, reach)
             if holder is not None:
                 remap[piece.label] = holder
     for _ in range(count):  # follow chains (an inside of an inside)
@@ -88,11 +88,13 @@ def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], coun
     return remap[labels]
 
 
-def _enclosed_by(piece: _Piece, others: list[_Piece], reach: float) -> int | None:
-    """The label of the piece that encloses ``piece`` most, or None when it is not enclosed."""
+def _enclosed_by(piece: _Piece, pieces: list[_Piece], reach: float) -> int | None:
+    """The label of the other piece that holds most of the higher points around ``piece``, or
+    None when ``piece`` is not enclosed (by the region's pieces, its own included: a bowl's
+    back wall rises to its own rim behind it) or no other piece holds any."""
     pts = piece.xyh
-    around = np.concatenate([o.xyh for o in others])
-    owner = np.concatenate([np.full(len(o.xyh), o.label) for o in others])
+    around = np.concatenate([o.xyh for o in pieces])
+    owner = np.concatenate([np.full(len(o.xyh), o.label) for o in pieces])
     d = around[None, :, :2] - pts[:, None, :2]
     dist = np.linalg.norm(d, axis=2)
     higher = (around[None, :, 2] > pts[:, None, 2]) & (dist <= reach) & (dist > 1e-9)
@@ -104,6 +106,8 @@ def _enclosed_by(piece: _Piece, others: list[_Piece], reach: float) -> int | Non
     axes = sum((has[:, k] & has[:, k + 4]).astype(np.int64) for k in range(4))
     if float(np.mean(axes >= ENCLOSED_AXES)) < ENCLOSED_SHARE:
         return None
-    counts = np.bincount(np.searchsorted(np.unique(owner), owner[np.any(higher, axis=0)]),
-                         minlength=len(np.unique(owner)))
-    return int(np.unique(owner)[int(np.argmax(counts))])
+    holders = owner[np.any(higher, axis=0) & (owner != piece.label)]
+    if len(holders) == 0:
+        return None
+    labels, counts = np.unique(holders, return_counts=True)
+    return int(labels[int(np.argmax(counts))])
