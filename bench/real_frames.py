@@ -37,7 +37,14 @@ from semmem.errors import SemmemError
 from semmem.memory.files import packaged_ontology
 from semmem.perception.frame import PoseSource, RGBDFrame
 from semmem.perception.knowledge import PerceptionKnowledge
-from semmem.perception.labelled import FrameScore, labelled_objects, score_frame
+from semmem.perception.labelled import (
+    FrameScore,
+    GoldBox,
+    gold_boxes,
+    labelled_objects,
+    score_boxes,
+    score_frame,
+)
 from semmem.perception.pipeline import Perceiver, PerceptionConfig
 from semmem.perception.sources import LoadedFrame, frame_from_files
 
@@ -45,9 +52,11 @@ ROUTES = ("fitted", "given")
 
 
 def frames_in(folder: Path) -> list[Path]:
-    """The labelled frames of a folder: clouds and RGB-D JSON files, in name order."""
+    """The labelled frames of a folder: clouds and RGB-D JSON files (with a label image or
+    gold boxes), in name order."""
     clouds = sorted(folder.glob("*.pcd"))
-    rgbd = sorted(p for p in folder.glob("*.json") if '"labels"' in p.read_text("utf-8"))
+    rgbd = sorted(p for p in folder.glob("*.json")
+                  if '"labels"' in (text := p.read_text("utf-8")) or '"boxes"' in text)
     return sorted(clouds + rgbd, key=lambda p: (len(p.stem), p.stem))
 
 
@@ -101,6 +110,17 @@ def load_given(path: Path, camera: object, scratch: Path) -> LoadedFrame:
     return LoadedFrame(frame=frame, labels=labels, source=str(path))
 
 
+def _boxes_of(path: Path) -> list[GoldBox] | None:
+    """The gold boxes an RGB-D JSON file carries (``boxes``), or None."""
+    if path.suffix.lower() != ".json":
+        return None
+    from semmem.inputs.structured import read_json_file
+
+    meta = read_json_file(path, "RGB-D file")
+    entries = meta.get("boxes") if isinstance(meta, dict) else None
+    return gold_boxes(entries) if isinstance(entries, list) else None
+
+
 @dataclass
 class DataSetScore:
     """What one data set gave."""
@@ -125,7 +145,8 @@ def score_folder(folder: Path, first: Perceiver, second: Perceiver, *, route: st
             try:
                 loaded = (load_given(path, first.camera, Path(tmp)) if route == "given"
                           else frame_from_files([path], first.camera))
-                if loaded.labels is None:
+                boxes = _boxes_of(path)
+                if loaded.labels is None and boxes is None:
                     out.refused.append((path.name, "no labels"))
                     continue
                 if not warmed:  # imports (open3d) and first-call costs are not frame time
@@ -143,6 +164,16 @@ def score_folder(folder: Path, first: Perceiver, second: Perceiver, *, route: st
             same = result.objects == again.objects
             out.stable += int(same)
             pixels = [(d.cluster.rows, d.cluster.cols) for d in result.detections]
+            if loaded.labels is None:
+                assert boxes is not None
+                out.objects.append(score_boxes(boxes, result.objects, pixels))
+                if verbose:
+                    o = out.objects[-1]
+                    print(f"{path.name:16} objects {o.found}/{o.objects} detections "
+                          f"{o.detections} typed {o.false_parts} merged {o.merged} off "
+                          f"{o.off_object} extra {o.extra} {'same' if same else 'DIFFERENT'} "
+                          f"{out.times[-1] * 1000:.0f} ms", file=sys.stderr)
+                continue
             for key, merge in (("segments", False), ("objects", True)):
                 truth = labelled_objects(loaded.frame, loaded.labels, result.plane,
                                          merge_segments=merge)
@@ -167,6 +198,8 @@ def print_table(score: DataSetScore) -> None:
           "off labels   | extra        | long mm | short mm | height mm |")
     for key in ("segments", "objects"):
         scores: list[FrameScore] = getattr(score, key)
+        if not scores and key == "segments":
+            continue  # gold boxes: objects only
         n = sum(s.objects for s in scores)
         found = sum(s.found for s in scores)
         dets = sum(s.detections for s in scores)

@@ -188,3 +188,98 @@ def _overlaps(truth: Sequence[LabelledObject], labels: NDArray[np.int64],
                    if int(k) in wanted and n >= MERGE_SHARE * sizes[int(k)]]
         merged += max(len(covered) - 1, 0)
     return merged, off_object, extra
+
+
+BOX_COVER = 0.5
+"""Share of a gold box's pixels a detection must hold to cover the object in it."""
+
+
+@dataclass(frozen=True)
+class GoldBox:
+    """One object of a frame annotated by its image box.
+
+    Attributes:
+        box: ``(x0, y0, x1, y1)`` pixels, inclusive-exclusive.
+        border: whether the image's edge cuts the object.
+    """
+
+    box: tuple[int, int, int, int]
+    border: bool = False
+
+    def contains(self, x: float, y: float) -> bool:
+        """Whether the pixel position (column, row) lies in the box."""
+        x0, y0, x1, y1 = self.box
+        return x0 <= x < x1 and y0 <= y < y1
+
+    @property
+    def area(self) -> int:
+        """Pixels in the box."""
+        x0, y0, x1, y1 = self.box
+        return max(x1 - x0, 0) * max(y1 - y0, 0)
+
+
+def gold_boxes(entries: Sequence[object]) -> list[GoldBox]:
+    """Gold boxes from a frame's JSON ``boxes`` list (objects with ``box`` and ``border``).
+
+    Raises:
+        BadInputError: an entry without a box of four numbers.
+    """
+    from semmem.errors import BadInputError
+
+    out = []
+    for entry in entries:
+        box = entry.get("box") if isinstance(entry, dict) else None
+        if not (isinstance(box, list) and len(box) == 4
+                and all(isinstance(v, int | float) for v in box)):
+            raise BadInputError(f"expected a gold box [x0, y0, x1, y1], got {entry!r}")
+        x0, y0, x1, y1 = (int(v) for v in box)
+        out.append(GoldBox(box=(x0, y0, x1, y1), border=bool(entry.get("border", False))))
+    return out
+
+
+def score_boxes(truth: Sequence[GoldBox], detections: Sequence[PerceivedObject],
+                pixels: Sequence[DetectionPixels]) -> FrameScore:
+    """Score detections against gold boxes, in the image.
+
+    A box is found by a detection whose pixels' centroid lies in it (one detection per box,
+    the nearest to the box's centre first); a detection covering at least ``BOX_COVER`` of two
+    or more boxes has merged them; a detection whose centroid lies in no box stands on no
+    labelled object; one whose centroid lies in a box a larger detection's centroid lies in
+    already is extra. No size errors (a box has no metric extent).
+    """
+    linear_sum_assignment = require("scipy.optimize").linear_sum_assignment
+
+    centroids = np.array([[float(np.mean(c)), float(np.mean(r))] if len(r) else [-1.0, -1.0]
+                          for r, c in pixels]).reshape(-1, 2)
+    found = 0
+    if truth and detections:
+        centres = np.array([[(b.box[0] + b.box[2]) / 2, (b.box[1] + b.box[3]) / 2]
+                            for b in truth])
+        inside = np.array([[b.contains(x, y) for x, y in centroids] for b in truth])
+        dist = np.linalg.norm(centres[:, None, :] - centroids[None, :, :], axis=2)
+        cost = np.where(inside, dist, 1e6)
+        for r, c in zip(*linear_sum_assignment(cost), strict=True):
+            found += int(inside[r, c])
+    merged = off_object = extra = 0
+    claimed: set[int] = set()
+    order = sorted(range(len(pixels)), key=lambda i: -len(pixels[i][0]))
+    for i in order:
+        rows, cols = pixels[i]
+        x, y = centroids[i]
+        holding = [k for k, b in enumerate(truth) if b.contains(x, y)]
+        if not holding:
+            off_object += 1
+        else:
+            main = min(holding, key=lambda k: truth[k].area)
+            extra += int(main in claimed)
+            claimed.add(main)
+        covered = 0
+        for b in truth:
+            x0, y0, x1, y1 = b.box
+            held = int(np.sum((cols >= x0) & (cols < x1) & (rows >= y0) & (rows < y1)))
+            covered += int(b.area > 0 and held >= BOX_COVER * b.area)
+        merged += max(covered - 1, 0)
+    typed = sum(1 for d in detections if d.type is not None)
+    return FrameScore(objects=len(truth), found=found, detections=len(detections),
+                      false_parts=typed, size_errors=(), merged=merged,
+                      off_object=off_object, extra=extra)

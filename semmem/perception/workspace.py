@@ -30,6 +30,9 @@ table's edge hides the edge behind it)."""
 MIN_TABLE_PIXELS = 200
 """Fewer table pixels than this give no hull: the whole frame is kept."""
 
+GRID_CELL = 0.004
+"""Side of the squares the table's hull is drawn on to test many points, metres."""
+
 
 def rectangle_mask(frame: RGBDFrame, plane: TablePlane,
                    area: tuple[float, float, float, float]) -> NDArray[np.bool_]:
@@ -82,6 +85,28 @@ def inside_hull(xy: NDArray[np.float64], hull: NDArray[np.float64],
     return np.asarray(np.all(signed >= -margin, axis=1))
 
 
+def inside_hull_grid(xy: NDArray[np.float64], hull: NDArray[np.float64], margin: float,
+                     cell: float = GRID_CELL) -> NDArray[np.bool_]:
+    """``inside_hull`` for many points: the polygon, grown by ``margin``, drawn on a grid of
+    ``cell``-metre squares and looked up (exact to a cell)."""
+    cv2 = require("cv2")
+
+    lo = hull.min(axis=0) - margin - cell
+    hi = hull.max(axis=0) + margin + cell
+    shape = np.ceil((hi - lo) / cell).astype(np.int64) + 1
+    grid = np.zeros((int(shape[1]), int(shape[0])), np.uint8)
+    corners = np.round((hull - lo) / cell).astype(np.int32)
+    cv2.fillConvexPoly(grid, corners, 1)
+    thickness = max(1, round(2 * margin / cell))
+    cv2.polylines(grid, [corners], True, 1, thickness=thickness)
+    ij = np.floor((xy - lo) / cell).astype(np.int64)
+    ok = (ij[:, 0] >= 0) & (ij[:, 1] >= 0) & (ij[:, 0] < grid.shape[1]) & \
+        (ij[:, 1] < grid.shape[0])
+    out = np.zeros(len(xy), dtype=bool)
+    out[ok] = grid[ij[ok, 1], ij[ok, 0]] > 0
+    return out
+
+
 def workspace(frame: RGBDFrame, plane: TablePlane, height: NDArray[np.float32],
               config: SegmentationConfig,
               candidates: NDArray[np.bool_] | None = None) -> NDArray[np.bool_] | None:
@@ -106,7 +131,7 @@ def workspace(frame: RGBDFrame, plane: TablePlane, height: NDArray[np.float32],
     mask = np.zeros(frame.depth.shape, dtype=bool)
     if len(rows):
         xy = _in_plane(frame.points_at(rows, cols), plane)
-        mask[rows, cols] = inside_hull(xy, hull, TABLE_MARGIN)
+        mask[rows, cols] = inside_hull_grid(xy, hull, TABLE_MARGIN)
     return mask
 
 
