@@ -27,6 +27,9 @@ from semmem.perception.frame import RGBDFrame
 
 CONCAVE = 0.15
 """A pixel pair across a border whose convexity is below minus this is clearly concave."""
+SOFT_JUMP = 0.01
+"""A pixel pair across a border whose depths differ by more than this share of the distance
+steps from one surface to another behind it (``edges`` cuts at twice this and more)."""
 
 
 @dataclass(frozen=True)
@@ -46,6 +49,8 @@ class PatchConfig:
         max_step_tilt: two nearly parallel patches are one surface when the steps across
             their border tilt out of their planes by at most this (sine); more is a step
             between two parallel faces, such as two boxes' tops.
+        max_stepped_share: patches whose border steps in depth (``SOFT_JUMP``) over more
+            than this share of it lie one in front of the other: never joined.
         min_patch: patches with fewer pixels take part only through their neighbours.
         min_region: regions with fewer pixels are not split.
         max_jump_fraction: a normal's baseline with depths further apart than this fraction
@@ -60,6 +65,7 @@ class PatchConfig:
     concave_tolerance: float = 0.08
     max_concave_share: float = 0.3
     max_step_tilt: float = 0.12
+    max_stepped_share: float = 0.3
     min_patch: int = 40
     min_region: int = 1200
     max_jump_fraction: float = 0.03
@@ -194,12 +200,14 @@ def _convex_groups(region: NDArray[np.bool_], pts: NDArray[np.float32],
         return x
 
     cos_flat = np.cos(np.radians(cfg.flat_angle_deg))
-    for key, (convexity, cosine, tilt, concave) in zip(keys.tolist(), stats.tolist(),
-                                                      strict=True):
+    for key, (convexity, cosine, tilt, concave, stepped) in zip(keys.tolist(), stats.tolist(),
+                                                                strict=True):
         p, q = divmod(int(key), n_patch)
         if p not in parent or q not in parent:
             continue
-        if cosine >= cos_flat:
+        if stepped > cfg.max_stepped_share:
+            joins = False  # one in front of the other, a depth step too small to be a jump
+        elif cosine >= cos_flat:
             joins = tilt <= cfg.max_step_tilt  # one surface, not a step between two
         else:
             joins = convexity >= -cfg.concave_tolerance and concave <= cfg.max_concave_share
@@ -225,10 +233,12 @@ def _boundary(grown: NDArray[np.int32], pts: NDArray[np.float32],
     """For every pair of neighbouring patches (key ``p * n_patch + q``, p < q), over the
     pixel pairs ``span`` apart that lie on the two patches: the mean convexity ``(n_b - n_a)
     . (x_b - x_a) / |x_b - x_a|``, the mean cosine between their normals, the mean tilt of
-    the step out of their planes ``|n . (x_b - x_a)| / |x_b - x_a|`` and the share of pixel
-    pairs clearly concave (convexity below ``-CONCAVE``): columns of ``(K, 4)``."""
+    the step out of their planes ``|n . (x_b - x_a)| / |x_b - x_a|``, the share of pixel
+    pairs clearly concave (convexity below ``-CONCAVE``) and the share that step in depth by
+    more than ``SOFT_JUMP`` of the distance (one surface in front of the other): columns of
+    ``(K, 5)``."""
     h, w = grown.shape
-    all_keys, all_s, all_c, all_o = [], [], [], []
+    all_keys, all_s, all_c, all_o, all_j = [], [], [], [], []
     for dr, dc in ((0, span), (span, 0), (span, span), (span, -span)):
         ra, rb = slice(0, h - dr), slice(dr, h)
         ca, cb = (slice(0, w - dc), slice(dc, w)) if dc >= 0 else (slice(-dc, w),
@@ -245,10 +255,12 @@ def _boundary(grown: NDArray[np.int32], pts: NDArray[np.float32],
         all_c.append(np.einsum("ij,ij->i", n1, n2))
         all_o.append(0.5 * (np.abs(np.einsum("ij,ij->i", n1, step))
                             + np.abs(np.einsum("ij,ij->i", n2, step))) / length)
+        near = np.minimum(pts[ra, ca][sel][:, 2], pts[rb, cb][sel][:, 2])
+        all_j.append((np.abs(step[:, 2]) > SOFT_JUMP * near).astype(np.float64))
         lo, hi = np.minimum(a[sel], b[sel]), np.maximum(a[sel], b[sel])
         all_keys.append(lo.astype(np.int64) * n_patch + hi)
     if not all_keys:
-        return np.zeros(0, np.int64), np.zeros((0, 4))
+        return np.zeros(0, np.int64), np.zeros((0, 5))
     keys, inverse, counts = np.unique(np.concatenate(all_keys), return_inverse=True,
                                       return_counts=True)
     conv = np.concatenate(all_s)
@@ -257,6 +269,7 @@ def _boundary(grown: NDArray[np.int32], pts: NDArray[np.float32],
         np.bincount(inverse, weights=np.concatenate(all_c)) / counts,
         np.bincount(inverse, weights=np.concatenate(all_o)) / counts,
         np.bincount(inverse, weights=(conv < -CONCAVE).astype(np.float64)) / counts,
+        np.bincount(inverse, weights=np.concatenate(all_j)) / counts,
     ])
     return keys, stats
 

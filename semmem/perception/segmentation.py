@@ -302,20 +302,26 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
         count, labels = split_convex(frame, depth, labels, count, config.patches)
         labels = rejoin_interiors(labels, parents, count, frame, height)
     maps = _Maps(frame=frame, plane=plane, height=height, fg=fg, valid=frame.valid_mask())
-    h_img, w_img = fg.shape
+    w_img = fg.shape[1]
     flat = labels.ravel()
     order = np.argsort(flat, kind="stable")
     starts = np.searchsorted(flat[order], np.arange(count + 1))
     clusters: list[Cluster] = []
+    regions = []
     for label in range(1, count):
         idx = order[starts[label]:starts[label + 1]]
         if len(idx) < config.min_points:
             continue
         rr, cc = np.divmod(idx, w_img)
-        border = bool(rr.min() == 0 or cc.min() == 0 or rr.max() >= h_img - 1
-                      or cc.max() >= w_img - 1)
+        border = _at_border(rr, cc, fg.shape)
         if border and config.drop_border:
+            if frame.pose_source == PoseSource.CELL:
+                continue
+            # a real frame: what a thin strip (a table's edge) joins to the border stays
+            regions.extend((pr, pc, False) for pr, pc in _off_border(rr, cc, fg.shape))
             continue
+        regions.append((rr, cc, border))
+    for rr, cc, border in regions:
         z = float(np.median(depth[rr, cc]))
         noise = float(plane.noise_at(z))
         pieces = [(rr, cc, 0.0)]
@@ -334,6 +340,34 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
                              frame.has_color, lambda r, c: _rebuilt(maps, r, c, config))
     clusters.sort(key=lambda c: (-len(c.rows), int(c.rows[0]), int(c.cols[0])))
     return plane, clusters, frame
+
+
+def _at_border(rr: NDArray[np.intp], cc: NDArray[np.intp], shape: tuple[int, ...]) -> bool:
+    """Whether pixels reach the image's edge."""
+    return bool(rr.min() == 0 or cc.min() == 0 or rr.max() >= shape[0] - 1
+                or cc.max() >= shape[1] - 1)
+
+
+def _off_border(rr: NDArray[np.intp], cc: NDArray[np.intp], shape: tuple[int, ...],
+                strip: int = 7) -> list[tuple[NDArray[np.intp], NDArray[np.intp]]]:
+    """The parts of a region that reaches the image's edge which stay clear of it once strips
+    narrower than ``strip`` pixels are opened away: an object that a table's edge or a
+    shadow's rim joins to the border, without that strip."""
+    cv2 = require("cv2")
+
+    r0, c0 = int(rr.min()), int(cc.min())
+    mask = np.zeros((int(rr.max()) - r0 + 1, int(cc.max()) - c0 + 1), np.uint8)
+    mask[rr - r0, cc - c0] = 1
+    opened = cv2.morphologyEx(mask, cv2.MORPH_OPEN, np.ones((strip, strip), np.uint8))
+    count, parts = cv2.connectedComponents(opened, connectivity=8)
+    out = []
+    for k in range(1, count):
+        pr, pc = np.nonzero(parts == k)
+        pr, pc = pr + r0, pc + c0
+        if not _at_border(pr, pc, shape):
+            keep = mask[pr - r0, pc - c0] > 0
+            out.append((pr[keep].astype(np.intp), pc[keep].astype(np.intp)))
+    return out
 
 
 def _jump(plane: TablePlane, config: SegmentationConfig, depth: float) -> float:
