@@ -29,6 +29,7 @@ from semmem.perception.interiors import rejoin_interiors
 from semmem.perception.occlusion import join_occluded
 from semmem.perception.patches import PatchConfig, split_convex
 from semmem.perception.plane import fit_plane
+from semmem.perception.support import table_above
 from semmem.perception.surfaces import support_pieces
 from semmem.perception.workspace import workspace
 
@@ -145,8 +146,8 @@ class SegmentationConfig:
         support_share: the share of a candidate's pixels that a support surface must hold.
         patches: how real frames' regions are split where surfaces meet concavely
             (``patches``), or None for no split.
-        resolvable_pixels: in a real frame, the smallest longer side (pixels at the
-            candidate's distance) of an object a depth sensor resolves (``_resolvable``).
+        resolvable_pixels: in a real frame, the smallest longer side (pixels) of an object a
+            depth sensor resolves (``_resolvable``).
     """
 
     plane_threshold: float = 0.0015
@@ -201,19 +202,30 @@ def fit_table(frame: RGBDFrame, config: SegmentationConfig,
     depth = frame.depth[rows, cols].astype(np.float64)
     threshold = config.plane_threshold * max(1.0, (float(np.median(depth)) / 0.62) ** 2)
     fit = fit_plane(pts, threshold, rng)
-    normal, offset = fit.normal, fit.offset
+    normal, offset, inliers = fit.normal, fit.offset, fit.inliers
     if normal @ frame.camera_position + offset < 0:
         normal, offset = -normal, -offset
-    on_table = colours[fit.inliers]
+    if frame.pose_source != PoseSource.CELL:  # a real frame may show a floor below its table
+        for _ in range(2):
+            above = table_above(pts, normal, offset, float(normal @ frame.camera_position +
+                                                           offset), threshold, rng)
+            if above is None:
+                break
+            normal, offset, inliers = above
+    on_table = colours[inliers]
     lab = np.median(srgb255_to_lab(on_table), axis=0)
-    lab_blurred = srgb255_to_lab(blurred[fit.inliers])
+    lab_blurred = srgb255_to_lab(blurred[inliers])
     spread = float(np.percentile(np.linalg.norm(lab_blurred - np.median(lab_blurred, axis=0),
                                                 axis=1), 90)) if len(on_table) else 0.0
     distinct = np.unique(depth)
     step = float(np.median(np.diff(distinct))) if len(distinct) > 2 else 0.0
-    return TablePlane(normal=normal, offset=offset, residual=fit.residual, lab=lab,
+    residual = fit.residual
+    if inliers is not fit.inliers:
+        dist = pts[inliers] @ normal + offset
+        residual = float(1.4826 * np.median(np.abs(dist - np.median(dist))))
+    return TablePlane(normal=normal, offset=offset, residual=residual, lab=lab,
                       rgb=np.median(on_table, axis=0),
-                      depth=float(np.median(depth[fit.inliers])), colour_spread=spread,
+                      depth=float(np.median(depth[inliers])), colour_spread=spread,
                       depth_step=step)
 
 
@@ -410,7 +422,7 @@ def _cluster(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], support: f
     _, sides, _ = cv2.minAreaRect(np.ascontiguousarray(pts[:, :2], dtype=np.float32))
     if min(sides) < config.min_width:  # a streak: a shadow edge or a gripper's rim
         return None
-    if frame.pose_source != PoseSource.CELL and not _resolvable(frame, rr, sides, depth, config):
+    if frame.pose_source != PoseSource.CELL and not _resolvable(rr, cc, config):
         return None
     colours = frame.rgb[rr, cc].astype(np.float64)
     if not _rises(maps, rr, cc, pts, hts, noise, config) and \
@@ -421,16 +433,18 @@ def _cluster(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], support: f
                    support_height=support, noise=noise, depth=depth)
 
 
-def _resolvable(frame: RGBDFrame, rr: NDArray[np.intp], sides: tuple[float, float],
-                depth: float, config: SegmentationConfig) -> bool:
-    """Whether a real sensor can resolve a candidate this size at its distance: its longer
+def _resolvable(rr: NDArray[np.intp], cc: NDArray[np.intp], config: SegmentationConfig) -> bool:
+    """Whether a real depth sensor resolves a candidate this size in its image: its longer
     side at least ``resolvable_pixels`` pixels, its shorter side at least a third of that,
     and at least half of ``resolvable_pixels`` squared pixels in all (a depth camera's
-    correlation window, 7-11 pixels, smears anything smaller into its surroundings)."""
-    pixel = depth / max(frame.intrinsics.fx, 1e-6)
+    correlation window, 7-11 pixels, smears anything narrower into its surroundings)."""
+    cv2 = require("cv2")
+
     n = config.resolvable_pixels
-    return (max(sides) >= n * pixel and min(sides) >= n / 3 * pixel
-            and len(rr) >= n * n / 2)
+    if len(rr) < n * n / 2:
+        return False
+    _, sides, _ = cv2.minAreaRect(np.column_stack([cc, rr]).astype(np.float32))
+    return max(sides) >= n and min(sides) >= n / 3
 
 
 def _rises(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], pts: FloatArray,

@@ -3,7 +3,7 @@
 A frame read from a file in the camera's own coordinates (a Kinect cloud, an RGB-D file
 without ``camera_to_base``) has no robot base frame. The dominant plane of its points is taken
 as the table, unless a plane parallel to it, above it and large enough, with something
-standing on it, is the table and the dominant one the floor (``_table_above``). The pose put
+standing on it, is the table and the dominant one the floor (``table_above``). The pose put
 on the frame has the table at z = 0 with z up, x along the image's
 upward direction projected on the table, and the point where the optical axis meets the table
 at the cell camera's target (x = 0.42 m, y = 0), so that a cell camera looking straight down
@@ -33,8 +33,8 @@ PARALLEL_DEG = 10.0
 """A table above a floor is parallel to it within this (degrees) ..."""
 MIN_RISE = 0.35
 """... and stands at least this high above it (metres)."""
-ABOVE_SHARE = 0.3
-"""A table above the plane found holds at least this share as many points as that plane."""
+ABOVE_SHARE = 0.08
+"""A table above the plane found holds at least this share of the frame's points."""
 
 
 @dataclass(frozen=True)
@@ -92,13 +92,13 @@ def fit_support_pose(frame: RGBDFrame, rng: np.random.Generator,
     normal, offset = fit.normal, fit.offset
     if offset < 0:  # the normal towards the camera (the origin of these coordinates)
         normal, offset = -normal, -offset
+    share = float(fit.inliers.mean())  # the dominant plane: a frame must have one
     inliers = fit.inliers
     for _ in range(2):  # a table above a floor, a shelf above a table
-        above = _table_above(cam, normal, offset, inliers, threshold, rng)
+        above = table_above(cam, normal, offset, offset, threshold, rng)
         if above is None:
             break
         normal, offset, inliers = above
-    share = float(inliers.mean())
     height = offset
     tilt = math.degrees(math.acos(float(np.clip(-normal[2], -1.0, 1.0))))
     hint = ("give the camera's pose in the robot base frame (camera_to_base in the RGB-D "
@@ -116,40 +116,47 @@ def fit_support_pose(frame: RGBDFrame, rng: np.random.Generator,
             f"expected the camera {MIN_CAMERA_HEIGHT}-{MAX_CAMERA_HEIGHT} m above the table, "
             f"got {height:.3f} m above the best plane (are the units metres?)", hint=hint)
     return SupportPose(camera_to_base=pose_from_plane(normal, offset), camera_height=height,
-                       tilt_deg=tilt, plane_share=share)
+                       tilt_deg=tilt, plane_share=float(inliers.mean()))
 
 
-def _table_above(cam: FloatArray, normal: FloatArray, offset: float,
-                 inliers: np.ndarray, threshold: float, rng: np.random.Generator
-                 ) -> tuple[FloatArray, float, np.ndarray] | None:
+def table_above(points: FloatArray, normal: FloatArray, offset: float, camera_height: float,
+                threshold: float, rng: np.random.Generator
+                ) -> tuple[FloatArray, float, np.ndarray] | None:
     """A support surface standing above the plane found: the table, when that plane is the
     floor.
 
     Objects stand on the table and the table stands on the floor; a frame that shows the floor
-    around a table can hold more floor than table, but the table is the plane, parallel to
-    the floor (within ``PARALLEL_DEG``) and between ``MIN_RISE`` and the camera's height less
-    ``MIN_CAMERA_HEIGHT`` above it, that holds at least ``ABOVE_SHARE`` as many points as the
-    floor and at least ``MIN_PLANE_SHARE`` of them all, with something standing on it. A box's
-    top holds far fewer points than the table it stands on.
+    around a table can hold far more floor than table, but the table is the plane parallel to
+    the floor (within ``PARALLEL_DEG``), between ``MIN_RISE`` (higher than boxes stand) and
+    the camera's height less ``MIN_CAMERA_HEIGHT`` above it, that holds at least
+    ``ABOVE_SHARE`` of the points, with something standing on it.
+
+    Args:
+        points: the frame's points (any frame: the camera's, the base's).
+        normal: the plane found, its unit normal towards the camera ...
+        offset: ... and offset.
+        camera_height: the camera's height above that plane.
+        threshold: the inlier distance of a plane.
+        rng: generator of the RANSAC hypotheses.
 
     Returns:
         ``(normal, offset, inliers)`` of that plane (normal towards the camera), or None.
     """
-    height = cam @ normal + offset
-    candidates = (height > MIN_RISE) & (height < offset - MIN_CAMERA_HEIGHT)
-    if candidates.sum() < max(ABOVE_SHARE * inliers.sum(), MIN_PLANE_SHARE * len(cam)):
+    height = points @ normal + offset
+    candidates = (height > MIN_RISE) & (height < camera_height - MIN_CAMERA_HEIGHT)
+    if candidates.sum() < ABOVE_SHARE * len(points):
         return None
-    upper = fit_plane(cam[candidates], threshold, rng)
+    upper = fit_plane(points[candidates], threshold, rng)
     n_up, off_up = upper.normal, upper.offset
-    if off_up < 0:
+    if float(n_up @ normal) < 0:  # the same side as the plane below: towards the camera
         n_up, off_up = -n_up, -off_up
     if float(n_up @ normal) < math.cos(math.radians(PARALLEL_DEG)):
         return None
-    on = np.abs(cam @ n_up + off_up) < threshold
-    if on.sum() < max(ABOVE_SHARE * inliers.sum(), MIN_PLANE_SHARE * len(cam)):
+    up_height = points @ n_up + off_up
+    on = np.abs(up_height) < threshold
+    if on.sum() < ABOVE_SHARE * len(points):
         return None
-    standing = (cam @ n_up + off_up) > MIN_RISE / 5
-    if standing.sum() < 0.01 * len(cam):
+    if (up_height > MIN_RISE / 5).sum() < 0.01 * len(points):
         return None  # nothing stands on it
     return n_up, float(off_up), on
 

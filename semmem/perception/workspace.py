@@ -51,18 +51,28 @@ def rectangle_mask(frame: RGBDFrame, plane: TablePlane,
 
 def table_hull(frame: RGBDFrame, plane: TablePlane,
                height: NDArray[np.float32]) -> NDArray[np.float64] | None:
-    """The convex hull ``(K, 2)`` (x, y in the table plane's frame, counter-clockwise) of the
-    pixels within three noise deviations (at least 4 mm) of the plane, or None when too few
-    are."""
+    """The convex hull ``(K, 2)`` (x, y in the table plane's frame) of the table seen: the
+    pixels within three noise deviations (at least 4 mm) of the plane, opened by a 7 x 7
+    square (a surface that only crosses the plane's height, such as the side of a box on the
+    floor beyond the table, leaves a thin line there, not an area), in the connected areas
+    holding at least a twentieth of the largest; None when too few pixels are."""
     cv2 = require("cv2")
 
     valid = height > -0.5
     depth = np.where(valid, frame.depth, 0.0)
     band = np.maximum(0.004, 3.0 * plane.noise_at(depth))
-    on = valid & (np.abs(height) < band)
-    step = 2 if on.sum() > 20 * MIN_TABLE_PIXELS else 1
-    rows, cols = np.nonzero(on[::step, ::step])
-    if len(rows) < MIN_TABLE_PIXELS:
+    on = (valid & (np.abs(height) < band)).astype(np.uint8)
+    on = cv2.morphologyEx(on, cv2.MORPH_OPEN, np.ones((7, 7), np.uint8))
+    count, parts, stats, _ = cv2.connectedComponentsWithStats(on, connectivity=8)
+    if count < 2:
+        return None
+    areas = stats[1:, cv2.CC_STAT_AREA]
+    keep = np.zeros(count, dtype=bool)
+    keep[1:] = areas >= max(MIN_TABLE_PIXELS, areas.max() / 20)
+    table = keep[parts]
+    step = 2 if table.sum() > 20 * MIN_TABLE_PIXELS else 1
+    rows, cols = np.nonzero(table[::step, ::step])
+    if len(rows) < MIN_TABLE_PIXELS // step ** 2:
         return None
     xy = _in_plane(frame.points_at(rows * step, cols * step), plane)
     hull = cv2.convexHull(np.ascontiguousarray(xy, dtype=np.float32))[:, 0, :]
