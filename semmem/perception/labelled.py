@@ -229,7 +229,7 @@ def gold_boxes(entries: Sequence[object]) -> list[GoldBox]:
     out = []
     for entry in entries:
         box = entry.get("box") if isinstance(entry, dict) else None
-        if not (isinstance(box, list) and len(box) == 4
+        if not (isinstance(entry, dict) and isinstance(box, list) and len(box) == 4
                 and all(isinstance(v, int | float) for v in box)):
             raise BadInputError(f"expected a gold box [x0, y0, x1, y1], got {entry!r}")
         x0, y0, x1, y1 = (int(v) for v in box)

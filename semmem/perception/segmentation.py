@@ -319,7 +319,7 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
     order = np.argsort(flat, kind="stable")
     starts = np.searchsorted(flat[order], np.arange(count + 1))
     clusters: list[Cluster] = []
-    regions = []
+    regions: list[tuple[NDArray[np.intp], NDArray[np.intp], bool]] = []
     for label in range(1, count):
         idx = order[starts[label]:starts[label + 1]]
         if len(idx) < config.min_points:
