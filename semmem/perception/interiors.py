@@ -2,12 +2,15 @@
 
 ``patches`` cuts a region where its surfaces meet concavely, which is where one object stands
 on or against another, and also where a bowl's or a pot's inside turns into its rim. Such an
-inside is told apart by how it lies among the other pieces of its region: it is enclosed by
-them — nearly all around each of its points (in at least ``ENCLOSED_AXES`` of four directions,
-both ways) stand points of the other pieces higher than it, within ``reach`` — and its top is
-no higher than theirs. A box beside a taller one has the taller box on one side only; a box
-under a smaller one is higher nowhere than it; a box on another is above it. An enclosed
-piece is given the label of the piece that holds most of the higher points around it.
+inside is told apart by how it lies with another piece of its region, its container: on at
+least ``ENCLOSED_SHARE`` of its points, higher points of the two (its own count: a bowl's back
+wall rises to its own rim behind it, the front rim stands before it) surround the point within
+``reach``, in at least ``ENCLOSED_AXES`` of four directions both ways; and its top is no
+higher than the others'. A box beside a taller one has the taller box on one side only; a box
+under a smaller one has nothing higher in front of it; a box on another is above it. Only the
+piece and one other are looked at together (a container's walls must enclose it, not
+whatever else stands around); an enclosed piece takes the label of the piece that encloses
+most of it.
 """
 
 from __future__ import annotations
@@ -89,25 +92,35 @@ def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], coun
 
 
 def _enclosed_by(piece: _Piece, pieces: list[_Piece], reach: float) -> int | None:
-    """The label of the other piece that holds most of the higher points around ``piece``, or
-    None when ``piece`` is not enclosed (by the region's pieces, its own included: a bowl's
-    back wall rises to its own rim behind it) or no other piece holds any."""
+    """The label of the other piece that, with ``piece`` itself, encloses the most of
+    ``piece``'s points, or None when no other piece encloses enough of them (``ENCLOSED_SHARE``):
+    the container's walls must do it, not what happens to stand around."""
+    best, best_share = None, ENCLOSED_SHARE
+    for other in pieces:
+        if other.label == piece.label:
+            continue
+        share = _enclosed_share(piece, other, reach)
+        if share >= best_share:
+            best, best_share = other.label, share
+    return best
+
+
+def _enclosed_share(piece: _Piece, other: _Piece, reach: float) -> float:
+    """The share of ``piece``'s points that higher points of ``piece`` and ``other`` (within
+    ``reach``) surround in at least ``ENCLOSED_AXES`` of four directions, both ways, with
+    ``other`` among them."""
     pts = piece.xyh
-    around = np.concatenate([o.xyh for o in pieces])
-    owner = np.concatenate([np.full(len(o.xyh), o.label) for o in pieces])
+    around = np.concatenate([piece.xyh, other.xyh])
+    theirs = np.concatenate([np.zeros(len(piece.xyh), bool), np.ones(len(other.xyh), bool)])
     d = around[None, :, :2] - pts[:, None, :2]
     dist = np.linalg.norm(d, axis=2)
     higher = (around[None, :, 2] > pts[:, None, 2]) & (dist <= reach) & (dist > 1e-9)
+    if not np.any(higher & theirs[None, :]):
+        return 0.0
     sector = (np.floor((np.arctan2(d[:, :, 1], d[:, :, 0]) + np.pi) / (np.pi / 4))
               .astype(np.int64) % 8)
     has = np.zeros((len(pts), 8), dtype=bool)
     for k in range(8):
         has[:, k] = np.any(higher & (sector == k), axis=1)
     axes = sum((has[:, k] & has[:, k + 4]).astype(np.int64) for k in range(4))
-    if float(np.mean(axes >= ENCLOSED_AXES)) < ENCLOSED_SHARE:
-        return None
-    holders = owner[np.any(higher, axis=0) & (owner != piece.label)]
-    if len(holders) == 0:
-        return None
-    labels, counts = np.unique(holders, return_counts=True)
-    return int(labels[int(np.argmax(counts))])
+    return float(np.mean(axes >= ENCLOSED_AXES))
