@@ -26,7 +26,7 @@ ENCLOSED_AXES = 3
 """Of four directions (both ways each), how many must hold higher points of the others."""
 ENCLOSED_SHARE = 0.35
 """Share of a piece's points that must be enclosed for the piece to be an inside."""
-SAMPLE = 120
+SAMPLE = 60
 """Points of a piece looked at (evenly strided)."""
 
 
@@ -73,6 +73,7 @@ def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], coun
         regions.setdefault(parent, []).append(
             _Piece(label, xyh, float(np.percentile(xyh[:, 2], 95))))
     remap = np.arange(count, dtype=np.int32)
+    touching = _neighbours(labels)
     for pieces in regions.values():
         if len(pieces) < 2:
             continue
@@ -80,7 +81,9 @@ def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], coun
             others = [p for p in pieces if p.label != piece.label]
             if piece.top > max(p.top for p in others) + rest:
                 continue
-            holder = _enclosed_by(piece, pieces, reach)
+            near = [p for p in others if (min(p.label, piece.label),
+                                          max(p.label, piece.label)) in touching]
+            holder = _enclosed_by(piece, near, reach)
             if holder is not None:
                 remap[piece.label] = holder
     for _ in range(count):  # follow chains (an inside of an inside)
@@ -91,14 +94,27 @@ def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], coun
     return remap[labels]
 
 
-def _enclosed_by(piece: _Piece, pieces: list[_Piece], reach: float) -> int | None:
-    """The label of the other piece that, with ``piece`` itself, encloses the most of
-    ``piece``'s points, or None when no other piece encloses enough of them (``ENCLOSED_SHARE``):
-    the container's walls must do it, not what happens to stand around."""
+def _neighbours(labels: NDArray[np.int32]) -> set[tuple[int, int]]:
+    """Pairs ``(a, b)``, a < b, of labels whose pixels touch (within two pixels)."""
+    pairs: set[tuple[int, int]] = set()
+    h, w = labels.shape
+    for dr, dc in ((0, 1), (1, 0), (0, 2), (2, 0)):
+        a, b = labels[:h - dr, :w - dc], labels[dr:, dc:]
+        sel = (a > 0) & (b > 0) & (a != b)
+        if sel.any():
+            lo, hi = np.minimum(a[sel], b[sel]), np.maximum(a[sel], b[sel])
+            keys = np.unique(lo.astype(np.int64) * (int(labels.max()) + 1) + hi)
+            pairs.update((int(k) // (int(labels.max()) + 1), int(k) % (int(labels.max()) + 1))
+                         for k in keys)
+    return pairs
+
+
+def _enclosed_by(piece: _Piece, candidates: list[_Piece], reach: float) -> int | None:
+    """The label of the candidate (a piece touching ``piece``) that, with ``piece`` itself,
+    encloses the most of ``piece``'s points, or None when none encloses enough of them
+    (``ENCLOSED_SHARE``): the container's walls must do it, not what stands around."""
     best, best_share = None, ENCLOSED_SHARE
-    for other in pieces:
-        if other.label == piece.label:
-            continue
+    for other in candidates:
         share = _enclosed_share(piece, other, reach)
         if share >= best_share:
             best, best_share = other.label, share
