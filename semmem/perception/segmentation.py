@@ -443,7 +443,8 @@ def _resolvable(rr: NDArray[np.intp], cc: NDArray[np.intp], config: Segmentation
     n = config.resolvable_pixels
     if len(rr) < n * n / 2:
         return False
-    _, sides, _ = cv2.minAreaRect(np.column_stack([cc, rr]).astype(np.float32))
+    step = max(1, len(rr) // 2000)  # the rectangle of a large candidate from a stride of it
+    _, sides, _ = cv2.minAreaRect(np.column_stack([cc[::step], rr[::step]]).astype(np.float32))
     return max(sides) >= n and min(sides) >= n / 3
 
 
