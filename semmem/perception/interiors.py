@@ -28,9 +28,6 @@ ENCLOSED_SHARE = 0.35
 """Share of a piece's points that must be enclosed for the piece to be an inside."""
 SAMPLE = 60
 """Points of a piece looked at (evenly strided)."""
-ROUNDS = 2
-"""How many times the pieces are looked at, as joined the time before (a container's floor,
-then its far wall, enclosed by the floor and the rest)."""
 
 
 @dataclass(frozen=True)
@@ -76,41 +73,25 @@ def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], coun
         regions.setdefault(parent, []).append(
             _Piece(label, xyh, float(np.percentile(xyh[:, 2], 95))))
     remap = np.arange(count, dtype=np.int32)
-    for _ in range(ROUNDS):  # a far wall is enclosed once the floor is joined to the rest
-        touching = _neighbours(remap[labels])
-        joins: dict[int, int] = {}
-        for pieces in regions.values():
-            groups = _grouped(pieces, remap)
-            for piece in groups if len(groups) > 1 else []:
-                others = [p for p in groups if p.label != piece.label]
-                if piece.top > max(p.top for p in others) + rest:
-                    continue
-                near = [p for p in others if (min(p.label, piece.label),
-                                              max(p.label, piece.label)) in touching]
-                holder = _enclosed_by(piece, near, reach)
-                if holder is not None and joins.get(holder) != piece.label:
-                    joins[piece.label] = holder
-        if not joins:
+    touching = _neighbours(labels)
+    for pieces in regions.values():
+        if len(pieces) < 2:
+            continue
+        for piece in pieces:
+            others = [p for p in pieces if p.label != piece.label]
+            if piece.top > max(p.top for p in others) + rest:
+                continue
+            near = [p for p in others if (min(p.label, piece.label),
+                                          max(p.label, piece.label)) in touching]
+            holder = _enclosed_by(piece, near, reach)
+            if holder is not None:
+                remap[piece.label] = holder
+    for _ in range(count):  # follow chains (an inside of an inside)
+        followed = remap[remap]
+        if np.array_equal(followed, remap):
             break
-        for inside, holder in joins.items():
-            for _ in range(len(joins)):  # an inside of an inside: to the outermost
-                if holder not in joins or joins[holder] == inside:
-                    break
-                holder = joins[holder]
-            remap[remap == inside] = holder
+        remap = followed
     return remap[labels]
-
-
-def _grouped(pieces: list[_Piece], remap: NDArray[np.int32]) -> list[_Piece]:
-    """The pieces as joined so far: one per label of ``remap``, points pooled."""
-    pooled: dict[int, list[_Piece]] = {}
-    for piece in pieces:
-        pooled.setdefault(int(remap[piece.label]), []).append(piece)
-    out = []
-    for label, members in sorted(pooled.items()):
-        xyh = np.concatenate([m.xyh for m in members])
-        out.append(_Piece(label, xyh, max(m.top for m in members)))
-    return out
 
 
 def _neighbours(labels: NDArray[np.int32]) -> set[tuple[int, int]]:
