@@ -8,8 +8,9 @@ centre within max(2 cm, half the shorter side) of the labelled object's), the de
 a part type (false parts: nothing labelled is one of the cell's parts), the labelled objects
 merged into another's detection, the detections standing on no labelled object, the size errors
 of what was found, the frames refused (with their reasons, the run goes on), the frames whose
-two runs gave exactly the same records, and the time of ``Perceiver.perceive`` per frame (the
-first frame is perceived once before timing, so that open3d's import is not frame time).
+two runs gave exactly the same records, and the time of ``Perceiver.perceive`` per frame, wall
+and the process's CPU time (the first frame is perceived once before timing, so that open3d's
+import is not frame time; on a loaded machine the CPU time is the steadier figure).
 
 Two routes read the same frames:
 
@@ -132,6 +133,7 @@ class DataSetScore:
     refused: list[tuple[str, str]] = field(default_factory=list)
     stable: int = 0
     times: list[float] = field(default_factory=list)
+    cpu_times: list[float] = field(default_factory=list)
 
 
 def score_folder(folder: Path, first: Perceiver, second: Perceiver, *, route: str,
@@ -152,9 +154,10 @@ def score_folder(folder: Path, first: Perceiver, second: Perceiver, *, route: st
                 if not warmed:  # imports (open3d) and first-call costs are not frame time
                     first.perceive(loaded.frame)
                     warmed = True
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), time.process_time()
                 result = first.perceive(loaded.frame)
                 out.times.append(time.perf_counter() - t0)
+                out.cpu_times.append(time.process_time() - c0)
                 again = second.perceive(loaded.frame)
             except SemmemError as exc:
                 out.refused.append((path.name, str(exc).splitlines()[0]))
@@ -222,8 +225,11 @@ def print_table(score: DataSetScore) -> None:
           "two perceivers")
     if score.times:
         t = np.array(score.times) * 1000
+        c = np.array(score.cpu_times) * 1000
         print(f"frame time (Perceiver.perceive, in-process): median {np.median(t):.0f} ms, "
-              f"p95 {np.percentile(t, 95):.0f} ms, max {t.max():.0f} ms")
+              f"p95 {np.percentile(t, 95):.0f} ms, max {t.max():.0f} ms; the process's CPU "
+              f"time: median {np.median(c):.0f} ms, p95 {np.percentile(c, 95):.0f} ms "
+              f"(load average {os.getloadavg()[0]:.2f})")
     print()
 
 
