@@ -10,6 +10,13 @@ it is large enough for a part and rises above the table right around it by more 
 (``_rises``: a warped table or a depth sensor's ripple makes no object); a large region is
 searched for a support surface inside it (a box's or a tray's floor, a lower box's top), and
 what stands on that surface becomes a candidate of its own (``surfaces``).
+
+Frames other than the simulated cell's (a real camera's) take three more steps: the table is
+the plane above a floor when one is in view (``support.table_above``), the work area is the
+table seen (``workspace``), and each region is split where its surfaces meet concavely
+(``patches``), a container's inside joined back to it (``interiors``); a detection smaller
+than a depth sensor resolves (``_resolvable``) is dropped, and a region that a thin strip joins
+to the image's border keeps its part clear of the border (``_off_border``).
 """
 
 from __future__ import annotations

@@ -94,7 +94,7 @@ def fit_support_pose(frame: RGBDFrame, rng: np.random.Generator,
         normal, offset = -normal, -offset
     share = float(fit.inliers.mean())  # the dominant plane: a frame must have one
     inliers = fit.inliers
-    for _ in range(2):  # a table above a floor, a shelf above a table
+    for _ in range(2):  # twice: a floor, below a low platform, below the table
         above = table_above(cam, normal, offset, offset, threshold, rng)
         if above is None:
             break
