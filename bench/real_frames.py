@@ -94,8 +94,20 @@ def load_given(path: Path, camera: object, scratch: Path) -> LoadedFrame:
 
     if path.suffix.lower() == ".pcd":
         cloud = read_cloud(path)
-        frame = frame_from_organised(cloud, str(path))
-        labels = None if cloud.labels is None else cloud.labels.reshape(frame.depth.shape)
+        if cloud.shape is None:  # saved without its grid: put back on it, as perceive does
+            from semmem.perception.organise import organise
+
+            keep = np.all(np.isfinite(cloud.points), axis=1)
+            grid = organise(cloud.points[keep],
+                            None if cloud.colours is None else cloud.colours[keep])
+            if grid is None or cloud.labels is None:
+                raise BadInputError(f"expected a labelled camera cloud in {path}, got none")
+            frame = grid.frame
+            labels = np.zeros(frame.depth.shape, np.int64)
+            labels[grid.rows, grid.cols] = cloud.labels[keep]
+        else:
+            frame = frame_from_organised(cloud, str(path))
+            labels = None if cloud.labels is None else cloud.labels.reshape(frame.depth.shape)
     else:
         loaded = frame_from_files([path], camera)  # type: ignore[arg-type]
         frame, labels = loaded.frame, loaded.labels

@@ -19,6 +19,7 @@ from semmem.perception.clouds import frame_from_organised, read_cloud
 from semmem.perception.frame import FloatArray, PoseSource, RGBDFrame
 from semmem.perception.io import (
     POINT_CLOUD_SUFFIXES,
+    check_depth_range,
     frame_from_points,
     read_rgbd,
     with_fitted_pose,
@@ -26,6 +27,7 @@ from semmem.perception.io import (
 )
 
 if TYPE_CHECKING:
+    from semmem.perception.organise import Organised
     from semmem.sim.camera import CellCamera
 
 UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
@@ -104,6 +106,17 @@ def frame_from_files(files: Sequence[str | Path], camera: CellCamera, *,
     points = cloud.points[keep]
     if len(points) == 0:
         raise BadInputError(f"expected finite points in {paths[0]}, got none")
+    if _camera_coordinates(points):
+        # a camera's cloud saved without its grid (its invalid points removed): put back
+        from semmem.perception.organise import organise
+
+        grid = organise(points, None if cloud.colours is None else cloud.colours[keep])
+        if grid is not None:
+            check_depth_range(grid.frame.depth, str(paths[0]), "--units", scale, UNITS)
+            frame = (with_pose(grid.frame, camera_to_base, PoseSource.GIVEN)
+                     if camera_to_base is not None else with_fitted_pose(grid.frame))
+            return LoadedFrame(frame=frame, labels=_placed_labels(cloud.labels, keep, grid),
+                               source=str(paths[0]))
     reach = float(np.percentile(np.abs(points), 95))
     if reach > MAX_BASE_COORDINATE:
         raise BadInputError(
@@ -126,6 +139,16 @@ def frame_from_files(files: Sequence[str | Path], camera: CellCamera, *,
             "the camera's coordinates), or perceive the organised cloud (a PCD with HEIGHT > 1) "
             "or RGB-D files the camera wrote")
     return LoadedFrame(frame=frame, labels=None, source=str(paths[0]))
+
+
+def _placed_labels(labels: NDArray[np.int64] | None, keep: NDArray[np.bool_],
+                   grid: Organised) -> NDArray[np.int64] | None:
+    """A cloud's per-point labels as the label image of the grid its points were put back on."""
+    if labels is None:
+        return None
+    image = np.zeros(grid.frame.depth.shape, np.int64)
+    image[grid.rows, grid.cols] = labels[keep]
+    return image
 
 
 def _camera_coordinates(points: FloatArray) -> bool:

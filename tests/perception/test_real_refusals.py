@@ -67,21 +67,38 @@ def test_a_unit_no_choice_fits_says_so(tmp_path: Path, camera) -> None:  # type:
     assert err.value.hint is not None and "does not offer" in err.value.hint
 
 
-def test_an_unorganised_cloud_in_camera_coordinates_names_the_pose(tmp_path: Path,  # type: ignore[no-untyped-def]
-                                                                   camera) -> None:
+def _camera_ply(path: Path, camera, jitter: float = 0.0) -> Path:  # type: ignore[no-untyped-def]
+    """mosd_learn36's valid points, camera coordinates, as a cloud without an image grid (a
+    PLY; optionally moved off their pixel rays by ``jitter`` metres)."""
     o3d = pytest.importorskip("open3d")
     frame = frame_from_files([REAL / "mosd_learn36.json"], camera).frame
-    valid = frame.valid_mask()
-    rows, cols = np.nonzero(valid)
+    rows, cols = np.nonzero(frame.valid_mask())
     k = frame.intrinsics
     z = frame.depth[rows, cols].astype(np.float64)
     cam = np.stack([(cols - k.cx) / k.fx * z, (rows - k.cy) / k.fy * z, z], axis=1)
+    cam[:, :2] += np.random.default_rng(0).normal(0.0, jitter, (len(cam), 2)) if jitter else 0
     cloud = o3d.t.geometry.PointCloud()
     cloud.point.positions = o3d.core.Tensor(cam.astype(np.float32))
-    path = tmp_path / "camera.ply"
     o3d.t.io.write_point_cloud(str(path), cloud)
+    return path
+
+
+def test_a_camera_cloud_without_its_grid_is_put_back_on_it(tmp_path: Path, camera,  # type: ignore[no-untyped-def]
+                                                           perceiver) -> None:
+    organised = frame_from_files([REAL / "mosd_learn36.json"], camera).frame
+    loaded = frame_from_files([_camera_ply(tmp_path / "camera.ply", camera)], camera)
+    k = loaded.frame.intrinsics
+    assert k.fx == pytest.approx(organised.intrinsics.fx, rel=1e-4)
+    assert int(loaded.frame.valid_mask().sum()) == int(organised.valid_mask().sum())
+    assert loaded.frame.camera_position[2] == pytest.approx(organised.camera_position[2],
+                                                            abs=0.005)
+    seen = perceiver.perceive(loaded.frame).objects
+    assert len(seen) == len(perceiver.perceive(organised).objects) > 0
+
+
+def test_a_camera_cloud_off_any_grid_names_the_pose(tmp_path: Path, camera) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(BadInputError) as err:
-        frame_from_files([path], camera)
+        frame_from_files([_camera_ply(tmp_path / "merged.ply", camera, jitter=0.002)], camera)
     assert "camera's own coordinates" in err.value.message
     assert err.value.hint is not None and "--camera-to-base" in err.value.hint
 
