@@ -3,15 +3,21 @@
 A region cut out at depth jumps can still be several objects: a box on a box, a box against a
 taller one. Their surfaces meet without a jump, but in a valley: the lower box's top turns up
 into the upper box's side, a concave fold, which the faces of one convex object never make.
-The region is split into smooth surface patches (normals ``edge_span`` pixels apart
-within ``patch_angle_deg``; a cylinder's side turns slowly and stays one patch, a box's edge does
-not), and two neighbouring patches belong to one object when they meet convexly or nearly
-flat — the criterion of locally convex connected patches (Stein et al., CVPR 2014), measured
-where they meet: over the pixel pairs ``edge_span`` apart that straddle their border, the mean
-of ``(n_b - n_a) . (x_b - x_a) / |x_b - x_a|`` at least ``-concave_tolerance``, or the mean
-cosine of their normals that of ``flat_angle_deg``. Patches joined that way, over
-any path, are one object; a concave fold between them is a cut.
+The region is split into smooth surface patches (normals ``edge_span`` pixels apart within
+``patch_angle_deg``; a cylinder's side turns slowly and stays one patch, a box's edge does
+not), and two neighbouring patches belong to one object when they meet convexly or as one
+plane — the criterion of locally convex connected patches (Stein et al., CVPR 2014), measured
+where they meet, over the pixel pairs ``edge_span`` apart that straddle their border:
 
+- nearly parallel (mean cosine above that of ``flat_angle_deg``): one surface when the steps
+  across the border stay in its plane (``max_step_tilt``), not a step between two tops;
+- folded: joined when the mean convexity ``(n_b - n_a) . (x_b - x_a) / |x_b - x_a|`` is at
+  least ``-concave_tolerance`` and at most ``max_concave_share`` of the pairs are clearly
+  concave;
+- never when over ``max_stepped_share`` of the pairs step in depth (``SOFT_JUMP``): one
+  surface stands in front of the other, by less than a depth jump.
+
+Patches joined that way, over any path, are one object; a concave fold between them is a cut.
 A container's inside meets its rim concavely too: ``interiors`` joins such pieces again.
 """
 

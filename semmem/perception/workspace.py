@@ -81,24 +81,10 @@ def table_hull(frame: RGBDFrame, plane: TablePlane,
     return np.asarray(hull, dtype=np.float64)
 
 
-def inside_hull(xy: NDArray[np.float64], hull: NDArray[np.float64],
-                margin: float) -> NDArray[np.bool_]:
-    """Which points lie within ``margin`` of a convex polygon (either orientation)."""
-    a, b = hull, np.roll(hull, -1, axis=0)
-    edge = b - a
-    cross = edge[:, 0] * (xy[:, None, 1] - a[None, :, 1]) - \
-        edge[:, 1] * (xy[:, None, 0] - a[None, :, 0])
-    signed = cross / np.maximum(np.linalg.norm(edge, axis=1), 1e-12)[None, :]
-    area2 = float(np.sum(a[:, 0] * b[:, 1] - b[:, 0] * a[:, 1]))
-    if area2 < 0:
-        signed = -signed
-    return np.asarray(np.all(signed >= -margin, axis=1))
-
-
 def inside_hull_grid(xy: NDArray[np.float64], hull: NDArray[np.float64], margin: float,
                      cell: float = GRID_CELL) -> NDArray[np.bool_]:
-    """``inside_hull`` for many points: the polygon, grown by ``margin``, drawn on a grid of
-    ``cell``-metre squares and looked up (exact to a cell)."""
+    """Which points lie within ``margin`` of a convex polygon: the polygon, grown by
+    ``margin``, drawn on a grid of ``cell``-metre squares and looked up (exact to a cell)."""
     cv2 = require("cv2")
 
     lo = hull.min(axis=0) - margin - cell
