@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from semmem.errors import SemmemError
+from semmem.errors import BadInputError, SemmemError
 from semmem.memory.files import packaged_ontology
 from semmem.perception.frame import PoseSource, RGBDFrame
 from semmem.perception.knowledge import PerceptionKnowledge
@@ -65,9 +65,8 @@ def table_pose(frame: RGBDFrame, labels: np.ndarray) -> np.ndarray:
     """The camera pose of the frame's labelled table (labels 1-9), in camera coordinates.
 
     Raises:
-        SemmemError: fewer than 500 table pixels are labelled.
+        BadInputError: fewer than 500 table pixels are labelled.
     """
-    from semmem.errors import BadInputError
     from semmem.perception.support import pose_from_plane
 
     table = (labels >= 1) & (labels <= 9) & frame.valid_mask()
@@ -88,7 +87,6 @@ def table_pose(frame: RGBDFrame, labels: np.ndarray) -> np.ndarray:
 
 def load_given(path: Path, camera: object, scratch: Path) -> LoadedFrame:
     """The frame of ``path`` with its pose given by its labelled table, as RGB-D files."""
-    from semmem.errors import BadInputError
     from semmem.perception.clouds import frame_from_organised, read_cloud
     from semmem.perception.io import read_rgbd, with_pose, write_rgbd
 
