@@ -10,6 +10,12 @@ by ten). A labelled object is found when a detection's centre lies within
 ``max(2 cm, half its shorter side)`` of the centre of the object's seen points (one detection
 per object). Nothing in a labelled data set of real objects is one of the cell's parts, so a
 detection given any type is a false part.
+
+With the detections' pixels (``DetectionPixels``), two more counts come from the label image
+itself: a detection holding at least ``MERGE_SHARE`` of the pixels of two or more labelled
+objects has merged them (each object beyond the first counts as merged), and a detection of
+which less than half the pixels lie on any labelled object stands on no labelled object (a
+phantom, or a piece of the table).
 """
 
 from __future__ import annotations
@@ -27,6 +33,13 @@ from semmem.records import PerceivedObject
 
 FIRST_OBJECT_LABEL = 20
 FOUND_DISTANCE = 0.02
+MERGE_SHARE = 0.3
+"""Share of a labelled object's pixels a detection must hold to count as covering it."""
+ON_OBJECT_SHARE = 0.5
+"""Share of a detection's pixels that must lie on labelled objects for it to stand on one."""
+
+DetectionPixels = tuple[NDArray[np.intp], NDArray[np.intp]]
+"""The image rows and columns of one detection's pixels."""
 
 
 @dataclass(frozen=True)
@@ -93,6 +106,12 @@ class FrameScore:
         detections: detections.
         false_parts: detections given a type (nothing labelled is a part of the cell).
         size_errors: ``(long, short, height)`` absolute errors of each found object, metres.
+        merged: labelled objects that share a detection with another labelled object (each
+            object beyond the first under one detection); 0 when no pixels were given.
+        off_object: detections with less than half their pixels on labelled objects; 0 when
+            no pixels were given.
+        extra: detections lying mostly on a labelled object that a larger detection lies
+            mostly on already (a piece of an object cut off: the object seen twice).
     """
 
     objects: int
@@ -100,12 +119,26 @@ class FrameScore:
     detections: int
     false_parts: int
     size_errors: tuple[tuple[float, float, float], ...]
+    merged: int = 0
+    off_object: int = 0
+    extra: int = 0
 
 
 def score_frame(truth: Sequence[LabelledObject],
-                detections: Sequence[PerceivedObject]) -> FrameScore:
+                detections: Sequence[PerceivedObject], *,
+                labels: NDArray[np.int64] | None = None,
+                pixels: Sequence[DetectionPixels] | None = None,
+                merge_segments: bool = True) -> FrameScore:
     """Pair detections with labelled objects (Hungarian assignment on centre distance, each
-    pair within the object's ``found_radius``) and count what was found and what was typed."""
+    pair within the object's ``found_radius``) and count what was found and what was typed.
+
+    Args:
+        truth: the labelled objects (``labelled_objects``).
+        detections: the records perceived.
+        labels: the frame's label image, to count merges and detections off every object.
+        pixels: each detection's pixels, in the order of ``detections``.
+        merge_segments: whether ``truth`` holds objects (label // 10) or segments.
+    """
     linear_sum_assignment = require("scipy.optimize").linear_sum_assignment
 
     errors = []
@@ -126,5 +159,127 @@ def score_frame(truth: Sequence[LabelledObject],
             errors.append((abs(seen_long - t.long_side), abs(seen_short - t.short_side),
                            abs(dims[2] - t.height)))
     typed = sum(1 for d in detections if d.type is not None)
+    merged = off_object = extra = 0
+    if labels is not None and pixels is not None:
+        merged, off_object, extra = _overlaps(truth, labels, pixels, merge_segments)
     return FrameScore(objects=len(truth), found=found, detections=len(detections),
-                      false_parts=typed, size_errors=tuple(errors))
+                      false_parts=typed, size_errors=tuple(errors), merged=merged,
+                      off_object=off_object, extra=extra)
+
+
+def _overlaps(truth: Sequence[LabelledObject], labels: NDArray[np.int64],
+              pixels: Sequence[DetectionPixels], merge_segments: bool) -> tuple[int, int, int]:
+    """``(merged, off_object, extra)`` of ``FrameScore`` from the label image."""
+    keys = np.where(labels >= FIRST_OBJECT_LABEL, labels // 10 if merge_segments else labels, 0)
+    wanted = {t.label: t.pixels for t in truth}
+    sizes = {int(k): int(n) for k, n in zip(*np.unique(keys, return_counts=True), strict=True)}
+    merged = off_object = extra = 0
+    claimed: set[int] = set()
+    for rows, cols in sorted(pixels, key=lambda p: -len(p[0])):
+        under = keys[rows, cols]
+        if len(under) == 0 or np.mean(under > 0) < ON_OBJECT_SHARE:
+            off_object += 1
+            continue
+        found, counts = np.unique(under[under > 0], return_counts=True)
+        main = int(found[int(np.argmax(counts))])
+        extra += int(main in claimed)
+        claimed.add(main)
+        covered = [int(k) for k, n in zip(found, counts, strict=True)
+                   if int(k) in wanted and n >= MERGE_SHARE * sizes[int(k)]]
+        merged += max(len(covered) - 1, 0)
+    return merged, off_object, extra
+
+
+BOX_COVER = 0.5
+"""Share of a gold box's pixels a detection must hold to cover the object in it."""
+
+
+@dataclass(frozen=True)
+class GoldBox:
+    """One object of a frame annotated by its image box.
+
+    Attributes:
+        box: ``(x0, y0, x1, y1)`` pixels, inclusive-exclusive.
+        border: whether the image's edge cuts the object.
+    """
+
+    box: tuple[int, int, int, int]
+    border: bool = False
+
+    def contains(self, x: float, y: float) -> bool:
+        """Whether the pixel position (column, row) lies in the box."""
+        x0, y0, x1, y1 = self.box
+        return x0 <= x < x1 and y0 <= y < y1
+
+    @property
+    def area(self) -> int:
+        """Pixels in the box."""
+        x0, y0, x1, y1 = self.box
+        return max(x1 - x0, 0) * max(y1 - y0, 0)
+
+
+def gold_boxes(entries: Sequence[object]) -> list[GoldBox]:
+    """Gold boxes from a frame's JSON ``boxes`` list (objects with ``box`` and ``border``).
+
+    Raises:
+        BadInputError: an entry without a box of four numbers.
+    """
+    from semmem.errors import BadInputError
+
+    out = []
+    for entry in entries:
+        box = entry.get("box") if isinstance(entry, dict) else None
+        if not (isinstance(entry, dict) and isinstance(box, list) and len(box) == 4
+                and all(isinstance(v, int | float) for v in box)):
+            raise BadInputError(f"expected a gold box [x0, y0, x1, y1], got {entry!r}")
+        x0, y0, x1, y1 = (int(v) for v in box)
+        out.append(GoldBox(box=(x0, y0, x1, y1), border=bool(entry.get("border", False))))
+    return out
+
+
+def score_boxes(truth: Sequence[GoldBox], detections: Sequence[PerceivedObject],
+                pixels: Sequence[DetectionPixels]) -> FrameScore:
+    """Score detections against gold boxes, in the image.
+
+    A box is found by a detection whose pixels' centroid lies in it (one detection per box,
+    the nearest to the box's centre first); a detection covering at least ``BOX_COVER`` of two
+    or more boxes has merged them; a detection whose centroid lies in no box stands on no
+    labelled object; one whose centroid lies in a box a larger detection's centroid lies in
+    already is extra. No size errors (a box has no metric extent).
+    """
+    linear_sum_assignment = require("scipy.optimize").linear_sum_assignment
+
+    centroids = np.array([[float(np.mean(c)), float(np.mean(r))] if len(r) else [-1.0, -1.0]
+                          for r, c in pixels]).reshape(-1, 2)
+    found = 0
+    if truth and detections:
+        centres = np.array([[(b.box[0] + b.box[2]) / 2, (b.box[1] + b.box[3]) / 2]
+                            for b in truth])
+        inside = np.array([[b.contains(x, y) for x, y in centroids] for b in truth])
+        dist = np.linalg.norm(centres[:, None, :] - centroids[None, :, :], axis=2)
+        cost = np.where(inside, dist, 1e6)
+        for r, c in zip(*linear_sum_assignment(cost), strict=True):
+            found += int(inside[r, c])
+    merged = off_object = extra = 0
+    claimed: set[int] = set()
+    order = sorted(range(len(pixels)), key=lambda i: -len(pixels[i][0]))
+    for i in order:
+        rows, cols = pixels[i]
+        x, y = centroids[i]
+        holding = [k for k, b in enumerate(truth) if b.contains(x, y)]
+        if not holding:
+            off_object += 1
+        else:
+            main = min(holding, key=lambda k: truth[k].area)
+            extra += int(main in claimed)
+            claimed.add(main)
+        covered = 0
+        for b in truth:
+            x0, y0, x1, y1 = b.box
+            held = int(np.sum((cols >= x0) & (cols < x1) & (rows >= y0) & (rows < y1)))
+            covered += int(b.area > 0 and held >= BOX_COVER * b.area)
+        merged += max(covered - 1, 0)
+    typed = sum(1 for d in detections if d.type is not None)
+    return FrameScore(objects=len(truth), found=found, detections=len(detections),
+                      false_parts=typed, size_errors=(), merged=merged,
+                      off_object=off_object, extra=extra)

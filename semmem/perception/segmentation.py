@@ -10,11 +10,18 @@ it is large enough for a part and rises above the table right around it by more 
 (``_rises``: a warped table or a depth sensor's ripple makes no object); a large region is
 searched for a support surface inside it (a box's or a tray's floor, a lower box's top), and
 what stands on that surface becomes a candidate of its own (``surfaces``).
+
+Frames other than the simulated cell's (a real camera's) take three more steps: the table is
+the plane above a floor when one is in view (``support.table_above``), the work area is the
+table seen (``workspace``), and each region is split where its surfaces meet concavely
+(``patches``), a container's inside joined back to it (``interiors``); a detection smaller
+than a depth sensor resolves (``_resolvable``) is dropped, and a region that a thin strip joins
+to the image's border keeps its part clear of the border (``_off_border``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -25,9 +32,13 @@ from semmem.perception.colour import srgb255_to_lab
 from semmem.perception.deps import require
 from semmem.perception.edges import cut_components
 from semmem.perception.frame import FloatArray, PoseSource, RGBDFrame
+from semmem.perception.interiors import rejoin_interiors
 from semmem.perception.occlusion import join_occluded
+from semmem.perception.patches import PatchConfig, split_convex
 from semmem.perception.plane import fit_plane
+from semmem.perception.support import table_above
 from semmem.perception.surfaces import support_pieces
+from semmem.perception.workspace import workspace
 
 
 @dataclass(frozen=True)
@@ -123,8 +134,10 @@ class SegmentationConfig:
         ransac_samples: points given to RANSAC.
         smooth_residual: when the table's residual exceeds this (a noisy sensor), the depth
             image is median-filtered (5 x 5) before segmentation, metres.
-        workspace: ``(x_min, x_max, y_min, y_max)`` of the table area perceived, base frame
-            (the cell's output bin, in front of the robot, lies outside), or None for all.
+        workspace: ``(x_min, x_max, y_min, y_max)`` of the table area perceived in the
+            simulated cell's frames, base frame (the cell's output bin, in front of the robot,
+            lies outside), or None for all; a real frame's work area is the table seen in it
+            (``workspace``).
         drop_border: leave out candidates that touch the image border (cut off: the robot's
             grippers at rest, objects half out of view).
         uniform_table: the table's ``colour_spread`` below which colour alone makes a pixel
@@ -138,6 +151,10 @@ class SegmentationConfig:
             surface inside them (a container's floor, a box's top) and for the objects
             standing on it.
         support_share: the share of a candidate's pixels that a support surface must hold.
+        patches: how real frames' regions are split where surfaces meet concavely
+            (``patches``), or None for no split.
+        resolvable_pixels: in a real frame, the smallest longer side (pixels) of an object a
+            depth sensor resolves (``_resolvable``).
     """
 
     plane_threshold: float = 0.0015
@@ -157,6 +174,8 @@ class SegmentationConfig:
     noise_sigmas: float = 4.0
     support_min_pixels: int = 1500
     support_share: float = 0.2
+    patches: PatchConfig | None = field(default_factory=PatchConfig)
+    resolvable_pixels: int = 8
 
 
 def fit_table(frame: RGBDFrame, config: SegmentationConfig,
@@ -190,35 +209,31 @@ def fit_table(frame: RGBDFrame, config: SegmentationConfig,
     depth = frame.depth[rows, cols].astype(np.float64)
     threshold = config.plane_threshold * max(1.0, (float(np.median(depth)) / 0.62) ** 2)
     fit = fit_plane(pts, threshold, rng)
-    normal, offset = fit.normal, fit.offset
+    normal, offset, inliers = fit.normal, fit.offset, fit.inliers
     if normal @ frame.camera_position + offset < 0:
         normal, offset = -normal, -offset
-    on_table = colours[fit.inliers]
+    if frame.pose_source != PoseSource.CELL:  # a real frame may show a floor below its table
+        for _ in range(2):
+            above = table_above(pts, normal, offset, float(normal @ frame.camera_position +
+                                                           offset), threshold, rng)
+            if above is None:
+                break
+            normal, offset, inliers = above
+    on_table = colours[inliers]
     lab = np.median(srgb255_to_lab(on_table), axis=0)
-    lab_blurred = srgb255_to_lab(blurred[fit.inliers])
+    lab_blurred = srgb255_to_lab(blurred[inliers])
     spread = float(np.percentile(np.linalg.norm(lab_blurred - np.median(lab_blurred, axis=0),
                                                 axis=1), 90)) if len(on_table) else 0.0
     distinct = np.unique(depth)
     step = float(np.median(np.diff(distinct))) if len(distinct) > 2 else 0.0
-    return TablePlane(normal=normal, offset=offset, residual=fit.residual, lab=lab,
+    residual = fit.residual
+    if inliers is not fit.inliers:
+        dist = pts[inliers] @ normal + offset
+        residual = float(1.4826 * np.median(np.abs(dist - np.median(dist))))
+    return TablePlane(normal=normal, offset=offset, residual=residual, lab=lab,
                       rgb=np.median(on_table, axis=0),
-                      depth=float(np.median(depth[fit.inliers])), colour_spread=spread,
+                      depth=float(np.median(depth[inliers])), colour_spread=spread,
                       depth_step=step)
-
-
-def workspace_mask(frame: RGBDFrame, plane: TablePlane,
-                   area: tuple[float, float, float, float]) -> NDArray[np.bool_]:
-    """Pixels whose ray meets the table inside ``area`` (x_min, x_max, y_min, y_max)."""
-    cv2 = require("cv2")
-
-    x0, x1, y0, y1 = area
-    corners = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=np.float64)
-    n = plane.normal
-    z = -(plane.offset + corners @ n[:2]) / n[2]
-    pixels = frame.project(np.column_stack([corners, z]))
-    mask = np.zeros(frame.depth.shape, dtype=np.uint8)
-    cv2.fillConvexPoly(mask, np.round(pixels).astype(np.int32), 1)
-    return mask.astype(bool)
 
 
 def smooth_depth(frame: RGBDFrame) -> RGBDFrame:
@@ -272,8 +287,9 @@ def foreground(frame: RGBDFrame, plane: TablePlane, height: NDArray[np.float32],
     tall = (valid & (height >= ceiling)).astype(np.uint8)
     if tall.any():
         fg &= cv2.dilate(tall, np.ones((9, 9), np.uint8)) == 0
-    if config.workspace is not None and frame.pose_source != PoseSource.FITTED:
-        fg &= workspace_mask(frame, plane, config.workspace)
+    area = workspace(frame, plane, height, config, candidates=fg)
+    if area is not None:
+        fg &= area
     return np.asarray(fg)
 
 
@@ -298,21 +314,33 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
     fg = foreground(frame, plane, height, config)
     depth = np.where(frame.valid_mask(), frame.depth, 0.0).astype(np.float32)
     count, labels = cut_components(depth, fg, plane, config.jump_fraction)
+    if config.patches is not None and frame.pose_source != PoseSource.CELL:
+        # a real frame's touching and stacked objects meet in concave folds; the cell's
+        # containers (a box's floor and walls) do too, and are found by ``surfaces`` instead
+        parents = labels
+        count, labels = split_convex(frame, depth, labels, count, config.patches)
+        labels = rejoin_interiors(labels, parents, count, frame, height)
     maps = _Maps(frame=frame, plane=plane, height=height, fg=fg, valid=frame.valid_mask())
-    h_img, w_img = fg.shape
+    w_img = fg.shape[1]
     flat = labels.ravel()
     order = np.argsort(flat, kind="stable")
     starts = np.searchsorted(flat[order], np.arange(count + 1))
     clusters: list[Cluster] = []
+    regions: list[tuple[NDArray[np.intp], NDArray[np.intp], bool]] = []
     for label in range(1, count):
         idx = order[starts[label]:starts[label + 1]]
         if len(idx) < config.min_points:
             continue
         rr, cc = np.divmod(idx, w_img)
-        border = bool(rr.min() == 0 or cc.min() == 0 or rr.max() >= h_img - 1
-                      or cc.max() >= w_img - 1)
+        border = _at_border(rr, cc, fg.shape)
         if border and config.drop_border:
+            if frame.pose_source == PoseSource.CELL:
+                continue
+            # a real frame: what a thin strip (a table's edge) joins to the border stays
+            regions.extend((pr, pc, False) for pr, pc in _off_border(rr, cc, fg.shape))
             continue
+        regions.append((rr, cc, border))
+    for rr, cc, border in regions:
         z = float(np.median(depth[rr, cc]))
         noise = float(plane.noise_at(z))
         pieces = [(rr, cc, 0.0)]
@@ -331,6 +359,34 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
                              frame.has_color, lambda r, c: _rebuilt(maps, r, c, config))
     clusters.sort(key=lambda c: (-len(c.rows), int(c.rows[0]), int(c.cols[0])))
     return plane, clusters, frame
+
+
+def _at_border(rr: NDArray[np.intp], cc: NDArray[np.intp], shape: tuple[int, ...]) -> bool:
+    """Whether pixels reach the image's edge."""
+    return bool(rr.min() == 0 or cc.min() == 0 or rr.max() >= shape[0] - 1
+                or cc.max() >= shape[1] - 1)
+
+
+def _off_border(rr: NDArray[np.intp], cc: NDArray[np.intp], shape: tuple[int, ...],
+                strip: int = 7) -> list[tuple[NDArray[np.intp], NDArray[np.intp]]]:
+    """The parts of a region that reaches the image's edge which stay clear of it once strips
+    narrower than ``strip`` pixels are opened away: an object that a table's edge or a
+    shadow's rim joins to the border, without that strip."""
+    cv2 = require("cv2")
+
+    r0, c0 = int(rr.min()), int(cc.min())
+    mask = np.zeros((int(rr.max()) - r0 + 1, int(cc.max()) - c0 + 1), np.uint8)
+    mask[rr - r0, cc - c0] = 1
+    opened = cv2.morphologyEx(mask, cv2.MORPH_OPEN, np.ones((strip, strip), np.uint8))
+    count, parts = cv2.connectedComponents(opened, connectivity=8)
+    out = []
+    for k in range(1, count):
+        pr, pc = np.nonzero(parts == k)
+        pr, pc = pr + r0, pc + c0
+        if not _at_border(pr, pc, shape):
+            keep = mask[pr - r0, pc - c0] > 0
+            out.append((pr[keep].astype(np.intp), pc[keep].astype(np.intp)))
+    return out
 
 
 def _jump(plane: TablePlane, config: SegmentationConfig, depth: float) -> float:
@@ -373,6 +429,8 @@ def _cluster(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], support: f
     _, sides, _ = cv2.minAreaRect(np.ascontiguousarray(pts[:, :2], dtype=np.float32))
     if min(sides) < config.min_width:  # a streak: a shadow edge or a gripper's rim
         return None
+    if frame.pose_source != PoseSource.CELL and not _resolvable(rr, cc, config):
+        return None
     colours = frame.rgb[rr, cc].astype(np.float64)
     if not _rises(maps, rr, cc, pts, hts, noise, config) and \
             not _distinct_colour(frame, plane, colours, config):
@@ -380,6 +438,21 @@ def _cluster(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], support: f
     return Cluster(rows=rr, cols=cc, points=pts, colors=colours,
                    heights=np.maximum(hts, 0.0), touches_border=border,
                    support_height=support, noise=noise, depth=depth)
+
+
+def _resolvable(rr: NDArray[np.intp], cc: NDArray[np.intp], config: SegmentationConfig) -> bool:
+    """Whether a real depth sensor resolves a candidate this size in its image: its longer
+    side at least ``resolvable_pixels`` pixels, its shorter side at least a third of that,
+    and at least half of ``resolvable_pixels`` squared pixels in all (a depth camera's
+    correlation window, 7-11 pixels, smears anything narrower into its surroundings)."""
+    cv2 = require("cv2")
+
+    n = config.resolvable_pixels
+    if len(rr) < n * n / 2:
+        return False
+    step = max(1, len(rr) // 2000)  # the rectangle of a large candidate from a stride of it
+    _, sides, _ = cv2.minAreaRect(np.column_stack([cc[::step], rr[::step]]).astype(np.float32))
+    return max(sides) >= n and min(sides) >= n / 3
 
 
 def _rises(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], pts: FloatArray,

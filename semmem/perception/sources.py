@@ -19,6 +19,7 @@ from semmem.perception.clouds import frame_from_organised, read_cloud
 from semmem.perception.frame import FloatArray, PoseSource, RGBDFrame
 from semmem.perception.io import (
     POINT_CLOUD_SUFFIXES,
+    check_depth_range,
     frame_from_points,
     read_rgbd,
     with_fitted_pose,
@@ -26,6 +27,7 @@ from semmem.perception.io import (
 )
 
 if TYPE_CHECKING:
+    from semmem.perception.organise import Organised
     from semmem.sim.camera import CellCamera
 
 UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
@@ -33,6 +35,10 @@ UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
 
 MAX_BASE_COORDINATE = 20.0
 """A base-frame cloud whose coordinates reach beyond this (metres) is not in metres."""
+
+MIN_SEEN_PIXELS = 100
+"""Fewer pixels of the cell camera's view holding a base-frame cloud's points: not a view of
+the cell (the table's plane needs at least this many)."""
 
 
 @dataclass(frozen=True)
@@ -91,7 +97,7 @@ def frame_from_files(files: Sequence[str | Path], camera: CellCamera, *,
     scale = UNITS[units or "m"]
     cloud = read_cloud(paths[0], units=scale)
     if cloud.shape is not None:
-        frame = frame_from_organised(cloud, str(paths[0]), "--units")
+        frame = frame_from_organised(cloud, str(paths[0]), "--units", scale)
         frame = (with_pose(frame, camera_to_base, PoseSource.GIVEN)
                  if camera_to_base is not None else with_fitted_pose(frame))
         labels = None if cloud.labels is None else cloud.labels.reshape(cloud.shape)
@@ -100,6 +106,17 @@ def frame_from_files(files: Sequence[str | Path], camera: CellCamera, *,
     points = cloud.points[keep]
     if len(points) == 0:
         raise BadInputError(f"expected finite points in {paths[0]}, got none")
+    if _camera_coordinates(points):
+        # a camera's cloud saved without its grid (its invalid points removed): put back
+        from semmem.perception.organise import organise
+
+        grid = organise(points, None if cloud.colours is None else cloud.colours[keep])
+        if grid is not None:
+            check_depth_range(grid.frame.depth, str(paths[0]), "--units", scale, UNITS)
+            frame = (with_pose(grid.frame, camera_to_base, PoseSource.GIVEN)
+                     if camera_to_base is not None else with_fitted_pose(grid.frame))
+            return LoadedFrame(frame=frame, labels=_placed_labels(cloud.labels, keep, grid),
+                               source=str(paths[0]))
     reach = float(np.percentile(np.abs(points), 95))
     if reach > MAX_BASE_COORDINATE:
         raise BadInputError(
@@ -109,8 +126,37 @@ def frame_from_files(files: Sequence[str | Path], camera: CellCamera, *,
         pose = np.asarray(camera_to_base, dtype=np.float64)  # the cloud is in camera axes
         points = points @ pose[:3, :3].T + pose[:3, 3]
     colours = None if cloud.colours is None else cloud.colours[keep]
-    return LoadedFrame(frame=frame_from_points(points, colours, camera), labels=None,
-                       source=str(paths[0]))
+    frame = frame_from_points(points, colours, camera)
+    seen = int(frame.valid_mask().sum())
+    if seen < MIN_SEEN_PIXELS:
+        raise BadInputError(
+            f"expected the points of {paths[0]} (a cloud without an image grid) in the robot "
+            f"base frame, where the cell camera sees them; {seen} pixels of its view hold any "
+            f"of its {len(points)} points"
+            + (" (its points lie in front of the origin, as a camera's own coordinates do)"
+               if _camera_coordinates(points) else ""),
+            hint="give the camera's pose with --camera-to-base FILE (the cloud is then read in "
+            "the camera's coordinates), or perceive the organised cloud (a PCD with HEIGHT > 1) "
+            "or RGB-D files the camera wrote")
+    return LoadedFrame(frame=frame, labels=None, source=str(paths[0]))
+
+
+def _placed_labels(labels: NDArray[np.int64] | None, keep: NDArray[np.bool_],
+                   grid: Organised) -> NDArray[np.int64] | None:
+    """A cloud's per-point labels as the label image of the grid its points were put back on."""
+    if labels is None:
+        return None
+    image = np.zeros(grid.frame.depth.shape, np.int64)
+    image[grid.rows, grid.cols] = labels[keep]
+    return image
+
+
+def _camera_coordinates(points: FloatArray) -> bool:
+    """Whether a cloud looks like a camera's own view: nearly all points at positive z, well in
+    front of the origin, spread around the z axis."""
+    z = points[:, 2]
+    return bool(np.mean(z > 0.05) > 0.95 and abs(float(np.median(points[:, 0]))) <
+                float(np.median(z)) and abs(float(np.median(points[:, 1]))) < float(np.median(z)))
 
 
 def _label_image(paths: Sequence[Path], frame: RGBDFrame) -> NDArray[np.int64] | None:

@@ -2,7 +2,9 @@
 
 A frame read from a file in the camera's own coordinates (a Kinect cloud, an RGB-D file
 without ``camera_to_base``) has no robot base frame. The dominant plane of its points is taken
-as the table: the pose put on the frame has the table at z = 0 with z up, x along the image's
+as the table, unless a plane parallel to it, above it and large enough, with something
+standing on it, is the table and the dominant one the floor (``table_above``). The pose put
+on the frame has the table at z = 0 with z up, x along the image's
 upward direction projected on the table, and the point where the optical axis meets the table
 at the cell camera's target (x = 0.42 m, y = 0), so that a cell camera looking straight down
 gets back (nearly) its own pose. A plane that cannot be a table seen by a camera above it is
@@ -27,6 +29,12 @@ MIN_CAMERA_HEIGHT = 0.1
 MAX_CAMERA_HEIGHT = 3.0
 MAX_TILT_DEG = 80.0
 MIN_PLANE_SHARE = 0.15
+PARALLEL_DEG = 10.0
+"""A table above a floor is parallel to it within this (degrees) ..."""
+MIN_RISE = 0.35
+"""... and stands at least this high above it (metres)."""
+ABOVE_SHARE = 0.08
+"""A table above the plane found holds at least this share of the frame's points."""
 
 
 @dataclass(frozen=True)
@@ -79,11 +87,18 @@ def fit_support_pose(frame: RGBDFrame, rng: np.random.Generator,
     z = frame.depth[rows[pick], cols[pick]].astype(np.float64)
     cam = np.stack([(cols[pick] - k.cx) / k.fx * z, (rows[pick] - k.cy) / k.fy * z, z], axis=1)
     median_z = float(np.median(z))
-    fit = fit_plane(cam, max(0.004, 0.008 * median_z ** 2), rng)
+    threshold = max(0.004, 0.008 * median_z ** 2)
+    fit = fit_plane(cam, threshold, rng)
     normal, offset = fit.normal, fit.offset
     if offset < 0:  # the normal towards the camera (the origin of these coordinates)
         normal, offset = -normal, -offset
-    share = float(fit.inliers.mean())
+    share = float(fit.inliers.mean())  # the dominant plane: a frame must have one
+    inliers = fit.inliers
+    for _ in range(2):  # twice: a floor, below a low platform, below the table
+        above = table_above(cam, normal, offset, offset, threshold, rng)
+        if above is None:
+            break
+        normal, offset, inliers = above
     height = offset
     tilt = math.degrees(math.acos(float(np.clip(-normal[2], -1.0, 1.0))))
     hint = ("give the camera's pose in the robot base frame (camera_to_base in the RGB-D "
@@ -101,7 +116,49 @@ def fit_support_pose(frame: RGBDFrame, rng: np.random.Generator,
             f"expected the camera {MIN_CAMERA_HEIGHT}-{MAX_CAMERA_HEIGHT} m above the table, "
             f"got {height:.3f} m above the best plane (are the units metres?)", hint=hint)
     return SupportPose(camera_to_base=pose_from_plane(normal, offset), camera_height=height,
-                       tilt_deg=tilt, plane_share=share)
+                       tilt_deg=tilt, plane_share=float(inliers.mean()))
+
+
+def table_above(points: FloatArray, normal: FloatArray, offset: float, camera_height: float,
+                threshold: float, rng: np.random.Generator
+                ) -> tuple[FloatArray, float, np.ndarray] | None:
+    """A support surface standing above the plane found: the table, when that plane is the
+    floor.
+
+    Objects stand on the table and the table stands on the floor; a frame that shows the floor
+    around a table can hold far more floor than table, but the table is the plane parallel to
+    the floor (within ``PARALLEL_DEG``), between ``MIN_RISE`` (higher than boxes stand) and
+    the camera's height less ``MIN_CAMERA_HEIGHT`` above it, that holds at least
+    ``ABOVE_SHARE`` of the points, with something standing on it.
+
+    Args:
+        points: the frame's points (any frame: the camera's, the base's).
+        normal: the plane found, its unit normal towards the camera ...
+        offset: ... and offset.
+        camera_height: the camera's height above that plane.
+        threshold: the inlier distance of a plane.
+        rng: generator of the RANSAC hypotheses.
+
+    Returns:
+        ``(normal, offset, inliers)`` of that plane (normal towards the camera), or None.
+    """
+    height = points @ normal + offset
+    candidates = (height > MIN_RISE) & (height < camera_height - MIN_CAMERA_HEIGHT)
+    if candidates.sum() < ABOVE_SHARE * len(points):
+        return None
+    upper = fit_plane(points[candidates], threshold, rng)
+    n_up, off_up = upper.normal, upper.offset
+    if float(n_up @ normal) < 0:  # the same side as the plane below: towards the camera
+        n_up, off_up = -n_up, -off_up
+    if float(n_up @ normal) < math.cos(math.radians(PARALLEL_DEG)):
+        return None
+    up_height = points @ n_up + off_up
+    on = np.abs(up_height) < threshold
+    if on.sum() < ABOVE_SHARE * len(points):
+        return None
+    if (up_height > MIN_RISE / 5).sum() < 0.01 * len(points):
+        return None  # nothing stands on it
+    return n_up, float(off_up), on
 
 
 def pose_from_plane(normal: FloatArray, offset: float) -> FloatArray:
