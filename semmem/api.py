@@ -214,7 +214,7 @@ class Memory:
         from semmem.watch import CellWatch, watch_store
 
         spec = read_scene_file(scene) if isinstance(scene, str | Path) else scene
-        self.opened.forget_cell()  # the watch moves the saved cell on
+        self.opened.release_cell()  # the watch continues the saved cell and moves it on
         return watch_store(self.store, self.options, CellWatch(
             rate_hz=rate_hz, frames=frames, duration_s=duration_s, ground_truth=ground_truth,
             seed=seed, disturb=disturb, step_m=step_m), scene=spec, on_frame=on_frame)

@@ -29,21 +29,42 @@ NOISY_PACKAGES = ("pybullet", "open3d", "owlready2", "torch", "pyshacl", "rdflib
 def c_stdout_muted() -> Iterator[None]:
     """Meanwhile, what C code writes to standard output goes to ``/dev/null`` (or to standard
     error while the ``semmem`` logger is at DEBUG)."""
+    with _redirected(sys.stdout, None if log.isEnabledFor(logging.DEBUG) else os.devnull,
+                     otherwise=2):
+        yield
+
+
+@contextlib.contextmanager
+def _c_stderr_muted() -> Iterator[None]:
+    """Meanwhile, what C code writes to standard error goes to ``/dev/null`` (kept while the
+    ``semmem`` logger is at DEBUG)."""
+    if log.isEnabledFor(logging.DEBUG):
+        yield
+        return
+    with _redirected(sys.stderr, os.devnull):
+        yield
+
+
+@contextlib.contextmanager
+def _redirected(stream: object, path: str | None, otherwise: int | None = None
+                ) -> Iterator[None]:
+    """Meanwhile, the file descriptor behind ``stream`` writes to ``path`` (None: to the
+    descriptor ``otherwise``); C's buffered output is flushed before it is put back."""
     try:
-        sys.stdout.flush()
-        fd = sys.stdout.fileno()
-    except (AttributeError, OSError, ValueError):  # no real stdout (captured, closed)
+        stream.flush()  # type: ignore[attr-defined]
+        fd = int(stream.fileno())  # type: ignore[attr-defined]
+    except (AttributeError, OSError, ValueError):  # no real stream (captured, closed)
         yield
         return
     saved = os.dup(fd)
-    target = os.open(os.devnull, os.O_WRONLY) if not log.isEnabledFor(logging.DEBUG) else None
+    target = os.open(path, os.O_WRONLY) if path is not None else None
     try:
-        os.dup2(target if target is not None else 2, fd)
+        os.dup2(target if target is not None else int(otherwise or 2), fd)
         yield
     finally:
         with contextlib.suppress(OSError, ValueError):
-            sys.stdout.flush()
-        _flush_c_stdio()  # C's stdout is block-buffered on a pipe: empty it while muted
+            stream.flush()  # type: ignore[attr-defined]
+        _flush_c_stdio()  # C's output is block-buffered on a pipe: empty it while muted
         os.dup2(saved, fd)
         os.close(saved)
         if target is not None:
@@ -68,31 +89,6 @@ def quiet_import(module: str) -> ModuleType:
         return sys.modules[module]
     with c_stdout_muted(), _c_stderr_muted():
         return importlib.import_module(module)
-
-
-@contextlib.contextmanager
-def _c_stderr_muted() -> Iterator[None]:
-    """Meanwhile, what C code writes to standard error goes to ``/dev/null`` (kept while the
-    ``semmem`` logger is at DEBUG)."""
-    if log.isEnabledFor(logging.DEBUG):
-        yield
-        return
-    try:
-        sys.stderr.flush()
-        fd = sys.stderr.fileno()
-    except (AttributeError, OSError, ValueError):  # no real stderr (captured, closed)
-        yield
-        return
-    saved = os.dup(fd)
-    target = os.open(os.devnull, os.O_WRONLY)
-    try:
-        os.dup2(target, fd)
-        yield
-    finally:
-        _flush_c_stdio()
-        os.dup2(saved, fd)
-        os.close(saved)
-        os.close(target)
 
 
 def silence_warnings() -> None:

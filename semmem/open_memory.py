@@ -21,7 +21,6 @@ An ``OpenMemory`` is used by one thread at a time (the service serialises its re
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -33,6 +32,7 @@ from semmem.app import MemoryOptions, open_store, require_display, reset_sim_sta
 from semmem.app import validator as shapes_validator
 from semmem.dialogue.channels import Dialogue, NoInput
 from semmem.memory.changes import SceneChange
+from semmem.memory.files import file_state
 from semmem.memory.store import KnowledgeStore
 
 if TYPE_CHECKING:
@@ -190,6 +190,11 @@ class OpenMemory:
         clear_scene(self.store, self.options)
         self.forget_cell()
 
+    def release_cell(self) -> None:
+        """Close the simulated cell kept open (its state is saved beside the memory after
+        every run), so that another user of the cell — ``watch`` — continues it from there."""
+        self._close_cell()
+
     def forget_cell(self) -> None:
         """Drop the simulated cell (kept or saved): the next simulated run builds it from the
         scene graph."""
@@ -211,7 +216,7 @@ class OpenMemory:
 
         kept = self._cell
         if kept is not None and (fresh or kept.settings != settings
-                                 or kept.state != _file_state(self._state_path())):
+                                 or kept.state != file_state(self._state_path())):
             self._close_cell()
             kept = None
         if kept is None:
@@ -241,7 +246,7 @@ class OpenMemory:
             if snapshot:
                 kept.executor.snapshot("after")
             kept.executor.save()
-            kept.state = _file_state(self._state_path())
+            kept.state = file_state(self._state_path())
         except BaseException:
             self._close_cell()
             raise
@@ -277,15 +282,6 @@ class _ValidatorOnUse:
 
     def __getattr__(self, name: str) -> Any:
         return getattr(self._memory.validator, name)
-
-
-def _file_state(path: Path) -> tuple[int, int, int] | None:
-    """A file's identity and version as the file system tells (None: there is none)."""
-    try:
-        st = os.stat(path)
-    except OSError:
-        return None
-    return (st.st_ino, st.st_size, st.st_mtime_ns)
 
 
 __all__ = ["CellSettings", "OpenMemory"]

@@ -31,7 +31,6 @@ import errno
 import fcntl
 import io
 import json
-import os
 import sqlite3
 import time
 import types
@@ -55,7 +54,7 @@ from semmem.inputs.limits import MAX_ONTOLOGY_BYTES
 from semmem.inputs.reading import read_input
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.episodes import HISTORY_GRAPH
-from semmem.memory.files import default_memory_path, packaged_ontology
+from semmem.memory.files import default_memory_path, file_state, packaged_ontology
 from semmem.memory.history_changes import HistoryChange, Unlearning
 from semmem.memory.memory_file import MemoryFileState, create_memory_file, inspect_memory_file
 from semmem.memory.ontology_file import OntologyFile, digest
@@ -321,7 +320,7 @@ class EmbeddedStore(KnowledgeStore):
             from semmem.reasoner.owl_files import CATALOG
 
             paths.append(self.ontology_path.parent / CATALOG)
-        return tuple(_stat_key(p) for p in paths)
+        return tuple(file_state(p) for p in paths)
 
     def _prior(self) -> Any:
         return self.world.ontologies.get(BASE)
@@ -888,14 +887,6 @@ def _sources_record(imported: Sequence[Path], folder: Path) -> str:
     """What the memory records of the files an ontology file imports (JSON: their names,
     relative to the ontology's folder, where imports must lie)."""
     return json.dumps({"imports": [str(p.relative_to(folder.resolve())) for p in imported]})
-
-
-def _stat_key(path: Path) -> tuple[int, int, int] | None:
-    try:
-        st = os.stat(path)
-    except OSError:
-        return None
-    return (st.st_ino, st.st_size, st.st_mtime_ns)
 
 
 def _value(v: Any) -> Any:

@@ -148,3 +148,13 @@ def write_output(path: str | Path, data: bytes, *, what: str) -> Path:
     except OSError as exc:
         raise diagnose_os_error(exc, path, f"write the {what}") from None
     return target
+
+
+def file_state(path: Path) -> tuple[int, int, int] | None:
+    """A file's identity, size and modification time as the file system tells them (None:
+    there is none): what changes when the file is replaced or written."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_ino, st.st_size, st.st_mtime_ns)
