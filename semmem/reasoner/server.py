@@ -108,22 +108,29 @@ class HermitServer:
         if any("\t" in a or "\n" in a for a in args):
             return None  # not expressible in the protocol
         with self._lock:
-            process = self._ready()
-            if process is None:
-                return None
-            assert process.stdin is not None and process.stdout is not None
-            try:
-                process.stdin.write(("\t".join(args) + "\n").encode("utf-8"))
-                process.stdin.flush()
-                reply = _read_reply(process, time.monotonic() + timeout_s)
-            except TimeoutError:
-                self._stop_locked()
-                raise OntologyError(f"HermiT took more than {timeout_s:g} s") from None
-            except (OSError, ValueError, EOFError):
-                self._stop_locked()  # it died or said something else: a process of its own
-                return None
-            self._last_used = time.monotonic()
-            return reply
+            # a server that died between requests (killed, out of memory) is seen only when
+            # it does not answer: the request goes to a new one, once
+            for _attempt in range(2):
+                process = self._ready()
+                if process is None:
+                    return None
+                assert process.stdin is not None and process.stdout is not None
+                try:
+                    process.stdin.write(("\t".join(args) + "\n").encode("utf-8"))
+                    process.stdin.flush()
+                    reply = _read_reply(process, time.monotonic() + timeout_s)
+                except TimeoutError:
+                    self._stop_locked()
+                    raise OntologyError(f"HermiT took more than {timeout_s:g} s") from None
+                except (OSError, EOFError):
+                    self._stop_locked()  # it died: a new one is started for the request
+                    continue
+                except ValueError:
+                    self._stop_locked()  # it said something else: a process of its own
+                    return None
+                self._last_used = time.monotonic()
+                return reply
+            return None
 
     def alive(self) -> bool:
         """Whether a server JVM is running now."""
