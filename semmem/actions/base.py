@@ -35,6 +35,8 @@ class SkillRequest:
         keep_holding: for a pick followed by a place of the same object ("pick the nut and
             put it in the box"): keep the object in the gripper instead of taking it to the
             output bin.
+        obstacles: the other objects of the scene, with the poses memory holds for them (a
+            skill that plans its whole motion before moving keeps clear of them).
     """
 
     action: str
@@ -45,6 +47,7 @@ class SkillRequest:
     relation: str | None = None
     parameters: Mapping[str, ParameterValue] = field(default_factory=dict)
     keep_holding: bool = False
+    obstacles: tuple[SceneObject, ...] = ()
 
 
 @dataclass(frozen=True)

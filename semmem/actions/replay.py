@@ -2,53 +2,49 @@
 
 The demonstration comes from ``request.parameters["demonstration"]`` (JSON text, see
 ``semmem.actions.demonstration``): the ontology keeps it as data in a taught action
-individual; no code is stored or loaded. Its gripper poses are relative to the object, so
-they are turned into the robot base frame from the pose memory holds for the target
-(``request.target``), the whole path is planned first (one arm, within the joint limits), and
-then executed step by step with the demonstrated gripper events.
-
-Steps in the ``base`` frame are where the demonstration had them in the cell (the output bin);
-steps in the ``destination`` frame are turned into the base frame from the pose memory holds
-for ``request.destination``. A linear step that no straight line reaches is reached by a joint
-motion.
+individual; no code is stored or loaded. Its gripper poses are relative to the part, to the
+destination or to the robot base; the replay is planned anew for the poses memory holds now
+(``semmem.actions.replay_plan``: either arm, the grasp turned by the part's yaw and
+symmetries, the joint limits and a clearance check of the whole motion against the table, the
+output bin and the objects memory holds) and only then executed, step by step, with the
+demonstrated gripper events. A pose no arm can follow is refused before anything moves, with
+the reason.
 
 Outcome: success when every step was executed, whatever the fingers closed on was still held
 when they opened again, and the demonstrated task's effect holds (``task`` of the
 demonstration): a pick leaves the part in the output bin, a place leaves it in or on the
 destination, any other task leaves it within ``PLACED_TOLERANCE`` of where the demonstration
-let it go. Causes: ``unreachable`` (no arm can follow the whole path), ``collision``,
-``no_grasp`` (a close event gripped nothing), ``slipped``, ``missed_destination`` (the task's
-effect does not hold).
+let it go. Causes: ``unreachable`` (no arm can follow the whole path), ``collision`` (planned:
+every way to follow it would run into something; or met while moving), ``no_grasp`` (a close
+event gripped nothing), ``slipped``, ``missed_destination`` (the task's effect does not hold).
 """
 
 from __future__ import annotations
 
-import math
+from collections.abc import Callable
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
 from semmem.actions.base import SkillOutcome, SkillRequest
-from semmem.actions.demonstration import Demonstration, DemoStep, object_frame, to_world
-from semmem.actions.grasping import (
-    arm_order,
-    grasp_yaws,
-    held_contact,
-    ik_seeds,
-    outcome_reporter,
-    retreat,
-)
+from semmem.actions.demonstration import Demonstration
+from semmem.actions.grasping import CARRY_SPEED, held_contact, outcome_reporter, retreat
+from semmem.actions.replay_plan import Refusal, ReplayPlan, known_solids, plan_replay
 from semmem.errors import SkillError
-from semmem.sim.geometry import wrap_angle
-from semmem.sim.kinematics import solve_ik
-from semmem.sim.motion import follow_line, grasp_pose, move_joints, plan_linear, set_gripper
+from semmem.sim.clearance import Clearance
+from semmem.sim.faults import SkillPhase
+from semmem.sim.motion import follow_line, move_joints, set_gripper
+from semmem.sim.robot import PARK, READY
+from semmem.sim.yumi_model import ARMS
 
 if TYPE_CHECKING:
     from semmem.sim.cell import SimCell
 
-MIN_FINGERTIP_Z = 0.0002
 PLACED_TOLERANCE = 0.02
 """How far from where the demonstration let go a shifted part may come to rest, metres."""
+APPROACH_SPEED = 0.05
+"""Fingertip speed near the part and the destination, m/s."""
+_CARRYING = frozenset({"carry", "carry the part", "rise with the part"})
 
 
 class ReplaySkill:
@@ -60,7 +56,8 @@ class ReplaySkill:
         """Execute the demonstration on ``request.target`` and report what happened.
 
         Raises:
-            SkillError: the request carries no valid demonstration.
+            SkillError: the request carries no valid demonstration, or a demonstration
+                relative to a destination comes without one.
         """
         raw = request.parameters.get("demonstration")
         if not isinstance(raw, str):
@@ -71,145 +68,97 @@ class ReplaySkill:
         demo = Demonstration.from_json(raw)
 
         outcome = outcome_reporter(cell)
+        resting = {arm: cell.robot.arm_q(arm) for arm in ARMS}
+        with Clearance(known_solids(request), resting=resting) as clearance:
+            plan = plan_replay(cell, demo, request, clearance)
+        if isinstance(plan, Refusal):
+            return outcome(False, plan.message, plan.cause, moved=False)
+        if plan.parked is not None:
+            parked = move_joints(cell, plan.parked, np.asarray(PARK[plan.parked]),
+                                 allowed={cell.table})
+            if not parked.ok:
+                move_joints(cell, plan.parked, np.asarray(READY[plan.parked]), watch=False)
+                return outcome(False, f"arm {plan.parked} could not move out of the way: "
+                               f"{parked.message}", parked.cause, arm=plan.arm)
+        try:
+            return _execute(cell, plan, demo, request, outcome)
+        finally:
+            if plan.parked is not None:
+                move_joints(cell, plan.parked, np.asarray(READY[plan.parked]), watch=False)
 
-        origin, _ = object_frame(request.target)
-        plan = None
-        poses: list[np.ndarray] = []
-        # the gripper's two fingers are alike, and a symmetric part looks the same turned:
-        # the demonstrated grasp turned by those symmetries grips the part the same way
-        for turn in grasp_yaws(request.target, 0.0):
-            poses = _poses(demo, request, turn)
-            for arm in arm_order(float(origin[1])):
-                plan = self._plan(cell, arm, demo, poses)
-                if plan is not None:
-                    break
-            if plan is not None:
-                break
-        if plan is None:
-            return outcome(
-                False,
-                f"no arm can follow the demonstration at {request.target.name}",
-                "unreachable",
-            )
-        arm, segments = plan
-        held_body: int | None = None
-        moved_key: str | None = None
-        for step, segment in zip(demo.steps, segments, strict=True):
-            allowed = {cell.table} | ({held_body} if held_body is not None else set())
-            if step.motion == "joint":
-                result = move_joints(cell, arm, segment[-1], allowed=allowed)
-            else:
-                result = follow_line(cell, arm, segment, speed=0.05, allowed=allowed)
-            if not result.ok:
-                set_gripper(cell, arm, step.width, step.force, timeout=0.5)
+
+def _execute(cell: SimCell, plan: ReplayPlan, demo: Demonstration, request: SkillRequest,
+             outcome: Callable[..., SkillOutcome]) -> SkillOutcome:
+    """Follow the planned moves with the demonstrated gripper events; check the effect."""
+    arm = plan.arm
+    held_body: int | None = None
+    moved_key: str | None = None
+    carrying = False
+    for move in plan.moves:
+        if held_body is not None and not carrying and move.what != "lift":
+            carrying = True
+            if held_contact(cell, arm) != held_body:
                 cell.held[arm] = None
                 retreat(cell, arm)
-                return outcome(
-                    False, f"the replay stopped: {result.message}", result.cause, arm=arm
-                )
-            if step.gripper == "close":
-                set_gripper(cell, arm, 0.0, step.force)
-                held_body = held_contact(cell, arm)
-                held = cell.object_of_body(held_body) if held_body is not None else None
-                if held is None:
-                    set_gripper(cell, arm, step.width, step.force, timeout=0.5)
-                    retreat(cell, arm)
-                    return outcome(
-                        False, "the demonstrated grasp closed on nothing", "no_grasp", arm=arm
-                    )
-                cell.held[arm] = held.key
-                moved_key = held.key
-            elif step.gripper == "open":
-                if held_body is not None and held_contact(cell, arm) != held_body:
-                    cell.held[arm] = None
-                    retreat(cell, arm)
-                    return outcome(
-                        False,
-                        "the part slipped out of the fingers during the replay",
-                        "slipped",
-                        arm=arm,
-                    )
-                set_gripper(cell, arm, step.width, step.force, timeout=0.8)
-                cell.held[arm] = None
-                held_body = None
-                cell.run(0.3)  # let the part come free of the fingers before they move on
-        if held_body is None:
+                return outcome(False, "the part slipped out of the fingers while lifting",
+                               "slipped", arm=arm)
+            cell.reached(SkillPhase.CARRYING, arm)
+        allowed = {cell.table} | ({held_body} if held_body is not None else set())
+        if move.kind == "joint":
+            result = move_joints(cell, arm, move.path[-1], allowed=allowed)
+        else:
+            speed = CARRY_SPEED if move.what in _CARRYING else APPROACH_SPEED
+            result = follow_line(cell, arm, move.path, speed=speed, allowed=allowed)
+        step = demo.steps[move.step] if move.step is not None else None
+        if not result.ok:
+            width = step.width if step is not None else 0.03
+            set_gripper(cell, arm, width, 10.0, timeout=0.5)
+            cell.held[arm] = None
             retreat(cell, arm)
-        missed = _missed_effect(cell, demo, request, moved_key, poses)
-        if missed is not None:
-            return outcome(False, missed, "missed_destination", arm=arm, steps=len(demo.steps))
-        return outcome(
-            True,
-            f"replayed the demonstration{f' of {demo.task}' if demo.task else ''} on "
-            f"{request.target.name}",
-            None,
-            arm=arm,
-            steps=len(demo.steps),
-        )
-
-    @staticmethod
-    def _plan(
-        cell: SimCell, arm: str, demo: Demonstration, poses: list[np.ndarray]
-    ) -> tuple[str, list[list[np.ndarray]]] | None:
-        """Joint waypoints of every step for one arm, or None when it cannot follow them."""
-        q = cell.robot.arm_q(arm)
-        segments: list[list[np.ndarray]] = []
-        for step, pose in zip(demo.steps, poses, strict=True):
-            if step.motion == "joint" or not segments:
-                q_next = solve_ik(arm, pose, q, extra_seeds=ik_seeds(arm))
-                if q_next is None:
-                    return None
-                segment = (
-                    [q_next] if step.motion == "joint" else plan_linear(cell, arm, pose, start_q=q)
-                )
-            else:
-                segment = plan_linear(cell, arm, pose, start_q=q)
-            if segment is None and step.motion == "linear" and step.frame != "object":
-                # a carry between frames that no straight line makes: a joint motion
-                q_next = solve_ik(arm, pose, q, extra_seeds=ik_seeds(arm))
-                segment = None if q_next is None else [q, q_next]
-            if segment is None:
-                return None
-            segments.append(segment)
-            q = segment[-1]
-        return arm, segments
-
-
-def _poses(demo: Demonstration, request: SkillRequest, turn: float) -> list[np.ndarray]:
-    """The fingertip poses of every step in the base frame, the gripper turned by ``turn``
-    in the object's frame; in the other frames, of two yaws half a turn apart the one nearer
-    the step before."""
-    poses = []
-    previous: float | None = None
-    for step in demo.steps:
-        point, gripper_yaw = step_in_base(step, request)
-        point[2] = max(point[2], MIN_FINGERTIP_Z)
-        if step.frame == "object":
-            gripper_yaw += turn
-        elif previous is not None:
-            gripper_yaw = previous + wrap_angle(gripper_yaw - previous + math.pi / 2) \
-                - math.pi / 2
-        previous = gripper_yaw
-        poses.append(grasp_pose(point.tolist(), gripper_yaw))
-    return poses
-
-
-def step_in_base(step: DemoStep, request: SkillRequest) -> tuple[np.ndarray, float]:
-    """A step's fingertip position and gripper yaw in the robot base frame.
-
-    Raises:
-        SkillError: the step is relative to a destination and the request names none.
-    """
-    if step.frame == "base":
-        return np.asarray(step.pose[:3], dtype=float), float(step.pose[3])
-    if step.frame == "destination":
-        if request.destination is None:
-            raise SkillError(f"expected a destination for '{request.action_individual}': its "
-                             "demonstration puts the part somewhere")
-        origin, yaw = object_frame(request.destination)
-    else:
-        origin, yaw = object_frame(request.target)
-    return to_world(step.pose, origin, yaw)
+            return outcome(False, f"the replay stopped: {result.message}", result.cause,
+                           arm=arm)
+        if step is None:
+            continue
+        if step.gripper == "close":
+            cell.reached(SkillPhase.CLOSING, arm)
+            set_gripper(cell, arm, 0.0, step.force)
+            held_body = held_contact(cell, arm)
+            held = cell.object_of_body(held_body) if held_body is not None else None
+            if held is None:
+                set_gripper(cell, arm, step.width, step.force, timeout=0.5)
+                retreat(cell, arm)
+                return outcome(False, "the demonstrated grasp closed on nothing", "no_grasp",
+                               arm=arm)
+            wanted = request.target.type
+            if wanted not in (None, "NewObject") and held.type_name not in ("NewObject",
+                                                                             wanted):
+                set_gripper(cell, arm, step.width, step.force, timeout=0.5)
+                retreat(cell, arm)
+                return outcome(False, f"the fingers closed on a {held.type_name}, not the "
+                               f"{wanted}; let go of it", "wrong_object", arm=arm,
+                               held_type=held.type_name)
+            cell.held[arm] = held.key
+            moved_key = held.key
+            cell.reached(SkillPhase.LIFTING, arm)
+        elif step.gripper == "open":
+            if held_body is not None and held_contact(cell, arm) != held_body:
+                cell.held[arm] = None
+                retreat(cell, arm)
+                return outcome(False, "the part slipped out of the fingers during the replay",
+                               "slipped", arm=arm)
+            cell.reached(SkillPhase.RELEASING, arm)
+            set_gripper(cell, arm, step.width, step.force, timeout=0.8)
+            cell.held[arm] = None
+            held_body = None
+            cell.run(0.3)  # let the part come free of the fingers before they move on
+    if held_body is None:
+        retreat(cell, arm)
+    missed = _missed_effect(cell, demo, request, moved_key, list(plan.poses))
+    if missed is not None:
+        return outcome(False, missed, "missed_destination", arm=arm, steps=len(demo.steps))
+    return outcome(True, f"replayed the demonstration{f' of {demo.task}' if demo.task else ''}"
+                   f" on {request.target.name}", None, arm=arm, steps=len(demo.steps),
+                   **({"moved_aside": plan.parked} if plan.parked else {}))
 
 
 def _missed_effect(cell: SimCell, demo: Demonstration, request: SkillRequest,

@@ -48,6 +48,7 @@ from semmem.sim.yumi_model import ARMS
 
 OUTPUT_BIN_CENTER = (0.20, 0.0)
 OUTPUT_BIN_EXTENTS = (0.12, 0.16, 0.05)
+OUTPUT_BIN_WALL = 0.003
 OUTPUT_BIN_RGBA = (0.25, 0.25, 0.28, 1.0)
 DEFAULT_PART_COLOR = "gray"
 SETTLE_TIME = 0.2
@@ -358,4 +359,4 @@ class SimCell:
 
 def _output_bin_model() -> PartModel:
     """The output bin: an open box, 3 mm walls."""
-    return open_container("OutputBin", OUTPUT_BIN_EXTENTS, 0.003)
+    return open_container("OutputBin", OUTPUT_BIN_EXTENTS, OUTPUT_BIN_WALL)
