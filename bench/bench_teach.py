@@ -182,7 +182,6 @@ def run_case(kind: LearnedType, task: str, seed: int, demo: str | None,
             obstacles=others)
         skill = ReplaySkill() if demo is not None else (PickSkill() if task == "pick"
                                                         else PlaceSkill())
-        joints_before = {a: cell.robot.arm_q(a).copy() for a in ("l", "r")}
         outcome: SkillOutcome = skill.run(cell, request)
         if task == "pick":
             truly = cell.in_output_bin("obj_1") and fault != "wrong_object"
@@ -191,12 +190,10 @@ def run_case(kind: LearnedType, task: str, seed: int, demo: str | None,
             box = replace(destination, position=tuple(cell.object_pose("obj_2")[0]))
             truly = on_destination(cell, "obj_1", box) and not cell.in_output_bin("obj_1")
         truly = truly and all(h is None for h in cell.held.values())
-        still = all(np.allclose(cell.robot.arm_q(a), q, atol=1e-3)
-                    for a, q in joints_before.items())
         return {"type": kind.name, "task": task, "seed": seed, "replay": demo is not None,
                 "success": outcome.success, "cause": outcome.cause,
                 "message": outcome.message, "false_success": outcome.success and not truly,
-                "refused_before_motion": (not outcome.success) and still,
+                "refused_before_motion": outcome.details.get("moved") is False,
                 "fired": faults is None or bool(faults.fired),
                 "neighbours": len(spec.objects) - (2 if task == "place" else 1),
                 "wall": outcome.wall_time}

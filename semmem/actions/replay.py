@@ -92,6 +92,7 @@ def _execute(cell: SimCell, plan: ReplayPlan, demo: Demonstration, request: Skil
     """Follow the planned moves with the demonstrated gripper events; check the effect."""
     arm = plan.arm
     held_body: int | None = None
+    released: set[int] = set()  # a part let go may brush the fingers as they rise
     moved_key: str | None = None
     carrying = False
     for move in plan.moves:
@@ -103,7 +104,7 @@ def _execute(cell: SimCell, plan: ReplayPlan, demo: Demonstration, request: Skil
                 return outcome(False, "the part slipped out of the fingers while lifting",
                                "slipped", arm=arm)
             cell.reached(SkillPhase.CARRYING, arm)
-        allowed = {cell.table} | ({held_body} if held_body is not None else set())
+        allowed = {cell.table} | released | ({held_body} if held_body is not None else set())
         if move.kind == "joint":
             result = move_joints(cell, arm, move.path[-1], allowed=allowed)
         else:
@@ -149,6 +150,8 @@ def _execute(cell: SimCell, plan: ReplayPlan, demo: Demonstration, request: Skil
             cell.reached(SkillPhase.RELEASING, arm)
             set_gripper(cell, arm, step.width, step.force, timeout=0.8)
             cell.held[arm] = None
+            if held_body is not None:
+                released.add(held_body)
             held_body = None
             cell.run(0.3)  # let the part come free of the fingers before they move on
     if held_body is None:

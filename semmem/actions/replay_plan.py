@@ -63,6 +63,8 @@ ROUND = 0.1
 """A footprint whose sides differ by at most this share is round (or square)."""
 IK_SOLUTIONS = 3
 """Distinct joint solutions tried for the pose a run is planned from."""
+MAX_TURNS = 6
+"""Of a part's equivalent grasps, how many each arm tries (the nearest to its joints)."""
 CONTAINER_TYPES = frozenset({"Box", "Tray", "Bin", "Container"})
 CONTAINER_WALL = 0.004
 """Wall thickness assumed for a container destination when checking clearance, metres."""
@@ -327,7 +329,7 @@ def _ranked_turns(cell: SimCell, arm: str, demo: Demonstration, request: SkillRe
         q = solve_ik(arm, pose, q_now, extra_seeds=ik_seeds(arm))
         if q is not None:
             ranked.append((float(np.sum(np.abs(q - q_now))), turn))
-    return [turn for _, turn in sorted(ranked)]
+    return [turn for _, turn in sorted(ranked)][:MAX_TURNS]
 
 
 def _plan_arm(ctx: _Context) -> list[Move] | None:

@@ -143,7 +143,7 @@ class Clearance:
         for i in range(p.getNumJoints(body, physicsClientId=self.client)):
             names[i] = p.getJointInfo(body, i, physicsClientId=self.client)[12].decode()
         self._link_names = names
-        self._body_links = [-1] + [i for i, n in names.items() if n == "yumi_torso"]
+        self._body_links = [-1, *(i for i, n in names.items() if n == "yumi_torso")]
         self.solids: dict[int, Solid] = {}
         for solid in solids:
             self.solids[self._box(solid.extents, solid.center, solid.yaw)] = solid
@@ -152,12 +152,13 @@ class Clearance:
 
     # -- building ----------------------------------------------------------------------------
 
-    def _box(self, extents: Sequence[float], center: Sequence[float], yaw: float) -> int:
+    def _box(self, extents: Sequence[float], center: Sequence[float], yaw: float,
+             mass: float = 0.0) -> int:
         p = self._p
         shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=[max(float(e), 1e-4) / 2
                                                                  for e in extents],
                                        physicsClientId=self.client)
-        return int(p.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=shape,
+        return int(p.createMultiBody(baseMass=mass, baseCollisionShapeIndex=shape,
                                      basePosition=[float(v) for v in center],
                                      baseOrientation=list(matrix_to_quat(rot_z(yaw))),
                                      physicsClientId=self.client))
@@ -166,7 +167,9 @@ class Clearance:
         if self._held_extents != part.extents:
             if self._held_body is not None:
                 self._p.removeBody(self._held_body, physicsClientId=self.client)
-            self._held_body = self._box(part.extents, (0.0, 0.0, -1.0), 0.0)
+            # a body with mass (never stepped), so that its contacts with the fixed solids
+            # are computed
+            self._held_body = self._box(part.extents, (0.0, 0.0, -1.0), 0.0, mass=0.01)
             self._held_extents = part.extents
         assert self._held_body is not None
         return self._held_body
@@ -187,40 +190,69 @@ class Clearance:
         robot = self.robot
         robot.reset_arm(arm, tuple(float(v) for v in q))
         robot.reset_fingers(arm, opening)
-        links = robot.arm_links[arm]
-        for body, solid in self.solids.items():
-            if solid.name in ignore:
-                continue
-            for point in p.getClosestPoints(robot.body, body, 0.0, physicsClientId=self.client):
-                if point[3] in links and point[8] < -PENETRATION:
-                    return Blocked(f"{self._link_names[point[3]]} would run into {solid.name}")
-        other = next(a for a in ARMS if a != arm)
-        for point in p.getClosestPoints(robot.body, robot.body, 0.0,
-                                        physicsClientId=self.client):
-            a, b = point[3], point[4]
-            if a in links and point[8] < -PENETRATION and (
-                    b in robot.arm_links[other]
-                    or (b in self._body_links and a not in links[:2])):
-                return Blocked(f"{self._link_names[a]} would run into {self._describe(b)}",
-                               other_arm=b in robot.arm_links[other])
+        links = set(robot.arm_links[arm])
+        held_body = None
         if held is not None:
-            body = self._held(held)
+            held_body = self._held(held)
             pose = robot.chains[arm].tcp(q) @ held.in_tcp
-            p.resetBasePositionAndOrientation(body, pose[:3, 3].tolist(),
+            p.resetBasePositionAndOrientation(held_body, pose[:3, 3].tolist(),
                                               list(matrix_to_quat(pose[:3, :3])),
                                               physicsClientId=self.client)
-            for solid_body, solid in self.solids.items():
-                if solid.name in held_ignore:
+        elif self._held_body is not None:
+            p.resetBasePositionAndOrientation(self._held_body, (0.0, 0.0, -1.0), (0, 0, 0, 1),
+                                              physicsClientId=self.client)
+        p.performCollisionDetection(physicsClientId=self.client)
+        for c in p.getContactPoints(physicsClientId=self.client):
+            if c[8] >= -PENETRATION:
+                continue
+            a, b, link_a, link_b = int(c[1]), int(c[2]), int(c[3]), int(c[4])
+            if b == robot.body:
+                a, b, link_a, link_b = b, a, link_b, link_a
+            if a == robot.body and b == held_body:
+                if link_a not in links:
+                    return Blocked(f"{HELD} would run into {self._describe(link_a)}",
+                                   other_arm=link_a in robot.arm_links[self._other(arm)])
+                continue
+            if a == robot.body and link_a in links and b in self.solids:
+                if self.solids[b].name not in ignore:
+                    return Blocked(f"{self._link_names[link_a]} would run into "
+                                   f"{self.solids[b].name}")
+                continue
+            if held_body in (a, b):
+                other = b if a == held_body else a
+                if other in self.solids and self.solids[other].name not in held_ignore:
+                    return Blocked(f"{HELD} would run into {self.solids[other].name}")
+        return self._self_collision(arm)
+
+    def _self_collision(self, arm: str) -> Blocked | None:
+        """The moving arm against the other arm and the robot's body (links whose boxes
+        overlap are measured)."""
+        p = self._p
+        robot = self.robot
+        other = self._other(arm)
+        mine = robot.arm_links[arm]
+        others = [*robot.arm_links[other], *self._body_links]
+        boxes = {link: p.getAABB(robot.body, link, physicsClientId=self.client)
+                 for link in (*mine, *others)}
+        for a in mine:
+            lo_a, hi_a = boxes[a]
+            for b in others:
+                if b in self._body_links and a in mine[:2]:
+                    continue  # the shoulder sits on the body
+                lo_b, hi_b = boxes[b]
+                if any(lo_a[k] > hi_b[k] or lo_b[k] > hi_a[k] for k in range(3)):
                     continue
-                for point in p.getClosestPoints(body, solid_body, 0.0,
-                                                physicsClientId=self.client):
+                for point in p.getClosestPoints(robot.body, robot.body, 0.0, linkIndexA=a,
+                                                linkIndexB=b, physicsClientId=self.client):
                     if point[8] < -PENETRATION:
-                        return Blocked(f"{HELD} would run into {solid.name}")
-            for point in p.getClosestPoints(body, robot.body, 0.0, physicsClientId=self.client):
-                if point[8] < -PENETRATION and point[4] not in links:
-                    return Blocked(f"{HELD} would run into {self._describe(point[4])}",
-                                   other_arm=point[4] in robot.arm_links[other])
+                        return Blocked(f"{self._link_names[a]} would run into "
+                                       f"{self._describe(b)}", other_arm=b not in
+                                       self._body_links)
         return None
+
+    @staticmethod
+    def _other(arm: str) -> str:
+        return next(a for a in ARMS if a != arm)
 
     def path_collision(self, arm: str, path: Sequence[NDArray[np.float64]], *,
                        start: NDArray[np.float64] | None = None, opening: float,

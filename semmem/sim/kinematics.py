@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -77,12 +78,14 @@ class ArmChain:
     def jacobian(self, q: JointVector) -> tuple[Array, Array]:
         """The 6×7 geometric Jacobian (linear rows first) and the fingertip frame."""
         frames, tcp = self.joint_frames(q)
-        p = tcp[:3, 3]
-        jac = np.zeros((6, len(frames)))
-        for i, frame in enumerate(frames):
-            z, o = frame[:3, 2], frame[:3, 3]
-            jac[:3, i] = np.cross(z, p - o)
-            jac[3:, i] = z
+        stacked = np.array(frames)
+        z, d = stacked[:, :3, 2], tcp[:3, 3] - stacked[:, :3, 3]
+        jac = np.empty((6, len(frames)))
+        # z × d for every joint at once (what numpy's cross computes, without its overhead)
+        jac[0] = z[:, 1] * d[:, 2] - z[:, 2] * d[:, 1]
+        jac[1] = z[:, 2] * d[:, 0] - z[:, 0] * d[:, 2]
+        jac[2] = z[:, 0] * d[:, 1] - z[:, 1] * d[:, 0]
+        jac[3:] = z.T
         return jac, tcp
 
     def within_limits(self, q: JointVector, margin: float = 0.0) -> bool:
@@ -104,6 +107,12 @@ def rotation_error(current: Array, target: Array) -> Array:
         axis = v[:, int(np.argmax(w))]
         return axis * angle
     return axis / norm * angle
+
+
+@cache
+def _chain(arm: str) -> ArmChain:
+    """The chain of an arm, built once (it is never changed)."""
+    return ArmChain.of(arm)
 
 
 def tcp_pose(arm: str, q: JointVector) -> Array:
@@ -157,7 +166,7 @@ def solve_ik(
     Returns:
         The joint angles, or None when no start reached the tolerances.
     """
-    chain = ArmChain.of(arm)
+    chain = _chain(arm)
     for start in (seed, *extra_seeds):
         q, pos_err, rot_err = _descend(chain, target, np.asarray(start, dtype=float), iterations)
         if pos_err < POSITION_TOLERANCE and rot_err < ORIENTATION_TOLERANCE:
