@@ -29,11 +29,11 @@ import numpy as np
 from semmem.actions.base import SkillOutcome, SkillRequest
 from semmem.actions.demonstration import Demonstration
 from semmem.actions.grasping import CARRY_SPEED, held_contact, outcome_reporter, retreat
-from semmem.actions.replay_plan import Refusal, ReplayPlan, known_solids, plan_replay
+from semmem.actions.replay_plan import Move, Refusal, ReplayPlan, known_solids, plan_replay
 from semmem.errors import SkillError
 from semmem.sim.clearance import Clearance
 from semmem.sim.faults import SkillPhase
-from semmem.sim.motion import follow_line, move_joints, set_gripper
+from semmem.sim.motion import MotionResult, follow_line, move_joints, plan_linear, set_gripper
 from semmem.sim.robot import PARK, READY
 from semmem.sim.yumi_model import ARMS
 
@@ -44,6 +44,8 @@ PLACED_TOLERANCE = 0.02
 """How far from where the demonstration let go a shifted part may come to rest, metres."""
 APPROACH_SPEED = 0.05
 """Fingertip speed near the part and the destination, m/s."""
+OFF_PATH = 0.02
+"""Joint error (rad) beyond which the arm is taken to be off the planned path."""
 _CARRYING = frozenset({"carry", "carry the part", "rise with the part"})
 
 
@@ -92,6 +94,7 @@ def _execute(cell: SimCell, plan: ReplayPlan, demo: Demonstration, request: Skil
     """Follow the planned moves with the demonstrated gripper events; check the effect."""
     arm = plan.arm
     held_body: int | None = None
+    expected = cell.robot.arm_q(arm)  # where the plan has the arm
     released: set[int] = set()  # a part let go may brush the fingers as they rise
     moved_key: str | None = None
     carrying = False
@@ -109,7 +112,12 @@ def _execute(cell: SimCell, plan: ReplayPlan, demo: Demonstration, request: Skil
             result = move_joints(cell, arm, move.path[-1], allowed=allowed)
         else:
             speed = CARRY_SPEED if move.what in _CARRYING else APPROACH_SPEED
-            result = follow_line(cell, arm, move.path, speed=speed, allowed=allowed)
+            path = _from_here(cell, arm, move, expected)
+            result = (follow_line(cell, arm, path, speed=speed, allowed=allowed)
+                      if path is not None else MotionResult(
+                          False, "unreachable", f"the arm was moved off the planned path and "
+                          f"cannot go straight on to the {move.what} pose"))
+        expected = move.path[-1]
         step = demo.steps[move.step] if move.step is not None else None
         if not result.ok:
             width = step.width if step is not None else 0.03
@@ -147,7 +155,8 @@ def _execute(cell: SimCell, plan: ReplayPlan, demo: Demonstration, request: Skil
                 retreat(cell, arm)
                 return outcome(False, "the part slipped out of the fingers during the replay",
                                "slipped", arm=arm)
-            cell.reached(SkillPhase.RELEASING, arm)
+            if held_body is not None:
+                cell.reached(SkillPhase.RELEASING, arm)
             set_gripper(cell, arm, step.width, step.force, timeout=0.8)
             cell.held[arm] = None
             if held_body is not None:
@@ -162,6 +171,14 @@ def _execute(cell: SimCell, plan: ReplayPlan, demo: Demonstration, request: Skil
     return outcome(True, f"replayed the demonstration{f' of {demo.task}' if demo.task else ''}"
                    f" on {request.target.name}", None, arm=arm, steps=len(demo.steps),
                    **({"moved_aside": plan.parked} if plan.parked else {}))
+
+
+def _from_here(cell: SimCell, arm: str, move: Move, expected: np.ndarray) -> list | None:
+    """The move's waypoints, or, when the arm is not where the plan has it (something moved
+    it), a straight line from where it is to the same pose (None: there is none)."""
+    if float(np.max(np.abs(cell.robot.arm_q(arm) - expected))) <= OFF_PATH:
+        return move.path
+    return plan_linear(cell, arm, cell.robot.chains[arm].tcp(move.path[-1]))
 
 
 def _missed_effect(cell: SimCell, demo: Demonstration, request: SkillRequest,
