@@ -54,6 +54,7 @@ from bench_pick import perceived
 from semmem.actions.base import SkillOutcome, SkillRequest
 from semmem.actions.pick import PickSkill
 from semmem.actions.place import PlaceSkill
+from semmem.actions.recording import Pose
 from semmem.actions.replay import ReplaySkill
 from semmem.actions.scripted import on_destination, scripted_demonstration
 from semmem.records import PerceivedObject, SceneObject, SceneSpec
@@ -112,6 +113,22 @@ def teach(kind: LearnedType, task: str) -> str:
         destination = as_memory(objects[1], "box_1") if task == "place" else None
         demo = scripted_demonstration(task, cell, as_memory(part, "part_1"), destination)
     return demo.to_json()
+
+
+def recorded(path: Path) -> dict[tuple[str, str], str]:
+    """A recording's demonstration, by the type and task it names."""
+    from semmem.actions.recording import Recording, to_demonstration
+
+    recording = Recording.from_json(path.read_text(encoding="utf-8"))
+    kind = next(k for k in LEARNED if k.name == recording.object_type)
+    if recording.object is None or recording.task is None:
+        raise SystemExit(f"{path}: a benchmark recording names its task and object pose")
+    box = as_memory(box_record(*BOX_AT), "box_1")
+    destination = Pose(tuple(box.position), BOX_AT[2]) if recording.task == "place" else None
+    demo = to_demonstration(recording, recording.task, object_pose=recording.object,
+                            object_extents=kind.dimensions,
+                            destination=recording.destination or destination)
+    return {(kind.name, recording.task): demo.to_json()}
 
 
 def _fits(x: float, y: float, radius: float, taken: list[tuple[float, float, float]]) -> bool:
@@ -214,6 +231,10 @@ def main() -> None:
                         help="std. dev. of the yaw memory holds (rad)")
     parser.add_argument("--faults", type=int, default=0,
                         help="run this many faulted replays instead (false successes must be 0)")
+    parser.add_argument("--recording", type=Path, action="append", default=[],
+                        help="replay this recording (docs/formats.md, Recordings; it names "
+                             "its object_type, task and object pose) instead of the scripted "
+                             "demonstration of its type and task (repeatable)")
     parser.add_argument("--json", type=Path, help="also write every case to this JSON file")
     args = parser.parse_args()
     colors = ontology_colors()
@@ -221,6 +242,8 @@ def main() -> None:
     tasks = [t for t in args.tasks.split(",") if t]
     started = time.perf_counter()
     demos = {(k.name, t): teach(k, t) for k in kinds for t in tasks}
+    for path in args.recording:
+        demos.update(recorded(path))
     if args.faults:
         sys.exit(faults_main(args, colors, kinds, demos))
     cases: list[dict] = []

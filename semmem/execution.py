@@ -89,6 +89,7 @@ class SimExecutor:
             action=step.action, action_individual=step.action_individual, actor=step.actor,
             target=step.target, destination=step.destination, relation=step.relation,
             parameters=dict(step.parameters), keep_holding=step.keep_holding,
+            obstacles=step.obstacles,
         )
         started = time.perf_counter()
         try:

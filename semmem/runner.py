@@ -240,9 +240,9 @@ def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str
         learning = lesson_learning(store, Lesson(
             object_type=object_type, task=task, demonstration=text, synonyms=synonyms,
             destination_type=place_on.type if place_on is not None else None))
-        if save_file is not None:
-            write_output(save_file, (text.rstrip("\n") + "\n").encode("utf-8"),
-                         what="demonstration")
+        if save_file is not None:  # what is stored (a recording as the demonstration it gave)
+            stored = str(learning.actions[0].parameters["demonstration"])
+            write_output(save_file, (stored + "\n").encode("utf-8"), what="demonstration")
         return Learner(store, check).commit(learning, source="teach")
 
 

@@ -252,9 +252,10 @@ class Session:
         status = "done"
         explanation = list(grounding.explanation)
         if self.executor is not None:
-            for result in results:
+            for index, result in enumerate(results):
                 started = time.perf_counter()
-                outcome = self.executor.execute(result.step)
+                outcome = self.executor.execute(self._with_obstacles(result.step,
+                                                                     results[:index]))
                 result.executed = True
                 result.success = outcome.success
                 result.message = outcome.message
@@ -282,6 +283,15 @@ class Session:
             self.last_action = steps_actions[-1]
         return self._result(instruction, status, steps=results, explanation=explanation,
                             learned=learned, frame=frame)
+
+    def _with_obstacles(self, step: PlannedStep, before: Sequence[StepResult]) -> PlannedStep:
+        """The step with the other objects memory holds (not those the steps before acted
+        on: they have moved), for a skill that keeps clear of them."""
+        moved = {r.step.target.name for r in before if r.executed}
+        keep = {step.target.name, step.destination.name if step.destination else ""}
+        others = tuple(o for o in self.store.scene_objects()
+                       if o.name not in moved and o.name not in keep)
+        return replace(step, obstacles=others)
 
     # ------------------------------------------------------------------ answers
     def _apply_answer(self, question: Question, raw: str, frame: Frame,

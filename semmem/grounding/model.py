@@ -72,7 +72,8 @@ class Question:
 
 @dataclass(frozen=True)
 class PlannedStep:
-    """One grounded step: who does what with which individual, by which skill."""
+    """One grounded step: who does what with which individual, by which skill
+    (``obstacles``: the other objects memory holds when it is executed)."""
 
     action: str
     actor: str
@@ -83,6 +84,7 @@ class PlannedStep:
     destination: SceneObject | None = None
     relation: str | None = None
     keep_holding: bool = False
+    obstacles: tuple[SceneObject, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         return {

@@ -1,7 +1,8 @@
 """Teaching by demonstration (the paper's Experiment 3: "train a new task by demonstration").
 
-A demonstration (gripper poses relative to the object and gripper events, as JSON data) is
-stored in the ontology as a data-only action individual for one object type, whose skill is
+A demonstration (gripper poses relative to the object and gripper events, as JSON data; or a
+recording of tool poses in the robot base frame made outside the simulator, turned into one
+by ``semmem.learning.recorded``) is stored in the ontology as a data-only action individual for one object type, whose skill is
 ``replay``: the replay skill plays it back for any object of that type at any pose. The
 demonstrated task is an existing action (``pick``, ``place``) or a new one named by its verb
 ("shift"): then a new action class is learned too, with the verb (and synonyms) as its labels,
@@ -15,7 +16,9 @@ import re
 from dataclasses import dataclass, replace
 
 from semmem.actions.demonstration import Demonstration
+from semmem.actions.recording import is_recording
 from semmem.errors import BadInputError, SkillError
+from semmem.learning.recorded import recorded_demonstration
 from semmem.learning.type_answers import check_new_word
 from semmem.memory.changes import Learning, NewAction, NewClass
 from semmem.memory.store import KnowledgeStore
@@ -50,7 +53,10 @@ def lesson_learning(store: KnowledgeStore, lesson: Lesson) -> Learning:
     if not _VERB.match(task):
         raise BadInputError(f"the task {lesson.task!r} must be one verb (lowercase letters), "
                             "e.g. 'pick' or 'shift'")
-    demo = _checked_demonstration(lesson.demonstration)
+    if is_recording(lesson.demonstration):
+        demo = recorded_demonstration(store, lesson.demonstration, object_type, task)
+    else:
+        demo = _checked_demonstration(lesson.demonstration)
     demo_type = demo.object_type
     if demo_type not in (None, object_type):
         raise BadInputError(f"the demonstration was recorded on a {demo_type}, "
