@@ -211,8 +211,10 @@ def _sample(index: int, raw: Any, length: float, angle: float, orientation: str,
     if not isinstance(raw, dict) or set(raw) - _SAMPLE:
         raise SkillError(f"expected sample {index} as an object with the fields "
                          f"{', '.join(sorted(_SAMPLE))}, got {shorten(raw)}")
-    t, position, turn, gripper = (raw.get(k) for k in ("t", "position", "orientation",
-                                                       "gripper"))
+    t: Any = raw.get("t")
+    position: Any = raw.get("position")
+    turn: Any = raw.get("orientation")
+    gripper: Any = raw.get("gripper")
     if not _number(t):
         raise SkillError(f"expected sample {index}'s t in seconds, got {shorten(t)}")
     if not _numbers(position, 3):

@@ -19,7 +19,7 @@ from __future__ import annotations
 import contextlib
 import math
 import tempfile
-from collections.abc import Collection, Iterable, Sequence
+from collections.abc import Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -110,7 +110,7 @@ class HeldPart:
 
     @classmethod
     def gripped(cls, extents: Sequence[float], tcp: NDArray[np.float64],
-                center: Sequence[float], yaw: float) -> HeldPart:
+                center: Sequence[float] | NDArray[np.float64], yaw: float) -> HeldPart:
         """The part at ``center`` and ``yaw`` (base frame) as the fingers at ``tcp`` hold it."""
         part = transform(np.asarray(center, dtype=float), rot_z(yaw))
         return cls(tuple(float(v) for v in extents), np.linalg.inv(tcp) @ part)  # type: ignore[arg-type]
@@ -120,7 +120,8 @@ class Clearance:
     """The collision checker of one plan (see the module's docstring); close it after use."""
 
     def __init__(self, solids: Iterable[Solid], *,
-                 resting: dict[str, Sequence[float]] | None = None) -> None:
+                 resting: Mapping[str, Sequence[float] | NDArray[np.float64]] | None = None
+                 ) -> None:
         """Build the checking world.
 
         Args:
