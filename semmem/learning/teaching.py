@@ -4,10 +4,10 @@ A demonstration (gripper poses relative to the object and gripper events, as JSO
 recording of tool poses in the robot base frame made outside the simulator, turned into one
 by ``semmem.learning.recorded``) is stored in the ontology as a data-only action individual
 for one object type, whose skill is ``replay``: the replay skill plays it back for any object
-of that type at any pose. The
-demonstrated task is an existing action (``pick``, ``place``) or a new one named by its verb
-("shift"): then a new action class is learned too, with the verb (and synonyms) as its labels,
-so that "YuMi, shift the sprocket" is understood at once. No code is ever stored.
+of that type at any pose. The demonstrated task is an existing action (``pick``, ``place``)
+or a new one named by its verb ("shift"): then a new action class is learned too, with the
+verb (and synonyms) as its labels, so that "YuMi, shift the sprocket" is understood at once.
+No code is ever stored.
 """
 
 from __future__ import annotations
