@@ -240,12 +240,19 @@ def _print_experience(store: Any, as_json: bool) -> None:
     from semmem.memory.experience import experience
 
     found = sorted(experience(store).items())
+    taught = {a.name for a in store.vocabulary().actions if a.learned}
     if as_json:
         click.echo(json.dumps({"experience": [
-            {"action": a, "type": t, "attempts": e.attempts, "successes": e.successes}
+            {"action": a, "type": t, "attempts": e.attempts, "successes": e.successes,
+             "causes": dict(e.causes), "taught": a in taught,
+             "keeps_failing": e.keeps_failing}
             for (a, t), e in found]}))
         return
     if not found:
         click.echo("no action was executed yet")
     for (action, typ), e in found:
-        click.echo(f"{action}  on {typ}: {e.describe()}")
+        advice = ""
+        if e.keeps_failing and action in taught:
+            advice = (" - learned here; an equally specific action that works is chosen "
+                      f"before it; teach it again, or `semmem forget {action}`")
+        click.echo(f"{action}  on {typ}: {e.describe()}{advice}")
