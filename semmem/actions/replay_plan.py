@@ -27,7 +27,7 @@ of a part's equivalent grasps the one nearest the arm's present pose first.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -136,6 +136,7 @@ class _Context:
     openings: list[float] = field(default_factory=list)
     holding: list[bool] = field(default_factory=list)
     held: HeldPart | None = None
+    names: list[str] = field(default_factory=list)
 
 
 # ------------------------------------------------------------------------------ reading
@@ -395,15 +396,7 @@ def _enter(ctx: _Context, run: _Run, q_now: Joints, holding: bool) -> list[Move]
     opening = ctx.openings[first - 1]
     if not holding:
         return _enter_free(ctx, run, q_now, opening)
-    ways: list[list[Move]] = []
-    if ctx.demo.steps[first].motion == "linear":
-        line = plan_linear(ctx.cell, ctx.arm, pose, start_q=q_now)
-        if line is not None:
-            ways.append([Move("line", line, first, _phase(ctx, first))])
-    level = _level_carry(ctx, q_now, pose, first)
-    if level is not None:
-        ways.append(level)
-    for way in ways:
+    for way in _carries(ctx, q_now, pose, first):
         if not _clear_all(ctx, way, q_now, holding=True, opening=opening):
             continue
         _reached(ctx, first)
@@ -418,6 +411,19 @@ def _enter(ctx: _Context, run: _Run, q_now: Joints, holding: bool) -> list[Move]
     _failed(ctx, first, f"no way to carry the part to the {_phase(ctx, first)} pose "
             f"{_where(pose)} was found")
     return None
+
+
+def _carries(ctx: _Context, q_now: Joints, pose: NDArray[np.float64],
+             step: int) -> Iterator[list[Move]]:
+    """Ways to carry the part to a run's first pose, each planned only when the one before
+    did not work: the demonstrated straight line, then a level carry at the clear height."""
+    if ctx.demo.steps[step].motion == "linear":
+        line = plan_linear(ctx.cell, ctx.arm, pose, start_q=q_now)
+        if line is not None:
+            yield [Move("line", line, step, _phase(ctx, step))]
+    level = _level_carry(ctx, q_now, pose, step)
+    if level is not None:
+        yield level
 
 
 def _forward(ctx: _Context, run: _Run, q_start: Joints) -> list[Move] | None:
@@ -439,16 +445,17 @@ def _forward(ctx: _Context, run: _Run, q_start: Joints) -> list[Move] | None:
     return moves
 
 
-def _anchored(ctx: _Context, run: _Run, q_near: Joints | None) -> list[list[Move]]:
-    """The run planned from its anchor outwards, for the first of a few joint solutions there
-    that works: a ``start`` move holding the joints of the run's first step, then its lines."""
+def _anchored(ctx: _Context, run: _Run, q_near: Joints | None) -> Iterator[list[Move]]:
+    """The run planned from its anchor outwards, for each of a few joint solutions there that
+    works (planned as they are asked for): a ``start`` move holding the joints of the run's
+    first step, then its lines."""
     anchor = _anchor(ctx.demo, run)
     seeds = [ctx.cell.robot.arm_q(ctx.arm)] if q_near is None else [q_near]
     solutions = _ik_solutions(ctx.arm, ctx.poses[anchor], seeds)
     if not solutions:
         _failed(ctx, anchor, f"the {_phase(ctx, anchor)} pose {_where(ctx.poses[anchor])} is "
                 "out of reach within the joint limits")
-        return []
+        return
     for q_anchor in solutions:
         joints = {anchor: q_anchor}
         lines: dict[int, list[Joints]] = {}
@@ -472,8 +479,7 @@ def _anchored(ctx: _Context, run: _Run, q_near: Joints | None) -> list[list[Move
             else:
                 rest = _forward(ctx, _Run(anchor, run.end), q_anchor)
                 if rest is not None:
-                    return [[*moves, *rest]]
-    return []
+                    yield [*moves, *rest]
 
 
 def _level_carry(ctx: _Context, q_now: Joints, pose: NDArray[np.float64],
@@ -591,7 +597,9 @@ def _held_part(ctx: _Context) -> HeldPart:
 
 # ------------------------------------------------------------------------------ reasons
 def _phase(ctx: _Context, index: int) -> str:
-    return phases(ctx.demo)[index]
+    if not ctx.names:
+        ctx.names = phases(ctx.demo)
+    return ctx.names[index]
 
 
 def _where(pose: NDArray[np.float64]) -> str:

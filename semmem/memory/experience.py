@@ -14,7 +14,6 @@ from dataclasses import dataclass, field
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import local_name
 
-
 KEEPS_FAILING = 2
 """Failures (more than successes) after which an action keeps failing."""
 
