@@ -488,16 +488,10 @@ def _level_carry(ctx: _Context, q_now: Joints, pose: NDArray[np.float64],
     chain = ctx.cell.robot.chains[ctx.arm]
     now = chain.tcp(q_now)
     height = max(CLEAR_Z, float(now[2, 3]), float(pose[2, 3]))
-    moves: list[Move] = []
-    q = q_now
-    up = now.copy()
-    up[2, 3] = height
-    if height - float(now[2, 3]) > 1e-3:
-        path = plan_linear(ctx.cell, ctx.arm, up, start_q=q)
-        if path is None:
-            return None
-        moves.append(Move("line", path, None, "rise with the part"))
-        q = path[-1]
+    moves = _rise(ctx, q_now, height)
+    if moves is None:
+        return None
+    q = moves[-1].path[-1] if moves else q_now
     above = pose.copy()
     above[2, 3] = height
     path = plan_linear(ctx.cell, ctx.arm, above, start_q=q)
@@ -515,21 +509,26 @@ def _level_carry(ctx: _Context, q_now: Joints, pose: NDArray[np.float64],
     return moves
 
 
+def _rise(ctx: _Context, q: Joints, height: float) -> list[Move] | None:
+    """A straight rise with the part to ``height`` (no move when it is that high already;
+    None when no straight line goes up)."""
+    now = ctx.cell.robot.chains[ctx.arm].tcp(q)
+    if float(now[2, 3]) >= height - 1e-3:
+        return []
+    up = now.copy()
+    up[2, 3] = height
+    path = plan_linear(ctx.cell, ctx.arm, up, start_q=q)
+    return None if path is None else [Move("line", path, None, "rise with the part")]
+
+
 def _high_transit(ctx: _Context, q_now: Joints, q_goal: Joints,
                   step: int) -> list[Move] | None:
     """Rise straight to ``HIGH_Z``, a joint motion to high above the goal, straight down."""
     chain = ctx.cell.robot.chains[ctx.arm]
-    now, goal = chain.tcp(q_now), chain.tcp(q_goal)
-    moves: list[Move] = []
-    q = q_now
-    if float(now[2, 3]) < HIGH_Z - 1e-3:
-        up = now.copy()
-        up[2, 3] = HIGH_Z
-        path = plan_linear(ctx.cell, ctx.arm, up, start_q=q)
-        if path is None:
-            return None
-        moves.append(Move("line", path, None, "rise with the part"))
-        q = path[-1]
+    goal = chain.tcp(q_goal)
+    moves = _rise(ctx, q_now, HIGH_Z)
+    if moves is None:
+        return None
     above = goal.copy()
     above[2, 3] = max(HIGH_Z, float(goal[2, 3]))
     rise = plan_linear(ctx.cell, ctx.arm, above, start_q=q_goal)

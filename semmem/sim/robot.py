@@ -53,10 +53,11 @@ PARK = {
     "r": (-0.894, 0.1, -1.137, -0.397, -3.547, 1.349, 1.413),
     "l": (0.744, 0.175, 1.611, -0.228, -1.023, 1.488, -1.535),
 }
-"""Each arm stretched out to its own side, out of the other arm's way: every link at least
-16 cm outside the volume the other works in over the table (x 0.12-0.65 m, |y| up to 0.32 m,
-z up to 0.32 m) and below the camera (found by a seeded search over the joint ranges). An arm
-at ``READY`` hovers over its side of the table, where the other arm may have to reach."""
+"""Each arm stretched out to its own side, out of the other arm's way: every joint and the
+fingertips at least 16 cm outside the volume the other works in over the table (x 0.12-0.65 m,
+|y| up to 0.32 m, z up to 0.32 m), below the camera (found by a seeded search over the joint
+ranges). An arm at ``READY`` hovers over its side of the table, where the other arm may have
+to reach."""
 
 
 @dataclass(frozen=True)
