@@ -274,6 +274,9 @@ def to_demonstration(recording: Recording, task: str, *, object_pose: Pose,
     """
     from semmem.sim.cell import OUTPUT_BIN_CENTER, OUTPUT_BIN_EXTENTS
 
+    if recording.task is not None and recording.task != task:
+        raise SkillError(f"expected a recording of the task {task!r}; it shows "
+                         f"{recording.task!r}")
     samples = recording.samples
     events = _events(samples)
     if task == "place" and destination is None:

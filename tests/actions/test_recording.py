@@ -188,6 +188,11 @@ def test_what_replay_cannot_follow_is_refused_with_what_and_where(change: Any,
         _convert(change(_hand_written()))
 
 
+def test_a_recording_of_another_task_is_refused() -> None:
+    with pytest.raises(SkillError, match="a recording of the task 'shift'; it shows 'pick'"):
+        _convert(_hand_written(), "shift")
+
+
 def test_a_place_needs_its_destination() -> None:
     data = _hand_written()
     data["task"] = "place"
