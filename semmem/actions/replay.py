@@ -6,7 +6,8 @@ individual; no code is stored or loaded. Its gripper poses are relative to the p
 destination or to the robot base; the replay is planned anew for the poses memory holds now
 (``semmem.actions.replay_plan``: either arm, the grasp turned by the part's yaw and
 symmetries, the joint limits and a clearance check of the whole motion against the table, the
-output bin and the objects memory holds) and only then executed, step by step, with the
+output bin, the objects memory holds, the other arm and the robot's body; the other arm moved
+aside first when it stands in the way) and only then executed, step by step, with the
 demonstrated gripper events. A pose no arm can follow is refused before anything moves, with
 the reason.
 
@@ -16,7 +17,8 @@ demonstration): a pick leaves the part in the output bin, a place leaves it in o
 destination, any other task leaves it within ``PLACED_TOLERANCE`` of where the demonstration
 let it go. Causes: ``unreachable`` (no arm can follow the whole path), ``collision`` (planned:
 every way to follow it would run into something; or met while moving), ``no_grasp`` (a close
-event gripped nothing), ``slipped``, ``missed_destination`` (the task's effect does not hold).
+event gripped nothing), ``wrong_object`` (it gripped a part of another type: let go again),
+``slipped``, ``missed_destination`` (the task's effect does not hold).
 """
 
 from __future__ import annotations
