@@ -21,7 +21,9 @@ recorded at and is not followed.
 The part's symmetries choose among grasps that grip it the same way: the gripper's half turn
 for every part, the flats of a hexagon, any turn of a round part standing up, a quarter turn
 of a square one (``replay_turns``). Both arms are tried, the one on the part's side first, and
-of a part's equivalent grasps the one nearest the arm's present pose first.
+of a part's equivalent grasps the ones nearest the arm's present pose first (at most
+``MAX_TURNS``). The arm that does not move is checked where it stands; when only it is in the
+way, the plan is made again with it moved aside (``PARK``), which the replay does first.
 """
 
 from __future__ import annotations
