@@ -272,11 +272,12 @@ class Session:
         status = "done"
         explanation = list(grounding.explanation)
         if self.executor is not None:
-            for result in results:
+            for index, result in enumerate(results):
                 started = time.perf_counter()
                 with self.activity(f"{result.step.skill} {result.step.target.name} in the "
                                    f"simulated cell"):
-                    outcome = self.executor.execute(result.step)
+                    outcome = self.executor.execute(self._with_obstacles(result.step,
+                                                                         results[:index]))
                 result.executed = True
                 result.success = outcome.success
                 result.message = outcome.message
@@ -321,6 +322,15 @@ class Session:
     def _commit(self, learning: Learning, source: str = "dialogue") -> list[str]:
         with self.activity("learning it: the shapes and HermiT check the step"):
             return self.learner.commit(learning, source=source)
+
+    def _with_obstacles(self, step: PlannedStep, before: Sequence[StepResult]) -> PlannedStep:
+        """The step with the other objects memory holds (not those the steps before acted
+        on: they have moved), for a skill that keeps clear of them."""
+        moved = {r.step.target.name for r in before if r.executed}
+        keep = {step.target.name, step.destination.name if step.destination else ""}
+        others = tuple(o for o in self.store.scene_objects()
+                       if o.name not in moved and o.name not in keep)
+        return replace(step, obstacles=others)
 
     # ------------------------------------------------------------------ answers
     def _apply_answer(self, question: Question, raw: str, frame: Frame,
