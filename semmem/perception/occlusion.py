@@ -12,6 +12,7 @@ part of the cell) are never joined.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -47,14 +48,18 @@ def join_occluded(clusters: Sequence[Cluster], depth: NDArray[np.float32],
         The candidates, joined pieces replaced by one candidate each.
     """
     out = list(clusters)
+    looks: dict[int, _Look] = {}  # by id() of the clusters in ``out``, which keeps them alive
     joined = True
     while joined:
         joined = False
         big = [i for i, c in enumerate(out) if len(c.rows) >= MIN_PIXELS and c.support_height == 0]
+        for i in big:
+            if id(out[i]) not in looks:
+                looks[id(out[i])] = _Look.of(out[i], has_color)
         for a_i in big:
             for b_i in big:
-                if b_i <= a_i or not _one_object(out[a_i], out[b_i], depth, fg, jump,
-                                                 has_color):
+                if b_i <= a_i or not _one_object(out[a_i], out[b_i], looks[id(out[a_i])],
+                                                 looks[id(out[b_i])], depth, fg, jump):
                     continue
                 a, b = out[a_i], out[b_i]
                 merged = rebuild(np.concatenate([a.rows, b.rows]),
@@ -69,17 +74,30 @@ def join_occluded(clusters: Sequence[Cluster], depth: NDArray[np.float32],
     return out
 
 
-def _one_object(a: Cluster, b: Cluster, depth: NDArray[np.float32], fg: NDArray[np.bool_],
-                jump: Callable[[float], float], has_color: bool) -> bool:
+@dataclass(frozen=True)
+class _Look:
+    """What two pieces of one object agree in: their top (95th percentile of the heights)
+    and median CIELAB colour (None without colour)."""
+
+    top: float
+    lab: NDArray[np.float64] | None
+
+    @classmethod
+    def of(cls, cluster: Cluster, has_color: bool) -> _Look:
+        lab = np.median(srgb255_to_lab(cluster.colors), axis=0) if has_color else None
+        return cls(top=float(np.percentile(cluster.heights, 95)), lab=lab)
+
+
+def _one_object(a: Cluster, b: Cluster, look_a: _Look, look_b: _Look,
+                depth: NDArray[np.float32], fg: NDArray[np.bool_],
+                jump: Callable[[float], float]) -> bool:
     if abs(a.depth - b.depth) > DEPTH_TOLERANCE:
         return False
-    top_a, top_b = float(np.percentile(a.heights, 95)), float(np.percentile(b.heights, 95))
+    top_a, top_b = look_a.top, look_b.top
     if abs(top_a - top_b) > max(HEIGHT_TOLERANCE, 0.1 * max(top_a, top_b)):
         return False
-    if has_color:
-        lab_a = np.median(srgb255_to_lab(a.colors), axis=0)
-        lab_b = np.median(srgb255_to_lab(b.colors), axis=0)
-        if float(np.linalg.norm(lab_a - lab_b)) > COLOUR_TOLERANCE:
+    if look_a.lab is not None and look_b.lab is not None:
+        if float(np.linalg.norm(look_a.lab - look_b.lab)) > COLOUR_TOLERANCE:
             return False
     return _gap_is_an_occluder(a, b, depth, fg, jump)
 

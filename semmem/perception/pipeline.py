@@ -293,20 +293,16 @@ class Perceiver:
             if cls_probs is not None and self.classifier is not None:
                 classifier_type = self.classifier.classes[int(np.argmax(cls_probs))]
                 classifier_type = None if classifier_type == "unknown" else classifier_type
-            t = time.perf_counter()
-            pose = (
-                self.matcher.estimate_pose(desc, type_name, dists[i])
-                if type_name is not None
-                else None
-            )
-            timings["pose"] += time.perf_counter() - t
-            refused = None
+            pose, refused = None, None
             if type_name is not None:
-                refused = missing_evidence(
-                    self.config.evidence, cluster=cluster, description=desc, plane=plane,
-                    camera_position=viewpoint, focal=used.intrinsics.fx,
-                    expected=self._type_features[type_name], pose=pose,
-                    icp_points=self.config.match.icp_points)
+                # what needs no pose is checked first: a pose is fitted (ICP, the slow step)
+                # only for a detection that can still be of the type
+                refused = self._evidence(cluster, desc, plane, used, type_name, None)
+                if refused is None:
+                    t = time.perf_counter()
+                    pose = self.matcher.estimate_pose(desc, type_name, dists[i])
+                    timings["pose"] += time.perf_counter() - t
+                    refused = self._evidence(cluster, desc, plane, used, type_name, pose)
                 if refused is not None:
                     type_name, pose = None, None
             record = self._record(
@@ -329,6 +325,16 @@ class Perceiver:
         timings["total"] = time.perf_counter() - t_start
         return FrameResult(detections=tuple(detections), plane=plane, timings=timings,
                            frame=used)
+
+    def _evidence(self, cluster: Cluster, desc: Description, plane: TablePlane,
+                  frame: RGBDFrame, type_name: str, pose: PoseEstimate | None) -> str | None:
+        """Why the detection may not be of ``type_name`` (``evidence``), or None; with no
+        pose, only what needs none is checked."""
+        return missing_evidence(
+            self.config.evidence, cluster=cluster, description=desc, plane=plane,
+            camera_position=frame.camera_position, focal=frame.intrinsics.fx,
+            expected=self._type_features[type_name], pose=pose,
+            icp_points=self.config.match.icp_points)
 
     def unseen(self, stated: Sequence[PerceivedObject], result: FrameResult) -> list[Unseen]:
         """The stated objects (a scene file's) that no detection of ``result`` stands for,

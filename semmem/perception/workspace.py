@@ -74,7 +74,7 @@ def table_hull(frame: RGBDFrame, plane: TablePlane,
     rows, cols = np.nonzero(table[::step, ::step])
     if len(rows) < MIN_TABLE_PIXELS // step ** 2:
         return None
-    xy = _in_plane(frame.points_at(rows * step, cols * step), plane)
+    xy = plane_coordinates(frame, plane, rows * step, cols * step)
     hull = cv2.convexHull(np.ascontiguousarray(xy, dtype=np.float32))[:, 0, :]
     if len(hull) < 3:
         return None
@@ -126,15 +126,31 @@ def workspace(frame: RGBDFrame, plane: TablePlane, height: NDArray[np.float32],
     rows, cols = np.nonzero(ask)
     mask = np.zeros(frame.depth.shape, dtype=bool)
     if len(rows):
-        xy = _in_plane(frame.points_at(rows, cols), plane)
+        xy = plane_coordinates(frame, plane, rows, cols)
         mask[rows, cols] = inside_hull_grid(xy, hull, TABLE_MARGIN)
     return mask
 
 
-def _in_plane(points: NDArray[np.float64], plane: TablePlane) -> NDArray[np.float64]:
-    """Points' feet on the plane, as 2D coordinates of an orthonormal basis of the plane."""
+def plane_coordinates(frame: RGBDFrame, plane: TablePlane, rows: NDArray[np.intp],
+                      cols: NDArray[np.intp]) -> NDArray[np.float64]:
+    """The feet on the plane of the points the pixels see, as 2-D coordinates of an
+    orthonormal basis of the plane (``(N, 2)``).
+
+    A foot's coordinates are its point's along the basis (the basis is orthogonal to the
+    normal), so they are the depth times the ray's component along each basis vector turned
+    into the camera's frame, plus the camera centre's: no base-frame points are made.
+    """
     n = np.asarray(plane.normal, dtype=np.float64)
     u = np.cross(n, [0.0, 1.0, 0.0] if abs(n[1]) < 0.9 else [1.0, 0.0, 0.0])
     u /= np.linalg.norm(u)
     v = np.cross(n, u)
-    return np.column_stack([points @ u, points @ v])
+    pose = np.asarray(frame.camera_to_base, dtype=np.float64)
+    k = frame.intrinsics
+    z = frame.depth[rows, cols].astype(np.float64)
+    x = (cols - k.cx) / k.fx
+    y = (rows - k.cy) / k.fy
+    out = np.empty((len(z), 2))
+    for i, axis in enumerate((u, v)):
+        a = pose[:3, :3].T @ axis  # the basis vector in the camera's frame
+        out[:, i] = (a[0] * x + a[1] * y + a[2]) * z + float(pose[:3, 3] @ axis)
+    return out
