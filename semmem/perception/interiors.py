@@ -96,17 +96,19 @@ def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], coun
 
 def _neighbours(labels: NDArray[np.int32]) -> set[tuple[int, int]]:
     """Pairs ``(a, b)``, a < b, of labels whose pixels touch (within two pixels)."""
-    pairs: set[tuple[int, int]] = set()
     h, w = labels.shape
+    base = int(labels.max(initial=0)) + 1
+    keys = []
     for dr, dc in ((0, 1), (1, 0), (0, 2), (2, 0)):
         a, b = labels[:h - dr, :w - dc], labels[dr:, dc:]
         sel = (a > 0) & (b > 0) & (a != b)
         if sel.any():
             lo, hi = np.minimum(a[sel], b[sel]), np.maximum(a[sel], b[sel])
-            keys = np.unique(lo.astype(np.int64) * (int(labels.max()) + 1) + hi)
-            pairs.update((int(k) // (int(labels.max()) + 1), int(k) % (int(labels.max()) + 1))
-                         for k in keys)
-    return pairs
+            keys.append(lo.astype(np.int64) * base + hi)
+    if not keys:
+        return set()
+    lo, hi = np.divmod(np.unique(np.concatenate(keys)), base)
+    return set(zip(lo.tolist(), hi.tolist(), strict=True))
 
 
 def _enclosed_by(piece: _Piece, candidates: list[_Piece], reach: float) -> int | None:

@@ -80,7 +80,10 @@ class PatchConfig:
 def normals_image(frame: RGBDFrame, depth: NDArray[np.float32], window: tuple[int, int, int, int],
                   config: PatchConfig) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
     """Camera-frame points and smoothed unit normals (towards the camera; NaN where a baseline
-    lacks depth or spans a jump) of the pixels of ``window`` (row0, row1, col0, col1)."""
+    lacks depth or spans a jump) of the pixels of ``window`` (row0, row1, col0, col1).
+
+    Computed one coordinate plane at a time (``(H, W)`` arrays: sums of products over the
+    last axis of ``(H, W, 3)`` arrays are slower and give the same float32 values)."""
     cv2 = require("cv2")
 
     r0, r1, c0, c1 = window
@@ -88,7 +91,7 @@ def normals_image(frame: RGBDFrame, depth: NDArray[np.float32], window: tuple[in
     pts = np.ascontiguousarray(frame.rays()[r0:r1, c0:c1] * d[:, :, None], dtype=np.float32)
     s = config.baseline
     h, w = d.shape
-    normals = np.zeros(pts.shape, dtype=np.float32)
+    n = [np.zeros(d.shape, dtype=np.float32) for _ in range(3)]
     ok = np.zeros(d.shape, dtype=bool)
     if h > 2 * s and w > 2 * s:
         du = pts[s:h - s, 2 * s:] - pts[s:h - s, :w - 2 * s]
@@ -98,21 +101,30 @@ def normals_image(frame: RGBDFrame, depth: NDArray[np.float32], window: tuple[in
         good = (zc > 0) & (d[s:h - s, 2 * s:] > 0) & (d[s:h - s, :w - 2 * s] > 0) & \
             (d[2 * s:, s:w - s] > 0) & (d[:h - 2 * s, s:w - s] > 0) & \
             (np.abs(du[:, :, 2]) < limit) & (np.abs(dv[:, :, 2]) < limit)
-        n = np.cross(du, dv)
-        n[~good] = 0.0
-        normals[s:h - s, s:w - s] = n
+        for i in range(3):  # the cross product du x dv
+            j, k = (i + 1) % 3, (i + 2) % 3
+            cross = du[:, :, j] * dv[:, :, k] - du[:, :, k] * dv[:, :, j]
+            n[i][s:h - s, s:w - s] = np.where(good, cross, np.float32(0.0))
         ok[s:h - s, s:w - s] = good
-    norm = np.linalg.norm(normals, axis=2)
-    normals /= np.maximum(norm, np.float32(1e-12))[:, :, None]
-    flip = np.einsum("ijk,ijk->ij", normals, pts) > 0  # towards the camera at the origin
-    normals[flip] = -normals[flip]
-    k = (config.smooth, config.smooth)
-    normals = np.stack([cv2.blur(normals[:, :, i], k) for i in range(3)], axis=2)
-    norm = np.linalg.norm(normals, axis=2)
-    ok &= norm > 0.5  # most of the box's normals agreed
-    normals /= np.maximum(norm, np.float32(1e-12))[:, :, None]
+    _normalise(n)
+    flip = (n[0] * pts[:, :, 0] + n[1] * pts[:, :, 1] + n[2] * pts[:, :, 2]) > 0
+    for i in range(3):  # towards the camera at the origin
+        np.negative(n[i], out=n[i], where=flip)
+    n = [cv2.blur(plane, (config.smooth, config.smooth)) for plane in n]
+    ok &= _normalise(n) > 0.5  # most of the box's normals agreed
+    normals = np.stack(n, axis=2)
     normals[~ok] = np.nan
     return pts, normals
+
+
+def _normalise(planes: list[NDArray[np.float32]]) -> NDArray[np.float32]:
+    """Divide the three coordinate planes of vectors by their lengths (at least 1e-12), in
+    place; the lengths."""
+    norm = np.sqrt(planes[0] * planes[0] + planes[1] * planes[1] + planes[2] * planes[2])
+    safe = np.maximum(norm, np.float32(1e-12))
+    for plane in planes:
+        plane /= safe
+    return norm
 
 
 def split_convex(frame: RGBDFrame, depth: NDArray[np.float32], labels: NDArray[np.int32],
@@ -176,7 +188,8 @@ def _convex_groups(region: NDArray[np.bool_], pts: NDArray[np.float32],
         a = normals[:h - dr, max(-dc, 0):w - max(dc, 0)]
         b = normals[dr:, max(dc, 0):w - max(-dc, 0)]
         with np.errstate(invalid="ignore"):
-            differs = np.einsum("ijk,ijk->ij", a, b) < cos_patch
+            differs = (a[:, :, 0] * b[:, :, 0] + a[:, :, 1] * b[:, :, 1]
+                       + a[:, :, 2] * b[:, :, 2]) < cos_patch
         for t in range(k + 1):
             rt = dr * t // k
             ct = dc * t // k
@@ -255,13 +268,14 @@ def _boundary(grown: NDArray[np.int32], pts: NDArray[np.float32],
         if not sel.any():
             continue
         n1, n2 = na[sel].astype(np.float64), nb[sel].astype(np.float64)
-        step = (pts[rb, cb][sel] - pts[ra, ca][sel]).astype(np.float64)
+        xa, xb = pts[ra, ca][sel], pts[rb, cb][sel]
+        step = (xb - xa).astype(np.float64)
         length = np.maximum(np.linalg.norm(step, axis=1), 1e-9)
         all_s.append(np.einsum("ij,ij->i", n2 - n1, step) / length)
         all_c.append(np.einsum("ij,ij->i", n1, n2))
         all_o.append(0.5 * (np.abs(np.einsum("ij,ij->i", n1, step))
                             + np.abs(np.einsum("ij,ij->i", n2, step))) / length)
-        near = np.minimum(pts[ra, ca][sel][:, 2], pts[rb, cb][sel][:, 2])
+        near = np.minimum(xa[:, 2], xb[:, 2])
         all_j.append((np.abs(step[:, 2]) > SOFT_JUMP * near).astype(np.float64))
         lo, hi = np.minimum(a[sel], b[sel]), np.maximum(a[sel], b[sel])
         all_keys.append(lo.astype(np.int64) * n_patch + hi)
@@ -286,15 +300,18 @@ def _grow_into(labels: NDArray[np.int32], region: NDArray[np.bool_],
     neighbours, round after round, until none is left or ``rounds`` are done)."""
     cv2 = require("cv2")
 
-    out = labels.copy()
+    # labels of up to 65535 are dilated as 16-bit integers, more as float32 (both exact)
+    kind = np.uint16 if int(labels.max(initial=0)) < 65536 else np.float32
+    out = labels.astype(kind)
     kernel = np.ones((3, 3), np.uint8)
+    pending = region & (out == 0)
     for _ in range(rounds):
-        pending = region & (out == 0)
         if not pending.any():
             break
-        grown = cv2.dilate(out.astype(np.float32), kernel).astype(np.int32)
+        grown = cv2.dilate(out, kernel)
         fill = pending & (grown > 0)
         if not fill.any():
             break
         out[fill] = grown[fill]
-    return out
+        pending &= ~fill
+    return out.astype(np.int32)

@@ -423,8 +423,8 @@ def _cluster(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], support: f
     frame, plane = maps.frame, maps.plane
     pts = frame.points_at(rr, cc)
     hts = maps.height[rr, cc].astype(np.float64) - support
-    span = pts.max(axis=0) - pts.min(axis=0)
-    if float(np.max(span[:2])) < config.min_extent:
+    extent = max(float(pts[:, 0].max() - pts[:, 0].min()), float(pts[:, 1].max() - pts[:, 1].min()))
+    if extent < config.min_extent:
         return None
     _, sides, _ = cv2.minAreaRect(np.ascontiguousarray(pts[:, :2], dtype=np.float32))
     if min(sides) < config.min_width:  # a streak: a shadow edge or a gripper's rim
