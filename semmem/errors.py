@@ -141,6 +141,21 @@ class MissingDependencyError(SemmemError):
         self.package, self.extra = package, extra
 
 
+class MissingProgramError(SemmemError):
+    """A program that semmem runs (Graphviz's ``dot``) is not installed; the message names the
+    system package."""
+
+    exit_code = 2
+
+    def __init__(self, program: str, package: str, feature: str) -> None:
+        super().__init__(
+            f"{feature} needs the program '{program}', which is not installed",
+            hint=f"install the system package '{package}' (Debian/Ubuntu: sudo apt-get install "
+                 f"{package}; scripts/setup.sh does it when run as root)",
+        )
+        self.program, self.package = program, package
+
+
 class InstallationError(SemmemError):
     """semmem's own files (ontology, shapes, queries, weights) are missing: a broken install."""
 

@@ -32,11 +32,13 @@ from typing import TYPE_CHECKING, Any
 from semmem.errors import BadInputError, SemmemError
 from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.episodes import (
+    MAX_CANDIDATES,
     SETTINGS,
     Episode,
     EpisodeKind,
     StepRecord,
     episodes_from_rows,
+    exchanges_text,
     h,
     new_id,
     now,
@@ -227,7 +229,9 @@ def instruction_episode(store: KnowledgeStore, result: RunResult) -> Episode:
         id=new_id(), kind=EpisodeKind.INSTRUCTION, time=now(), cell=store.cell,
         instruction=result.instruction, status=result.status,
         message=result.message[:500] if result.message else None, steps=steps,
-        facts=tuple(result.learned), words=tuple(sorted(words)), types=tuple(sorted(types)))
+        facts=tuple(result.learned), words=tuple(sorted(words)), types=tuple(sorted(types)),
+        candidates=tuple(result.candidates[:MAX_CANDIDATES]),
+        exchanges=exchanges_text(result.exchanges))
 
 
 def known_words(text: str, lexicon: Any) -> set[str]:

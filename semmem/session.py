@@ -105,6 +105,11 @@ class RunResult:
     frame: Frame | None = None
     scene_text: str | None = field(default=None, repr=False, compare=False)
     """``json.dumps(scene)`` where it was at hand (the snapshot keeps it), for the service."""
+    candidates: list[str] = field(default_factory=list, repr=False, compare=False)
+    """The objects that fitted the instruction's references, over every round of questions
+    (its history episode keeps them; not part of the result's JSON)."""
+    exchanges: list[tuple[str, str]] = field(default_factory=list, repr=False, compare=False)
+    """The questions asked and the answers given, in order (kept in its history episode)."""
 
     @property
     def corrected(self) -> dict[str, str]:
@@ -188,13 +193,18 @@ class Session:
         self.activity = activity
         self.last_action: str | None = None
         self._referents: SceneChange | None = None  # the objects the running step acted on
+        self._candidates: list[str] = []  # what fitted the references, every round
+        self._exchanges: list[tuple[str, str]] = []  # the questions asked and answered
 
     # ------------------------------------------------------------------ run
     def run(self, instruction: str) -> RunResult:
         """Run one instruction to its end: done, a question left open, a refusal, a failure;
         the memory's history keeps it (``semmem.history``), unless it was bad input."""
         self._referents = None
+        self._candidates, self._exchanges = [], []
         result = self._run(instruction)
+        result.candidates = list(dict.fromkeys(self._candidates))
+        result.exchanges = list(self._exchanges)
         referents, self._referents = self._referents, None
         if self.keep_history and result.status != "error":  # bad input changes nothing
             from semmem.history import record_run
@@ -226,6 +236,7 @@ class Session:
         rejected: str | None = None
         for _ in range(MAX_ROUNDS):
             grounding = ground(frame, self.store, context)
+            self._candidates.extend(grounding.candidates)
             if grounding.complete:
                 break
             question = grounding.question
@@ -235,6 +246,8 @@ class Session:
             if rejected is not None:  # the previous answer was refused: asked again, with why
                 question = replace(question, text=f"{rejected} {question.text}")
             raw = self.dialogue.ask(question) if _answerable(question) else None
+            if raw is not None:
+                self._exchanges.append((question.text, raw))
             if raw is None:
                 withheld = getattr(self.dialogue, "withheld", None)
                 why = withheld(question) if withheld is not None else None

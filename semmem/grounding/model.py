@@ -102,6 +102,8 @@ class Grounding:
     steps: list[PlannedStep] = field(default_factory=list)
     question: Question | None = None
     explanation: list[str] = field(default_factory=list)
+    #: the scene individuals that fit the words of a reference, in the order found
+    candidates: list[str] = field(default_factory=list)
 
     @property
     def complete(self) -> bool:

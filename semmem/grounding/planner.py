@@ -74,7 +74,7 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
     snapshot = store.scene()
     view = SceneView(objects=snapshot.objects, index=snapshot)
     resolver = ReferenceResolver(store, vocab, view)
-    out = Grounding()
+    out = Grounding(candidates=resolver.candidates)  # filled as references are resolved
     out.explanation.extend(f"read '{w}' as '{r}' (spelling)" for w, r in frame.corrections)
     refusal = check_frame(frame, view, vocab)
     if refusal is not None:

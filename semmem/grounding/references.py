@@ -99,6 +99,8 @@ class ReferenceResolver:
         #: the objects mentioned so far, oldest first: the previous instruction's, then this
         #: plan's objects and destinations ("the same box" is the last box among them)
         self.mentioned: list[str] = []
+        #: the objects that fitted a reference's type and attributes, in the order found
+        self.candidates: list[str] = []
 
     # ------------------------------------------------------------------ public
     def resolve(self, np: NounPhrase, *, referents: Sequence[str] = (), step: int = 0,
@@ -237,6 +239,7 @@ class ReferenceResolver:
         found = self._query(type_name, np)
         if np.colors:
             found = [o for o in found if o.color in np.colors]
+        self.candidates.extend(o.name for o in found)
         return type_name, found, [f"'{phrase}' -> {type_name}{_attribute_words(np)}: "
                                   f"candidates {_names(found) or 'none'}"]
 

@@ -19,6 +19,7 @@ server), export it (``semmem export --graph history``).
 from __future__ import annotations
 
 import datetime as dt
+import json
 import uuid
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -26,8 +27,11 @@ from enum import StrEnum
 from typing import Any
 
 from semmem.memory.history_changes import HistoryTriple
+from semmem.memory.scene_index import natural_key
 from semmem.memory.terms import BASE, IRI, RDF_TYPE
 
+MAX_CANDIDATES = 50  # an instruction episode keeps the first ones that fitted
+MAX_EXCHANGE_CHARS = 1000  # of a question, and of an answer, kept in an episode
 HISTORY_GRAPH = "https://w3id.org/semmem/history"
 HISTORY_NS = HISTORY_GRAPH + "#"
 SETTINGS = IRI(HISTORY_NS + "settings")
@@ -114,6 +118,10 @@ class Episode:
         undoes: for a forgetting, the learning episodes it undid.
         undone_by: for a learning step, the forgetting that undid it.
         source: where a learning step came from (``dialogue``, ``teach``).
+        candidates: for an instruction, the objects that fitted its references (at most
+            ``MAX_CANDIDATES``).
+        exchanges: for an instruction, the questions asked and the answers given (JSON text:
+            a list of ``[question, answer]``).
     """
 
     id: str
@@ -132,6 +140,8 @@ class Episode:
     undoes: tuple[str, ...] = ()
     undone_by: str | None = None
     source: str | None = None
+    candidates: tuple[str, ...] = ()
+    exchanges: str | None = None
 
     @property
     def node(self) -> IRI:
@@ -146,13 +156,14 @@ class Episode:
                                     (node, sm("inCell"), self.cell)]
         for prop, value in (("instruction", self.instruction), ("status", self.status),
                             ("message", self.message), ("undoRecord", self.undo),
-                            ("learnedFrom", self.source)):
+                            ("learnedFrom", self.source), ("exchanges", self.exchanges)):
             if value is not None:
                 out.append((node, sm(prop), value))
         out += [(node, sm("fact"), f) for f in self.facts]
         out += [(node, sm("usedWord"), w) for w in self.words]
         out += [(node, sm("usedType"), sm(t)) for t in self.types]
         out += [(node, sm("aboutTerm"), sm(t)) for t in self.terms]
+        out += [(node, sm("candidate"), c) for c in self.candidates]
         out += [(node, sm("undoes"), h(e)) for e in self.undoes]
         for step in self.steps:
             out += _step_triples(node, self.id, step)
@@ -167,6 +178,10 @@ class Episode:
                        steps=[s.to_json() for s in self.steps])
         if self.message:
             out["message"] = self.message
+        if self.candidates:
+            out["candidates"] = list(self.candidates)
+        if self.exchanges:
+            out["exchanges"] = exchange_pairs(self.exchanges)
         if self.facts:
             out["facts"] = list(self.facts)
         if self.terms:
@@ -178,6 +193,26 @@ class Episode:
         if self.undoes:
             out["undoes"] = list(self.undoes)
         return out
+
+
+def exchanges_text(pairs: Sequence[tuple[str, str]]) -> str | None:
+    """The questions and answers of a run as an episode keeps them (JSON), or None."""
+    if not pairs:
+        return None
+    return json.dumps([[q[:MAX_EXCHANGE_CHARS], a[:MAX_EXCHANGE_CHARS]] for q, a in pairs])
+
+
+def exchange_pairs(text: str | None) -> list[dict[str, str]]:
+    """An episode's questions and answers, ``[{"question", "answer"}]`` (none when the text
+    is not what ``exchanges_text`` writes)."""
+    try:
+        data = json.loads(text) if text else []
+    except ValueError:
+        return []
+    if not isinstance(data, list):
+        return []
+    return [{"question": str(p[0]), "answer": str(p[1])} for p in data
+            if isinstance(p, list) and len(p) == 2]
 
 
 def _step_triples(node: IRI, episode: str, step: StepRecord) -> list[HistoryTriple]:
@@ -203,9 +238,9 @@ def step_nodes(episode: Episode) -> list[IRI]:
 
 _SINGLE = {"episodeKind": "kind", "atTime": "time", "inCell": "cell",
            "instruction": "instruction", "status": "status", "message": "message",
-           "undoRecord": "undo", "learnedFrom": "source"}
+           "undoRecord": "undo", "learnedFrom": "source", "exchanges": "exchanges"}
 _MANY = {"fact": "facts", "usedWord": "words", "usedType": "types", "aboutTerm": "terms",
-         "undoes": "undoes", "hasStep": "steps"}
+         "undoes": "undoes", "hasStep": "steps", "candidate": "candidates"}
 
 
 def episodes_from_rows(episode_rows: Iterable[Sequence[Any]],
@@ -239,7 +274,9 @@ def episodes_from_rows(episode_rows: Iterable[Sequence[Any]],
             types=tuple(sorted({_local(t) for t in e["types"]})),
             terms=tuple(sorted({_local(t) for t in e["terms"]})),
             undo=_text(e.get("undo")), undoes=tuple(sorted(_local(u) for u in e["undoes"])),
-            undone_by=undone.get(key), source=_text(e.get("source"))))
+            undone_by=undone.get(key), source=_text(e.get("source")),
+            candidates=tuple(sorted({str(c) for c in e["candidates"]}, key=natural_key)),
+            exchanges=_text(e.get("exchanges"))))
     return sorted(out, key=lambda ep: (ep.time, ep.id))
 
 
