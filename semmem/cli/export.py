@@ -44,26 +44,63 @@ def export(fmt: str, graph: str, output: Path | None, **kw: Any) -> None:
             click.echo(f"wrote {output}", err=True)
 
 
-@click.command(epilog=epilog("semmem show -o knowledge.svg",
-                             "semmem show --values color,size,shape --format png -o cell.png"))
-@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
-              default=Path("knowledge.svg"), show_default=True,
-              help="The picture (.svg, .png or .pdf).")
+@click.command(epilog=epilog(
+    "semmem show -o knowledge.svg -o knowledge.png",
+    "semmem show --view prior -o prior.svg",
+    "semmem show --view scene --values color,size,pose,dimensions -o scene.png",
+    "semmem show --episode last -o what-changed.svg",
+    "semmem show --type Part --depth 1 -o parts.pdf"))
+@click.option("-o", "--output", "outputs", multiple=True,
+              type=click.Path(dir_okay=False, path_type=Path),
+              help="A picture to write (.svg, .png or .pdf); give it again for more formats "
+                   "of the same layout (default: knowledge.svg).")
 @click.option("--format", "fmt", type=click.Choice(["svg", "png", "pdf"]), default=None,
-              help="The picture's format (default: from the file name's suffix).")
-@click.option("--values", default="color", show_default=True,
-              help="Which 'has' values to draw: a comma-separated list of color, size, shape "
-                   "(or 'none').")
+              help="The picture's format, for one -o (default: from the file name's suffix).")
+@click.option("--view", type=click.Choice(["prior", "scene", "all"]), default="all",
+              show_default=True,
+              help="prior: the types, their has-structure, actions and skills; scene: the "
+                   "scene individuals, their types and relations; all: both.")
+@click.option("--type", "focus", metavar="TYPE",
+              help="Only this type, its ancestors and subtypes, their actions and instances.")
+@click.option("--depth", type=int, metavar="N",
+              help="Levels of the type tree below its roots (or below --type).")
+@click.option("--episode", metavar="ID|last",
+              help="Mark what this history episode did (semmem history lists the ids).")
+@click.option("--limit", type=int, default=40, show_default=True, metavar="N",
+              help="Scene objects drawn one by one; beyond it they are grouped by type.")
+@click.option("--values", default="color,size,pose", show_default=True,
+              help="What an object's box lists: a comma-separated list of color, size, "
+                   "shape, pose, dimensions (or 'none').")
 @click.option("--no-actions", is_flag=True,
-              help="Leave out the action individuals (drawn by default with their actor and "
-                   "object types, as in the paper's figure).")
+              help="Leave out the action individuals and skills.")
 @memory_options
-def show(output: Path, fmt: str | None, values: str, no_actions: bool, **kw: Any) -> None:
-    """Draw the knowledge graph: prior types, action individuals, the scene, and the links."""
-    from semmem.app import open_store
-    from semmem.visualize import ShowOptions, draw_knowledge
+@server_option
+def show(outputs: tuple[Path, ...], fmt: str | None, view: str, focus: str | None,
+         depth: int | None, episode: str | None, limit: int, values: str, no_actions: bool,
+         **kw: Any) -> None:
+    """Draw the knowledge graph as the paper's figures: the prior, the scene graph, both, or
+    what an episode changed (Graphviz lays it out; the SVG keeps its texts as text)."""
+    from semmem.figures.files import figure_outputs
+    from semmem.figures.options import FigureOptions
 
-    options = ShowOptions.parse(values=values, actions=not no_actions, fmt=fmt)
-    with open_store(memory_options_from(kw)) as store:
-        written = draw_knowledge(store, output, options)
-    click.echo(f"wrote {written}")
+    options = FigureOptions.parse(view=view, focus=focus, depth=depth, episode=episode,
+                                  limit=limit, values=values, actions=not no_actions)
+    targets = figure_outputs(outputs or (Path("knowledge.svg"),), fmt)
+    client = service_client(kw)
+    if client is not None:
+        from semmem.cli.remote import figure_on_service
+
+        pictures = {f: figure_on_service(client, options, f) for _, f in targets}
+    else:
+        from semmem.app import open_store
+        from semmem.figures import build_figure
+        from semmem.figures.dot import render
+
+        with open_store(memory_options_from(kw)) as store:
+            figure = build_figure(store, options)
+        _, pictures = render(figure, [f for _, f in targets])
+    from semmem.memory.files import write_output
+
+    for path, f in targets:
+        write_output(path, pictures[f], what="picture")
+        click.echo(f"wrote {path}")

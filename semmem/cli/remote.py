@@ -13,6 +13,7 @@ from typing import Any
 import click
 
 from semmem.errors import BadInputError
+from semmem.figures.options import FigureOptions
 from semmem.service.client import Answer, ServiceClient
 
 
@@ -133,3 +134,8 @@ def forget_on_service(client: ServiceClient, term: str, *, cascade: bool, dry_ru
     answer = client.request("POST", "/forget", {"term": term, "cascade": cascade,
                                                 "dry_run": dry_run}, text=not as_json)
     return _echo(answer)
+
+
+def figure_on_service(client: ServiceClient, options: FigureOptions, fmt: str) -> bytes:
+    """The picture ``semmem show`` draws, drawn by the service (``GET /figure``)."""
+    return client.request("GET", "/figure", query={**options.query(), "format": fmt}).body

@@ -46,6 +46,16 @@ class FigureOptions:
     def scene(self) -> bool:
         return self.view in ("scene", "all")
 
+    def query(self) -> dict[str, str]:
+        """The options as ``GET /figure`` takes them (what ``parse`` reads back)."""
+        out = {"view": self.view, "limit": str(self.limit),
+               "values": ",".join(self.values) or "none", "actions": str(self.actions).lower()}
+        for key, value in (("type", self.focus), ("depth", self.depth),
+                           ("episode", self.episode)):
+            if value is not None:
+                out[key] = str(value)
+        return out
+
     @classmethod
     def parse(cls, *, view: str = "all", focus: str | None = None, depth: int | None = None,
               episode: str | None = None, limit: int = DEFAULT_LIMIT,

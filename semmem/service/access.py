@@ -4,7 +4,9 @@ writes from another site's pages.
 - **Binding.** ``semmem serve`` listens on 127.0.0.1 unless told otherwise; binding any other
   address needs a token (``--token`` or ``SEMMEM_TOKEN``), which every request must then carry
   as ``Authorization: Bearer TOKEN`` (the event stream, which a browser's ``EventSource``
-  opens without headers, may carry it as ``?token=TOKEN``). On loopback a token is optional.
+  opens without headers, and the operator's page, which a person opens by its address, may
+  carry it as ``?token=TOKEN``; the page's own files under ``/page/``, the same for everyone
+  and holding nothing of the memory, need none). On loopback a token is optional.
 - **Host.** On loopback, a request must name a loopback host (``127.0.0.1``, ``localhost``,
   ``[::1]``): a page of another site that makes its own name resolve to 127.0.0.1 (DNS
   rebinding) is refused.
@@ -28,6 +30,8 @@ from semmem.errors import BadInputError
 
 LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "::1", "[::1]"})
 SAFE_METHODS = frozenset({"GET", "HEAD", "OPTIONS"})
+QUERY_TOKEN_PATHS = frozenset({"/events", "/"})  # opened by a browser, which sends no header
+PUBLIC_PREFIX = "/page/"  # the page's shipped files
 MIN_TOKEN_CHARS = 16
 
 
@@ -90,7 +94,8 @@ class AccessPolicy:
             if name not in LOOPBACK_NAMES:
                 return Refusal(421, "HostRefused", f"this service answers requests to "
                                f"127.0.0.1 or localhost only, not to {name or 'no host'!r}")
-        if self.token is not None and not self._authorised(path, headers, query):
+        if self.token is not None and not self._authorised(path, headers, query) and not (
+                path.startswith(PUBLIC_PREFIX) and method.upper() in SAFE_METHODS):
             return Refusal(401, "TokenRequired", "this service needs its token: "
                            "'Authorization: Bearer TOKEN'",
                            hint="semmem commands send SEMMEM_TOKEN")
@@ -105,7 +110,7 @@ class AccessPolicy:
         given = headers.get("authorization", "")
         if given.lower().startswith("bearer "):
             return hmac.compare_digest(given[7:].strip().encode(), self.token.encode())
-        if path == "/events":  # EventSource cannot send headers
+        if path in QUERY_TOKEN_PATHS:  # EventSource and an address typed cannot send headers
             tokens = parse_qs(query).get("token", [])
             return bool(tokens) and hmac.compare_digest(tokens[0].encode(), self.token.encode())
         return False

@@ -25,6 +25,7 @@ from semmem.dialogue.channels import AcceptFirst, Dialogue, NoInput, Scripted
 from semmem.errors import BadInputError, SemmemError
 from semmem.open_memory import CellSettings, OpenMemory
 from semmem.service.events import EventBus
+from semmem.service.figures import FigureMaker
 from semmem.service.questions import DEFAULT_TIMEOUT_S, AskClients, OpenQuestions
 
 log = logging.getLogger("semmem")
@@ -78,6 +79,7 @@ class MemoryService:
         self._lock = threading.Lock()
         self._closed = False
         self._scene_seen: object = self._scene_key()  # only changes are published
+        self.figures = FigureMaker(self.using)  # GET /figure, kept while nothing changes
 
     def _scene_key(self) -> object:
         store = self.memory.store

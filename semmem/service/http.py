@@ -28,6 +28,7 @@ from semmem import __version__
 from semmem.errors import SemmemError, error_json
 from semmem.service.access import AccessPolicy
 from semmem.service.core import MAX_INSTRUCTIONS, MemoryService, RunRequest
+from semmem.service.static import page_file
 from semmem.service.questions import DEFAULT_TIMEOUT_S
 
 log = logging.getLogger("semmem")
@@ -199,6 +200,27 @@ def create_app(service: MemoryService, policy: AccessPolicy) -> FastAPI:
             return _text(forget_text(data))
         return _json(data)
 
+    @app.get("/figure", summary="semmem show: the knowledge graph as JSON (the page's), SVG, "
+                                "PNG or PDF")
+    def figure(view: Literal["prior", "scene", "all"] = "all", type: str | None = None,
+               depth: int | None = None, episode: str | None = None, limit: int = 40,
+               values: str = "color,size,pose", actions: bool = True,
+               format: Literal["json", "svg", "png", "pdf"] = "json") -> Response:
+        from semmem.figures.options import FigureOptions
+
+        options = FigureOptions.parse(view=view, focus=type, depth=depth, episode=episode,
+                                      limit=limit, values=values[:200], actions=actions)
+        data, media = service.figures.draw(options, format)
+        return Response(data, media_type=media, headers={EXIT_HEADER: "0"})
+
+    @app.get("/", summary="The operator's page")
+    def page() -> Response:
+        return page_file("index.html")
+
+    @app.get("/page/{name:path}", summary="The operator's page's files (shipped in the package)")
+    def page_asset(name: str) -> Response:
+        return page_file(name)
+
     @app.get("/events", summary="Server-sent events: scene, question, answered, run, learned")
     async def events(request: Request) -> StreamingResponse:
         return StreamingResponse(_event_stream(service, request), media_type="text/event-stream",
@@ -283,8 +305,8 @@ def _text(text: str, *, exit_code: int = 0, status: int = 200) -> Response:
 
 
 def _error(exc: SemmemError, exit_code: int) -> Response:
-    return _json(error_json(exc, exit_code), 400 if exit_code == 2 else 409,
-                 exit_code=exit_code)
+    status = getattr(exc, "http_status", None) or (400 if exit_code == 2 else 409)
+    return _json(error_json(exc, exit_code), status, exit_code=exit_code)
 
 
 async def _event_stream(service: MemoryService, request: Request) -> AsyncIterator[bytes]:
