@@ -6,9 +6,13 @@ cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-python3}
 
 # open3d needs libusb-1.0 at import; rapper (raptor2-utils) checks exported RDF in the tests;
-# Virtuoso (virtuoso-opensource) is the second SPARQL server the remote-store tests start.
+# Virtuoso (virtuoso-opensource) is the second SPARQL server the remote-store tests start;
+# Graphviz (graphviz) lays out and draws `semmem show`'s figures, in the fonts of
+# fonts-dejavu-core; Chromium and its driver (chromium, chromium-driver) run the operator
+# page's browser tests, headless.
 missing=""
-for pkg in libusb-1.0-0 raptor2-utils virtuoso-opensource; do
+for pkg in libusb-1.0-0 raptor2-utils virtuoso-opensource graphviz fonts-dejavu-core \
+           chromium chromium-driver; do
     dpkg -s "$pkg" >/dev/null 2>&1 || missing="$missing $pkg"
 done
 if [ -n "$missing" ]; then
