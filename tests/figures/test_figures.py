@@ -225,15 +225,34 @@ def test_markup_in_a_label_is_drawn_as_its_characters(tmp_path: Path) -> None:
     assert b"<script>" not in files["svg"]
 
 
+def test_the_overlap_check_finds_texts_that_cover_each_other() -> None:
+    def text(x: float, y: float, words: str) -> dict[str, object]:
+        return {"op": "T", "pt": [x, y], "align": "c", "width": 60.0, "text": words}
+
+    data = {"bb": "0,0,400,200", "objects": [
+        {"name": "a", "pos": "100,100", "width": "1", "height": "0.5",
+         "_ldraw_": [{"op": "F", "size": 12.0}, text(100, 100, "first")]},
+        {"name": "b", "pos": "300,100", "width": "1", "height": "0.5",
+         "_ldraw_": [text(300, 100, "far away")]}],
+        "edges": [{"_gvid": 0, "id": "edge0:is", "_ldraw_": [text(120, 104, "covering")]},
+                  {"_gvid": 1, "id": "edge1:is", "_ldraw_": [text(200, 30, "alone")]}]}
+    layout = Layout.from_json(data)
+    found = layout.overlaps()
+    assert any("'first' (a) covers 'covering'" in f for f in found)
+    assert any("edge label 'covering' (edge:edge0:is) covers node a" in f for f in found)
+    assert not any("alone" in f or "far away" in f for f in found)
+    assert layout.crowded_edges() == {0}
+
+
 @needs_dot
-def test_labels_that_overlap_are_laid_out_again_in_boxes_of_their_own() -> None:
-    # many long labels on links between the same two rows: dot alone lets some cover others
-    figure = Figure(title="crowded")
-    for i in range(6):
-        figure.add_node(Node(f"type:T{i}", "type", f"T{i}"))
-        figure.add_node(Node(f"type:U{i}", "type", f"U{i}"))
-    for i in range(6):
-        for j in range(6):
-            figure.add_edge(f"type:U{j}", f"type:T{i}", "is", f"a long label {i}-{j}")
+def test_labels_that_overlap_are_laid_out_again_in_boxes_of_their_own(
+        store: EmbeddedStore) -> None:
+    from semmem.figures.dot import _run_dot, dot_program
+
+    figure = build_figure(store, FigureOptions.parse(view="prior"))
+    first = _run_dot(dot_program(), dot_source(figure), ())
+    if not first.overlaps():
+        pytest.skip("this Graphviz lays the shipped prior out without overlapping labels at "
+                    "once (2.43 does not): nothing to lay out again")
     layout, _ = render(figure)
     assert layout.overlaps() == []
