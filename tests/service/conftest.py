@@ -63,12 +63,14 @@ class Service:
 
 
 def start_service(folder: Path, *args: str, memory: Path | None = None,
-                  env: dict[str, str] | None = None) -> Service:
-    """Start ``semmem serve`` on a memory in ``folder`` and wait for it to listen."""
+                  env: dict[str, str] | None = None, embedded: bool = True) -> Service:
+    """Start ``semmem serve`` on a memory in ``folder`` (``embedded=False``: on the store that
+    ``args`` name, ``--store URL``) and wait for it to listen."""
     memory = memory or folder / "memory.sqlite3"
     url_file = folder / f"serve-{time.monotonic_ns()}.url"
     log = folder / f"serve-{time.monotonic_ns()}.log"
-    command = [sys.executable, "-m", "semmem", "serve", "--memory", str(memory), "--port", "0",
+    where = ["--memory", str(memory)] if embedded else []
+    command = [sys.executable, "-m", "semmem", "serve", *where, "--port", "0",
                "--url-file", str(url_file), "--poll", "0.1", *args]
     with open(log, "wb") as out:
         process = subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT, cwd=ROOT,

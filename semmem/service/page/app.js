@@ -281,6 +281,7 @@
   function showResult(result, status) {
     const box = $("result");
     clear(box);
+    state.changes.push({ kind: "result", at: Date.now(), status: result && result.status });
     if (!result || typeof result !== "object") {
       box.append(el("p", { class: "error" }, "the service answered HTTP " + status));
       return;
