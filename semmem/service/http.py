@@ -28,8 +28,8 @@ from semmem import __version__
 from semmem.errors import SemmemError, error_json
 from semmem.service.access import AccessPolicy
 from semmem.service.core import MAX_INSTRUCTIONS, MemoryService, RunRequest
-from semmem.service.static import page_file
 from semmem.service.questions import DEFAULT_TIMEOUT_S
+from semmem.service.static import page_file
 
 log = logging.getLogger("semmem")
 EXIT_HEADER = "X-Semmem-Exit-Code"

@@ -47,7 +47,7 @@ def open_page() -> Iterator[Callable[[str], WebDriver]]:
         options = webdriver.ChromeOptions()
         options.binary_location = CHROMIUM
         for argument in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage",
-                         "--window-size=1600,1100", "--disable-gpu",
+                         "--window-size=1600,1800", "--disable-gpu",
                          "--disable-background-timer-throttling",
                          "--disable-renderer-backgrounding"):
             options.add_argument(argument)

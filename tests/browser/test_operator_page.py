@@ -8,7 +8,6 @@ Screenshots of each step are kept as artefacts (``tests/browser/conftest.py``)."
 from __future__ import annotations
 
 import http.server
-import json
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -90,8 +89,8 @@ def test_experiment3_from_the_page_question_clicked_new_type_in_graph_and_scene(
     answer.send_keys("sprocket is a part")
     answer.submit()
     # the next question: which action; answered by clicking a proposal on the other page
-    button = wait_for(other, "return [...document.querySelectorAll("
-                             "'#questions button.proposal')].find(b => b.textContent === 'pick_nut')")
+    button = wait_for(other, "return [...document.querySelectorAll('#questions "
+                             "button.proposal')].find(b => b.textContent === 'pick_nut')")
     screenshot(other, "3-which-action")
     button.click()
 

@@ -113,7 +113,7 @@ def test_the_experiment1_scene_figure_holds_instance_of_values_pose_and_relation
     relations = {frozenset((a, b)) for a, b, label in pic.links if label == "next to"}
     assert relations == {frozenset(("obj:nut_1", "obj:box_1")),
                          frozenset(("obj:screw_1", "obj:box_1"))}
-    assert (f"type:Part", "type:Nut", "is") in pic.links
+    assert ("type:Part", "type:Nut", "is") in pic.links
     assert layout.overlaps() == []
 
 
@@ -161,7 +161,7 @@ def test_a_thousand_objects_are_grouped_by_type_and_stay_readable(
         lines.append(f"  - {{type: {cls}, color: {colour}, position: [{x:.3f}, {y:.3f}, 0.004],"
                      f" dimensions: [{size}, 0.01, 0.006]}}")
     load_scene(store, parse_scene_text("objects:\n" + "\n".join(lines) + "\n"), validator)
-    figure, layout, svg, _ = draw(store, tmp_path, "thousand")
+    _figure, layout, svg, _ = draw(store, tmp_path, "thousand")
     pic = read_svg(svg.read_bytes())
     assert "Nut \u00d7250" in pic.boxes["group:Nut"]
     assert "colours: green 250" in pic.boxes["group:Nut"]

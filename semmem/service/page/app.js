@@ -8,6 +8,7 @@
   const COLOUR = /^#[0-9a-fA-F]{6}$/;
   const MAX_LABELLED = 60; // objects named in the scene view; beyond it, on hover
   const HISTORY_SHOWN = 20;
+  const READABLE_ZOOM = 0.55; // below it a box's text is too small to read
   const params = new URLSearchParams(window.location.search);
   if (params.get("token")) {
     sessionStorage.setItem("semmem-token", params.get("token"));
@@ -230,7 +231,17 @@
     });
     state.cy.on("tap", "node", (event) => showNode(event.target.id()));
     state.cy.on("viewport", () => { state.viewed = true; });
-    if (keepView) { state.cy.zoom(zoom); state.cy.pan(pan); state.viewed = true; } else { state.cy.fit(undefined, 20); state.viewed = false; }
+    if (keepView) {
+      state.cy.zoom(zoom); state.cy.pan(pan); state.viewed = true;
+    } else {
+      state.cy.fit(undefined, 20);
+      if (state.cy.zoom() < READABLE_ZOOM) { // too small to read: the scene's part, readable
+        const scene = state.cy.nodes("[kind = 'individual'], [kind = 'unknown'], [kind = 'group'], [kind = 'episode']");
+        state.cy.zoom(READABLE_ZOOM);
+        state.cy.center(scene.length ? scene : undefined);
+      }
+      state.viewed = false;
+    }
     const notes = [figure.title, ...(figure.notes || [])];
     if (!figure.laid_out) notes.push("(Graphviz is not installed on the service: laid out by the page)");
     $("graph-status").textContent = notes.join(" \u2014 ");
