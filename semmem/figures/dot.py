@@ -305,7 +305,20 @@ def render(figure: Figure, formats: Sequence[str] = ()) -> tuple[Layout, dict[st
         folder = Path(tmp)
         layout = _run_dot(program, source, formats, folder)
         files = {fmt: (folder / f"figure.{fmt}").read_bytes() for fmt in dict.fromkeys(formats)}
+    if "svg" in files:
+        files["svg"] = plain_hyphens(files["svg"])
     return layout, files
+
+
+_TEXT_ELEMENT = re.compile(rb"(<(text|title)\b[^>]*>)([^<]*)(</\2>)")
+
+
+def plain_hyphens(svg: bytes) -> bytes:
+    """Graphviz writes every hyphen of a text as ``&#45;`` (for the XML comments it adds);
+    in ``<text>`` and ``<title>`` a hyphen is written as itself, so that a search of the file
+    for ``instance-of`` finds it (comments keep theirs: ``--`` may not stand in one)."""
+    return _TEXT_ELEMENT.sub(lambda m: m.group(1) + m.group(3).replace(b"&#45;", b"-")
+                             + m.group(4), svg)
 
 
 def _run_dot(program: str, source: str, formats: Sequence[str],
