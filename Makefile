@@ -1,7 +1,7 @@
 # The two commands of the README: `make demo` and `make test` (each sets everything up first).
 # Setup runs again only when what it installs from changed (a stamp in .venv): the second
 # `make demo` goes straight to the cell.
-.PHONY: setup demo test test-all lint bench bench-surface fuzz mutation reasoner-server
+.PHONY: setup demo test test-all lint bench bench-surface fuzz mutation reasoner-server figures
 
 STAMP = .venv/.semmem-setup
 PYTEST = .venv/bin/python -m pytest -q -n 2
@@ -35,6 +35,10 @@ bench-surface: setup
 
 fuzz: setup
 	.venv/bin/python bench/fuzz.py --jobs 2
+
+# The figures of docs/figures/ and the README, drawn again from fresh memories (Graphviz).
+figures: setup
+	./scripts/figures.sh
 
 # Mutation testing of the core (docs/mutation.md): the modules touched since SINCE (a commit;
 # every core module when empty). Heavy: minutes per module; not part of `make test`.
