@@ -273,10 +273,47 @@ def dot_program() -> str:
     return found
 
 
-def render(figure: Figure, formats: Sequence[str] = ()) -> tuple[Layout, dict[str, bytes]]:
-    """Lay ``figure`` out with ``dot`` and render it to ``formats``. A layout where edge labels
-    overlap is made again with those labels in boxes of their own (``MAX_TRIES`` times, the
-    last with every label in its own box).
+EdgeKey = tuple[str, str, str]  # (source, target, kind): an edge, across layouts
+
+
+def edge_key(edge: Edge) -> EdgeKey:
+    return (edge.source, edge.target, edge.kind)
+
+
+def lay_out(figure: Figure, own_labels: frozenset[EdgeKey] = frozenset()
+            ) -> tuple[Layout, frozenset[EdgeKey]]:
+    """Lay ``figure`` out with ``dot``: a layout where edge labels overlap is made again with
+    those labels in boxes of their own (``MAX_TRIES`` times, the last with every label in its
+    own box).
+
+    Args:
+        figure: what to lay out.
+        own_labels: edges to give their label a box of its own from the start (what the
+            layout of the figure before a change needed: usually one run of ``dot`` then).
+
+    Returns:
+        The layout, and the edges whose label got a box of its own.
+
+    Raises:
+        MissingProgramError: ``dot`` is not installed.
+        SemmemError: ``dot`` failed (its message is given).
+    """
+    program = dot_program()
+    edges = figure.linked_edges()
+    own = frozenset(i for i, e in enumerate(edges) if edge_key(e) in own_labels)
+    layout = _run_dot(program, dot_source(figure, own), ())
+    for attempt in range(1, MAX_TRIES):
+        crowded = layout.crowded_edges()
+        if not crowded:
+            break
+        own = frozenset(range(len(edges))) if attempt == MAX_TRIES - 1 else own | crowded
+        layout = _run_dot(program, dot_source(figure, own), ())
+    return layout, frozenset(edge_key(edges[i]) for i in own)
+
+
+def render(figure: Figure, formats: Sequence[str] = (),
+           own_labels: frozenset[EdgeKey] = frozenset()) -> tuple[Layout, dict[str, bytes]]:
+    """Lay ``figure`` out (``lay_out``) and render that layout to ``formats``.
 
     Returns:
         The layout, and each format's bytes.
@@ -289,21 +326,14 @@ def render(figure: Figure, formats: Sequence[str] = ()) -> tuple[Layout, dict[st
     bad = [f for f in formats if f not in FORMATS]
     if bad:
         raise BadInputError(f"expected a format svg, png or pdf; got {', '.join(bad)}")
-    program = dot_program()
-    own: frozenset[int] = frozenset()
-    for attempt in range(MAX_TRIES):
-        layout = _run_dot(program, dot_source(figure, own), ())
-        crowded = layout.crowded_edges()
-        if not crowded:
-            break
-        own = (frozenset(range(len(figure.linked_edges()))) if attempt == MAX_TRIES - 2
-               else own | crowded)
+    layout, keys = lay_out(figure, own_labels)
     if not formats:
         return layout, {}
-    source = dot_source(figure, own)
+    edges = figure.linked_edges()
+    source = dot_source(figure, frozenset(i for i, e in enumerate(edges) if edge_key(e) in keys))
     with tempfile.TemporaryDirectory(prefix="semmem-dot-") as tmp:
         folder = Path(tmp)
-        layout = _run_dot(program, source, formats, folder)
+        layout = _run_dot(dot_program(), source, formats, folder)
         files = {fmt: (folder / f"figure.{fmt}").read_bytes() for fmt in dict.fromkeys(formats)}
     if "svg" in files:
         files["svg"] = plain_hyphens(files["svg"])

@@ -132,6 +132,7 @@ def test_two_pages_see_each_others_changes_within_a_second(
     done = wait_for(a, "return window.semmem.changes.find(c => c.kind === 'result')")
     seen = wait_for(b, "return window.semmem.changes.slice(arguments[0]).find("
                        "c => c.kind === 'history' && c.episodes === 1)", 30, before)
+    print(f"history on the other page {seen['at'] - done['at']} ms after the run's result")
     assert seen["at"] - done["at"] < FRESH * 1000, (done, seen)
     assert "YuMi, pick the green nut!" in b.find_element(By.ID, "history").text
 
@@ -148,6 +149,8 @@ def test_two_pages_see_each_others_changes_within_a_second(
                                   "c => c.kind === 'figure' && "
                                   "window.semmem.cy.getElementById('obj:washer_1').length)",
                           30, mark)
+        print(f"scene redrawn {scene['at'] - sent:.0f} ms, graph {figure['at'] - sent:.0f} ms "
+              "after the scene was sent")
         assert scene["at"] - sent < FRESH * 1000, (sent, scene)
         assert figure["at"] - sent < FRESH * 1000, (sent, figure)
         assert scene_type(driver, "washer_1") == "Washer"

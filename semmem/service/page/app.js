@@ -172,7 +172,7 @@
   let figureTimer = null;
   function scheduleFigure() {
     clearTimeout(figureTimer);
-    figureTimer = setTimeout(loadFigure, 60);
+    figureTimer = setTimeout(loadFigure, 20);
   }
 
   async function loadFigure() {
@@ -361,7 +361,7 @@
   let historyTimer = null;
   function scheduleHistory() {
     clearTimeout(historyTimer);
-    historyTimer = setTimeout(loadHistory, 60);
+    historyTimer = setTimeout(loadHistory, 20);
   }
 
   async function loadHistory() {
