@@ -3,6 +3,9 @@ both, or (c) an episode on both."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+from semmem.errors import UnknownTermError
 from semmem.figures.episode import add_episode, find_episode, involved_objects
 from semmem.figures.model import Figure
 from semmem.figures.options import FigureOptions
@@ -17,6 +20,22 @@ def learned_classes(store: KnowledgeStore) -> frozenset[str]:
     return frozenset(local_name(str(row[0])) for row in store.select("learned_classes"))
 
 
+def focus_type(store: KnowledgeStore, word: str) -> str:
+    """The type ``--type`` names: an object type, or a robot type.
+
+    Raises:
+        UnknownTermError: neither (the message lists the object types).
+    """
+    vocab = store.vocabulary()
+    try:
+        return vocab.resolve_type(word)
+    except UnknownTermError as exc:
+        try:
+            return vocab.resolve_robot(word)
+        except UnknownTermError:
+            raise exc from None
+
+
 def build_figure(store: KnowledgeStore, options: FigureOptions) -> Figure:
     """The figure of ``store``'s memory that ``options`` ask for.
 
@@ -26,16 +45,15 @@ def build_figure(store: KnowledgeStore, options: FigureOptions) -> Figure:
     """
     vocab = store.vocabulary()
     if options.focus is not None:
-        from dataclasses import replace
-
-        options = replace(options, focus=vocab.resolve_type(options.focus))
+        options = replace(options, focus=focus_type(store, options.focus))
     episode = find_episode(store, options.episode) if options.episode is not None else None
     parts = {"prior": "prior knowledge", "scene": f"scene graph of cell '{store.cell}'",
              "all": f"prior knowledge and scene graph of cell '{store.cell}'"}
     title = f"semmem: {parts[options.view]}"
     if options.focus is not None:
+        levels = "level" if options.depth == 1 else "levels"
         title += f", around {options.focus}" + (
-            f" ({options.depth} levels below)" if options.depth is not None else "")
+            f" ({options.depth} {levels} below)" if options.depth is not None else "")
     elif options.depth is not None:
         title += f", {options.depth} levels of types"
     if episode is not None:

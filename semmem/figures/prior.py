@@ -180,22 +180,22 @@ def _bounds(low: float, high: float) -> str:
 def shown_actions(vocab: Vocabulary, kept: set[str], options: FigureOptions
                   ) -> list[ActionInfo]:
     """The action individuals whose object type is drawn (with a focus: those that apply to
-    the focus or its subtypes)."""
-    out = []
-    for a in vocab.actions:
-        if a.object_type not in kept:
-            continue
-        if options.focus is not None and not (vocab.is_a(options.focus, a.object_type)
-                                              or vocab.is_a(a.object_type, options.focus)):
-            continue
-        out.append(a)
-    return out
+    the focus or its subtypes; with a robot type as the focus, those it can perform)."""
+    focus = options.focus
+    if focus is not None and vocab.is_a(focus, "Robot"):
+        return [a for a in vocab.actions
+                if any(vocab.is_a(t, focus) or vocab.is_a(focus, t) for t in a.actor_types)]
+    return [a for a in vocab.actions if a.object_type in kept and (
+        focus is None or vocab.is_a(focus, a.object_type) or vocab.is_a(a.object_type, focus))]
 
 
 def add_action(figure: Figure, action: ActionInfo, kept: set[str]) -> None:
     """An action individual's box, its links to its actor, object and destination types and
     to its skill."""
     rows = [Row(f"a {action.action_class}")]
+    rows.extend(Row(f"{role} type {t} (not drawn)") for role, types in (
+        ("robot", action.actor_types), ("object", (action.object_type,)),
+        ("destination", action.destination_types)) for t in types if t not in kept)
     if action.learned:
         rows.append(Row("learned"))
     figure.add_node(Node(action_id(action.name), "action", action.name, rows, data={
