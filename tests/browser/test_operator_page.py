@@ -189,10 +189,22 @@ def test_bad_input_is_shown_as_text_and_the_page_goes_on(
     wait_for(page, "const e = document.querySelector('#result .error');"
                    " return e && e.textContent.includes(\"'<'\");")
     assert page.find_elements(By.CSS_SELECTOR, "#result img") == []
-    # and the page goes on
+    # markup in an answer: not learned, the question asked again with it, as text
+    load(served, (SCENES / "experiment3.yaml").read_text())
     box.clear()
-    box.send_keys("pick the green nut")
+    box.send_keys("YuMi, pick the new object!")
     page.find_element(By.ID, "run").click()
+    wait_for(page, "return document.querySelector('#questions input.free-answer')")
+    answer = page.find_element(By.CSS_SELECTOR, "#questions input.free-answer")
+    answer.send_keys('<img src=x onerror="window.hacked=1"> is a part')
+    answer.submit()
+    again = wait_for(page, "const q = document.querySelector('#questions .question');"
+                           " return q && q.textContent.includes('Not learned') && q.textContent;")
+    assert "I did not understand '<img src=x onerror=\"window.hacked=1\"> is a part'" in again
+    assert page.find_elements(By.CSS_SELECTOR, "#questions img") == []
+    # and the page goes on: the object named a nut by a click, the nut picked
+    wait_for(page, "return [...document.querySelectorAll('#questions button.proposal')]"
+                   ".find(b => b.textContent === 'Nut')").click()
     wait_for(page, "const s = document.querySelector('#result .status');"
                    " return s && s.textContent === 'done';")
     assert page.execute_script("return window.hacked") is None
