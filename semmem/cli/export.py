@@ -93,7 +93,7 @@ def show(outputs: tuple[Path, ...], fmt: str | None, view: str, focus: str | Non
         pictures = {f: figure_on_service(client, options, f) for _, f in targets}
     else:
         from semmem.app import open_store
-        from semmem.figures import build_figure
+        from semmem.figures.build import build_figure
         from semmem.figures.dot import render
 
         with open_store(memory_options_from(kw)) as store:

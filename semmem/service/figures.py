@@ -48,7 +48,7 @@ class FigureMaker:
             MissingProgramError: Graphviz is not installed (svg, png, pdf; JSON then comes
                 without positions, and the page lays it out).
         """
-        from semmem.figures import build_figure
+        from semmem.figures.build import build_figure
 
         with self._using() as memory:
             store = memory.store

@@ -15,9 +15,10 @@ import pytest
 
 from semmem.api import Memory
 from semmem.errors import BadInputError, UnknownTermError
-from semmem.figures import FigureOptions, build_figure
+from semmem.figures.build import build_figure
 from semmem.figures.dot import Layout, dot_source, render
 from semmem.figures.model import Figure, Node, Row
+from semmem.figures.options import FigureOptions
 from semmem.memory.embedded import EmbeddedStore
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import parse_scene_text
