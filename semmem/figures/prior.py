@@ -63,20 +63,32 @@ def shown_types(vocab: Vocabulary, options: FigureOptions) -> list[str]:
     ``depth`` levels below it); parents before children."""
     every = [c for c in vocab.parents if any(vocab.is_a(c, r) for r in ROOTS)]
     keep = {a for c in every for a in vocab.ancestors(c)}
+    depth = levels(vocab, keep)
     if options.focus is not None:
         focus = options.focus
         below = {c for c in keep if vocab.is_a(c, focus)
                  and (options.depth is None or (vocab.distance(c, focus) or 0) <= options.depth)}
         keep = set(vocab.ancestors(focus)) | below
     elif options.depth is not None:
-        keep = {c for c in keep if level(vocab, c) <= options.depth}
-    return sorted(keep, key=lambda c: (level(vocab, c), c))
+        keep = {c for c in keep if depth[c] <= options.depth}
+    return sorted(keep, key=lambda c: (depth.get(c, 0), c))
 
 
-def level(vocab: Vocabulary, cls: str) -> int:
-    """Steps from ``cls`` up to its furthest root."""
-    parents = vocab.parents.get(cls, ())
-    return 0 if not parents else 1 + max(level(vocab, p) for p in parents)
+def levels(vocab: Vocabulary, classes: set[str]) -> dict[str, int]:
+    """Each class's level in the tree of ``classes``: 0 for a root (no parent among them),
+    else one more than its nearest parent's. Classes that are each other's parents (named
+    equivalents) take the level of the first reached; a ring of them with no root, 0."""
+    depth = {c: 0 for c in classes if not any(p in classes for p in vocab.parents.get(c, ()))}
+    frontier = sorted(depth)
+    while frontier:
+        reached = []
+        for cls in frontier:
+            for child in vocab.children(cls):
+                if child in classes and child not in depth:
+                    depth[child] = depth[cls] + 1
+                    reached.append(child)
+        frontier = reached
+    return {c: depth.get(c, 0) for c in classes}
 
 
 def dimension_row(signatures: Sequence[Signature]) -> Row | None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import shutil
 from pathlib import Path
+from typing import ClassVar
 
 import pytest
 
@@ -257,3 +258,19 @@ def test_labels_that_overlap_are_laid_out_again_in_boxes_of_their_own(
                     "once (2.43 does not): nothing to lay out again")
     layout, _ = render(figure)
     assert layout.overlaps() == []
+
+
+def test_levels_of_a_tree_with_equivalent_classes_end() -> None:
+    from semmem.figures.prior import levels
+
+    class Tree:  # two named equivalents are each other's parents (HermiT's classification)
+        parents: ClassVar[dict[str, tuple[str, ...]]] = {
+            "PhysicalObject": (), "Part": ("PhysicalObject",), "Gizmo": ("Part", "Gadget"),
+            "Gadget": ("Gizmo",), "RingA": ("RingB",), "RingB": ("RingA",)}
+
+        def children(self, cls: str) -> list[str]:
+            return sorted(c for c, ps in self.parents.items() if cls in ps)
+
+    found = levels(Tree(), set(Tree.parents))  # type: ignore[arg-type]
+    assert found == {"PhysicalObject": 0, "Part": 1, "Gizmo": 2, "Gadget": 3, "RingA": 0,
+                     "RingB": 0}
