@@ -274,3 +274,23 @@ def test_levels_of_a_tree_with_equivalent_classes_end() -> None:
     found = levels(Tree(), set(Tree.parents))  # type: ignore[arg-type]
     assert found == {"PhysicalObject": 0, "Part": 1, "Gizmo": 2, "Gadget": 3, "RingA": 0,
                      "RingB": 0}
+
+
+def test_without_graphviz_the_page_gets_the_figure_unplaced_and_show_says_what_to_install(
+        demo_store: EmbeddedStore, monkeypatch: pytest.MonkeyPatch) -> None:
+    import json
+
+    from semmem.errors import MissingProgramError
+    from semmem.figures import dot
+    from semmem.service.figures import _render
+
+    monkeypatch.setattr(dot.shutil, "which", lambda name: None)
+    figure = build_figure(demo_store, FigureOptions.parse())
+    data, _ = _render(figure, "json", {"green": "#2D9B37"}, frozenset())
+    page = json.loads(data)
+    assert page["laid_out"] is False and page["size"] is None
+    assert not any("x" in n for n in page["nodes"])  # the page lays it out itself
+    assert {"obj:nut_1", "type:Nut", "action:pick_nut"} <= {n["id"] for n in page["nodes"]}
+    with pytest.raises(MissingProgramError, match="needs the program 'dot'") as caught:
+        render(figure, ["svg"])
+    assert "apt-get install graphviz" in str(caught.value)
