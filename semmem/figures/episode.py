@@ -121,7 +121,7 @@ def add_episode(figure: Figure, store: KnowledgeStore, episode: Episode) -> None
         rows.append(Row(f"\u201c{episode.instruction}\u201d"))
         rows.append(Row(f"status: {episode.status}"))
         rows.extend(frame_rows(store, episode.instruction))
-        rows.append(Row("candidates: " + (_listed(episode.candidates) or "none kept")))
+        rows.append(Row("candidates: " + (_listed(episode.candidates) or "none")))
         for pair in exchange_pairs(episode.exchanges)[:MAX_ROWS_LISTED]:
             rows.append(Row(f"asked: {pair['question']}"))
             rows.append(Row(f"answered: {pair['answer']}"))
@@ -170,7 +170,8 @@ def _mark_candidates(figure: Figure, episode: Episode) -> None:
             gone.append(name)
             continue
         mark(figure.nodes[node], "candidate")
-    if gone:
+    scene_drawn = any(n.kind in ("individual", "unknown", "group") for n in figure.nodes.values())
+    if gone and scene_drawn:
         figure.notes.append(f"candidates no longer in the scene graph: {_listed(gone)}")
 
 
