@@ -21,7 +21,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-
 from gold_frames import load_gold, write_split
 
 DEPTH_SCALE = 0.0001

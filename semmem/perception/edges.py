@@ -107,3 +107,16 @@ def cut_components(depth: NDArray[np.float32], fg: NDArray[np.bool_], plane: Tab
                               jump_fraction)
     labels[r0:r1, c0:c1] = inner
     return count, labels
+
+
+def pixels_by_label(labels: NDArray[np.int32],
+                    count: int) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """The flat indices of the labelled pixels of ``labels`` (0 none, 1..count-1) grouped by
+    label, ascending within each: label k's are ``order[starts[k]:starts[k + 1]]`` (label 0
+    has none). Only the labelled pixels are sorted, as 16-bit keys where the labels fit
+    (a stable sort of those is a radix sort)."""
+    flat = labels.ravel()
+    idx = np.flatnonzero(flat)
+    keys = flat[idx]
+    sort = np.argsort(keys.astype(np.uint16) if count <= 65536 else keys, kind="stable")
+    return idx[sort], np.searchsorted(keys[sort], np.arange(count + 1))

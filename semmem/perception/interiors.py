@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from semmem.perception.edges import pixels_by_label
 from semmem.perception.frame import RGBDFrame
 
 ENCLOSED_AXES = 3
@@ -56,9 +57,7 @@ def rejoin_interiors(labels: NDArray[np.int32], parents: NDArray[np.int32], coun
     Returns:
         The labels, insides given their container's label.
     """
-    flat = labels.ravel()
-    order = np.argsort(flat, kind="stable")
-    starts = np.searchsorted(flat[order], np.arange(count + 1))
+    order, starts = pixels_by_label(labels, count)
     w = labels.shape[1]
     regions: dict[int, list[_Piece]] = {}
     for label in range(1, count):
@@ -130,12 +129,13 @@ def _enclosed_share(piece: _Piece, other: _Piece, reach: float) -> float:
     pts = piece.xyh
     around = np.concatenate([piece.xyh, other.xyh])
     theirs = np.concatenate([np.zeros(len(piece.xyh), bool), np.ones(len(other.xyh), bool)])
-    d = around[None, :, :2] - pts[:, None, :2]
-    dist = np.linalg.norm(d, axis=2)
+    dx = around[None, :, 0] - pts[:, None, 0]
+    dy = around[None, :, 1] - pts[:, None, 1]
+    dist = np.sqrt(dx * dx + dy * dy)
     higher = (around[None, :, 2] > pts[:, None, 2]) & (dist <= reach) & (dist > 1e-9)
     if not np.any(higher & theirs[None, :]):
         return 0.0
-    sector = (np.floor((np.arctan2(d[:, :, 1], d[:, :, 0]) + np.pi) / (np.pi / 4))
+    sector = (np.floor((np.arctan2(dy, dx) + np.pi) / (np.pi / 4))
               .astype(np.int64) % 8)
     has = np.zeros((len(pts), 8), dtype=bool)
     for k in range(8):

@@ -48,7 +48,10 @@ def join_occluded(clusters: Sequence[Cluster], depth: NDArray[np.float32],
         The candidates, joined pieces replaced by one candidate each.
     """
     out = list(clusters)
-    looks: dict[int, _Look] = {}  # by id() of the clusters in ``out``, which keeps them alive
+    # by id() of the clusters; ``alive`` keeps every cluster seen alive, so no id is reused
+    alive = list(clusters)
+    looks: dict[int, _Look] = {}
+    verdicts: dict[tuple[int, int], bool] = {}  # a pair's answer does not change
     joined = True
     while joined:
         joined = False
@@ -58,14 +61,20 @@ def join_occluded(clusters: Sequence[Cluster], depth: NDArray[np.float32],
                 looks[id(out[i])] = _Look.of(out[i], has_color)
         for a_i in big:
             for b_i in big:
-                if b_i <= a_i or not _one_object(out[a_i], out[b_i], looks[id(out[a_i])],
-                                                 looks[id(out[b_i])], depth, fg, jump):
+                if b_i <= a_i:
                     continue
                 a, b = out[a_i], out[b_i]
+                key = (id(a), id(b))
+                if key not in verdicts:
+                    verdicts[key] = _one_object(a, b, looks[id(a)], looks[id(b)], depth, fg,
+                                                jump)
+                if not verdicts[key]:
+                    continue
                 merged = rebuild(np.concatenate([a.rows, b.rows]),
                                  np.concatenate([a.cols, b.cols]))
                 if merged is None:
                     continue
+                alive.append(merged)
                 out = [c for k, c in enumerate(out) if k not in (a_i, b_i)] + [merged]
                 joined = True
                 break
@@ -96,9 +105,9 @@ def _one_object(a: Cluster, b: Cluster, look_a: _Look, look_b: _Look,
     top_a, top_b = look_a.top, look_b.top
     if abs(top_a - top_b) > max(HEIGHT_TOLERANCE, 0.1 * max(top_a, top_b)):
         return False
-    if look_a.lab is not None and look_b.lab is not None:
-        if float(np.linalg.norm(look_a.lab - look_b.lab)) > COLOUR_TOLERANCE:
-            return False
+    if look_a.lab is not None and look_b.lab is not None and \
+            float(np.linalg.norm(look_a.lab - look_b.lab)) > COLOUR_TOLERANCE:
+        return False
     return _gap_is_an_occluder(a, b, depth, fg, jump)
 
 
@@ -133,6 +142,12 @@ def _gap_is_an_occluder(a: Cluster, b: Cluster, depth: NDArray[np.float32],
 
 
 def _member(cluster: Cluster, rows: NDArray[np.intp], cols: NDArray[np.intp]) -> NDArray[np.bool_]:
-    """Which of the pixels belong to the cluster."""
-    keys = cluster.rows.astype(np.int64) * 100_000 + cluster.cols
-    return np.isin(rows.astype(np.int64) * 100_000 + cols, keys)
+    """Which of the pixels belong to the cluster (looked up in a mask of its bounding box)."""
+    r0, c0 = int(cluster.rows.min()), int(cluster.cols.min())
+    mask = np.zeros((int(cluster.rows.max()) - r0 + 1, int(cluster.cols.max()) - c0 + 1), bool)
+    mask[cluster.rows - r0, cluster.cols - c0] = True
+    r, c = rows - r0, cols - c0
+    inside = (r >= 0) & (c >= 0) & (r < mask.shape[0]) & (c < mask.shape[1])
+    out = np.zeros(len(rows), dtype=bool)
+    out[inside] = mask[r[inside], c[inside]]
+    return out

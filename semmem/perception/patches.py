@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semmem.perception.deps import require
+from semmem.perception.edges import pixels_by_label
 from semmem.perception.frame import RGBDFrame
 
 CONCAVE = 0.15
@@ -143,9 +144,7 @@ def split_convex(frame: RGBDFrame, depth: NDArray[np.float32], labels: NDArray[n
     """
     cfg = config or PatchConfig()
     out = labels.copy()
-    flat = labels.ravel()
-    order = np.argsort(flat, kind="stable")
-    starts = np.searchsorted(flat[order], np.arange(count + 1))
+    order, starts = pixels_by_label(labels, count)
     h_img, w_img = labels.shape
     pad = cfg.baseline + cfg.smooth
     next_label = count

@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 from semmem.errors import BadInputError
 from semmem.perception.colour import srgb255_to_lab
 from semmem.perception.deps import require
-from semmem.perception.edges import cut_components
+from semmem.perception.edges import cut_components, pixels_by_label
 from semmem.perception.frame import FloatArray, PoseSource, RGBDFrame
 from semmem.perception.interiors import rejoin_interiors
 from semmem.perception.occlusion import join_occluded
@@ -322,9 +322,7 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
         labels = rejoin_interiors(labels, parents, count, frame, height)
     maps = _Maps(frame=frame, plane=plane, height=height, fg=fg, valid=frame.valid_mask())
     w_img = fg.shape[1]
-    flat = labels.ravel()
-    order = np.argsort(flat, kind="stable")
-    starts = np.searchsorted(flat[order], np.arange(count + 1))
+    order, starts = pixels_by_label(labels, count)
     clusters: list[Cluster] = []
     regions: list[tuple[NDArray[np.intp], NDArray[np.intp], bool]] = []
     for label in range(1, count):
