@@ -103,4 +103,5 @@ def show(outputs: tuple[Path, ...], fmt: str | None, view: str, focus: str | Non
 
     for path, f in targets:
         write_output(path, pictures[f], what="picture")
-        click.echo(f"wrote {path}")
+        if not quiet():
+            click.echo(f"wrote {path}", err=True)

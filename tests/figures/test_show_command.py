@@ -34,7 +34,9 @@ def test_one_layout_in_several_formats_and_the_views(memory: Path, tmp_path: Pat
     code, out, err = invoke("show", "-o", str(svg), "-o", str(png), "-o", str(pdf),
                             "--memory", str(memory))
     assert code == 0, err
-    assert out.splitlines() == [f"wrote {svg}", f"wrote {png}", f"wrote {pdf}"]
+    assert out == "" and err.splitlines() == [f"wrote {svg}", f"wrote {png}", f"wrote {pdf}"]
+    code, out, err = invoke("show", "-o", str(svg), "--memory", str(memory), "--quiet")
+    assert code == 0 and out == "" and err == ""
     assert png.read_bytes()[:4] == b"\x89PNG" and pdf.read_bytes()[:4] == b"%PDF"
     both = read_svg(svg.read_bytes())
     assert "obj:new_obj_1" in both.boxes and "action:pick_sprocket" in both.boxes
