@@ -67,3 +67,13 @@ def write_split(gold: dict[str, Any], out: Path, write_frame: FrameWriter,
                               encoding="utf-8")
             written.append(target)
     return written
+
+
+def main(convert: Callable[[Path, Path], list[Path]], usage: str | None) -> None:
+    """The command line of a converter: ``SOURCE_DIR OUT_DIR``; prints the JSON files."""
+    import sys
+
+    if len(sys.argv) != 3:
+        sys.exit(usage)
+    for path in convert(Path(sys.argv[1]), Path(sys.argv[2])):
+        print(path)

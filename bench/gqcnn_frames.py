@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from gold_frames import load_gold, write_split
+from gold_frames import load_gold, main, write_split
 
 DEPTH_SCALE = 0.0001
 """Metres per unit of the written depth PNGs."""
@@ -57,7 +57,4 @@ def convert(src: Path, out: Path) -> list[Path]:
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    for path in convert(Path(sys.argv[1]), Path(sys.argv[2])):
-        print(path)
+    main(convert, __doc__)

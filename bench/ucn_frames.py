@@ -12,11 +12,10 @@ Then ``bench/bench_perception.py --real OUT_DIR/development`` scores them.
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 from typing import Any
 
-from gold_frames import copy_pair, load_gold, write_split
+from gold_frames import copy_pair, load_gold, main, write_split
 
 
 def convert(src: Path, out: Path) -> list[Path]:
@@ -36,7 +35,4 @@ def convert(src: Path, out: Path) -> list[Path]:
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    for path in convert(Path(sys.argv[1]), Path(sys.argv[2])):
-        print(path)
+    main(convert, __doc__)
