@@ -12,6 +12,7 @@ part of the cell) are never joined.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -47,20 +48,33 @@ def join_occluded(clusters: Sequence[Cluster], depth: NDArray[np.float32],
         The candidates, joined pieces replaced by one candidate each.
     """
     out = list(clusters)
+    # by id() of the clusters; ``alive`` keeps every cluster seen alive, so no id is reused
+    alive = list(clusters)
+    looks: dict[int, _Look] = {}
+    verdicts: dict[tuple[int, int], bool] = {}  # a pair's answer does not change
     joined = True
     while joined:
         joined = False
         big = [i for i, c in enumerate(out) if len(c.rows) >= MIN_PIXELS and c.support_height == 0]
+        for i in big:
+            if id(out[i]) not in looks:
+                looks[id(out[i])] = _Look.of(out[i], has_color)
         for a_i in big:
             for b_i in big:
-                if b_i <= a_i or not _one_object(out[a_i], out[b_i], depth, fg, jump,
-                                                 has_color):
+                if b_i <= a_i:
                     continue
                 a, b = out[a_i], out[b_i]
+                key = (id(a), id(b))
+                if key not in verdicts:
+                    verdicts[key] = _one_object(a, b, looks[id(a)], looks[id(b)], depth, fg,
+                                                jump)
+                if not verdicts[key]:
+                    continue
                 merged = rebuild(np.concatenate([a.rows, b.rows]),
                                  np.concatenate([a.cols, b.cols]))
                 if merged is None:
                     continue
+                alive.append(merged)
                 out = [c for k, c in enumerate(out) if k not in (a_i, b_i)] + [merged]
                 joined = True
                 break
@@ -69,18 +83,31 @@ def join_occluded(clusters: Sequence[Cluster], depth: NDArray[np.float32],
     return out
 
 
-def _one_object(a: Cluster, b: Cluster, depth: NDArray[np.float32], fg: NDArray[np.bool_],
-                jump: Callable[[float], float], has_color: bool) -> bool:
+@dataclass(frozen=True)
+class _Look:
+    """What two pieces of one object agree in: their top (95th percentile of the heights)
+    and median CIELAB colour (None without colour)."""
+
+    top: float
+    lab: NDArray[np.float64] | None
+
+    @classmethod
+    def of(cls, cluster: Cluster, has_color: bool) -> _Look:
+        lab = np.median(srgb255_to_lab(cluster.colors), axis=0) if has_color else None
+        return cls(top=float(np.percentile(cluster.heights, 95)), lab=lab)
+
+
+def _one_object(a: Cluster, b: Cluster, look_a: _Look, look_b: _Look,
+                depth: NDArray[np.float32], fg: NDArray[np.bool_],
+                jump: Callable[[float], float]) -> bool:
     if abs(a.depth - b.depth) > DEPTH_TOLERANCE:
         return False
-    top_a, top_b = float(np.percentile(a.heights, 95)), float(np.percentile(b.heights, 95))
+    top_a, top_b = look_a.top, look_b.top
     if abs(top_a - top_b) > max(HEIGHT_TOLERANCE, 0.1 * max(top_a, top_b)):
         return False
-    if has_color:
-        lab_a = np.median(srgb255_to_lab(a.colors), axis=0)
-        lab_b = np.median(srgb255_to_lab(b.colors), axis=0)
-        if float(np.linalg.norm(lab_a - lab_b)) > COLOUR_TOLERANCE:
-            return False
+    if look_a.lab is not None and look_b.lab is not None and \
+            float(np.linalg.norm(look_a.lab - look_b.lab)) > COLOUR_TOLERANCE:
+        return False
     return _gap_is_an_occluder(a, b, depth, fg, jump)
 
 
@@ -115,6 +142,12 @@ def _gap_is_an_occluder(a: Cluster, b: Cluster, depth: NDArray[np.float32],
 
 
 def _member(cluster: Cluster, rows: NDArray[np.intp], cols: NDArray[np.intp]) -> NDArray[np.bool_]:
-    """Which of the pixels belong to the cluster."""
-    keys = cluster.rows.astype(np.int64) * 100_000 + cluster.cols
-    return np.isin(rows.astype(np.int64) * 100_000 + cols, keys)
+    """Which of the pixels belong to the cluster (looked up in a mask of its bounding box)."""
+    r0, c0 = int(cluster.rows.min()), int(cluster.cols.min())
+    mask = np.zeros((int(cluster.rows.max()) - r0 + 1, int(cluster.cols.max()) - c0 + 1), bool)
+    mask[cluster.rows - r0, cluster.cols - c0] = True
+    r, c = rows - r0, cols - c0
+    inside = (r >= 0) & (c >= 0) & (r < mask.shape[0]) & (c < mask.shape[1])
+    out = np.zeros(len(rows), dtype=bool)
+    out[inside] = mask[r[inside], c[inside]]
+    return out

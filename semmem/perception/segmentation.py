@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 from semmem.errors import BadInputError
 from semmem.perception.colour import srgb255_to_lab
 from semmem.perception.deps import require
-from semmem.perception.edges import cut_components
+from semmem.perception.edges import cut_components, pixels_by_label
 from semmem.perception.frame import FloatArray, PoseSource, RGBDFrame
 from semmem.perception.interiors import rejoin_interiors
 from semmem.perception.occlusion import join_occluded
@@ -322,9 +322,7 @@ def segment(frame: RGBDFrame, config: SegmentationConfig,
         labels = rejoin_interiors(labels, parents, count, frame, height)
     maps = _Maps(frame=frame, plane=plane, height=height, fg=fg, valid=frame.valid_mask())
     w_img = fg.shape[1]
-    flat = labels.ravel()
-    order = np.argsort(flat, kind="stable")
-    starts = np.searchsorted(flat[order], np.arange(count + 1))
+    order, starts = pixels_by_label(labels, count)
     clusters: list[Cluster] = []
     regions: list[tuple[NDArray[np.intp], NDArray[np.intp], bool]] = []
     for label in range(1, count):
@@ -423,8 +421,8 @@ def _cluster(maps: _Maps, rr: NDArray[np.intp], cc: NDArray[np.intp], support: f
     frame, plane = maps.frame, maps.plane
     pts = frame.points_at(rr, cc)
     hts = maps.height[rr, cc].astype(np.float64) - support
-    span = pts.max(axis=0) - pts.min(axis=0)
-    if float(np.max(span[:2])) < config.min_extent:
+    extent = max(float(pts[:, 0].max() - pts[:, 0].min()), float(pts[:, 1].max() - pts[:, 1].min()))
+    if extent < config.min_extent:
         return None
     _, sides, _ = cv2.minAreaRect(np.ascontiguousarray(pts[:, :2], dtype=np.float32))
     if min(sides) < config.min_width:  # a streak: a shadow edge or a gripper's rim
