@@ -249,9 +249,12 @@ class Memory:
 
         data = export_text(self.store, graph=graph, fmt=fmt)
         if path is not None:
-            from semmem.memory.files import write_output
+            from semmem.outputs import write_output
+            from semmem.outputs.protected import MemoryFiles
 
-            write_output(path, data, what="export")
+            store = self.store
+            write_output(path, data, what="export", keep=[MemoryFiles(
+                getattr(store, "memory_path", None), getattr(store, "ontology_path", None))])
         return data
 
     def parse(self, instruction: str) -> dict[str, Any]:

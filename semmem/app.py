@@ -15,6 +15,7 @@ from semmem.dialogue.channels import AcceptFirst, Dialogue, NoInput, Scripted
 from semmem.errors import BadInputError
 from semmem.memory.files import default_memory_path, packaged_shapes
 from semmem.memory.store import KnowledgeStore
+from semmem.outputs.protected import MemoryFiles
 
 if TYPE_CHECKING:
     from semmem.language.lexicon import Lexicon
@@ -34,6 +35,12 @@ class MemoryOptions:
     @property
     def memory_path(self) -> Path:
         return (self.memory or default_memory_path()).expanduser().resolve()
+
+    def files(self) -> MemoryFiles:
+        """The memory's files, which no output may replace (none for a SPARQL server)."""
+        if self.store_url is not None:
+            return MemoryFiles()
+        return MemoryFiles(self.memory_path, self.ontology)
 
     def sim_state_path(self) -> Path:
         """Where the simulated cell's state is kept, beside the memory."""

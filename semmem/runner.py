@@ -30,7 +30,6 @@ from semmem.errors import BadInputError
 from semmem.inputs.limits import MAX_DEMONSTRATION_BYTES
 from semmem.inputs.reading import read_input
 from semmem.inputs.text import decode
-from semmem.memory.files import write_output
 from semmem.memory.store import KnowledgeStore
 from semmem.records import SceneSpec
 from semmem.session import RunResult
@@ -216,7 +215,11 @@ def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str
     """
     from semmem.learning.learner import Learner
     from semmem.learning.teaching import Lesson, lesson_learning
+    from semmem.outputs import write_output
+    from semmem.outputs.writing import plan_output
 
+    if save_file is not None:  # refused (a memory's file, a folder …) before anything runs
+        plan_output(save_file, "demonstration", [memory.files()])
     registry = SkillRegistry.from_entry_points()
     check = validator()
     with open_store(memory, registry) as store:
@@ -235,7 +238,7 @@ def teach_by_demonstration(memory: MemoryOptions, *, object_type: str, task: str
             destination_type=place_on.type if place_on is not None else None))
         if save_file is not None:
             write_output(save_file, (text.rstrip("\n") + "\n").encode("utf-8"),
-                         what="demonstration")
+                         what="demonstration", keep=[memory.files()])
         return Learner(store, check).commit(learning, source="teach")
 
 

@@ -11,13 +11,18 @@ can be tested; rows wrap, so 50 objects stay readable.
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from semmem.errors import BadInputError, MissingDependencyError
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.vocabulary import Vocabulary
 from semmem.records import SceneObject
+
+if TYPE_CHECKING:
+    from semmem.outputs.protected import MemoryFiles
 
 PRIOR_COLOUR = "#dbe8f6"
 ACTION_COLOUR = "#efe0f7"
@@ -183,7 +188,8 @@ def _format(output: Path, fmt: str | None) -> tuple[Path, str]:
         return output, suffix
     if fmt not in FORMATS:
         raise BadInputError(f"expected a format svg, png or pdf; got {fmt!r}")
-    return (output if suffix == fmt else output.with_suffix(f".{fmt}")), fmt
+    stream = str(output) == "-" or str(output).startswith("/dev/")  # no suffix to fix
+    return (output if suffix == fmt or stream else output.with_suffix(f".{fmt}")), fmt
 
 
 STYLES = {"is": ("-", "#4a6fa5"), "actor": ("-", "#8a4fb0"), "object": ("-.", "#8a4fb0"),
@@ -193,8 +199,11 @@ FACES = {"prior": PRIOR_COLOUR, "action": ACTION_COLOUR, "scene": SCENE_COLOUR,
 
 
 def draw_knowledge(store: KnowledgeStore, output: str | Path,
-                   options: ShowOptions | None = None) -> Path:
-    """Draw the store's prior knowledge and this cell's scene graph to ``output``.
+                   options: ShowOptions | None = None,
+                   keep: Sequence[MemoryFiles] = ()) -> Path:
+    """Draw the store's prior knowledge and this cell's scene graph to ``output`` (through
+    the output layer, ``semmem.outputs``: ``keep`` names the memories whose files it
+    refuses).
 
     Returns:
         The file written (its suffix follows ``options.fmt`` when that is given).
@@ -237,7 +246,11 @@ def draw_knowledge(store: KnowledgeStore, output: str | Path,
                  "(orange; unrecognised objects red), values (green)", fontsize=9)
     ax.set_xlim(0, 1)
     ax.set_ylim(min(n.y for n in nodes.values()) - 0.08 if nodes else 0, 1.06)
-    output.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(output, format=fmt, bbox_inches="tight")
+    import io
+
+    from semmem.outputs import write_output
+
+    picture_bytes = io.BytesIO()
+    fig.savefig(picture_bytes, format=fmt, bbox_inches="tight")
     plt.close(fig)
-    return output
+    return write_output(output, picture_bytes.getvalue(), what="picture", keep=keep)

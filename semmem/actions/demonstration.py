@@ -168,7 +168,7 @@ class Demonstration:
 
     def save(self, path: Path) -> None:
         """Write the demonstration to a JSON file."""
-        from semmem.memory.files import write_output
+        from semmem.outputs import write_output
 
         write_output(path, (self.to_json() + "\n").encode("utf-8"), what="demonstration")
 

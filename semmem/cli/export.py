@@ -23,7 +23,15 @@ from semmem.cli.options import memory_options, memory_options_from, server_optio
 @server_option
 def export(fmt: str, graph: str, output: Path | None, **kw: Any) -> None:
     """Write the knowledge as RDF (--format xml --graph prior: an OWL file for Protégé)."""
+    from semmem.outputs.protected import MemoryFiles
+
     client = service_client(kw)
+    options = memory_options_from(kw) if client is None else None
+    keep = [options.files() if options is not None else MemoryFiles()]
+    if output is not None:  # a memory's file, a folder, a device: refused before anything
+        from semmem.outputs.writing import plan_output
+
+        plan_output(output, "export", keep)
     if client is not None:
         from semmem.cli.remote import export_on_service
 
@@ -32,14 +40,15 @@ def export(fmt: str, graph: str, output: Path | None, **kw: Any) -> None:
         from semmem.app import open_store
         from semmem.export import export_text
 
-        with open_store(memory_options_from(kw)) as store:
+        assert options is not None
+        with open_store(options) as store:
             data = export_text(store, graph=graph, fmt=fmt)
     if output is None:
         click.echo(data.decode("utf-8"), nl=False)
     else:
-        from semmem.memory.files import write_output
+        from semmem.outputs import write_output
 
-        write_output(output, data, what="export")
+        write_output(output, data, what="export", keep=keep)
         if not quiet():
             click.echo(f"wrote {output}", err=True)
 
@@ -61,9 +70,12 @@ def export(fmt: str, graph: str, output: Path | None, **kw: Any) -> None:
 def show(output: Path, fmt: str | None, values: str, no_actions: bool, **kw: Any) -> None:
     """Draw the knowledge graph: prior types, action individuals, the scene, and the links."""
     from semmem.app import open_store
+    from semmem.outputs.writing import plan_output
     from semmem.visualize import ShowOptions, draw_knowledge
 
     options = ShowOptions.parse(values=values, actions=not no_actions, fmt=fmt)
-    with open_store(memory_options_from(kw)) as store:
-        written = draw_knowledge(store, output, options)
+    memory = memory_options_from(kw)
+    plan_output(output, "picture", [memory.files()])  # refused before the memory is opened
+    with open_store(memory) as store:
+        written = draw_knowledge(store, output, options, keep=[memory.files()])
     click.echo(f"wrote {written}")

@@ -18,11 +18,10 @@ import click
 from semmem.cli.conventions import epilog
 from semmem.cli.options import memory_options, memory_options_from, server_option, service_client
 from semmem.errors import BadInputError
-from semmem.inputs.reading import read_input
-from semmem.inputs.text import decode
+from semmem.inputs.sparql import read_query
+from semmem.user_sparql import DEFAULT_ROWS, DEFAULT_SECONDS, QueryLimits, run_query
 
 KINDS = ("instruction", "learning", "forgetting")
-MAX_QUERY_CHARS = 20000
 
 
 @click.command("history", epilog=epilog(
@@ -42,8 +41,14 @@ MAX_QUERY_CHARS = 20000
               help="Attempts and successes per action and type (what the planner prefers "
                    "actions by).")
 @click.option("--sparql", "query_file", type=click.Path(dir_okay=False, allow_dash=True),
-              help="Run a SPARQL query (SELECT, ASK or CONSTRUCT; '-': standard input) over "
-                   "the history graph.")
+              help="Run a SPARQL query (SELECT, ASK, CONSTRUCT or DESCRIBE; '-': standard "
+                   "input) over the history graph; no update, SERVICE or FROM.")
+@click.option("--time-limit", type=click.FloatRange(min=0.0, min_open=True, max=3600.0),
+              default=DEFAULT_SECONDS, show_default=True, envvar="SEMMEM_QUERY_TIME_LIMIT",
+              metavar="SECONDS", help="Stop a --sparql query that runs longer (exit 2).")
+@click.option("--max-rows", type=click.IntRange(min=1), default=DEFAULT_ROWS,
+              show_default=True, envvar="SEMMEM_QUERY_MAX_ROWS", metavar="N",
+              help="Refuse a --sparql query that gives more rows or triples (exit 2).")
 @click.option("--keep", type=click.IntRange(min=1), metavar="N",
               help="Keep N instruction and forgetting episodes (default 1000); older ones "
                    "are summarised into counts.")
@@ -54,7 +59,8 @@ MAX_QUERY_CHARS = 20000
 @server_option
 def history(as_json: bool, kind: str | None, from_cell: str | None, last: int | None,
             learned: bool, unused: bool, show_experience: bool, query_file: str | None,
-            keep: int | None, keep_unseen: float | None, **kw: Any) -> None:
+            time_limit: float, max_rows: int, keep: int | None, keep_unseen: float | None,
+            **kw: Any) -> None:
     """List what the memory did and learned: each instruction, its plan and outcome, each
     learning step, with time and cell."""
     from semmem.app import open_store
@@ -77,14 +83,17 @@ def history(as_json: bool, kind: str | None, from_cell: str | None, last: int | 
 
         sys.exit(history_on_service(client, as_json, kind=kind, cell=from_cell, last=last,
                                     learned=learned))
-    query = _query_text(query_file) if query_file is not None else None
+    query = read_query(query_file) if query_file is not None else None
+    limits = QueryLimits(seconds=time_limit, rows=max_rows)
     with open_store(memory_options_from(kw)) as store:
         if keep is not None or keep_unseen is not None:
             _set(store, keep, keep_unseen, as_json and not chosen)
             if not chosen:
                 return
         if query is not None:
-            click.echo(_sparql(store, query, as_json), nl=False)
+            graph = _simple_strings(store.history_graph())
+            click.echo(run_query(graph, query, _answer_json if as_json else _answer_text,
+                                 limits), nl=False)
         elif unused:
             _print_unused(store, as_json)
         elif show_experience:
@@ -129,30 +138,34 @@ def forget(term: str, cascade: bool, dry_run: bool, as_json: bool, **kw: Any) ->
 
 
 # ---------------------------------------------------------------------- pieces
-def _query_text(path: str) -> str:
-    # 4 bytes a character at most: a longer file cannot hold a query short enough
-    text = decode(read_input(path, "SPARQL query", 4 * MAX_QUERY_CHARS), "SPARQL query", path)
-    if len(text) > MAX_QUERY_CHARS:
-        raise BadInputError(f"the SPARQL query has {len(text)} characters; at most "
-                            f"{MAX_QUERY_CHARS} are read")
-    return text
+def _answer_text(graph: Any, query: Any, rows: int) -> str:
+    """The query's answer as ``semmem history --sparql`` prints it (in the query's process)."""
+    return _answer(graph, query, rows, as_json=False)
 
 
-def _sparql(store: Any, query: str, as_json: bool) -> str:
-    """Run a read-only query over a copy of the history graph."""
-    from rdflib.plugins.sparql import prepareQuery
+def _answer_json(graph: Any, query: Any, rows: int) -> str:
+    return _answer(graph, query, rows, as_json=True)
 
-    try:
-        prepared = prepareQuery(query)
-    except Exception as exc:  # rdflib raises the parser's own exceptions
-        raise BadInputError(f"the SPARQL query does not parse (a SELECT, ASK or CONSTRUCT "
-                            f"query is expected; updates are not run): {exc}") from None
-    result = _simple_strings(store.history_graph()).query(prepared)
-    if result.type == "CONSTRUCT" or result.type == "DESCRIBE":
-        graph = result.graph
-        assert graph is not None
-        out = graph.serialize(format="json-ld" if as_json else "turtle", encoding="utf-8")
+
+def _answer(graph: Any, query: Any, rows: int, *, as_json: bool) -> str:
+    """SELECT: tab-separated rows (JSON: SPARQL results); ASK: yes or no (JSON: the boolean);
+    CONSTRUCT, DESCRIBE: Turtle (JSON: JSON-LD). More than ``rows`` results: refused."""
+    from semmem.user_sparql import TooManyResults
+
+    result = graph.query(query.text)
+    if result.type in ("CONSTRUCT", "DESCRIBE"):
+        built = result.graph
+        assert built is not None
+        if len(built) > rows:
+            raise TooManyResults
+        out = built.serialize(format="json-ld" if as_json else "turtle", encoding="utf-8")
         return out.decode("utf-8") if isinstance(out, bytes) else str(out)
+    found = []
+    if result.type == "SELECT":
+        for row in result:
+            found.append(row)
+            if len(found) > rows:
+                raise TooManyResults
     if as_json:
         data = result.serialize(format="json")
         return (data.decode("utf-8") if isinstance(data, bytes) else str(data)) + "\n"
@@ -161,7 +174,7 @@ def _sparql(store: Any, query: str, as_json: bool) -> str:
     names = [str(v) for v in (result.vars or [])]
     lines = ["\t".join(names)]
     lines += ["\t".join("" if row[i] is None else str(row[i]) for i in range(len(names)))
-              for row in result]
+              for row in found]
     return "\n".join(lines) + "\n"
 
 

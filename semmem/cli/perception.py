@@ -121,8 +121,11 @@ def perceive(
     timing: bool,
 ) -> None:
     """Perceive the cell's camera (or RGB-D / point-cloud FILES) and write a scene file."""
+    from semmem.outputs.writing import plan_output
     from semmem.perception.deps import native_stdout_to_stderr
 
+    if output is not None:  # refused (a memory's file, a folder …) before perceiving
+        plan_output(output, "scene file")
     mode = source or ("files" if files else "sim")
     if mode == "files" and not files:
         raise BadInputError("expected RGB-D or point-cloud FILES with --from files, got none")
@@ -135,7 +138,9 @@ def perceive(
         text = _perceive(files, mode, scene_file, seed, as_json, ontology, noise, fusion,
                          pose_file, depth_scale, units, save_frame, timing)
     if output is not None:
-        _write_atomically(Path(output), text)
+        from semmem.outputs import write_output
+
+        write_output(output, text.encode("utf-8"), what="scene file")
     else:
         click.echo(text, nl=False)
 
@@ -159,14 +164,6 @@ def _as_seen(spec: Any, knowledge: Any) -> Any:
                              shape=record.shape or shape)
         records.append(record)
     return replace(spec, objects=tuple(records))
-
-
-def _write_atomically(path: Path, text: str) -> None:
-    import os
-
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
 
 
 def _perceive(files: tuple[str, ...], mode: str, scene_file: str | None, seed: int,
@@ -306,6 +303,10 @@ def train(scenes: int, epochs: int, seed: int, output: str | None, ontology: str
 
     if scenes < 1 or epochs < 1:
         raise BadInputError(f"expected at least 1 scene and 1 epoch, got {scenes} and {epochs}")
+    if output is not None:
+        from semmem.outputs.writing import plan_output
+
+        plan_output(output, "classifier weights")  # refused before hours of training
     camera = CellCamera()
     knowledge = _knowledge(ontology)
     data = render_training_set(

@@ -57,7 +57,12 @@ from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.episodes import HISTORY_GRAPH
 from semmem.memory.files import default_memory_path, packaged_ontology
 from semmem.memory.history_changes import HistoryChange, Unlearning
-from semmem.memory.memory_file import MemoryFileState, create_memory_file, inspect_memory_file
+from semmem.memory.memory_file import (
+    MemoryFileState,
+    check_memory_place,
+    create_memory_file,
+    inspect_memory_file,
+)
 from semmem.memory.ontology_file import OntologyFile, digest
 from semmem.memory.signatures import signature_label
 from semmem.memory.sparql_parser import import_sparql_engine
@@ -124,6 +129,7 @@ class EmbeddedStore(KnowledgeStore):
         self._version = ""
         self._lock_depth = 0
         self._closed = True
+        check_memory_place(self.memory_path, self.ontology_path)  # before its lock is made
         try:
             self.memory_path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:

@@ -1,6 +1,7 @@
-"""Files of semmem: where the packaged ontology and shapes lie, atomic replacement, and
-writing the files a command is asked for (``write_output``: exports, saved demonstrations,
-scene files), with failures diagnosed.
+"""Files of semmem: where the packaged ontology and shapes lie, and the atomic replacement of
+semmem's own files (memory, ontology file, caches). The files a command is asked for (exports,
+saved demonstrations, scene files, pictures) are written by the output layer,
+``semmem.outputs``.
 
 The prior knowledge (``base.owl``) and the SHACL shapes (``shapes.ttl``) are edited in the
 checkout's top-level ``ontology/`` folder (the source of truth, opened in Protégé). An
@@ -14,14 +15,11 @@ from __future__ import annotations
 
 import contextlib
 import os
-import stat
 import tempfile
 from importlib.resources import files
 from pathlib import Path
 
-from semmem.errors import BadInputError, InstallationError, diagnose_os_error
-
-EXPORT_MODE = 0o644
+from semmem.errors import InstallationError
 
 
 def ontology_dir() -> Path:
@@ -84,7 +82,7 @@ def atomic_write_bytes(path: Path, data: bytes, mode: int | None = None) -> None
         path: the file to replace.
         data: its new content.
         mode: permission bits of the new file; None keeps the temporary file's private 0600
-            (memory files), ``EXPORT_MODE`` (0644) for files written for others to read.
+            (memory files).
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -106,45 +104,3 @@ def atomic_write_bytes(path: Path, data: bytes, mode: int | None = None) -> None
         os.fsync(dir_fd)
     finally:
         os.close(dir_fd)
-
-
-def write_output(path: str | Path, data: bytes, *, what: str) -> Path:
-    """Write a file a user asked for (``-o FILE``), whole or not at all.
-
-    A regular file (new or existing) is replaced atomically with mode 0644; a symbolic link's
-    target is replaced, not the link; a character device or FIFO that exists
-    (``/dev/stdout``, ``/dev/full``, a named pipe) is written to as a stream, never replaced.
-
-    Args:
-        path: where to write.
-        data: the content.
-        what: what is written, for messages (``"export"``).
-
-    Returns:
-        The path written.
-
-    Raises:
-        BadInputError: ``path`` is a folder.
-        FileSystemError: it cannot be written (no space, read-only, permissions), diagnosed;
-            an existing file is then as it was.
-    """
-    path = Path(path)
-    try:
-        info = os.stat(path)
-    except FileNotFoundError:
-        info = None
-    except OSError as exc:
-        raise diagnose_os_error(exc, path, f"write the {what}") from None
-    if info is not None and stat.S_ISDIR(info.st_mode):
-        raise BadInputError(f"cannot write the {what} to {str(path)!r}: it is a folder; "
-                            "expected a file name")
-    try:
-        if info is not None and not stat.S_ISREG(info.st_mode):
-            with open(path, "wb") as stream:  # a device or a FIFO: a stream
-                stream.write(data)
-            return path
-        target = path.resolve() if path.is_symlink() else path
-        atomic_write_bytes(target, data, mode=EXPORT_MODE)
-    except OSError as exc:
-        raise diagnose_os_error(exc, path, f"write the {what}") from None
-    return target

@@ -18,6 +18,7 @@ import contextlib
 import logging
 import os
 import sqlite3
+import stat
 import tempfile
 from collections.abc import Callable
 from enum import StrEnum
@@ -39,6 +40,37 @@ class MemoryFileState(StrEnum):
     NEW = "new"  # absent or empty: to be created
     FAILED_CREATION = "failed_creation"  # half-created, holds nothing: to be created anew
     MEMORY = "memory"  # a semmem memory
+
+
+def check_memory_place(path: Path, ontology: Path) -> None:
+    """Refuse a memory that is no file, or would be made among devices, before anything (its
+    folder, its lock) is made for it: a memory, its lock and its ontology file are only ever
+    made beside a regular memory file, never in ``/dev`` (``semmem.outputs.places``).
+
+    Raises:
+        MemoryFileError: the memory (or its ontology file) is a folder, a device, a FIFO, a
+            socket, or would be made in ``/dev``.
+    """
+    from semmem.errors import BadInputError
+    from semmem.outputs.places import refuse_among_devices
+
+    for file, what in ((path, "memory file"), (ontology, "ontology file")):
+        try:
+            info = os.stat(file)
+        except FileNotFoundError:
+            try:
+                refuse_among_devices(file, what)
+            except BadInputError as exc:
+                raise MemoryFileError(exc.message, hint="give a --memory PATH (and "
+                                      "--ontology FILE) in an ordinary folder") from None
+            continue
+        except OSError as exc:
+            raise diagnose_os_error(exc, file, f"read the {what}") from None
+        if not stat.S_ISREG(info.st_mode):
+            kind = "a folder" if stat.S_ISDIR(info.st_mode) else "not a regular file (a " \
+                "device, a FIFO or a socket)"
+            raise MemoryFileError(f"{what} {str(file)!r} is {kind}; expected a file",
+                                  hint="give a --memory PATH of a file (a new one is made)")
 
 
 def inspect_memory_file(path: Path) -> MemoryFileState:

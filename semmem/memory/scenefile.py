@@ -241,7 +241,7 @@ def write_scene_file(spec: SceneSpec, path: str | Path | None = None) -> str:
     data = {"robot": spec.robot, "objects": [_clean(r.to_dict()) for r in spec.objects]}
     text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, allow_unicode=True)
     if path is not None:
-        from semmem.memory.files import write_output
+        from semmem.outputs import write_output
 
         write_output(path, text.encode("utf-8"), what="scene file")
     return text

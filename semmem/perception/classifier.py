@@ -120,12 +120,17 @@ class PartClassifier:
         return np.asarray(probs.numpy(), dtype=np.float64)
 
     def save(self, path: str | Path) -> None:
-        """Write the weights, classes and key (a small ``.pt`` file)."""
+        """Write the weights, classes and key (a small ``.pt`` file), through the output
+        layer (``semmem.outputs``: whole or not at all, never over a memory's files)."""
+        import io
+
+        from semmem.outputs import write_output
+
         torch = _torch()
-        target = Path(path)
-        target.parent.mkdir(parents=True, exist_ok=True)
+        buffer = io.BytesIO()
         torch.save({"state_dict": self.network.state_dict(), "classes": list(self.classes),
-                    "key": self.key, "metrics": self.metrics}, target)
+                    "key": self.key, "metrics": self.metrics}, buffer)
+        write_output(path, buffer.getvalue(), what="classifier weights")
 
     @classmethod
     def load(cls, path: str | Path) -> PartClassifier:

@@ -97,17 +97,30 @@ def write_rgbd(frame: RGBDFrame, stem: str | Path, depth_scale: float = 0.0001, 
 
     Returns:
         The JSON file's path.
-    """
-    cv2 = require("cv2")
 
+    Raises:
+        BadInputError, FileSystemError: a path the output layer refuses (a memory's file, a
+            folder, a device), a full or read-only disk; no file of the frame was written.
+    """
+    from semmem.outputs import write_outputs
+
+    files = rgbd_files(frame, stem, depth_scale, labels=labels, extra=extra)
+    write_outputs(files, what="RGB-D frame")
+    return files[-1][0]
+
+
+def rgbd_files(frame: RGBDFrame, stem: str | Path, depth_scale: float = 0.0001, *,
+               labels: NDArray[np.integer[Any]] | None = None,
+               extra: dict[str, Any] | None = None) -> list[tuple[Path, bytes]]:
+    """The files of ``write_rgbd`` and their bytes, the JSON file last."""
     base = Path(stem)
-    base.parent.mkdir(parents=True, exist_ok=True)
     color = base.with_name(base.name + "_color.png")
     depth = base.with_name(base.name + "_depth.png")
+    files: list[tuple[Path, bytes]] = []
     if frame.has_color:
-        cv2.imwrite(str(color), np.ascontiguousarray(frame.rgb[:, :, ::-1]))
+        files.append((color, _png(np.ascontiguousarray(frame.rgb[:, :, ::-1]))))
     units = np.round(np.where(frame.valid_mask(), frame.depth, 0.0) / depth_scale)
-    cv2.imwrite(str(depth), np.clip(units, 0, 65535).astype(np.uint16))
+    files.append((depth, _png(np.clip(units, 0, 65535).astype(np.uint16))))
     meta: dict[str, Any] = {**frame.intrinsics.to_dict(), "depth_scale": depth_scale}
     if frame.pose_source != PoseSource.FITTED:
         meta["camera_to_base"] = np.asarray(frame.camera_to_base).tolist()
@@ -117,12 +130,20 @@ def write_rgbd(frame: RGBDFrame, stem: str | Path, depth_scale: float = 0.0001, 
     meta["depth"] = depth.name
     if labels is not None:
         label_file = base.with_name(base.name + "_labels.png")
-        cv2.imwrite(str(label_file), np.asarray(labels, dtype=np.uint16))
+        files.append((label_file, _png(np.asarray(labels, dtype=np.uint16))))
         meta["labels"] = label_file.name
     meta.update(extra or {})
-    out = base.with_suffix(".json")
-    out.write_text(json.dumps(meta, indent=2), encoding="utf-8")
-    return out
+    files.append((base.with_suffix(".json"), json.dumps(meta, indent=2).encode("utf-8")))
+    return files
+
+
+def _png(image: NDArray[Any]) -> bytes:
+    """An image as PNG bytes."""
+    cv2 = require("cv2")
+    ok, buffer = cv2.imencode(".png", image)
+    if not ok:
+        raise BadInputError(f"OpenCV could not encode an image of shape {image.shape} as PNG")
+    return bytes(buffer.tobytes())
 
 
 def _read_json(path: Path) -> dict[str, Any]:

@@ -156,9 +156,9 @@ def _poll(service: MemoryService, every: float, stop: threading.Event) -> None:
 
 
 def _write_url(path: Path, url: str) -> None:
-    from semmem.memory.files import atomic_write_bytes
+    from semmem.outputs import write_output
 
-    atomic_write_bytes(path, (url + "\n").encode("utf-8"))
+    write_output(path, (url + "\n").encode("utf-8"), what="service's URL file")
 
 
 __all__ = ["DEFAULT_PORT", "ServeOptions", "listen", "serve", "url_of"]

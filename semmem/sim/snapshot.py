@@ -53,5 +53,8 @@ def render(client_id: int, *, width: int = 320, height: int = 240) -> np.ndarray
 
 
 def write_snapshot(client_id: int, path: Path, *, width: int = 320, height: int = 240) -> None:
-    """Render the cell and write it to ``path`` as PNG."""
-    Path(path).write_bytes(png_bytes(render(client_id, width=width, height=height)))
+    """Render the cell and write it to ``path`` as PNG (through the output layer)."""
+    from semmem.outputs import write_output
+
+    write_output(path, png_bytes(render(client_id, width=width, height=height)),
+                 what="snapshot")
