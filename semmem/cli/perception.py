@@ -177,21 +177,31 @@ def _perceive(files: tuple[str, ...], mode: str, scene_file: str | None, seed: i
 
     from semmem.memory.scenefile import read_scene_file, write_scene_file
     from semmem.perception.io import read_pose_file, write_rgbd
-    from semmem.perception.noise import CameraNoise
-    from semmem.perception.pipeline import Perceiver, PerceptionConfig
-    from semmem.perception.report import diagnostics, frame_summary
     from semmem.perception.sources import frame_from_files
     from semmem.records import SceneSpec
+    from semmem.sim.camera import CellCamera
 
     spec = read_scene_file(scene_file) if scene_file is not None else None
     pose = read_pose_file(pose_file) if pose_file else None
+    camera = CellCamera()
+    loaded = None
+    if mode != "sim":  # read (and refused) before the templates and weights are loaded
+        loaded = frame_from_files(files, camera, depth_scale=depth_scale, units=units,
+                                  camera_to_base=pose)
+    from semmem.perception.noise import CameraNoise
+    from semmem.perception.pipeline import Perceiver, PerceptionConfig
+    from semmem.perception.report import diagnostics, frame_summary
+
     knowledge = _knowledge(ontology)
     config = PerceptionConfig(fusion=fusion, seed=seed)  # type: ignore[arg-type]
-    perceiver = Perceiver.load(knowledge, config=config, classifier=fusion != "descriptor",
+    perceiver = Perceiver.load(knowledge, config=config, camera=camera,
+                               classifier=fusion != "descriptor",
                                progress=_bar("building templates"))
     rng = np.random.default_rng(seed)
     cam_noise = CameraNoise() if noise else None
-    if mode == "sim":
+    if loaded is not None:
+        frame, origin = loaded.frame, loaded.source
+    else:
         from semmem.sim.cell import SimCell
 
         if spec is None:
@@ -202,10 +212,6 @@ def _perceive(files: tuple[str, ...], mode: str, scene_file: str | None, seed: i
             light = cam_noise.light_direction(rng) if cam_noise else None
             frame = perceiver.camera.render(cell.client_id, light_direction=light)
         origin = "sim"
-    else:
-        loaded = frame_from_files(files, perceiver.camera, depth_scale=depth_scale,
-                                  units=units, camera_to_base=pose)
-        frame, origin = loaded.frame, loaded.source
     if cam_noise is not None:
         frame = cam_noise.apply(frame, rng)
     if save_frame:

@@ -50,3 +50,13 @@ MAX_DEMONSTRATION_STEPS = 1_000
 
 FIFO_WRITER_WAIT_S = 10.0
 """How long a FIFO given as an input file may wait for a writer before it is refused."""
+
+MAX_CLOUD_BYTES = 512 * MiB
+"""A point-cloud file (PCD, PLY, XYZ): a depth camera's binary PCD of 640 x 480 points with
+colour has about 5 MiB, a dense scan of ten million points about 160 MiB."""
+MAX_CLOUD_POINTS = 10_000_000
+"""Points (or PLY elements) a point-cloud file may claim in its header."""
+MAX_IMAGE_BYTES = 256 * MiB
+"""An image of an RGB-D frame (PNG, JPEG)."""
+MAX_IMAGE_PIXELS = 4096 * 4096
+"""Pixels an image may claim in its header (a 4K colour frame has 8.3 million)."""

@@ -70,6 +70,32 @@ def read_input(path: str | Path, what: str, limit: int, *,
         raise diagnose_os_error(exc, path, f"read the {what}") from None
 
 
+def file_kind(path: str | Path, what: str) -> os.stat_result:
+    """What ``path`` is, for a reader that takes files, FIFOs and pipes but no device (a
+    point cloud, an image: ``/dev/zero`` would be read to the size limit for nothing).
+
+    Raises:
+        BadInputError: missing (or a broken symbolic link), a folder, a socket, a device.
+        FileSystemError: it cannot be looked at (permissions, a loop of links), diagnosed.
+    """
+    source = Path(path)
+    try:
+        info = os.stat(source)
+    except FileNotFoundError:
+        kind = ("it is a symbolic link to a file that does not exist" if source.is_symlink()
+                else "it does not exist")
+        raise BadInputError(f"cannot read {what} {str(source)!r}: {kind}") from None
+    except OSError as exc:
+        raise diagnose_os_error(exc, source, f"read the {what}") from None
+    mode = info.st_mode
+    kind = ("a folder" if stat.S_ISDIR(mode) else "a socket" if stat.S_ISSOCK(mode)
+            else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else None)
+    if kind is not None:
+        raise BadInputError(f"cannot read {what} {str(source)!r}: it is {kind}; expected a "
+                            "file")
+    return info
+
+
 def _stdin_bytes() -> BinaryIO:
     buffer = getattr(sys.stdin, "buffer", None)
     if buffer is not None:

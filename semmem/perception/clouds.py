@@ -37,21 +37,6 @@ class PointCloud:
     shape: tuple[int, int] | None
 
 
-def _pcd_header(path: Path) -> dict[str, str]:
-    """The header fields of a PCD file (up to DATA)."""
-    fields: dict[str, str] = {}
-    with path.open("rb") as handle:
-        for _ in range(20):
-            line = handle.readline().decode("ascii", "replace").strip()
-            if not line or line.startswith("#"):
-                continue
-            key, _, value = line.partition(" ")
-            fields[key.upper()] = value
-            if key.upper() == "DATA":
-                break
-    return fields
-
-
 def read_cloud(path: str | Path, units: float = 1.0) -> PointCloud:
     """Read a point cloud file (PCD, PLY, XYZ) with open3d, with labels and organisation.
 
@@ -59,15 +44,25 @@ def read_cloud(path: str | Path, units: float = 1.0) -> PointCloud:
         path: the file.
         units: metres per unit of the file's coordinates.
 
+    The file goes through the input layer first (``semmem.inputs.clouds``): a device, a
+    folder or a FIFO nobody writes to is refused, and a header that claims more points than
+    the file holds (or than ``MAX_CLOUD_POINTS``) is refused before anything is allocated.
+
     Raises:
-        BadInputError: the file is missing or holds no points.
+        BadInputError: the file is missing, not a cloud open3d reads, or holds no points;
+            open3d's own errors are turned into this, naming the file.
     """
-    o3d = require("open3d")
+    from semmem.inputs.clouds import cloud_file
 
     target = Path(path)
-    if not target.exists():
-        raise BadInputError(f"expected a point cloud file at {target}, found none")
-    cloud = o3d.t.io.read_point_cloud(str(target))
+    with cloud_file(target) as (readable, header):
+        o3d = require("open3d")  # after the checks: a refused file is refused at once
+        try:
+            cloud = o3d.t.io.read_point_cloud(str(readable))
+        except (RuntimeError, ValueError, MemoryError) as exc:
+            raise BadInputError(f"cannot read the point cloud {str(target)!r}: open3d says "
+                                f"{_first_line(exc)}", hint="check that it is a whole PCD, "
+                                "PLY or XYZ file") from None
     if "positions" not in cloud.point or len(cloud.point.positions) == 0:
         raise BadInputError(f"expected points in {target} (PCD/PLY/XYZ), got none")
     points = cloud.point.positions.numpy().astype(np.float64) * units
@@ -77,16 +72,24 @@ def read_cloud(path: str | Path, units: float = 1.0) -> PointCloud:
         colours = raw.astype(np.float64) * (255.0 if raw.dtype.kind == "f" else 1.0)
     labels = cloud.point.label.numpy().reshape(-1).astype(np.int64) \
         if "label" in cloud.point else None
+    for name, values, columns in (("positions", points, 3), ("colours", colours, 3)):
+        if values is not None and (values.ndim != 2 or values.shape != (len(points), columns)):
+            raise BadInputError(f"cannot read the point cloud {str(target)!r}: its {name} "
+                                f"have shape {values.shape}; expected {len(points)} x {columns}")
+    if labels is not None and len(labels) != len(points):
+        raise BadInputError(f"cannot read the point cloud {str(target)!r}: it has "
+                            f"{len(labels):,} labels for {len(points):,} points; expected one "
+                            "label a point")
     shape = None
-    if target.suffix.lower() == ".pcd":
-        header = _pcd_header(target)
-        try:
-            width, height = int(header.get("WIDTH", "0")), int(header.get("HEIGHT", "1"))
-        except ValueError:
-            width, height = 0, 1
-        if height > 1 and width * height == len(points):
-            shape = (height, width)
+    width, height = header.width or 0, header.height or 1
+    if height > 1 and width * height == len(points):  # an organised PCD
+        shape = (height, width)
     return PointCloud(points=points, colours=colours, labels=labels, shape=shape)
+
+
+def _first_line(exc: BaseException) -> str:
+    lines = str(exc).strip().splitlines()
+    return lines[0][:300] if lines else type(exc).__name__
 
 
 def frame_from_organised(cloud: PointCloud, where: str = "the cloud",

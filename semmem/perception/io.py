@@ -197,8 +197,6 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
             not those of a tabletop camera (the message gives the depth scale that fits);
             no pose is given and none can be fitted.
     """
-    cv2 = require("cv2")
-
     paths = [Path(f) for f in files]
     metas = [p for p in paths if p.suffix.lower() == ".json"]
     if len(metas) != 1:
@@ -212,9 +210,7 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
         if key in meta:
             pngs.append(metas[0].parent / str(meta[key]))
     for png in pngs:
-        img = cv2.imread(str(png), cv2.IMREAD_UNCHANGED)
-        if img is None:
-            raise BadInputError(f"expected a readable PNG image at {png}, got none")
+        img = read_image_file(png)
         if img.dtype == np.uint16 and img.ndim == 2:
             depth_img = img
         elif img.dtype == np.uint8 and img.ndim == 3:
@@ -227,6 +223,12 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
     if depth_img is None:
         raise BadInputError("expected a 16-bit depth PNG for the RGB-D frame, got none")
     intrinsics = _intrinsics(meta, metas[0])
+    for name, image in (("depth", depth_img), ("colour", colour_img)):
+        if image is not None and image.shape[:2] != (intrinsics.height, intrinsics.width):
+            raise BadInputError(
+                f"the {name} image of {metas[0]} is {image.shape[1]} x {image.shape[0]} "
+                f"pixels; its JSON file says {intrinsics.width} x {intrinsics.height}",
+                hint="give the images of this frame, or fix width and height in its JSON file")
     has_color = colour_img is not None
     if colour_img is None:
         colour_img = np.zeros((intrinsics.height, intrinsics.width, 3), np.uint8)
@@ -246,6 +248,35 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
                   else PoseSource.GIVEN)
         return with_pose(frame, meta["camera_to_base"], source)
     return with_fitted_pose(frame)
+
+
+def read_image_file(path: str | Path, what: str = "image") -> NDArray[Any]:
+    """An image of an RGB-D frame, read through the input layer (``semmem.inputs.images``:
+    size, devices and FIFOs, the header's pixel count checked before decoding) and decoded
+    by OpenCV as it is stored (16-bit depth stays 16-bit).
+
+    Raises:
+        BadInputError: the input layer refuses it, or OpenCV cannot decode it (its error
+            named, never an exit 70).
+    """
+    from semmem.inputs.images import read_image
+
+    cv2 = require("cv2")
+    data, header = read_image(path, what)
+    try:
+        img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    except cv2.error as exc:
+        raise BadInputError(f"cannot read {what} {str(path)!r}: OpenCV says "
+                            f"{str(exc).strip().splitlines()[-1][:300]}") from None
+    if img is None:
+        raise BadInputError(f"cannot read {what} {str(path)!r}: OpenCV cannot decode it (a "
+                            f"damaged or cut-off {header.format} file)",
+                            hint="check that it is a whole image file")
+    if img.shape[:2] != (header.height, header.width):
+        raise BadInputError(f"cannot read {what} {str(path)!r}: it decodes to {img.shape[1]} "
+                            f"x {img.shape[0]} pixels, and its header says {header.width} x "
+                            f"{header.height}")
+    return np.asarray(img)
 
 
 def with_pose(frame: RGBDFrame, pose: Any, source: PoseSource) -> RGBDFrame:

@@ -162,16 +162,16 @@ def _camera_coordinates(points: FloatArray) -> bool:
 def _label_image(paths: Sequence[Path], frame: RGBDFrame) -> NDArray[np.int64] | None:
     """The ``labels`` PNG an RGB-D JSON file names, or None."""
     from semmem.inputs.structured import read_json_file
-    from semmem.perception.deps import require
 
     meta_file = next(p for p in paths if p.suffix.lower() == ".json")
     meta: Any = read_json_file(meta_file, "RGB-D file")
     name = meta.get("labels") if isinstance(meta, dict) else None
     if not name:
         return None
-    cv2 = require("cv2")
-    img = cv2.imread(str(meta_file.parent / str(name)), cv2.IMREAD_UNCHANGED)
-    if img is None or img.shape[:2] != frame.depth.shape:
+    from semmem.perception.io import read_image_file
+
+    img = read_image_file(meta_file.parent / str(name), "label image")
+    if img.shape[:2] != frame.depth.shape:
         raise BadInputError(f"expected a label PNG of {frame.depth.shape} pixels at "
                             f"{meta_file.parent / str(name)}, got none or another size")
     return np.asarray(img, dtype=np.int64)
