@@ -95,6 +95,42 @@ def _c_stderr_muted() -> Iterator[None]:
         os.close(target)
 
 
+class _LoggedLines:
+    """A text stream whose lines become DEBUG records of the logger ``source`` (a library's,
+    shown with ``-vv``)."""
+
+    def __init__(self, source: str) -> None:
+        self.log = logging.getLogger(source)
+        self._pending = ""
+
+    def write(self, text: str) -> int:
+        self._pending += text
+        *lines, self._pending = self._pending.split("\n")
+        for line in lines:
+            if line.strip():
+                self.log.debug("%s", line.rstrip())
+        return len(text)
+
+    def flush(self) -> None:
+        if self._pending.strip():
+            self.log.debug("%s", self._pending.rstrip())
+        self._pending = ""
+
+
+@contextlib.contextmanager
+def prints_logged(source: str) -> Iterator[None]:
+    """Meanwhile, what Python code prints on standard output or error (owlready2 prints its
+    warnings, "* Owlready2 * Warning: ignoring cyclic subclass of …") becomes DEBUG log
+    records of the logger ``source`` (``owlready2``), as the libraries' warnings are;
+    semmem prints nothing in the code it wraps."""
+    stream = _LoggedLines(source)
+    try:
+        with contextlib.redirect_stderr(stream), contextlib.redirect_stdout(stream):  # type: ignore[type-var]
+            yield
+    finally:
+        stream.flush()
+
+
 def silence_warnings() -> None:
     """Send the Python warnings of the noisy packages to the log instead of the terminal."""
     logging.captureWarnings(True)

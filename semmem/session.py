@@ -9,7 +9,6 @@ the executor observes afterwards.
 
 from __future__ import annotations
 
-import re
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -32,6 +31,7 @@ from semmem.grounding import model as q
 from semmem.grounding.model import Grounding, PlannedStep, Proposal, Question
 from semmem.grounding.planner import PlanContext, ground, unknown_words_question
 from semmem.language.frames import Frame
+from semmem.language.normalize import unspoken_characters
 from semmem.language.parser import parse
 from semmem.learning.type_answers import parse_type_answer
 from semmem.memory.changes import Learning, SceneChange
@@ -49,9 +49,6 @@ SHOW_ME = frozenset({"show me", "show", "i will show you", "i'll show you", "let
                      "demonstrate", "watch me"})
 Demonstrator = Callable[[str, str, str | None], str]
 MAX_ROUNDS = 8
-# ordinary punctuation (quotes, ; : ( )) is read as punctuation: values are bound parameters
-_FORBIDDEN = re.compile("[`{}<>\\[\\]\\\\$|&^~*=#@%\x00-\x08\x0b-\x1f\x7f-\x9f\ud800-\udfff"
-                        "\ufffe\uffff]")
 
 
 class Executor(Protocol):
@@ -149,12 +146,10 @@ def check_instruction(text: str) -> str:
     if len(text) > MAX_INSTRUCTION_CHARS:
         raise InstructionError(f"the instruction has {len(text)} characters; at most "
                                f"{MAX_INSTRUCTION_CHARS} are accepted")
-    bad = sorted(set(_FORBIDDEN.findall(text)))
-    if bad:
-        shown = " ".join(repr(c) for c in bad)
-        raise InstructionError(
-            f"the instruction contains characters that are not part of a spoken instruction: "
-            f"{shown}; expected words, numbers and the punctuation , . ; : ! ? - ' \" ( )")
+    # ordinary punctuation (quotes, ; : ( )) is read as punctuation: values are bound
+    unspoken = unspoken_characters(text, code=True)
+    if unspoken is not None:
+        raise InstructionError(unspoken)
     return text
 
 

@@ -17,9 +17,30 @@ import unicodedata
 #: Longest instruction, in characters, that is parsed; longer text gives ``ok: false``.
 MAX_CHARS = 2000
 
+#: Characters that are no text at all (controls but tab and line feed, lone surrogates,
+#: non-characters): an instruction holding one is refused on every path (parse, run, the
+#: shell, the service), as answers files and piped answers refuse them.
+CONTROL_CHARACTERS = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\ud800-\udfff\ufffe\uffff]")
+#: Characters of code, not of speech (braces, brackets, ``$`` …): refused by ``semmem run``
+#: before the parser (values are bound parameters, so this is care, not the defence).
+CODE_CHARACTERS = re.compile("[`{}<>\\[\\]\\\\$|&^~*=#@%]")
+
 #: Punctuation tokens: clause-inner and sentence-final marks.
 INNER_MARKS = frozenset({",", ";", ":"})
 FINAL_MARKS = frozenset({".", "!", "?"})
+
+def unspoken_characters(text: str, *, code: bool = False) -> str | None:
+    """Why ``text`` cannot be a spoken instruction (it holds control characters, or with
+    ``code`` characters of code), naming them; None when it can."""
+    bad = set(CONTROL_CHARACTERS.findall(text))
+    if code:
+        bad |= set(CODE_CHARACTERS.findall(text))
+    if not bad:
+        return None
+    shown = " ".join(repr(c) for c in sorted(bad))
+    return (f"the instruction contains characters that are not part of a spoken instruction: "
+            f"{shown}; expected words, numbers and the punctuation , . ; : ! ? - ' \" ( )")
+
 
 _TOKEN = re.compile(r"[^\W_]+(?:['\-][^\W_]+)*|[,;:.!?()]")
 _APOSTROPHES = str.maketrans(

@@ -96,7 +96,7 @@ from semmem.language.checks import problems
 from semmem.language.clause import PRONOUN_RELATION, ClauseReader, is_plain_pronoun
 from semmem.language.frames import Frame, NounPhrase, Relation, Step
 from semmem.language.lexicon import Lexicon
-from semmem.language.normalize import MAX_CHARS, normalise
+from semmem.language.normalize import MAX_CHARS, normalise, unspoken_characters
 from semmem.language.nounphrase import (
     NP_START,
     Cursor,
@@ -178,6 +178,9 @@ class Parser:
                 error=f"instruction too long: {len(text)} characters, at most "
                 f"{MAX_CHARS} are accepted",
             )
+        unspoken = unspoken_characters(text)
+        if unspoken is not None:  # refused as run, the shell and answers files refuse it
+            return Frame(instruction=text, ok=False, error=unspoken)
         try:
             return self._parse(text)
         except Exception as exc:  # the contract: never raise on any string

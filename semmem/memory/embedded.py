@@ -69,6 +69,7 @@ from semmem.memory.sparql_parser import import_sparql_engine
 from semmem.memory.store import KnowledgeStore, Param, Row
 from semmem.memory.terms import BASE, IRI, SCENE_ROOT, SKOS_ALT, scene_graph, scene_iri
 from semmem.memory.vocabulary_cache import VocabularyCache
+from semmem.noise import prints_logged
 from semmem.reasoner.queries import load_query
 from semmem.reasoner.server import HermitServer
 from semmem.records import SceneObject, Signature
@@ -386,7 +387,8 @@ class EmbeddedStore(KnowledgeStore):
                 bound.append(entity)
             else:
                 bound.append(p)
-        return [tuple(_value(v) for v in row) for row in prepared.execute(bound)]
+        with prints_logged("owlready2"):  # its warnings (a cyclic subclass) go to the log
+            return [tuple(_value(v) for v in row) for row in prepared.execute(bound)]
 
     def _prepare(self, query: str) -> Any:
         """Prepare a query once per store.
@@ -448,7 +450,7 @@ class EmbeddedStore(KnowledgeStore):
         to disk before it returns (learning and forgetting, whose ontology file is replaced
         with it), where a scene or history change is synced at the next checkpoint
         (``use_write_ahead_log``)."""
-        with self._process_lock():
+        with self._process_lock(), prints_logged("owlready2"):
             self._refresh()
             if durable:
                 _synchronous(self.world.graph.db, "FULL")
