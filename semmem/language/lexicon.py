@@ -8,7 +8,7 @@ type learned in dialogue or added in Protégé is understood at once.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -135,6 +135,32 @@ def _singular_noun(term: str, types: Mapping[str, str]) -> str | None:
         return key
     nouns = sorted(noun for noun, cls in types.items() if cls == term)
     return nouns[0] if nouns else None
+
+
+def word_clashes(rows: Iterable[tuple[str, str, str]]) -> dict[str, list[tuple[str, str]]]:
+    """The words that name more than one term: ``{"pick": [("action", "Pick"), ("type",
+    "Nut")]}``. A lexicon keeps one term a word (the parser would read "pick the nut" with
+    "pick" as a noun, and find no action), so such an ontology is refused.
+
+    Args:
+        rows: ``(kind, term, word)`` as ``from_rows`` takes them (a term's IRI or local
+            name; a robot class is also a type, so one term under two kinds is no clash).
+    """
+    terms: dict[str, dict[str, str]] = {}
+    for kind, term, word in rows:
+        if kind not in _KINDS:  # plurals and placing are facts about those words
+            continue
+        key = " ".join(str(word).lower().split())
+        if key:
+            terms.setdefault(key, {}).setdefault(str(term), kind)
+    return {word: sorted((kind, local_name(term)) for term, kind in named.items())
+            for word, named in sorted(terms.items()) if len(named) > 1}
+
+
+def describe_clash(word: str, named: Sequence[tuple[str, str]]) -> str:
+    """``'pick' is the word of the action Pick and of the type Nut``."""
+    said = [f"the {'colour' if kind == 'color' else kind} {term}" for kind, term in named]
+    return f"{word!r} is the word of {', '.join(said[:-1])} and of {said[-1]}"
 
 
 def lexicon_from_ontology_file(path: str | Path) -> Lexicon:

@@ -20,7 +20,7 @@ from rdflib import OWL, RDF, URIRef
 
 from semmem.errors import OntologyError, did_you_mean
 from semmem.memory.files import packaged_shapes
-from semmem.memory.terms import BASE, BASE_ONTOLOGY
+from semmem.memory.terms import BASE, BASE_ONTOLOGY, SCENE_ROOT
 from semmem.memory.validation import Validator
 from semmem.reasoner.checks import check_entailments
 from semmem.reasoner.classification import Classification, with_inferred_hierarchy
@@ -84,7 +84,8 @@ def check_prior_source(source: OntologySource, origin: str,
 class PriorProblem:
     """One reason an ontology file cannot be a memory's prior knowledge."""
 
-    kind: str  # not-semmem | missing-terms | invalid-iri | shapes | unknown-skill
+    kind: str  # not-semmem | not-prior | missing-terms | invalid-iri | word-clash | shapes
+    #            | unknown-skill
     message: str
     hint: str = ""
 
@@ -109,7 +110,19 @@ def _header_problems(graph: rdflib.Graph, origin: str) -> list[PriorProblem]:
             "not-semmem", f"ontology file {origin!r} is not the semmem prior knowledge: it "
             f"does not declare the ontology <{BASE_ONTOLOGY}>"))
         return out
+    others = sorted(str(s) for s in graph.subjects(RDF.type, OWL.Ontology)
+                    if s != URIRef(BASE_ONTOLOGY))
     subjects = {s for s in graph.subjects() if isinstance(s, URIRef)}
+    kept = sorted({_memory_graph(str(s)) for s in subjects} - {None})
+    if others or kept:
+        named = others or [str(k) for k in kept]
+        out.append(PriorProblem(
+            "not-prior", f"ontology file {origin!r} holds more than the prior knowledge: "
+            f"{'the ontologies' if others else 'terms of'} {', '.join(named[:4])}"
+            + (" beside it" if others else "") + " (an export of --graph all, scene or "
+            "history is no ontology file of a memory)",
+            "export the prior alone: semmem export --graph prior --format xml -o FILE"))
+        return out
     missing = [t for t in REQUIRED_TERMS if URIRef(BASE + t) not in subjects]
     if missing:
         out.append(PriorProblem(
@@ -121,7 +134,38 @@ def _header_problems(graph: rdflib.Graph, origin: str) -> list[PriorProblem]:
             "invalid-iri",
             f"ontology file {origin!r} has invalid IRIs: {', '.join(repr(b) for b in bad[:5])}",
             "an IRI has a scheme (https:) and no spaces, quotes, <, >, {, }, | or ^"))
+    if not out:
+        out.extend(_word_problems(graph, origin))
     return out
+
+
+def _memory_graph(iri: str) -> str | None:
+    """The scene or history graph of the memory that ``iri`` belongs to, or None."""
+    from semmem.memory.episodes import HISTORY_GRAPH
+
+    if iri.startswith(SCENE_ROOT):
+        return SCENE_ROOT + iri[len(SCENE_ROOT):].split("#", 1)[0]
+    if iri == HISTORY_GRAPH or iri.startswith(HISTORY_GRAPH + "#"):
+        return HISTORY_GRAPH
+    return None
+
+
+def _word_problems(graph: rdflib.Graph, origin: str) -> list[PriorProblem]:
+    """Labels and synonyms that name two terms (a verb given to a type as its label): the
+    lexicon keeps one, and instructions would be misread."""
+    from semmem.language.lexicon import describe_clash, word_clashes
+    from semmem.reasoner.queries import load_query
+
+    rows = [(str(kind), str(term), str(word)) for query in ("lexicon", "lexicon_extra")
+            for kind, term, word in graph.query(load_query(query))]  # type: ignore[misc]
+    clashes = word_clashes(rows)
+    if not clashes:
+        return []
+    return [PriorProblem(
+        "word-clash", f"ontology file {origin!r} gives one word to several terms: "
+        + "; ".join(describe_clash(w, named) for w, named in list(clashes.items())[:5]),
+        "give each term its own label and synonyms (rdfs:label, skos:altLabel): an "
+        "instruction's word must name one thing")]
 
 
 def _action_problems(graph: rdflib.Graph, origin: str, skill_names: Collection[str] | None,

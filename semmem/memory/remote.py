@@ -959,6 +959,26 @@ def _restore_ops(r: Restore) -> list[str]:
     return ops
 
 
+def server_prior(url: str, *, timeout: float = DEFAULT_TIMEOUT_S) -> bytes:
+    """The prior knowledge the SPARQL server at ``url`` holds, as N-Triples (empty: none yet),
+    read as a cell reads it (credentials from ``SEMMEM_STORE_USER``/``_PASSWORD``); for
+    ``semmem check --store``, which writes nothing.
+
+    Raises:
+        StoreError: the server cannot be reached or sends something else.
+    """
+    auth = None
+    if os.environ.get("SEMMEM_STORE_USER"):
+        auth = (os.environ["SEMMEM_STORE_USER"], os.environ.get("SEMMEM_STORE_PASSWORD", ""))
+    scheme = os.environ.get("SEMMEM_STORE_AUTH") or AuthScheme.AUTO
+    endpoint = SparqlEndpoint(url, auth, timeout, scheme)
+    data = endpoint.post([("query", f"CONSTRUCT {{ ?s ?p ?o }} WHERE {{ GRAPH "
+                                    f"{iri_term(BASE_ONTOLOGY)} {{ ?s ?p ?o }} }}")],
+                         "application/n-triples")
+    graph = _normalised(data, endpoint.url)
+    return graph.serialize(format="nt", encoding="utf-8") if len(graph) else b""
+
+
 def _normalised(ntriples: bytes, url: str) -> rdflib.Graph:
     """Parse N-Triples; a literal without datatype or language becomes ``xsd:string`` (RDF 1.1
     makes them one, rdflib does not; owlready2 and the ontology file write ``xsd:string``).

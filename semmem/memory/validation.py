@@ -274,11 +274,17 @@ class Validator:
             path = report.value(result, SH.resultPath)
             message = report.value(result, SH.resultMessage)
             value = report.value(result, SH.value)
+            field = _field_name(path, report)
+            datatype = _datatype_expected(report, result, self._shapes)
+            if datatype is not None:  # the shape's own words are about the range: say the type
+                message = (f"{field} must be a number of type {datatype}"
+                           if datatype in NUMBER_TYPES else f"{field} must be of type {datatype}")
+                value = _typed(value)
             problems.append(Problem(
                 where=str(where(focus)),
-                field=_field_name(path, report),
+                field=field,
                 message=str(message) if message is not None else "does not conform",
-                value=_show(value),
+                value=value if isinstance(value, str) else _show(value),
             ))
         return sorted(problems, key=lambda p: (p.where, p.field))
 
@@ -390,6 +396,40 @@ def _field_name(path: object, report: rdflib.Graph) -> str:
         except Exception:
             return "value"
     return "value"
+
+
+NUMBER_TYPES = frozenset({"xsd:double", "xsd:float", "xsd:decimal", "xsd:integer"})
+
+
+def _datatype_expected(report: rdflib.Graph, result: object,
+                       shapes: rdflib.Graph) -> str | None:
+    """The datatype a result's shape asks for, when the result is a datatype violation
+    (``sh:DatatypeConstraintComponent``), as ``xsd:double``; else None."""
+    if report.value(result, SH.sourceConstraintComponent) != SH.DatatypeConstraintComponent:
+        return None
+    shape = report.value(result, SH.sourceShape)
+    expected = None
+    if shape is not None:
+        expected = report.value(shape, SH.datatype) or shapes.value(shape, SH.datatype)
+    if expected is None:
+        return "the one the shapes give"
+    return _xsd(expected)
+
+
+def _typed(value: object) -> str | None:
+    """A literal with its datatype (``'10' of type xsd:integer``), for a datatype violation."""
+    if isinstance(value, Literal):
+        kind = (f"of type {_xsd(value.datatype)}" if value.datatype is not None
+                else "a plain string" if value.language is None
+                else f"a string in language {value.language!r}")
+        return f"{str(value)!r}, {kind}"
+    return _show(value)
+
+
+def _xsd(iri: object) -> str:
+    text = str(iri)
+    xsd = "http://www.w3.org/2001/XMLSchema#"
+    return f"xsd:{text[len(xsd):]}" if text.startswith(xsd) else text
 
 
 def _show(value: object) -> str | None:

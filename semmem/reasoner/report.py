@@ -9,7 +9,9 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from semmem.errors import OntologyError
+from semmem.errors import OntologyError, SemmemError
+from semmem.inputs.limits import MAX_ONTOLOGY_BYTES
+from semmem.inputs.reading import read_input
 from semmem.memory.prior_check import structural_problems
 from semmem.memory.terms import local_name
 from semmem.memory.validation import Validator
@@ -40,15 +42,24 @@ class OntologyReport:
 
 def check_ontology_file(path: Path, skill_names: Collection[str] | None,
                         validator: Validator | None = None) -> OntologyReport:
-    """Run every check on an ontology file; writes nothing (but the reasoner's cache)."""
-    report = OntologyReport(file=str(path))
+    """Run every check on an ontology file; writes nothing (but the reasoner's cache). The
+    file is read as the memory reads it (``semmem.inputs``: its size bounded, a FIFO waited
+    for a while, a folder or a device refused)."""
     try:
-        data = path.read_bytes()
-    except OSError as exc:
-        report.problems.append(f"cannot read {str(path)!r}: {exc}")
-        return report
+        data = read_input(path, "ontology file", MAX_ONTOLOGY_BYTES)
+    except SemmemError as exc:
+        return OntologyReport(file=str(path), problems=[exc.message])
+    return check_ontology_data(data, str(path), path.parent, skill_names, validator)
+
+
+def check_ontology_data(data: bytes, origin: str, folder: Path | None,
+                        skill_names: Collection[str] | None,
+                        validator: Validator | None = None) -> OntologyReport:
+    """Run every check on the bytes of an ontology (a file's, or a SPARQL server's prior as
+    N-Triples); ``folder`` is where its imports may lie (None: none)."""
+    report = OntologyReport(file=origin)
     try:
-        source = read_ontology(data, str(path), path.parent)
+        source = read_ontology(data, origin, folder)
     except OntologyError as exc:
         report.problems.append(str(exc))
         return report
@@ -56,7 +67,7 @@ def check_ontology_file(path: Path, skill_names: Collection[str] | None,
     report.format = str(source.format)
     report.imports = [str(p) for p in source.imported]
     report.triples = len(graph)
-    found = structural_problems(graph, str(path), skill_names, validator, shapes=False)
+    found = structural_problems(graph, origin, skill_names, validator, shapes=False)
     report.problems.extend(p.message for p in found)
     defined = definitions(graph)
     report.defined_classes = sorted(defined)
@@ -73,7 +84,7 @@ def check_ontology_file(path: Path, skill_names: Collection[str] | None,
     report.problems.extend(reasoner_problems(graph, result))
     checked = with_inferred_hierarchy(graph, result) if result.consistent else graph
     report.problems.extend(p.message for p in structural_problems(
-        checked, str(path), skill_names, validator, header=False))
+        checked, origin, skill_names, validator, header=False))
     report.ok = not report.problems
     return report
 
