@@ -13,8 +13,10 @@ Whenever the server cannot answer (its class or Java is missing, it died, it ans
 something else) the request is run as a process of its own instead: the server makes things
 faster, never different. A request past its time limit kills the server (the next request
 starts a fresh one) and is an error, as it is for a process of its own. The server ends when
-it is closed, when its owner's process ends (its input closes), or after ``IDLE_S`` seconds
-without a request.
+it is closed, when its owner's process ends (its input closes; and, even while it reasons,
+its own watch sees within 0.2 s that its parent is gone, however the owner died: SIGKILL
+too), or after ``IDLE_S`` seconds without a request. A process of its own is tied to the
+thread that waits for it (``PR_SET_PDEATHSIG``): killed with its owner.
 """
 
 from __future__ import annotations
@@ -37,6 +39,7 @@ SERVER_DIR = Path(__file__).resolve().parent / "java"
 IDLE_S = 300  # the server ends itself after this long without a request
 REUSE_S = 240  # ... and is not reused after this long (a fresh one is started instead)
 START_S = 60.0  # the longest the server may take to say it is ready
+PR_SET_PDEATHSIG = 1  # prctl(2)
 
 
 @dataclass(frozen=True)
@@ -69,10 +72,23 @@ def run_process(args: list[str], timeout_s: float = TIMEOUT_S) -> HermitRun:
            "org.semanticweb.HermiT.cli.CommandLine", *args]
     try:
         done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s,
-                              check=False)
+                              check=False, preexec_fn=die_with_parent)
     except subprocess.TimeoutExpired:
         raise OntologyError(f"HermiT took more than {timeout_s:g} s") from None
     return HermitRun(done.returncode, done.stdout, done.stderr)
+
+
+def die_with_parent() -> None:
+    """In a child process before it runs its program: have the kernel kill it (SIGKILL) when
+    the thread that started it ends, whatever ends it (Linux's ``PR_SET_PDEATHSIG``; nothing
+    elsewhere)."""
+    import ctypes
+    import signal
+
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    except (OSError, AttributeError):
+        return
 
 
 class HermitServer:

@@ -3,6 +3,7 @@ process of its own would, and never outliving its owner."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import signal
@@ -221,3 +222,83 @@ def test_a_store_refused_at_open_stops_the_server_it_started(tmp_path, monkeypat
     with pytest.raises(OntologyError, match="inconsistent"):
         EmbeddedStore(tmp_path / "memory.sqlite3", onto)
     assert _server_children() == before
+
+
+# ---------------------------------------------------------------------- killed owners
+# Issue 29: one SIGKILL in 20 of a learning step left the reasoner's JVM running. A killed
+# owner closes the server's input, but a JVM busy with a request reads it only afterwards,
+# and a process of its own never reads it. Each test keeps HermiT busy for ever (its input is
+# a FIFO nobody writes to), kills the owner with SIGKILL, and expects the JVM gone at once.
+_OWNER = """
+import os, signal, sys, threading, time
+sys.path.insert(0, {root!r})
+from semmem.reasoner.server import HermitServer, run_process
+fifo = {fifo!r}
+mode = {mode!r}
+if mode == "server":
+    hermit = HermitServer()
+    assert hermit.run(["-k", "file://" + {small!r}]).returncode == 0  # answering
+    print(hermit.pid, flush=True)
+    if {held!r}:  # a child that keeps the server's input open after the owner is gone
+        child = os.fork()
+        if child == 0:
+            time.sleep(60)
+            os._exit(0)
+        print(child, flush=True)
+    threading.Thread(target=hermit.run, args=(["-k", "file://" + fifo],),
+                     daemon=True).start()
+else:
+    threading.Thread(target=run_process, args=(["-k", "file://" + fifo],),
+                     daemon=True).start()
+time.sleep({busy_s!r})  # the request is under way (HermiT waits on the FIFO)
+print("busy", flush=True)
+time.sleep(600)
+"""
+
+
+def _java_children(pid: int) -> list[int]:
+    out = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            stat = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            cmd = (entry / "cmdline").read_bytes()
+        except OSError:
+            continue
+        if int(stat[1]) == pid and b"java" in cmd:
+            out.append(int(entry.name))
+    return out
+
+
+@pytest.mark.parametrize("mode, held", [("server", False), ("server", True),
+                                        ("process", False)],
+                         ids=["server-busy", "server-busy-input-held-open", "process-of-its-own"])
+def test_the_reasoner_ends_when_its_owner_is_killed_while_it_reasons(tmp_path, mode, held):
+    fifo = tmp_path / "never-written.owl"
+    os.mkfifo(fifo)
+    small = tmp_path / "elsewhere" / "small.nt"  # not beside the FIFO: HermiT's OWL API
+    small.parent.mkdir()                          # opens every file of an ontology's folder
+    small.write_text(f"<http://x/A> {RDF_TYPE} <{OWL}Class> .\n")
+    script = _OWNER.format(root=str(ROOT), fifo=str(fifo), mode=mode, held=held, small=str(small),
+                           busy_s=3.0 if mode == "server" else 5.0)
+    owner = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    holder = None
+    try:
+        assert owner.stdout is not None
+        lines = [owner.stdout.readline().strip()
+                 for _ in range({"server": 2, "process": 1}[mode] + held)]
+        assert lines[-1] == "busy", lines
+        holder: int | None = int(lines[1]) if held else None
+        java = [int(lines[0])] if mode == "server" else _java_children(owner.pid)
+        assert java and all(not _gone(p, within_s=0.2) for p in java), "HermiT is not running"
+        owner.send_signal(signal.SIGKILL)
+        owner.wait(timeout=10)
+        assert all(_gone(p, within_s=5) for p in java), "the reasoner outlived its owner"
+        if holder is not None:
+            assert not _gone(holder, within_s=0.1)  # its input was still open: the watch did it
+    finally:
+        owner.kill()
+        for pid in [*([holder] if held and holder else []), *_java_children(owner.pid)]:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)

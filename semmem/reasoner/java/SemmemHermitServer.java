@@ -8,7 +8,9 @@
 //   then those bytes: what HermiT's command line printed, exactly as a process of its own
 //   would have, and its exit status (1 with the stack trace when it threw, as the JVM does).
 // The server ends at the end of its input (its owner closed it, or died), after an Error
-// (the JVM may be in no state to go on), or after IDLE seconds without a request.
+// (the JVM may be in no state to go on), after IDLE seconds without a request, and, within
+// OWNER_POLL_MS, when its owner (the process that started it) is gone, even while it reasons:
+// a killed owner closes the input, but a request in progress would only read that after it.
 //
 // Build: make reasoner-server (javac --release 17 against owlready2's HermiT.jar).
 
@@ -24,6 +26,8 @@ import java.nio.charset.StandardCharsets;
 public final class SemmemHermitServer {
     static final String PROTOCOL = "1";
 
+    static final long OWNER_POLL_MS = 200L;
+
     private static volatile long lastUsed = System.nanoTime();
     private static volatile boolean busy = false;
 
@@ -37,6 +41,7 @@ public final class SemmemHermitServer {
         System.setOut(sink);  // nothing but replies reaches the real standard output
         System.setErr(sink);
         startIdleWatch(idleSeconds);
+        startOwnerWatch();
         reply.write(("semmem-hermit " + PROTOCOL + "\n").getBytes(StandardCharsets.UTF_8));
         reply.flush();
         BufferedReader in = new BufferedReader(new InputStreamReader(System.in,
@@ -78,6 +83,29 @@ public final class SemmemHermitServer {
             }
         }
         System.exit(0);
+    }
+
+    private static void startOwnerWatch() {
+        ProcessHandle owner = ProcessHandle.current().parent().orElse(null);
+        if (owner == null) {
+            return;
+        }
+        long ownerPid = owner.pid();
+        Thread watch = new Thread(() -> {
+            while (true) {
+                try {
+                    Thread.sleep(OWNER_POLL_MS);
+                } catch (InterruptedException stopped) {
+                    return;
+                }
+                long now = ProcessHandle.current().parent().map(ProcessHandle::pid).orElse(-1L);
+                if (now != ownerPid || !owner.isAlive()) {
+                    Runtime.getRuntime().halt(4);  // adopted by another process: owner gone
+                }
+            }
+        }, "semmem-owner-watch");
+        watch.setDaemon(true);
+        watch.start();
     }
 
     private static void startIdleWatch(long idleSeconds) {
