@@ -17,10 +17,11 @@ import unicodedata
 #: Longest instruction, in characters, that is parsed; longer text gives ``ok: false``.
 MAX_CHARS = 2000
 
-#: Characters that are no text at all (controls but tab and line feed, lone surrogates,
-#: non-characters): an instruction holding one is refused on every path (parse, run, the
-#: shell, the service), as answers files and piped answers refuse them.
-CONTROL_CHARACTERS = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\ud800-\udfff\ufffe\uffff]")
+#: Characters that are no text at all (controls but tab, line feed and carriage return, which
+#: are white space; lone surrogates; non-characters): an instruction holding one is refused on
+#: every path (parse, run, the shell, the service), as answers files and piped answers are.
+CONTROL_CHARACTERS = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\ud800-\udfff"
+                                "\ufffe\uffff]")
 #: Characters of code, not of speech (braces, brackets, ``$`` …): refused by ``semmem run``
 #: before the parser (values are bound parameters, so this is care, not the defence).
 CODE_CHARACTERS = re.compile("[`{}<>\\[\\]\\\\$|&^~*=#@%]")

@@ -288,7 +288,7 @@ BAD_LESSONS: dict[str, tuple[tuple[str, ...], str | None, str]] = {
     "prior knowledge": (("forget", "Nut"), None, "prior knowledge"),
     "a word nothing learned": (("forget", "gizmo"), None, "gizmo"),
     "an update as a query": (("history", "--sparql", "QUERY"), "DELETE WHERE { ?s ?p ?o }",
-                             "does not parse"),
+                             "is an update (DELETE WHERE)"),
     "a query that does not parse": (("history", "--sparql", "QUERY"), "SELECT ?x WHERE {",
                                     "does not parse"),
     "a history too short": (("history", "--keep", "3"), None, "keeps 10 to"),
