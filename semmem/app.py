@@ -51,19 +51,30 @@ class MemoryOptions:
 
 
 def open_store(options: MemoryOptions, registry: SkillRegistry | None = None) -> KnowledgeStore:
-    """Open the memory the options name."""
+    """Open the memory the options name, and undo the dialogues a killed process left half
+    done (``semmem.learning.dialogues.recover``), so that it is read whole."""
     registry = registry or SkillRegistry.from_entry_points()
+    store: KnowledgeStore
     if options.store_url is not None:
         try:
             from semmem.memory.remote import RemoteStore
         except ImportError:
             raise BadInputError("this semmem has no remote store yet (--store)") from None
-        return RemoteStore(options.store_url, update_url=options.update_url,
-                           cell=options.cell, skill_names=registry)
-    from semmem.memory.embedded import EmbeddedStore
+        store = RemoteStore(options.store_url, update_url=options.update_url,
+                            cell=options.cell, skill_names=registry)
+    else:
+        from semmem.memory.embedded import EmbeddedStore
 
-    return EmbeddedStore(options.memory_path, options.ontology, cell=options.cell,
-                         skill_names=registry)
+        store = EmbeddedStore(options.memory_path, options.ontology, cell=options.cell,
+                              skill_names=registry)
+    from semmem.learning.dialogues import recover
+
+    try:
+        recover(store, validator, sorted(registry.names()))
+    except BaseException:
+        store.close()
+        raise
+    return store
 
 
 def read_lexicon(options: MemoryOptions) -> Lexicon:

@@ -153,11 +153,14 @@ def summarised(store: KnowledgeStore) -> dict[str, Any]:
 
 # ---------------------------------------------------------------------- recording
 def record_run(store: KnowledgeStore, result: RunResult,
-               scene_change: SceneChange | None = None) -> Episode | None:
+               scene_change: SceneChange | None = None,
+               also: HistoryChange | None = None) -> Episode | None:
     """Keep one instruction's episode (and summarise the oldest episodes when the history is
     full), with ``scene_change`` (the objects the run acted on, as the scene's last
-    referents) in the same transaction where the store can. A history that cannot be written
-    is logged, never fails the run; the scene change is applied all the same.
+    referents) in the same transaction where the store can, and ``also`` in the same
+    history change (the closing of its dialogue, ``semmem.learning.dialogues``). A history
+    that cannot be written is logged, never fails the run; the scene change is applied all
+    the same.
 
     Returns:
         The episode kept, or None when it could not be.
@@ -165,6 +168,8 @@ def record_run(store: KnowledgeStore, result: RunResult,
     try:
         episode = instruction_episode(store, result)
         change = HistoryChange(add=tuple(episode.triples()))
+        if also is not None:
+            change = change + also
         for _attempt in range(3):
             limits, held = held_episodes(store)
             prune = prune_change(store, limits, adding=1, held=held)

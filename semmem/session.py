@@ -9,6 +9,7 @@ the executor observes afterwards.
 
 from __future__ import annotations
 
+import logging
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -40,9 +41,11 @@ from semmem.memory.store import KnowledgeStore
 from semmem.records import PerceivedObject, SceneSpec, Signature
 
 if TYPE_CHECKING:  # the learner and the shapes (rdflib, the reasoner): when they are used
+    from semmem.learning.dialogues import DialogueMark
     from semmem.learning.learner import Learner
     from semmem.memory.validation import Validator
 
+log = logging.getLogger("semmem")
 MAX_INSTRUCTION_CHARS = 2000
 SHOW_ME_ANSWER = "show me"
 SHOW_ME = frozenset({"show me", "show", "i will show you", "i'll show you", "let me show you",
@@ -183,21 +186,57 @@ class Session:
         self.activity = activity
         self.last_action: str | None = None
         self._referents: SceneChange | None = None  # the objects the running step acted on
+        self._dialogue: DialogueMark | None = None  # the running instruction's, once it learns
+        self._instruction = ""
 
     # ------------------------------------------------------------------ run
     def run(self, instruction: str) -> RunResult:
         """Run one instruction to its end: done, a question left open, a refusal, a failure;
-        the memory's history keeps it (``semmem.history``), unless it was bad input."""
+        the memory's history keeps it (``semmem.history``), unless it was bad input.
+
+        What its dialogue learned is kept only with its episode (``semmem.learning.
+        dialogues``): a run that raises, or whose episode cannot be kept, undoes it."""
         self._referents = None
-        result = self._run(instruction)
+        self._dialogue = None
+        self._instruction = instruction
+        try:
+            result = self._run(instruction)
+        except BaseException:
+            self._undo_dialogue("the run ended with an error")
+            raise
         referents, self._referents = self._referents, None
+        dialogue, self._dialogue = self._dialogue, None
+        closing = dialogue.closing() if dialogue is not None else None
         if self.keep_history and result.status != "error":  # bad input changes nothing
             from semmem.history import record_run
 
-            record_run(self.store, result, scene_change=referents)  # in one transaction
-        elif referents is not None:
-            self.store.apply_scene_change(referents)
+            kept = record_run(self.store, result, scene_change=referents,  # one transaction
+                              also=closing)
+            if kept is None and dialogue is not None:
+                self._dialogue = dialogue
+                self._undo_dialogue("its episode could not be kept")
+                result.learned = []
+        else:
+            if referents is not None:
+                self.store.apply_scene_change(referents)
+            if closing is not None:
+                self.store.update_history(closing)
         return result
+
+    def _undo_dialogue(self, why: str) -> None:
+        """Undo what this run's dialogue learned (nothing when it learned nothing)."""
+        dialogue, self._dialogue = self._dialogue, None
+        if dialogue is None:
+            return
+        from semmem.learning.dialogues import undo
+
+        reason = f"undone: the dialogue of {dialogue.instruction!r} ended early ({why})"
+        try:
+            undo(self.store, self.validator, dialogue.node,
+                 [str(e).rsplit("#", 1)[-1] for e in dialogue.episodes], reason)
+        except SemmemError as exc:  # the mark stays: the next opening undoes it
+            log.warning("what the dialogue of %r learned could not be undone now (%s); the "
+                        "next opening of the memory undoes it", dialogue.instruction, exc)
 
     def _run(self, instruction: str) -> RunResult:
         try:
@@ -314,8 +353,12 @@ class Session:
         return self._learner
 
     def _commit(self, learning: Learning, source: str = "dialogue") -> list[str]:
+        if self._dialogue is None:
+            from semmem.learning.dialogues import DialogueMark
+
+            self._dialogue = DialogueMark(instruction=self._instruction, cell=self.store.cell)
         with self.activity("learning it: the shapes and HermiT check the step"):
-            return self.learner.commit(learning, source=source)
+            return self.learner.commit(learning, source=source, dialogue=self._dialogue)
 
     # ------------------------------------------------------------------ answers
     def _apply_answer(self, question: Question, raw: str, frame: Frame,

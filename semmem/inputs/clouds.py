@@ -46,7 +46,8 @@ class CloudHeader:
 
 
 @contextlib.contextmanager
-def cloud_file(path: str | Path, what: str = "point cloud") -> Iterator[tuple[Path, CloudHeader]]:
+def cloud_file(path: str | Path,
+               what: str = "point cloud file") -> Iterator[tuple[Path, CloudHeader]]:
     """A regular file holding the cloud of ``path`` and what its header claims, checked.
 
     Raises:

@@ -66,7 +66,7 @@ def plan_forgetting(store: KnowledgeStore, term: str, *, cascade: bool = False) 
               and e.undo]
     step = _find_step(store, active, term)
     chosen = [step]
-    later = _dependants(step, [e for e in active if e.time >= step.time and e.id != step.id])
+    later = dependants(step, [e for e in active if e.time >= step.time and e.id != step.id])
     if later and not cascade:
         raise BadInputError(
             f"'{term}' was learned in step {step.id}, and later steps build on it: "
@@ -74,14 +74,29 @@ def plan_forgetting(store: KnowledgeStore, term: str, *, cascade: bool = False) 
             + "; nothing was forgotten",
             hint="forget those first, or give --cascade to forget them too")
     chosen += later
-    chosen.sort(key=lambda e: (e.time, e.id), reverse=True)  # latest first
+    return plan_undoing(store, chosen)
+
+
+def plan_undoing(store: KnowledgeStore, steps: Sequence[Episode], *,
+                 reason: str | None = None, also: HistoryChange | None = None) -> Forgetting:
+    """Plan undoing the learning ``steps`` (and nothing else), recorded as one forgetting
+    episode (its first fact ``reason`` when given; ``also`` written with it).
+
+    Raises:
+        BadInputError: no step to undo.
+    """
+    chosen = sorted(steps, key=lambda e: (e.time, e.id), reverse=True)  # latest first
+    if not chosen:
+        raise BadInputError("no learning step to undo")
     unlearning = _unlearning(store, chosen)
-    facts = _describe(unlearning)
+    facts = ([reason] if reason else []) + _describe(unlearning)
     forgetting = Episode(id=new_id(), kind=EpisodeKind.FORGETTING, time=now(), cell=store.cell,
                          facts=tuple(facts), terms=_terms(unlearning),
                          undoes=tuple(e.id for e in chosen))
     history_change = HistoryChange(add=tuple(forgetting.triples()),
                                    require=tuple(e.node for e in chosen))
+    if also is not None:
+        history_change = history_change + also
     return Forgetting(steps=tuple(chosen), facts=tuple(facts),
                       unlearning=Unlearning(**{**_fields(unlearning), "history": history_change}))
 
@@ -96,6 +111,19 @@ def forget(store: KnowledgeStore, validator: Validator, term: str, *, cascade: b
         BadInputError: see ``plan_forgetting``; or what would remain fails the checks.
     """
     plan = plan_forgetting(store, term, cascade=cascade)
+    return apply_forgetting(store, validator, plan, f"forgetting '{term}'",
+                            consistency=consistency, skill_names=skill_names)
+
+
+def apply_forgetting(store: KnowledgeStore, validator: Validator, plan: Forgetting, what: str,
+                     *, consistency: ConsistencyCheck | None = None,
+                     skill_names: Sequence[str] | None = None) -> Forgetting:
+    """Check a planned undoing (the prior knowledge that remains passes the ontology checks
+    and HermiT, with the individuals put back) and apply it in one transaction.
+
+    Raises:
+        BadInputError: what would remain fails the checks (``what`` names the undoing).
+    """
     remaining = _prior_without(store, plan.unlearning)
     try:  # the prior knowledge as it will be, checked as an ontology file is (on its JVM)
         entailed = check_prior_source(
@@ -103,8 +131,8 @@ def forget(store: KnowledgeStore, validator: Validator, term: str, *, cascade: b
             "the prior knowledge after forgetting", skill_names, validator,
             server=store.hermit)
     except OntologyError as exc:
-        raise BadInputError(f"forgetting '{term}' would leave memory malformed, so nothing "
-                            f"was forgotten: {exc.message}") from None
+        raise BadInputError(f"{what} would leave memory malformed, so nothing was forgotten: "
+                            f"{exc.message}") from None
     if plan.unlearning.restores:  # and the individuals it puts back, beside it
         beside = rdflib.Graph()
         _add_restored(beside, plan.unlearning)
@@ -112,8 +140,8 @@ def forget(store: KnowledgeStore, validator: Validator, term: str, *, cascade: b
             remaining.serialize(format="nt", encoding="utf-8")
             + beside.serialize(format="nt", encoding="utf-8"))
         if not report.consistent:
-            raise BadInputError(f"forgetting '{term}' would make memory inconsistent, so "
-                                f"nothing was forgotten: {report.message}")
+            raise BadInputError(f"{what} would make memory inconsistent, so nothing was "
+                                f"forgotten: {report.message}")
     store.apply_unlearning(plan.unlearning)
     store.remember_checked_prior(remaining, entailed)  # the new prior, as it was checked
     return plan
@@ -176,7 +204,7 @@ def _record_terms(record: dict[str, Any], synonyms: bool = True) -> list[str]:
     return out
 
 
-def _dependants(step: Episode, later: Sequence[Episode]) -> list[Episode]:
+def dependants(step: Episode, later: Sequence[Episode]) -> list[Episode]:
     """The later steps that use a class the step (or a dependant) added."""
     classes = {c["name"] for c in json.loads(step.undo or "{}").get("classes", [])}
     out: list[Episode] = []

@@ -11,6 +11,7 @@ from __future__ import annotations
 import datetime as dt
 from collections.abc import Callable
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import rdflib
 from rdflib import RDF, RDFS, XSD, Literal, Namespace
@@ -26,6 +27,9 @@ from semmem.records import Signature
 
 SEMMEM = Namespace(BASE)
 OWL = Namespace("http://www.w3.org/2002/07/owl#")
+
+if TYPE_CHECKING:
+    from semmem.learning.dialogues import DialogueMark
 
 ConsistencyCheck = Callable[[bytes], ConsistencyReport]
 
@@ -94,7 +98,8 @@ class Learner:
         self.scene_consistency = scene_consistency or consistency or (
             lambda data: scene_consistency_report(data, store.hermit))
 
-    def commit(self, learning: Learning, source: str = "dialogue") -> list[str]:
+    def commit(self, learning: Learning, source: str = "dialogue",
+               dialogue: DialogueMark | None = None) -> list[str]:
         """Validate, check and apply one learning step; returns what was learned, in words.
 
         The step's episode (what it adds and how to undo it, ``semmem.history``) is written in
@@ -103,6 +108,8 @@ class Learner:
         Args:
             learning: the step.
             source: where it came from, for the history (``dialogue``, ``teach``, ``show me``).
+            dialogue: the dialogue it is a step of (``semmem.learning.dialogues``): its mark
+                is written with the step, so that the dialogue is kept whole or undone.
 
         Raises:
             ValidationError: the new knowledge fails the shapes.
@@ -129,8 +136,10 @@ class Learner:
         facts = describe(learning)
         from semmem.history import learning_history
 
-        self.store.apply_learning(replace(learning, history=learning_history(
-            self.store, learning, facts, source)))
+        history = learning_history(self.store, learning, facts, source)
+        if dialogue is not None:
+            history = history + dialogue.step_change(history.add[0][0])
+        self.store.apply_learning(replace(learning, history=history))
         if classified is not None and graph is not None:  # the new prior, as it was checked
             self.store.remember_checked_prior(graph, classified)
         return facts

@@ -756,6 +756,16 @@ class EmbeddedStore(KnowledgeStore):
         self._version = digest(data)
 
     # ------------------------------------------------------------------ history
+    def may_hold_instances(self, cls: str) -> bool:
+        # owlready2's tables: no resource of that IRI, or no rdf:type triple naming it
+        self._ensure_open()
+        storid = self.world._abbreviate(cls, False)
+        if storid is None:
+            return False
+        row = self.world.graph.db.execute("SELECT 1 FROM objs WHERE p = ? AND o = ? LIMIT 1",
+                                          (owlready2.rdf_type, storid)).fetchone()
+        return row is not None
+
     def history_token(self) -> object:
         # this store's own writes, and SQLite's count of other connections' commits
         self._ensure_open()

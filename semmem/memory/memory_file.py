@@ -48,10 +48,11 @@ def check_memory_place(path: Path, ontology: Path) -> None:
     made beside a regular memory file, never in ``/dev`` (``semmem.outputs.places``).
 
     Raises:
-        MemoryFileError: the memory (or its ontology file) is a folder, a device, a FIFO, a
-            socket, or would be made in ``/dev``.
+        MemoryFileError: the memory is a folder, a device, a FIFO, a socket, or would be made
+            in ``/dev``.
+        OntologyError: its ontology file is (a folder …).
     """
-    from semmem.errors import BadInputError
+    from semmem.errors import BadInputError, OntologyError
     from semmem.outputs.places import refuse_among_devices
 
     for file, what in ((path, "memory file"), (ontology, "ontology file")):
@@ -67,10 +68,12 @@ def check_memory_place(path: Path, ontology: Path) -> None:
         except OSError as exc:
             raise diagnose_os_error(exc, file, f"read the {what}") from None
         if not stat.S_ISREG(info.st_mode):
-            kind = "a folder" if stat.S_ISDIR(info.st_mode) else "not a regular file (a " \
-                "device, a FIFO or a socket)"
-            raise MemoryFileError(f"{what} {str(file)!r} is {kind}; expected a file",
-                                  hint="give a --memory PATH of a file (a new one is made)")
+            kind = ("a folder" if stat.S_ISDIR(info.st_mode)
+                    else "a device, a FIFO or a socket")
+            error = MemoryFileError if file == path else OntologyError
+            raise error(f"{what} {str(file)!r} is not a file: it is {kind}",
+                        hint="give a --memory PATH (and --ontology FILE) of a file; a new "
+                             "one is made")
 
 
 def inspect_memory_file(path: Path) -> MemoryFileState:

@@ -131,6 +131,11 @@ class KnowledgeStore(ABC):
     def history_select(self, query: str, params: Sequence[Param] = ()) -> list[Row]:
         """Run a query of ``queries/`` that reads the history graph (``GRAPH <…/history>``)."""
         return self.select(query, params)
+
+    def may_hold_instances(self, cls: str) -> bool:
+        """False when the store knows at once that nothing is of the class ``cls`` (an IRI):
+        a fast path for a look at every opening; True when it may be (then ask a query)."""
+        return True
     def _number_as_read(self, value: float) -> float:
         """A number written to the scene graph as this store reads it back (for the snapshot
         kept in place): exactly, unless a store says otherwise."""

@@ -192,7 +192,8 @@ class Validator:
                              lambda n: f"learned term {str(n).rsplit('#', 1)[-1]!r}",
                              only={SEMMEM[c.name] for c in learning.classes}
                              | {SEMMEM[a.name] for a in learning.actions}
-                             | {SEMMEM[s.name] for s in learning.signatures})
+                             | {SEMMEM[s.name] for s in learning.signatures},
+                             name_datatypes=True)
         return _unique(problems) + _view_problems(learning)
 
     def check_action_graph(self, graph: rdflib.Graph) -> list[Problem]:
@@ -204,7 +205,8 @@ class Validator:
             kind = "signature" if node in signatures else "action"
             return f"{kind} {str(node).rsplit('#', 1)[-1]!r}"
 
-        return _unique(self._run(graph, ("ActionShape", "SignatureShape"), where))
+        return _unique(self._run(graph, ("ActionShape", "SignatureShape"), where,
+                                 name_datatypes=True))
 
     # ------------------------------------------------------------------ machinery
     def _vocabulary_graph(self, vocab: Vocabulary) -> rdflib.Graph:
@@ -257,7 +259,11 @@ class Validator:
         return out
 
     def _run(self, data: rdflib.Graph, shape_names: tuple[str, ...],
-             where: Callable[[object], str], only: set[URIRef] | None = None) -> list[Problem]:
+             where: Callable[[object], str], only: set[URIRef] | None = None,
+             name_datatypes: bool = False) -> list[Problem]:
+        """pySHACL's results as problems; ``name_datatypes``: a datatype violation also names
+        the datatype expected and the one given (ontology files: ``"10"^^xsd:integer`` where
+        ``xsd:double`` is expected reads as a number out of range otherwise)."""
         import pyshacl
 
         conforms, report, _ = pyshacl.validate(
@@ -275,17 +281,16 @@ class Validator:
             message = report.value(result, SH.resultMessage)
             value = report.value(result, SH.value)
             field = _field_name(path, report)
-            datatype = _datatype_expected(report, result, self._shapes)
-            if datatype is not None:  # the shape's own words are about the range: say the type
-                message = (f"{field} must be a number of type {datatype}"
-                           if datatype in NUMBER_TYPES else f"{field} must be of type {datatype}")
-                value = _typed(value)
-            problems.append(Problem(
-                where=str(where(focus)),
-                field=field,
-                message=str(message) if message is not None else "does not conform",
-                value=value if isinstance(value, str) else _show(value),
-            ))
+            text = str(message) if message is not None else "does not conform"
+            shown = _show(value)
+            datatype = (_datatype_expected(report, result, self._shapes) if name_datatypes
+                        else None)
+            if datatype is not None:  # the shape's own words are about the range: add the type
+                kind = "a number" if datatype in NUMBER_TYPES else "a value"
+                text = f"{text}, as {kind} of type {datatype}"
+                shown = _typed(value)
+            problems.append(Problem(where=str(where(focus)), field=field, message=text,
+                                    value=shown))
         return sorted(problems, key=lambda p: (p.where, p.field))
 
 
