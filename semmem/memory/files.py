@@ -104,3 +104,13 @@ def atomic_write_bytes(path: Path, data: bytes, mode: int | None = None) -> None
         os.fsync(dir_fd)
     finally:
         os.close(dir_fd)
+
+
+def file_state(path: Path) -> tuple[int, int, int] | None:
+    """A file's identity, size and modification time as the file system tells them (None:
+    there is none): what changes when the file is replaced or written."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_ino, st.st_size, st.st_mtime_ns)
