@@ -121,7 +121,7 @@ def prints_logged(source: str) -> Iterator[None]:
     semmem prints nothing in the code it wraps."""
     stream = _LoggedLines(source)
     try:
-        with contextlib.redirect_stderr(stream), contextlib.redirect_stdout(stream):  # type: ignore[type-var]
+        with contextlib.redirect_stderr(stream), contextlib.redirect_stdout(stream):
             yield
     finally:
         stream.flush()

@@ -94,13 +94,17 @@ def show(outputs: tuple[Path, ...], fmt: str | None, view: str, focus: str | Non
 
     options = FigureOptions.parse(view=view, focus=focus, depth=depth, episode=episode,
                                   limit=limit, values=values, actions=not no_actions)
-    targets = figure_outputs(outputs or (Path("knowledge.svg"),), fmt)
     client = service_client(kw)
     from semmem.outputs.protected import MemoryFiles
     from semmem.outputs.writing import plan_output
 
-    keep = [memory_options_from(kw).files() if client is None else MemoryFiles()]
-    for path, _ in targets:  # a memory's file, a folder, a device: refused before drawing
+    memory = memory_options_from(kw) if client is None else None
+    keep = [memory.files() if memory is not None else MemoryFiles()]
+    given = outputs or (Path("knowledge.svg"),)
+    targets = figure_outputs(given, fmt)
+    # a memory's file, a folder, a device: refused before drawing, as given (--format may
+    # change the suffix) and as written
+    for path in dict.fromkeys([*given, *(t for t, _ in targets)]):
         plan_output(path, "picture", keep)
     if client is not None:
         from semmem.cli.remote import figure_on_service
@@ -111,7 +115,8 @@ def show(outputs: tuple[Path, ...], fmt: str | None, view: str, focus: str | Non
         from semmem.figures.build import build_figure
         from semmem.figures.dot import render
 
-        with open_store(memory_options_from(kw)) as store:
+        assert memory is not None
+        with open_store(memory) as store:
             figure = build_figure(store, options)
         _, pictures = render(figure, [f for _, f in targets])
     from semmem.outputs import write_outputs

@@ -88,10 +88,11 @@ def file_kind(path: str | Path, what: str) -> os.stat_result:
     except OSError as exc:
         raise diagnose_os_error(exc, source, f"read the {what}") from None
     mode = info.st_mode
-    kind = ("a folder" if stat.S_ISDIR(mode) else "a socket" if stat.S_ISSOCK(mode)
-            else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else None)
-    if kind is not None:
-        raise BadInputError(f"cannot read {what} {str(source)!r}: it is {kind}; expected a "
+    refused: str | None = (
+        "a folder" if stat.S_ISDIR(mode) else "a socket" if stat.S_ISSOCK(mode)
+        else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else None)
+    if refused is not None:
+        raise BadInputError(f"cannot read {what} {str(source)!r}: it is {refused}; expected a "
                             "file")
     return info
 

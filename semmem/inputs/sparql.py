@@ -97,7 +97,7 @@ def _not_a_query(text: str, origin: str, exc: Exception) -> str:
     except Exception:  # not an update either: say why it is no query
         return (f"{origin} does not parse (a SELECT, ASK, CONSTRUCT or DESCRIBE query is "
                 f"expected): {_first_line(exc)}")
-    operations = [getattr(r, "name", "an update") for r in update.get("request", [])]
+    operations = [getattr(r, "name", "an update") for r in update.get("request") or []]
     named = ", ".join(dict.fromkeys(_operation_word(o) for o in operations)) or "an update"
     return (f"{origin} is an update ({named}); a query that only reads is expected (updates "
             "are never run)")

@@ -136,7 +136,7 @@ def open_dialogues(store: KnowledgeStore) -> list[OpenDialogue]:
             assert isinstance(eps, list)
             eps.append(str(episode).rsplit("#", 1)[-1])
     return [OpenDialogue(IRI(node), str(e["owner"]), parse_time(e["time"]),
-                         str(e["instruction"]), tuple(sorted(set(e["eps"]))))  # type: ignore[arg-type]
+                         str(e["instruction"]), tuple(sorted({str(x) for x in _listed(e["eps"])})))
             for node, e in sorted(found.items())]
 
 
@@ -198,3 +198,7 @@ def recover(store: KnowledgeStore, validator: Callable[[], Validator],
         log.warning("%s; %s", reason, "; ".join(facts[1:]) or "it had learned nothing")
         undone.extend(facts)
     return undone
+
+
+def _listed(value: object) -> list[object]:
+    return value if isinstance(value, list) else []

@@ -113,7 +113,7 @@ def _header_problems(graph: rdflib.Graph, origin: str) -> list[PriorProblem]:
     others = sorted(str(s) for s in graph.subjects(RDF.type, OWL.Ontology)
                     if s != URIRef(BASE_ONTOLOGY))
     subjects = {s for s in graph.subjects() if isinstance(s, URIRef)}
-    kept = sorted({_memory_graph(str(s)) for s in subjects} - {None})
+    kept = sorted(g for g in {_memory_graph(str(s)) for s in subjects} if g is not None)
     if others or kept:
         named = others or [str(k) for k in kept]
         out.append(PriorProblem(
@@ -156,8 +156,8 @@ def _word_problems(graph: rdflib.Graph, origin: str) -> list[PriorProblem]:
     from semmem.language.lexicon import describe_clash, word_clashes
     from semmem.reasoner.queries import load_query
 
-    rows = [(str(kind), str(term), str(word)) for query in ("lexicon", "lexicon_extra")
-            for kind, term, word in graph.query(load_query(query))]  # type: ignore[misc]
+    rows = [(str(row[0]), str(row[1]), str(row[2]))  # type: ignore[index]
+            for query in ("lexicon", "lexicon_extra") for row in graph.query(load_query(query))]
     clashes = word_clashes(rows)
     if not clashes:
         return []

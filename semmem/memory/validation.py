@@ -406,7 +406,7 @@ def _field_name(path: object, report: rdflib.Graph) -> str:
 NUMBER_TYPES = frozenset({"xsd:double", "xsd:float", "xsd:decimal", "xsd:integer"})
 
 
-def _datatype_expected(report: rdflib.Graph, result: object,
+def _datatype_expected(report: rdflib.Graph, result: rdflib.term.Node,
                        shapes: rdflib.Graph) -> str | None:
     """The datatype a result's shape asks for, when the result is a datatype violation
     (``sh:DatatypeConstraintComponent``), as ``xsd:double``; else None."""

@@ -46,7 +46,7 @@ class MemoryFiles:
             for suffix, what in MEMORY_COMPANIONS:
                 yield memory.with_name(memory.name + suffix), \
                     f"the {what} of the memory {str(memory)!r}"
-            ontology = self.ontology or memory.with_suffix(".owl")
+            ontology: Path | None = self.ontology or memory.with_suffix(".owl")
         else:
             ontology = self.ontology
         if ontology is not None:

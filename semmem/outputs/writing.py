@@ -87,6 +87,14 @@ def plan_output(path: str | Path, what: str,
     given = str(path)
     if not given:
         raise BadInputError(f"the {what}'s file name is empty; expected a path or '-'")
+    try:
+        os.fsencode(given)
+    except UnicodeEncodeError as exc:
+        raise BadInputError(f"the {what}'s file name {given!r} holds a character no file name "
+                            f"can hold here (U+{ord(given[exc.start]):04X})",
+                            hint="give another file name") from None
+    if "\x00" in given:
+        raise BadInputError(f"the {what}'s file name {given!r} holds a NUL character")
     descriptor = _NAMED_DESCRIPTORS.get(given)
     match = _DESCRIPTOR.fullmatch(given)
     if match is not None:

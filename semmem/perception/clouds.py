@@ -1,9 +1,9 @@
 """Point-cloud files: reading them with their labels and organisation, and organised clouds
 (a depth camera's pixels in its own coordinates) as RGB-D frames.
 
-Open3D's tensor reader (``open3d.t.io``) gives the points, the colours and extra fields such as
-the ``label`` of a labelled data set; a PCD's WIDTH and HEIGHT (read from its header) tell an
-organised cloud, whose pinhole intrinsics ``frame_from_organised`` fits to the points.
+``semmem.inputs.cloud_data`` gives the points, the colours and the ``label`` of a labelled
+data set; a PCD's WIDTH and HEIGHT (read from its header) tell an organised cloud, whose
+pinhole intrinsics ``frame_from_organised`` fits to the points.
 """
 
 from __future__ import annotations
@@ -15,7 +15,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semmem.errors import BadInputError
-from semmem.perception.deps import require
 from semmem.perception.frame import CameraIntrinsics, FloatArray, PoseSource, RGBDFrame
 from semmem.perception.io import check_depth_range
 
@@ -38,58 +37,36 @@ class PointCloud:
 
 
 def read_cloud(path: str | Path, units: float = 1.0) -> PointCloud:
-    """Read a point cloud file (PCD, PLY, XYZ) with open3d, with labels and organisation.
+    """Read a point cloud file (PCD, PLY, XYZ, PTS) with its labels and organisation.
 
     Args:
         path: the file.
         units: metres per unit of the file's coordinates.
 
-    The file goes through the input layer first (``semmem.inputs.clouds``): a device, a
-    folder or a FIFO nobody writes to is refused, and a header that claims more points than
-    the file holds (or than ``MAX_CLOUD_POINTS``) is refused before anything is allocated.
+    The file goes through the input layer (``semmem.inputs.clouds``): a device, a folder or
+    a FIFO nobody writes to is refused, and a header that claims more points than the file
+    holds (or than ``MAX_CLOUD_POINTS``) is refused before anything is allocated; its body
+    is decoded by ``semmem.inputs.cloud_data`` (not open3d, which a hostile file crashed).
 
     Raises:
-        BadInputError: the file is missing, not a cloud open3d reads, or holds no points;
-            open3d's own errors are turned into this, naming the file.
+        BadInputError: the file is missing, not a whole cloud file, or holds no points.
     """
-    from semmem.inputs.clouds import cloud_file
+    from semmem.inputs.cloud_data import decode_cloud
+    from semmem.inputs.clouds import read_cloud_bytes
 
     target = Path(path)
-    with cloud_file(target) as (readable, header):
-        o3d = require("open3d")  # after the checks: a refused file is refused at once
-        try:
-            cloud = o3d.t.io.read_point_cloud(str(readable))
-        except (RuntimeError, ValueError, MemoryError) as exc:
-            raise BadInputError(f"cannot read the point cloud {str(target)!r}: open3d says "
-                                f"{_first_line(exc)}", hint="check that it is a whole PCD, "
-                                "PLY or XYZ file") from None
-    if "positions" not in cloud.point or len(cloud.point.positions) == 0:
+    data, header = read_cloud_bytes(target)
+    decoded = decode_cloud(data, header, str(target))
+    del data
+    if len(decoded.points) == 0:
         raise BadInputError(f"expected points in {target} (PCD/PLY/XYZ), got none")
-    points = cloud.point.positions.numpy().astype(np.float64) * units
-    colours = None
-    if "colors" in cloud.point:
-        raw = cloud.point.colors.numpy()
-        colours = raw.astype(np.float64) * (255.0 if raw.dtype.kind == "f" else 1.0)
-    labels = cloud.point.label.numpy().reshape(-1).astype(np.int64) \
-        if "label" in cloud.point else None
-    for name, values, columns in (("positions", points, 3), ("colours", colours, 3)):
-        if values is not None and (values.ndim != 2 or values.shape != (len(points), columns)):
-            raise BadInputError(f"cannot read the point cloud {str(target)!r}: its {name} "
-                                f"have shape {values.shape}; expected {len(points)} x {columns}")
-    if labels is not None and len(labels) != len(points):
-        raise BadInputError(f"cannot read the point cloud {str(target)!r}: it has "
-                            f"{len(labels):,} labels for {len(points):,} points; expected one "
-                            "label a point")
+    points = decoded.points * units
     shape = None
     width, height = header.width or 0, header.height or 1
     if height > 1 and width * height == len(points):  # an organised PCD
         shape = (height, width)
-    return PointCloud(points=points, colours=colours, labels=labels, shape=shape)
-
-
-def _first_line(exc: BaseException) -> str:
-    lines = str(exc).strip().splitlines()
-    return lines[0][:300] if lines else type(exc).__name__
+    return PointCloud(points=points, colours=decoded.colours, labels=decoded.labels,
+                      shape=shape)
 
 
 def frame_from_organised(cloud: PointCloud, where: str = "the cloud",
