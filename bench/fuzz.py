@@ -2,9 +2,11 @@
 
     .venv/bin/python bench/fuzz.py --jobs 2             # 100,000 cases, embedded + Oxigraph
     .venv/bin/python bench/fuzz.py --cases 2000 --stores embedded,oxigraph,virtuoso
+    .venv/bin/python bench/fuzz.py --cases 20000 --kinds output,query,cloud,image --jobs 2
     make fuzz
 
-Scene files, ontology files, answers files, demonstrations and instructions (tests/fuzz/:
+Scene files, ontology files, answers files, demonstrations, instructions, and (issue 29) the
+paths outputs are written to, user SPARQL queries, point clouds and RGB-D images (tests/fuzz/:
 hypothesis strategies from the saved corpus tests/data/fuzz), on the embedded store and on
 real SPARQL servers started on loopback, each case held to the contract: exit status 0, 1 or
 2, no traceback, no hang (``--time-limit`` per case), memory unchanged on 2, exports after
@@ -29,7 +31,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 # get fewer: an answers case runs a dialogue and often learns, about 0.4 s; an ontology case
 # opens a memory on the file, on a server twice; a scene or instruction case takes 10-30 ms)
 SHARES = {"scene": 0.40, "instruction": 0.40, "demonstration": 0.10, "answers": 0.06,
-          "ontology": 0.04}
+          "ontology": 0.04,
+          # issue 29's kinds (tests/fuzz/output_cases.py, query_cases.py, media_cases.py):
+          # an output case builds a scenario of paths, a query case runs in a child under a
+          # time limit, a cloud or image case decodes a real frame's worth of pixels
+          "output": 0.10, "query": 0.10, "cloud": 0.10, "image": 0.10}
 
 
 def main() -> int:

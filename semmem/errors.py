@@ -253,7 +253,8 @@ def diagnose_os_error(exc: OSError, path: str | Path, doing: str) -> SemmemError
         return FileSystemError(f"cannot {doing}: {where!r} is a folder; expected a file")
     if code == errno.ENOTDIR:
         return FileSystemError(f"cannot {doing}: a part of the path {where!r} is a file, not "
-                               "a folder", hint="check SEMMEM_HOME, --memory and --ontology")
+                               "a folder",
+                               hint="check the path (or SEMMEM_HOME, --memory and --ontology)")
     if code == errno.ENOENT:
         return FileSystemError(f"cannot {doing}: {where!r} does not exist")
     if code == errno.EEXIST:

@@ -45,6 +45,13 @@ def _c_stderr_muted() -> Iterator[None]:
         yield
 
 
+def c_stderr_muted() -> contextlib.AbstractContextManager[None]:
+    """Meanwhile, what C code writes to standard error goes to ``/dev/null`` (kept with
+    ``--verbose``): libpng's "IHDR: CRC error" while OpenCV decodes a damaged image, which
+    semmem reports itself."""
+    return _c_stderr_muted()
+
+
 @contextlib.contextmanager
 def _redirected(stream: object, path: str | None, otherwise: int | None = None
                 ) -> Iterator[None]:

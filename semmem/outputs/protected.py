@@ -46,6 +46,8 @@ class MemoryFiles:
             for suffix, what in MEMORY_COMPANIONS:
                 yield memory.with_name(memory.name + suffix), \
                     f"the {what} of the memory {str(memory)!r}"
+            for state in sorted(glob.glob(glob.escape(str(memory)) + ".*" + SIM_STATE_SUFFIX)):
+                yield Path(state), f"the simulated cell's state of the memory {str(memory)!r}"
             ontology: Path | None = self.ontology or memory.with_suffix(".owl")
         else:
             ontology = self.ontology

@@ -6,7 +6,9 @@ What a path names decides how it is written (``plan_output``):
 
 - a regular file, or none yet: a temporary file beside it is written, synced and renamed over
   it (mode 0644): a reader sees the old file or the new one, a crash or a full disk leaves the
-  old one; a symbolic link is followed, and the file it names is replaced, not the link;
+  old one; a symbolic link is followed, and the file it names is replaced, not the link; a
+  hard link is a name like any other: the name given gets the new file, the file's other
+  names keep the old one;
 - standard output or error (``-``, ``/dev/stdout``, ``/dev/stderr``, ``/dev/fd/N``): written
   through the open descriptor, as the shell's redirection asks;
 - a terminal, ``/dev/null``, ``/dev/zero`` or ``/dev/full`` (which reports a full disk): a

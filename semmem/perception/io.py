@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -161,19 +161,30 @@ def _read_json(path: Path) -> dict[str, Any]:
 
 
 def _intrinsics(meta: dict[str, Any], where: Path) -> CameraIntrinsics:
-    try:
-        return CameraIntrinsics(
-            width=int(meta["width"]),
-            height=int(meta["height"]),
-            fx=float(meta["fx"]),
-            fy=float(meta["fy"]),
-            cx=float(meta["cx"]),
-            cy=float(meta["cy"]),
-        )
-    except (KeyError, TypeError, ValueError) as exc:
-        raise BadInputError(
-            f"expected width, height, fx, fy, cx, cy in {where}, got {sorted(meta)}"
-        ) from exc
+    missing = [k for k in ("width", "height", "fx", "fy", "cx", "cy") if k not in meta]
+    if missing:
+        raise BadInputError(f"expected width, height, fx, fy, cx, cy in {where}, got "
+                            f"{sorted(meta)}")
+    sizes = {k: _meta_number(meta, k, where, "a whole number of pixels, 1 or more",
+                             lambda v: v >= 1 and float(v).is_integer())
+             for k in ("width", "height")}
+    focal = {k: _meta_number(meta, k, where, "a focal length in pixels, above 0",
+                             lambda v: v > 0) for k in ("fx", "fy")}
+    centre = {k: _meta_number(meta, k, where, "a pixel coordinate", lambda v: True)
+              for k in ("cx", "cy")}
+    return CameraIntrinsics(width=int(sizes["width"]), height=int(sizes["height"]),
+                            fx=focal["fx"], fy=focal["fy"], cx=centre["cx"], cy=centre["cy"])
+
+
+def _meta_number(meta: dict[str, Any], key: str, where: Path, expected: str,
+                 fits: Callable[[float], bool]) -> float:
+    """``meta[key]`` as a finite number that ``fits``, or a refusal naming what is expected."""
+    value = meta[key]
+    if isinstance(value, bool) or not isinstance(value, int | float) \
+            or not math.isfinite(value) or not fits(float(value)):
+        raise BadInputError(f"{key} in {where} is {json.dumps(value)[:60]}; expected "
+                            f"{expected}")
+    return float(value)
 
 
 def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
@@ -232,8 +243,13 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
     has_color = colour_img is not None
     if colour_img is None:
         colour_img = np.zeros((intrinsics.height, intrinsics.width, 3), np.uint8)
-    scale = float(depth_scale if depth_scale is not None
-                  else meta.get("depth_scale", DEFAULT_DEPTH_SCALE))
+    if depth_scale is not None:
+        scale = float(depth_scale)
+    elif "depth_scale" in meta:
+        scale = _meta_number(meta, "depth_scale", metas[0], "metres per depth unit, above 0",
+                             lambda v: v > 0)
+    else:
+        scale = DEFAULT_DEPTH_SCALE
     depth = depth_img.astype(np.float32) * np.float32(scale)
     check_depth_range(depth, str(metas[0]),
                       "--depth-scale" if depth_scale is not None
@@ -263,8 +279,11 @@ def read_image_file(path: str | Path, what: str = "image") -> NDArray[Any]:
 
     cv2 = require("cv2")
     data, header = read_image(path, what)
+    from semmem.noise import c_stderr_muted
+
     try:
-        img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+        with c_stderr_muted():  # libpng's own messages: semmem says what is wrong
+            img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     except cv2.error as exc:
         raise BadInputError(f"cannot read {what} {str(path)!r}: OpenCV says "
                             f"{str(exc).strip().splitlines()[-1][:300]}") from None
@@ -287,10 +306,14 @@ def with_pose(frame: RGBDFrame, pose: Any, source: PoseSource) -> RGBDFrame:
     """
     from dataclasses import replace
 
-    matrix = np.asarray(pose, dtype=np.float64)
+    try:
+        matrix = np.asarray(pose, dtype=np.float64)
+    except (TypeError, ValueError):  # texts, nulls, rows of different lengths
+        raise BadInputError("expected camera_to_base as a 4 x 4 matrix of numbers, got "
+                            f"{json.dumps(pose, default=str)[:80]}") from None
     if matrix.shape != (4, 4) or not np.all(np.isfinite(matrix)):
-        raise BadInputError(f"expected camera_to_base as a 4 x 4 matrix, got shape "
-                            f"{matrix.shape}")
+        raise BadInputError(f"expected camera_to_base as a 4 x 4 matrix of finite numbers, "
+                            f"got shape {matrix.shape}")
     rot = matrix[:3, :3]
     if not np.allclose(rot @ rot.T, np.eye(3), atol=1e-3) or np.linalg.det(rot) < 0:
         raise BadInputError("expected camera_to_base to be a rigid transform (a rotation and a "

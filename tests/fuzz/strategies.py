@@ -25,7 +25,10 @@ from pathlib import Path
 from hypothesis import strategies as st
 
 CORPUS = Path(__file__).resolve().parents[1] / "data" / "fuzz"
-KINDS = ("scene", "ontology", "answers", "demonstration", "instruction")
+KINDS = ("scene", "ontology", "answers", "demonstration", "instruction", "output", "query",
+         "cloud", "image")
+"""The kinds of input; the last four (issue 29) are drawn by tests/fuzz/output_cases.py,
+query_cases.py and media_cases.py."""
 
 
 @dataclass(frozen=True)
@@ -361,7 +364,20 @@ def ontology_document(draw: st.DrawFn) -> Case:
 
 def cases(kind: str) -> st.SearchStrategy[Case]:
     """All the ways of drawing a case of ``kind``: generated six times in ten, a mutated
-    corpus file three, a corpus file as it is one."""
+    corpus file three, a corpus file as it is one (outputs, queries, clouds and images: as
+    their modules draw them)."""
+    if kind == "output":
+        from tests.fuzz.output_cases import output_cases
+
+        return output_cases()
+    if kind == "query":
+        from tests.fuzz.query_cases import query_cases
+
+        return query_cases()
+    if kind in ("cloud", "image"):
+        from tests.fuzz.media_cases import cloud_cases, image_cases
+
+        return cloud_cases() if kind == "cloud" else image_cases()
     generated = {"scene": scene_document(), "demonstration": demonstration_document(),
                  "answers": answers_document(), "instruction": instruction_text(),
                  "ontology": ontology_document()}[kind]

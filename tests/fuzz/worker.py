@@ -42,6 +42,7 @@ FRESH_EVERY = 2000  # cases before it is made afresh anyway (a multiple of 50: s
 # what it holds (the stopped campaign of 2026-12-24: instructions from 52 to 117 ms a case
 # over 20,000)
 SKILLS = {"pick", "place", "replay"}
+FIFO_WAIT_S = 0.3
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = ROOT / "tests" / "data" / "scenes"
 FORMATS = {"turtle": "turtle", "xml": "rdfxml", "nt": "ntriples", "json-ld": None}
@@ -50,6 +51,15 @@ _BNODE = re.compile(r"_:[A-Za-z0-9]+")
 
 class ChangedOnRefusal(Exception):
     """A refused case changed the memory (a violation found inside a case)."""
+
+
+class Broken(Exception):
+    """A case broke the contract in a way the case itself checks (an output that replaced a
+    memory's file or a device, a query that fetched): ``violation`` names it."""
+
+    def __init__(self, violation: str, detail: str, code: int) -> None:
+        super().__init__(detail)
+        self.violation, self.detail, self.code = violation, detail, code
 
 
 @dataclass
@@ -87,6 +97,9 @@ class Target:
         self._prior: set[Any] | None = None  # the prior whose exports were checked last
         self._fresh_prior: set[Any] | None = None
         self._last_kind = ""
+        self._outputs: Any = None  # the output cases' scratch memory, made at the first
+        self._listener: Any = None  # counts what the query cases' processes connect to
+        self._camera: Any = None
         self.template = self.work / "template.sqlite3"
         if self.kind == "embedded":
             from semmem.memory.embedded import EmbeddedStore
@@ -187,6 +200,8 @@ class Target:
             code = exc.exit_code
         except ChangedOnRefusal as exc:
             return Outcome(2, time.monotonic() - started, "changed on 2", str(exc))
+        except Broken as exc:
+            return Outcome(exc.code, time.monotonic() - started, exc.violation, exc.detail)
         except Exception as exc:  # a traceback a user would have seen
             return Outcome(None, time.monotonic() - started, "traceback",
                            f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=-6)}")
@@ -199,6 +214,8 @@ class Target:
             return Outcome(code, seconds, "traceback", f"after the case: {exc}")
         if code == 2 and after != before:
             return Outcome(code, seconds, "changed on 2", "memory changed although refused")
+        if case.kind in ("query", "output", "cloud", "image") and after != before:
+            return Outcome(code, seconds, "changed", f"a {case.kind} case changed the memory")
         if self.count % CLI_EVERY == 0:
             problem = self._through_the_command_line(case, code)
             if problem:
@@ -224,6 +241,11 @@ class Target:
                  else ["--store", str(self.query_url), "--update-url", str(self.update_url)])
         if self.kind != "embedded" and case.kind == "ontology":
             return None  # a server's prior is no file given on the command line
+        if case.kind in ("output", "cloud", "image"):
+            return None  # no command of their own here: output cases are scenarios of
+            # paths, and perceive would load its templates for each case
+        if case.kind == "query":
+            path.write_bytes(case.data.replace(b"{port}", str(self.listener.port).encode()))
         args = {"scene": ["scene", "load", str(path)],
                 "ontology": ["scene", "show", "--ontology", str(path)],
                 "answers": ["run", "YuMi, pick the new object!", "--no-sim", "--answers",
@@ -231,7 +253,9 @@ class Target:
                 "demonstration": ["teach", "Nut", "--task", self._task(), "--demonstration",
                                   str(path)],
                 "instruction": ["run", case.data.decode("utf-8", "surrogateescape"),
-                                "--no-sim", "--no-input"]}[case.kind]
+                                "--no-sim", "--no-input"],
+                "query": ["history", "--sparql", str(path), "--time-limit",
+                          str(_query_seconds())]}[case.kind]
         if case.kind == "ontology":
             memory = self.work / "cli-onto.sqlite3"
             shutil.copy(self.template, memory)
@@ -279,11 +303,28 @@ class Target:
                     self.fresh()  # start again from the prior, so that the question comes
         elif case.kind in ("instruction", "demonstration") and self.count % 50 == 1:
             load_scene(self.store, read_scene_file(SCENES / "experiment1.yaml"), self.validator)
+        elif case.kind == "query" and (self.count % 50 == 1 or self._last_kind != "query"):
+            self._some_history()
+
+    def _some_history(self) -> None:
+        """A history for queries to read: the experiment-1 table and three instructions."""
+        from semmem.dialogue.channels import NoInput
+        from semmem.history import episodes
+        from semmem.memory.scene_update import load_scene
+        from semmem.memory.scenefile import read_scene_file
+
+        if len(episodes(self.store)) >= 3:
+            return
+        load_scene(self.store, read_scene_file(SCENES / "experiment1.yaml"), self.validator)
+        for text in ("YuMi, pick the green nut!", "pick the screw", "pick the sprocket"):
+            self._session(NoInput()).run(text)
 
     def _execute(self, case: Case) -> int:
         path = self.work / {"scene": "case.yaml" if b"\n" in case.data[:200] else "case.json",
                             "ontology": "case.owl", "answers": "answers.txt",
-                            "demonstration": "demo.json", "instruction": "case.txt"}[case.kind]
+                            "demonstration": "demo.json", "instruction": "case.txt",
+                            "output": "output.json", "query": "case.rq", "cloud": "cloud.json",
+                            "image": "image.json"}[case.kind]
         if case.how.startswith("generated-json"):
             path = path.with_suffix(".json")
         path.write_bytes(case.data)
@@ -387,6 +428,58 @@ class Target:
         self._learner().commit(learning)
         return 0
 
+    def _output(self, path: Path, case: Case) -> int:
+        from semmem.export import export_text
+        from tests.fuzz.output_cases import ScratchMemory, run_output_case
+
+        if self._outputs is None:
+            self._outputs = ScratchMemory(self.work / "output-memory")
+        payload = export_text(self.store, graph="scene", fmt="nt") if self.count % 5 == 0 \
+            else b"<urn:a> <urn:b> <urn:c> .\n"
+        code, problem = run_output_case(case, self.work, self._outputs, payload)
+        if problem is not None:
+            raise Broken("output", problem, code)
+        return code
+
+    def _query(self, path: Path, case: Case) -> int:
+        from semmem.cli.history import _simple_strings
+        from tests.fuzz.query_cases import run_query_case
+
+        before = self.listener.connections
+        code = 2  # unless it ends otherwise: refused
+        try:
+            code = run_query_case(case, self.work, _simple_strings(self.store.history_graph()),
+                                  self.listener)
+            return code
+        finally:
+            fetched = self.listener.connections - before
+            if fetched:  # whatever the outcome: a query must never connect anywhere
+                raise Broken("fetched", f"the query made {fetched} connection(s) to the "
+                             "listener", code)
+
+    def _cloud(self, path: Path, case: Case) -> int:
+        from tests.fuzz.media_cases import run_media_case
+
+        return run_media_case(case, self.work / "media", self.camera)
+
+    _image = _cloud
+
+    @property
+    def camera(self) -> Any:
+        if self._camera is None:
+            from semmem.sim.camera import CellCamera
+
+            self._camera = CellCamera()
+        return self._camera
+
+    @property
+    def listener(self) -> Any:
+        if self._listener is None:
+            from tests.fuzz.query_cases import Listener
+
+            self._listener = Listener()
+        return self._listener
+
     def _task(self) -> str:
         return ("pick", "shift", "nudge")[self.count % 3]
 
@@ -439,6 +532,12 @@ class Target:
 
 
 RAPPER_TURNS = {"turtle": "turtle", "xml": "rdfxml", "nt": "ntriples"}
+
+
+def _query_seconds() -> float:
+    from tests.fuzz.query_cases import QUERY_SECONDS
+
+    return QUERY_SECONDS
 
 
 def _graph_parses(graph: Any, work: Path, rapper: str | None,
@@ -534,9 +633,14 @@ def serve(connection: Any, kind: str, query_url: str | None, update_url: str | N
     import logging
 
     logging.disable(logging.CRITICAL)  # the cases' warnings are expected; outcomes are kept
+    from semmem.inputs import reading
     from semmem.noise import silence_warnings
+    from semmem.outputs import writing
 
     silence_warnings()
+    # a FIFO's other end is waited for 0.3 s here (the commands: 10 s), so that a case that
+    # gives one nobody opens stays well inside the time limit
+    reading.FIFO_WRITER_WAIT_S = writing.FIFO_WRITER_WAIT_S = FIFO_WAIT_S
     with tempfile.TemporaryDirectory(prefix="semmem-fuzz-") as work:
         target = Target(kind, Path(work), query_url, update_url)
         connection.send("ready")
