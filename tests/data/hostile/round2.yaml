@@ -166,7 +166,7 @@
   fetched: 0
 - id: q-describe-remote-iri
   kind: query
-  note: DESCRIBE an IRI of the listener (describes what the history holds of it: nothing)
+  note: "DESCRIBE an IRI of the listener (describes what the history holds of it: nothing)"
   query: "DESCRIBE <http://127.0.0.1:{port}/x>"
   run: [history, --memory, m.sqlite3, --sparql, q.rq]
   exit: 0
