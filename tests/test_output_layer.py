@@ -47,3 +47,18 @@ def test_a_name_no_file_can_have_is_refused(tmp_path: Path) -> None:
                                             r"\(U\+D83E\)"):
         write_output(str(tmp_path / "out\ud83e.ttl"), b"x", what="export")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_serve_refuses_the_memory_as_its_url_file_and_keeps_it(memory: Path) -> None:
+    """Held-out round 2, out-url-file-over-memory: the refusal was right, and then the
+    service's exit removed "its" URL file, the memory file."""
+    from click.testing import CliRunner
+
+    from semmem.cli import main
+
+    before = memory.read_bytes()
+    result = CliRunner().invoke(main, ["serve", "--memory", str(memory), "--port", "0",
+                                       "--url-file", str(memory)])
+    assert result.exit_code == 2, result.output
+    assert "memory file" in result.stderr
+    assert memory.read_bytes() == before

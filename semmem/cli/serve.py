@@ -44,7 +44,12 @@ def serve(host: str, port: int, token: str | None, url_file: Path | None, poll_s
     from semmem.service.server import serve as run_service
 
     AccessPolicy.for_binding(host, token)  # refused before the memory is opened
-    memory = OpenMemory(memory_options_from(kw))
+    options = memory_options_from(kw)
+    if url_file is not None:  # a memory's file, a folder …: refused before it is opened too
+        from semmem.outputs.writing import plan_output
+
+        plan_output(url_file, "service's URL file", [options.files()])
+    memory = OpenMemory(options)
     service = MemoryService(memory)
 
     def ready(url: str) -> None:

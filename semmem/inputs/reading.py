@@ -152,7 +152,7 @@ def _read_fifo(path: Path, what: str, limit: int) -> bytes:
 def _too_large(what: str, name: str, limit: int) -> LimitError:
     size = f"{limit / MiB:g} MiB" if limit >= MiB else f"{limit:,} bytes"
     return LimitError(f"cannot read {what} {name!r}: it is larger than {size}, the limit for "
-                      f"{what}s",
+                      f"a {what}",
                       hint="split it, or check that it is the file you meant")
 
 

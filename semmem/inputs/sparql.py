@@ -51,10 +51,16 @@ def read_query(path: str | Path) -> CheckedQuery:
         FileSystemError: permissions or I/O, diagnosed.
     """
     name = str(path)
-    # 4 bytes a character at most: a longer file cannot hold a query short enough
-    data = read_input(path, "SPARQL query", 4 * MAX_QUERY_CHARS)
     origin = ("the SPARQL query on standard input" if name == "-"
               else f"the SPARQL query {name!r}")
+    # 4 bytes a character at most: a longer file cannot hold a query short enough
+    try:
+        data = read_input(path, "SPARQL query", 4 * MAX_QUERY_CHARS)
+    except LimitError:
+        raise LimitError(f"{origin} has more than {4 * MAX_QUERY_CHARS:,} bytes, so more than "
+                         f"{MAX_QUERY_CHARS:,} characters, the most a query may have",
+                         hint="shorten it (a VALUES list of thousands of terms is better "
+                              "split into several queries)") from None
     return check_query(decode(data, "SPARQL query", name), origin)
 
 

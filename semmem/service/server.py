@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import os
 import signal
 import socket
+import stat
 import threading
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -91,9 +93,10 @@ def serve(service: MemoryService, options: ServeOptions,
     poller = threading.Thread(target=_poll, args=(service, options.poll_s, stop_polling),
                               name="semmem-poll", daemon=True)
     poller.start()
+    written: tuple[Path, tuple[int, int, int] | None] | None = None
     try:
         if options.url_file is not None:
-            _write_url(options.url_file, url)
+            written = _write_url(options.url_file, url, service)
         if ready is not None:
             ready(url)
         server.run(sockets=[sock])
@@ -104,9 +107,8 @@ def serve(service: MemoryService, options: ServeOptions,
         poller.join(timeout=5)
         service.close()
         sock.close()
-        if options.url_file is not None:
-            with contextlib.suppress(OSError):
-                options.url_file.unlink()
+        if written is not None:
+            _remove_url(*written)
     return stopped_by
 
 
@@ -155,10 +157,32 @@ def _poll(service: MemoryService, every: float, stop: threading.Event) -> None:
         service.poll()
 
 
-def _write_url(path: Path, url: str) -> None:
+def _write_url(path: Path, url: str, service: MemoryService
+               ) -> tuple[Path, tuple[int, int, int] | None]:
+    """Write the URL file (through the output layer: never over the memory's files); the
+    file written and its state, so that only that file is removed at exit."""
+    from semmem.memory.files import file_state
     from semmem.outputs import write_output
 
-    write_output(path, (url + "\n").encode("utf-8"), what="service's URL file")
+    keep = [service.memory.options.files()]
+    written = write_output(path, (url + "\n").encode("utf-8"), what="service's URL file",
+                           keep=keep)
+    try:
+        regular = stat.S_ISREG(os.stat(written).st_mode)
+    except OSError:
+        regular = False
+    return written, file_state(written) if regular else None  # a stream is never removed
+
+
+def _remove_url(path: Path, state: tuple[int, int, int] | None) -> None:
+    """Remove the URL file written, if it is still that file (a regular file no one has
+    replaced since): a refused or streamed URL file removes nothing."""
+    from semmem.memory.files import file_state
+
+    if state is None or file_state(path) != state:
+        return
+    with contextlib.suppress(OSError):
+        path.unlink()
 
 
 __all__ = ["DEFAULT_PORT", "ServeOptions", "listen", "serve", "url_of"]
