@@ -15,6 +15,8 @@ colours ``(N, 3)`` as sRGB 0..255 when the file has them (PCD ``rgb``/``rgba`` p
 
 from __future__ import annotations
 
+import re
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -109,11 +111,19 @@ def _structured(body: bytes, fields: tuple[Field, ...], count: int, order: str, 
 
 
 def _numbers(text: bytes, name: str, kind: str) -> FloatArray:
-    try:
-        return np.array(text.split(), dtype=np.float64)
-    except ValueError:
-        bad = next((t for t in text.split() if not _is_number(t)), b"?")
-        raise _bad(name, kind, f"holds {bad[:40]!r} where a number was expected") from None
+    """The numbers of a text body, parsed in C without a list of its words (a 512 MiB body
+    would make one of gigabytes)."""
+    if not text.strip():  # (NumPy reads white space alone as [-1.0])
+        return np.empty(0, np.float64)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # older NumPy warns where newer raises
+        try:
+            return np.fromstring(text, dtype=np.float64, sep=" ")
+        except (ValueError, DeprecationWarning):
+            pass
+    bad = next((m.group() for m in re.finditer(rb"\S+", text) if not _is_number(m.group())),
+               b"?")
+    raise _bad(name, kind, f"holds {bad[:40]!r} where a number was expected")
 
 
 def _is_number(token: bytes) -> bool:

@@ -182,8 +182,10 @@ def _pcd(head: bytes, size: int, name: str) -> CloudHeader:
         raise _bad(name, "PCD", f"gives {len(names)} FIELDS, {len(sizes)} SIZE, {len(types)} "
                                 f"TYPE and {len(counts)} COUNT values; expected one of each "
                                 "per field")
-    if len(set(names)) != len(names):
+    named = [n for n in names if n != "_"]  # PCL's padding fields are all called _
+    if len(set(named)) != len(named):
         raise _bad(name, "PCD", f"names a field twice: {' '.join(names)}")
+    names = [n if n != "_" else f"_{i}" for i, n in enumerate(names)]
     fields = []
     for field, width, kind, count in zip(names, sizes, types, counts, strict=True):
         if width not in PCD_SIZES.get(kind, ()):
@@ -258,6 +260,9 @@ def _ply(head: bytes, size: int, name: str) -> CloudHeader:
             else:
                 raise _bad(name, "PLY", f"has the property line {line[:60]!r}; expected "
                                         "'property TYPE NAME' or 'property list T T NAME'")
+            if any(f.name == field.name for f in last.fields):
+                raise _bad(name, "PLY", f"names the property {field.name!r} of its "
+                                        f"{last.name} element twice")
             elements[-1] = Element(last.name, last.count, (*last.fields, field))
         else:
             raise _bad(name, "PLY", f"has the line {line[:60]!r}")

@@ -14,7 +14,8 @@ from tests.conftest import SERVER_KINDS, fresh_server
 from tests.fuzz.campaign import Campaign, report
 from tests.fuzz.strategies import KINDS
 
-CASES = {"scene": 40, "instruction": 30, "demonstration": 20, "answers": 15, "ontology": 8}
+CASES = {"scene": 40, "instruction": 30, "demonstration": 20, "answers": 15, "ontology": 8,
+         "output": 20, "query": 15, "cloud": 15, "image": 15}
 
 
 @pytest.mark.parametrize("store", ["embedded", *SERVER_KINDS])

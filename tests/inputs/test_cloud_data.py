@@ -150,3 +150,21 @@ def test_every_cut_of_the_file_that_crashed_open3d_is_read_or_refused(tmp_path: 
         except BadInputError:
             outcomes["refused"] += 1
     assert outcomes["read"] > 0 and outcomes["refused"] > 0, outcomes
+
+
+def test_pcl_padding_fields_may_share_their_name(tmp_path: Path) -> None:
+    path = tmp_path / "padded.pcd"
+    path.write_bytes(b"VERSION 0.7\nFIELDS x y z _ _\nSIZE 4 4 4 1 1\nTYPE F F F U U\n"
+                     b"COUNT 1 1 1 4 4\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA binary\n"
+                     + struct.pack("<3f8B", 1, 2, 3, *range(8))
+                     + struct.pack("<3f8B", 4, 5, 6, *range(8)))
+    np.testing.assert_array_equal(read_cloud(path).points, [[1, 2, 3], [4, 5, 6]])
+
+
+def test_a_property_named_twice_is_refused(tmp_path: Path) -> None:
+    path = tmp_path / "twice.ply"
+    path.write_bytes(b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                     b"property float x\nproperty float z\nend_header\n1 2 3\n")
+    with pytest.raises(BadInputError, match="names the property 'x' of its vertex element "
+                                            "twice"):
+        read_cloud(path)
