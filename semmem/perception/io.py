@@ -168,10 +168,11 @@ def _intrinsics(meta: dict[str, Any], where: Path) -> CameraIntrinsics:
     sizes = {k: _meta_number(meta, k, where, "a whole number of pixels, 1 or more",
                              lambda v: v >= 1 and float(v).is_integer())
              for k in ("width", "height")}
-    focal = {k: _meta_number(meta, k, where, "a focal length in pixels, above 0",
-                             lambda v: v > 0) for k in ("fx", "fy")}
-    centre = {k: _meta_number(meta, k, where, "a pixel coordinate", lambda v: True)
-              for k in ("cx", "cy")}
+    focal = {k: _meta_number(meta, k, where, "a focal length of 1 to 1,000,000 pixels",
+                             lambda v: 1 <= v <= 1e6) for k in ("fx", "fy")}
+    centre = {k: _meta_number(meta, k, where, f"a pixel coordinate within the image (0 to "
+                              f"{sizes[side]:g})", lambda v, s=sizes[side]: 0 <= v <= s)
+              for k, side in (("cx", "width"), ("cy", "height"))}
     return CameraIntrinsics(width=int(sizes["width"]), height=int(sizes["height"]),
                             fx=focal["fx"], fy=focal["fy"], cx=centre["cx"], cy=centre["cy"])
 

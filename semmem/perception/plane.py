@@ -34,6 +34,10 @@ class PlaneFit:
     residual: float
 
 
+MAX_COORDINATE = 1e4
+"""The largest coordinate (in the points' unit, metres as perception uses them) a plane is
+fitted to: far beyond any cell, well inside what products of coordinates keep finite."""
+
 def fit_plane(points: FloatArray, threshold: float, rng: np.random.Generator, *,
               hypotheses: int = 200) -> PlaneFit:
     """The plane most points lie on (RANSAC), refined by least squares on its inliers.
@@ -48,11 +52,16 @@ def fit_plane(points: FloatArray, threshold: float, rng: np.random.Generator, *,
         The plane.
 
     Raises:
-        BadInputError: fewer than three points, or all of them on a line.
+        BadInputError: fewer than three points, all of them on a line, or points that are
+            not finite or beyond ``MAX_COORDINATE`` (LAPACK's SVD does not end on those).
     """
     pts = np.asarray(points, dtype=np.float64)
     if len(pts) < 3:
         raise BadInputError(f"expected at least 3 points to fit a plane, got {len(pts)}")
+    if not np.all(np.isfinite(pts)) or float(np.max(np.abs(pts))) > MAX_COORDINATE:
+        raise BadInputError("expected points within a few kilometres of the camera to fit a "
+                            "plane to, got points that are not finite or farther (check the "
+                            "frame's intrinsics and depth scale)")
     triples = rng.integers(0, len(pts), size=(hypotheses, 3))
     a, b, c = pts[triples[:, 0]], pts[triples[:, 1]], pts[triples[:, 2]]
     normals = np.cross(b - a, c - a)

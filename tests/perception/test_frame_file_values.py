@@ -1,6 +1,7 @@
-"""An RGB-D frame's JSON file whose numbers are not numbers (found by issue 29's fuzz
-campaign: a depth_scale of "x" or [], a camera_to_base of texts ended in a traceback): every
-value is checked and refused as bad input naming the key and what is expected."""
+"""An RGB-D frame's JSON file whose numbers are not numbers, or not a camera's (found by issue
+29's fuzz campaign: a depth_scale of "x" or [], a camera_to_base of texts ended in a
+traceback; a principal point at 1e308 pixels hung the table fit): every value is checked and
+refused as bad input naming the key and what is expected."""
 
 from __future__ import annotations
 
@@ -35,7 +36,13 @@ def _frame(tmp_path: Path, **changes: Any) -> Path:
                             "above 0"),
     ("depth_scale", True, "depth_scale in .* is true"),
     ("fx", float("nan"), "fx in .* is NaN; expected a focal length"),
-    ("fy", 0, "fy in .* is 0; expected a focal length in pixels, above 0"),
+    ("fy", 0, "fy in .* is 0; expected a focal length of 1 to 1,000,000 pixels"),
+    ("fx", 1e-12, "fx in .* is 1e-12; expected a focal length"),
+    # the campaign's hang: a principal point far off the image, the points it gives
+    # beyond 1e300 m, and LAPACK's SVD of them never ended
+    ("cx", 1e308, "cx in .* is 1e\\+308; expected a pixel coordinate within the image "
+                  "\\(0 to 640\\)"),
+    ("cy", -1, "cy in .* is -1; expected a pixel coordinate within the image \\(0 to 480\\)"),
     ("cx", "320", "cx in .* is \"320\"; expected a pixel coordinate"),
     ("width", 640.5, "width in .* is 640.5; expected a whole number of pixels"),
     ("height", True, "height in .* is true"),
@@ -52,3 +59,14 @@ def test_a_frame_files_values_are_checked(tmp_path: Path, camera: Any, key: str,
 
 def test_the_frame_as_it_is_reads(tmp_path: Path, camera: Any) -> None:
     assert frame_from_files([_frame(tmp_path)], camera).frame.depth.shape == (480, 640)
+
+
+def test_a_plane_is_not_fitted_to_points_no_svd_ends_on() -> None:
+    import numpy as np
+
+    from semmem.perception.plane import fit_plane
+
+    points = np.random.default_rng(1).normal(size=(50, 3))
+    points[:, 0] *= 1e300
+    with pytest.raises(BadInputError, match="not finite or farther"):
+        fit_plane(points, 0.01, np.random.default_rng(2))
