@@ -207,7 +207,7 @@ def test_history_command_lists_prints_json_and_answers_sparql(tmp_path: Path) ->
     update = tmp_path / "u.rq"
     update.write_text("DELETE WHERE { ?s ?p ?o }")
     refused = runner.invoke(main, ["history", "--sparql", str(update), "--memory", str(memory)])
-    assert refused.exit_code == 2 and "does not parse" in refused.stderr
+    assert refused.exit_code == 2 and "is an update (DELETE WHERE)" in refused.stderr
     bad = runner.invoke(main, ["history", "--keep", "3", "--memory", str(memory)])
     assert bad.exit_code == 2 and "keeps 10 to" in bad.stderr
     assert json.loads(runner.invoke(main, ["history", "--json", "--memory", str(memory)]
