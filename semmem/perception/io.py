@@ -9,7 +9,7 @@ default) and, when known, the camera's pose in the robot base frame (``camera_to
 a 16-bit per-pixel label image of a labelled data set, relative to itself), ``pose_source``
 (``cell camera`` for frames of the simulated cell) and ``source`` (where it was converted from).
 
-A point cloud (PLY, PCD, XYZ) is read with open3d (``clouds``). An organised cloud (a PCD whose
+A point cloud (PLY, PCD, XYZ, PTS) is read by semmem itself (``clouds``, ``semmem.inputs``). An organised cloud (a PCD whose
 HEIGHT is more than 1: a depth camera's pixels in its own coordinates) becomes a frame directly,
 its pinhole intrinsics fitted to the points (``clouds.frame_from_organised``); any other cloud is
 taken to be in the robot base frame and projected into the cell camera (nearest point). Depths
@@ -362,7 +362,7 @@ def read_pose_file(path: str | Path) -> FloatArray:
 
 
 def read_point_cloud(path: str | Path) -> tuple[FloatArray, FloatArray | None]:
-    """Read a point cloud file with open3d.
+    """Read a point cloud file (``clouds.read_cloud``).
 
     Returns:
         ``(points, colours)``: the finite points and their sRGB colours 0..255, or None.
