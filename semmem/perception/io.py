@@ -9,12 +9,13 @@ default) and, when known, the camera's pose in the robot base frame (``camera_to
 a 16-bit per-pixel label image of a labelled data set, relative to itself), ``pose_source``
 (``cell camera`` for frames of the simulated cell) and ``source`` (where it was converted from).
 
-A point cloud (PLY, PCD, XYZ, PTS) is read by semmem itself (``clouds``, ``semmem.inputs``). An organised cloud (a PCD whose
-HEIGHT is more than 1: a depth camera's pixels in its own coordinates) becomes a frame directly,
-its pinhole intrinsics fitted to the points (``clouds.frame_from_organised``); any other cloud is
-taken to be in the robot base frame and projected into the cell camera (nearest point). Depths
-that no tabletop camera measures (millimetres read as metres, a wrong depth scale) are refused
-with the fix (``check_depth_range``).
+A point cloud (PLY, PCD, XYZ, PTS) is read by semmem itself (``clouds``, ``semmem.inputs``).
+An organised cloud (a PCD whose HEIGHT is more than 1: a depth camera's pixels in its own
+coordinates) becomes a frame directly, its pinhole intrinsics fitted to the points
+(``clouds.frame_from_organised``); any other cloud is taken to be in the robot base frame and
+projected into the cell camera (nearest point). Depths that no tabletop camera measures
+(millimetres read as metres, a wrong depth scale) are refused with the fix
+(``check_depth_range``).
 """
 
 from __future__ import annotations
@@ -171,10 +172,14 @@ def _intrinsics(meta: dict[str, Any], where: Path) -> CameraIntrinsics:
     focal = {k: _meta_number(meta, k, where, "a focal length of 1 to 1,000,000 pixels",
                              lambda v: 1 <= v <= 1e6) for k in ("fx", "fy")}
     centre = {k: _meta_number(meta, k, where, f"a pixel coordinate within the image (0 to "
-                              f"{sizes[side]:g})", lambda v, s=sizes[side]: 0 <= v <= s)
+                              f"{sizes[side]:g})", _within(sizes[side]))
               for k, side in (("cx", "width"), ("cy", "height"))}
     return CameraIntrinsics(width=int(sizes["width"]), height=int(sizes["height"]),
                             fx=focal["fx"], fy=focal["fy"], cx=centre["cx"], cy=centre["cy"])
+
+
+def _within(size: float) -> Callable[[float], bool]:
+    return lambda value: 0 <= value <= size
 
 
 def _meta_number(meta: dict[str, Any], key: str, where: Path, expected: str,
