@@ -15,6 +15,7 @@ from semmem.dialogue.channels import AcceptFirst, Dialogue, NoInput, Scripted
 from semmem.errors import BadInputError
 from semmem.memory.files import default_memory_path, packaged_shapes
 from semmem.memory.store import KnowledgeStore
+from semmem.outputs.protected import MemoryFiles
 
 if TYPE_CHECKING:
     from semmem.language.lexicon import Lexicon
@@ -35,6 +36,12 @@ class MemoryOptions:
     def memory_path(self) -> Path:
         return (self.memory or default_memory_path()).expanduser().resolve()
 
+    def files(self) -> MemoryFiles:
+        """The memory's files, which no output may replace (none for a SPARQL server)."""
+        if self.store_url is not None:
+            return MemoryFiles()
+        return MemoryFiles(self.memory_path, self.ontology)
+
     def sim_state_path(self) -> Path:
         """Where the simulated cell's state is kept, beside the memory."""
         if self.store_url is not None:
@@ -44,19 +51,30 @@ class MemoryOptions:
 
 
 def open_store(options: MemoryOptions, registry: SkillRegistry | None = None) -> KnowledgeStore:
-    """Open the memory the options name."""
+    """Open the memory the options name, and undo the dialogues a killed process left half
+    done (``semmem.learning.dialogues.recover``), so that it is read whole."""
     registry = registry or SkillRegistry.from_entry_points()
+    store: KnowledgeStore
     if options.store_url is not None:
         try:
             from semmem.memory.remote import RemoteStore
         except ImportError:
             raise BadInputError("this semmem has no remote store yet (--store)") from None
-        return RemoteStore(options.store_url, update_url=options.update_url,
-                           cell=options.cell, skill_names=registry)
-    from semmem.memory.embedded import EmbeddedStore
+        store = RemoteStore(options.store_url, update_url=options.update_url,
+                            cell=options.cell, skill_names=registry)
+    else:
+        from semmem.memory.embedded import EmbeddedStore
 
-    return EmbeddedStore(options.memory_path, options.ontology, cell=options.cell,
-                         skill_names=registry)
+        store = EmbeddedStore(options.memory_path, options.ontology, cell=options.cell,
+                              skill_names=registry)
+    from semmem.learning.dialogues import recover
+
+    try:
+        recover(store, validator, sorted(registry.names()))
+    except BaseException:
+        store.close()
+        raise
+    return store
 
 
 def read_lexicon(options: MemoryOptions) -> Lexicon:

@@ -9,7 +9,7 @@ the executor observes afterwards.
 
 from __future__ import annotations
 
-import re
+import logging
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -32,6 +32,7 @@ from semmem.grounding import model as q
 from semmem.grounding.model import Grounding, PlannedStep, Proposal, Question
 from semmem.grounding.planner import PlanContext, ground, unknown_words_question
 from semmem.language.frames import Frame
+from semmem.language.normalize import unspoken_characters
 from semmem.language.parser import parse
 from semmem.learning.type_answers import parse_type_answer
 from semmem.memory.changes import Learning, SceneChange
@@ -40,18 +41,17 @@ from semmem.memory.store import KnowledgeStore
 from semmem.records import PerceivedObject, SceneSpec, Signature
 
 if TYPE_CHECKING:  # the learner and the shapes (rdflib, the reasoner): when they are used
+    from semmem.learning.dialogues import DialogueMark
     from semmem.learning.learner import Learner
     from semmem.memory.validation import Validator
 
+log = logging.getLogger("semmem")
 MAX_INSTRUCTION_CHARS = 2000
 SHOW_ME_ANSWER = "show me"
 SHOW_ME = frozenset({"show me", "show", "i will show you", "i'll show you", "let me show you",
                      "demonstrate", "watch me"})
 Demonstrator = Callable[[str, str, str | None], str]
 MAX_ROUNDS = 8
-# ordinary punctuation (quotes, ; : ( )) is read as punctuation: values are bound parameters
-_FORBIDDEN = re.compile("[`{}<>\\[\\]\\\\$|&^~*=#@%\x00-\x08\x0b-\x1f\x7f-\x9f\ud800-\udfff"
-                        "\ufffe\uffff]")
 
 
 class Executor(Protocol):
@@ -154,12 +154,10 @@ def check_instruction(text: str) -> str:
     if len(text) > MAX_INSTRUCTION_CHARS:
         raise InstructionError(f"the instruction has {len(text)} characters; at most "
                                f"{MAX_INSTRUCTION_CHARS} are accepted")
-    bad = sorted(set(_FORBIDDEN.findall(text)))
-    if bad:
-        shown = " ".join(repr(c) for c in bad)
-        raise InstructionError(
-            f"the instruction contains characters that are not part of a spoken instruction: "
-            f"{shown}; expected words, numbers and the punctuation , . ; : ! ? - ' \" ( )")
+    # ordinary punctuation (quotes, ; : ( )) is read as punctuation: values are bound
+    unspoken = unspoken_characters(text, code=True)
+    if unspoken is not None:
+        raise InstructionError(unspoken)
     return text
 
 
@@ -193,26 +191,62 @@ class Session:
         self.activity = activity
         self.last_action: str | None = None
         self._referents: SceneChange | None = None  # the objects the running step acted on
+        self._dialogue: DialogueMark | None = None  # the running instruction's, once it learns
+        self._instruction = ""
         self._candidates: list[str] = []  # what fitted the references, every round
         self._exchanges: list[tuple[str, str]] = []  # the questions asked and answered
 
     # ------------------------------------------------------------------ run
     def run(self, instruction: str) -> RunResult:
         """Run one instruction to its end: done, a question left open, a refusal, a failure;
-        the memory's history keeps it (``semmem.history``), unless it was bad input."""
+        the memory's history keeps it (``semmem.history``), unless it was bad input.
+
+        What its dialogue learned is kept only with its episode (``semmem.learning.
+        dialogues``): a run that raises, or whose episode cannot be kept, undoes it."""
         self._referents = None
+        self._dialogue = None
+        self._instruction = instruction
         self._candidates, self._exchanges = [], []
-        result = self._run(instruction)
+        try:
+            result = self._run(instruction)
+        except BaseException:
+            self._undo_dialogue("the run ended with an error")
+            raise
         result.candidates = list(dict.fromkeys(self._candidates))
         result.exchanges = list(self._exchanges)
         referents, self._referents = self._referents, None
+        dialogue, self._dialogue = self._dialogue, None
+        closing = dialogue.closing() if dialogue is not None else None
         if self.keep_history and result.status != "error":  # bad input changes nothing
             from semmem.history import record_run
 
-            record_run(self.store, result, scene_change=referents)  # in one transaction
-        elif referents is not None:
-            self.store.apply_scene_change(referents)
+            kept = record_run(self.store, result, scene_change=referents,  # one transaction
+                              also=closing)
+            if kept is None and dialogue is not None:
+                self._dialogue = dialogue
+                self._undo_dialogue("its episode could not be kept")
+                result.learned = []
+        else:
+            if referents is not None:
+                self.store.apply_scene_change(referents)
+            if closing is not None:
+                self.store.update_history(closing)
         return result
+
+    def _undo_dialogue(self, why: str) -> None:
+        """Undo what this run's dialogue learned (nothing when it learned nothing)."""
+        dialogue, self._dialogue = self._dialogue, None
+        if dialogue is None:
+            return
+        from semmem.learning.dialogues import undo
+
+        reason = f"undone: the dialogue of {dialogue.instruction!r} ended early ({why})"
+        try:
+            undo(self.store, self.validator, dialogue.node,
+                 [str(e).rsplit("#", 1)[-1] for e in dialogue.episodes], reason)
+        except SemmemError as exc:  # the mark stays: the next opening undoes it
+            log.warning("what the dialogue of %r learned could not be undone now (%s); the "
+                        "next opening of the memory undoes it", dialogue.instruction, exc)
 
     def _run(self, instruction: str) -> RunResult:
         try:
@@ -333,8 +367,12 @@ class Session:
         return self._learner
 
     def _commit(self, learning: Learning, source: str = "dialogue") -> list[str]:
+        if self._dialogue is None:
+            from semmem.learning.dialogues import DialogueMark
+
+            self._dialogue = DialogueMark(instruction=self._instruction, cell=self.store.cell)
         with self.activity("learning it: the shapes and HermiT check the step"):
-            return self.learner.commit(learning, source=source)
+            return self.learner.commit(learning, source=source, dialogue=self._dialogue)
 
     def _with_obstacles(self, step: PlannedStep, before: Sequence[StepResult]) -> PlannedStep:
         """The step with the other objects memory holds (not those the steps before acted

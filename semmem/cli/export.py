@@ -23,7 +23,15 @@ from semmem.cli.options import memory_options, memory_options_from, server_optio
 @server_option
 def export(fmt: str, graph: str, output: Path | None, **kw: Any) -> None:
     """Write the knowledge as RDF (--format xml --graph prior: an OWL file for Protégé)."""
+    from semmem.outputs.protected import MemoryFiles
+
     client = service_client(kw)
+    options = memory_options_from(kw) if client is None else None
+    keep = [options.files() if options is not None else MemoryFiles()]
+    if output is not None:  # a memory's file, a folder, a device: refused before anything
+        from semmem.outputs.writing import plan_output
+
+        plan_output(output, "export", keep)
     if client is not None:
         from semmem.cli.remote import export_on_service
 
@@ -32,14 +40,15 @@ def export(fmt: str, graph: str, output: Path | None, **kw: Any) -> None:
         from semmem.app import open_store
         from semmem.export import export_text
 
-        with open_store(memory_options_from(kw)) as store:
+        assert options is not None
+        with open_store(options) as store:
             data = export_text(store, graph=graph, fmt=fmt)
     if output is None:
         click.echo(data.decode("utf-8"), nl=False)
     else:
-        from semmem.memory.files import write_output
+        from semmem.outputs import write_output
 
-        write_output(output, data, what="export")
+        write_output(output, data, what="export", keep=keep)
         if not quiet():
             click.echo(f"wrote {output}", err=True)
 
@@ -85,8 +94,18 @@ def show(outputs: tuple[Path, ...], fmt: str | None, view: str, focus: str | Non
 
     options = FigureOptions.parse(view=view, focus=focus, depth=depth, episode=episode,
                                   limit=limit, values=values, actions=not no_actions)
-    targets = figure_outputs(outputs or (Path("knowledge.svg"),), fmt)
     client = service_client(kw)
+    from semmem.outputs.protected import MemoryFiles
+    from semmem.outputs.writing import plan_output
+
+    memory = memory_options_from(kw) if client is None else None
+    keep = [memory.files() if memory is not None else MemoryFiles()]
+    given = outputs or (Path("knowledge.svg"),)
+    targets = figure_outputs(given, fmt)
+    # a memory's file, a folder, a device: refused before drawing, as given (--format may
+    # change the suffix) and as written
+    for path in dict.fromkeys([*given, *(t for t, _ in targets)]):
+        plan_output(path, "picture", keep)
     if client is not None:
         from semmem.cli.remote import figure_on_service
 
@@ -96,12 +115,13 @@ def show(outputs: tuple[Path, ...], fmt: str | None, view: str, focus: str | Non
         from semmem.figures.build import build_figure
         from semmem.figures.dot import render
 
-        with open_store(memory_options_from(kw)) as store:
+        assert memory is not None
+        with open_store(memory) as store:
             figure = build_figure(store, options)
         _, pictures = render(figure, [f for _, f in targets])
-    from semmem.memory.files import write_output
+    from semmem.outputs import write_outputs
 
-    for path, f in targets:
-        write_output(path, pictures[f], what="picture")
-        if not quiet():
+    write_outputs([(path, pictures[f]) for path, f in targets], what="picture", keep=keep)
+    if not quiet():
+        for path, _ in targets:
             click.echo(f"wrote {path}", err=True)

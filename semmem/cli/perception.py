@@ -121,8 +121,11 @@ def perceive(
     timing: bool,
 ) -> None:
     """Perceive the cell's camera (or RGB-D / point-cloud FILES) and write a scene file."""
+    from semmem.outputs.writing import plan_output
     from semmem.perception.deps import native_stdout_to_stderr
 
+    if output is not None:  # refused (a memory's file, a folder …) before perceiving
+        plan_output(output, "scene file")
     mode = source or ("files" if files else "sim")
     if mode == "files" and not files:
         raise BadInputError("expected RGB-D or point-cloud FILES with --from files, got none")
@@ -135,7 +138,9 @@ def perceive(
         text = _perceive(files, mode, scene_file, seed, as_json, ontology, noise, fusion,
                          pose_file, depth_scale, units, save_frame, timing)
     if output is not None:
-        _write_atomically(Path(output), text)
+        from semmem.outputs import write_output
+
+        write_output(output, text.encode("utf-8"), what="scene file")
     else:
         click.echo(text, nl=False)
 
@@ -161,14 +166,6 @@ def _as_seen(spec: Any, knowledge: Any) -> Any:
     return replace(spec, objects=tuple(records))
 
 
-def _write_atomically(path: Path, text: str) -> None:
-    import os
-
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
-
-
 def _perceive(files: tuple[str, ...], mode: str, scene_file: str | None, seed: int,
               as_json: bool, ontology: str | None, noise: bool, fusion: str,
               pose_file: str | None, depth_scale: float | None, units: str | None,
@@ -180,21 +177,31 @@ def _perceive(files: tuple[str, ...], mode: str, scene_file: str | None, seed: i
 
     from semmem.memory.scenefile import read_scene_file, write_scene_file
     from semmem.perception.io import read_pose_file, write_rgbd
-    from semmem.perception.noise import CameraNoise
-    from semmem.perception.pipeline import Perceiver, PerceptionConfig
-    from semmem.perception.report import diagnostics, frame_summary
     from semmem.perception.sources import frame_from_files
     from semmem.records import SceneSpec
+    from semmem.sim.camera import CellCamera
 
     spec = read_scene_file(scene_file) if scene_file is not None else None
     pose = read_pose_file(pose_file) if pose_file else None
+    camera = CellCamera()
+    loaded = None
+    if mode != "sim":  # read (and refused) before the templates and weights are loaded
+        loaded = frame_from_files(files, camera, depth_scale=depth_scale, units=units,
+                                  camera_to_base=pose)
+    from semmem.perception.noise import CameraNoise
+    from semmem.perception.pipeline import Perceiver, PerceptionConfig
+    from semmem.perception.report import diagnostics, frame_summary
+
     knowledge = _knowledge(ontology)
     config = PerceptionConfig(fusion=fusion, seed=seed)  # type: ignore[arg-type]
-    perceiver = Perceiver.load(knowledge, config=config, classifier=fusion != "descriptor",
+    perceiver = Perceiver.load(knowledge, config=config, camera=camera,
+                               classifier=fusion != "descriptor",
                                progress=_bar("building templates"))
     rng = np.random.default_rng(seed)
     cam_noise = CameraNoise() if noise else None
-    if mode == "sim":
+    if loaded is not None:
+        frame, origin = loaded.frame, loaded.source
+    else:
         from semmem.sim.cell import SimCell
 
         if spec is None:
@@ -205,10 +212,6 @@ def _perceive(files: tuple[str, ...], mode: str, scene_file: str | None, seed: i
             light = cam_noise.light_direction(rng) if cam_noise else None
             frame = perceiver.camera.render(cell.client_id, light_direction=light)
         origin = "sim"
-    else:
-        loaded = frame_from_files(files, perceiver.camera, depth_scale=depth_scale,
-                                  units=units, camera_to_base=pose)
-        frame, origin = loaded.frame, loaded.source
     if cam_noise is not None:
         frame = cam_noise.apply(frame, rng)
     if save_frame:
@@ -306,6 +309,10 @@ def train(scenes: int, epochs: int, seed: int, output: str | None, ontology: str
 
     if scenes < 1 or epochs < 1:
         raise BadInputError(f"expected at least 1 scene and 1 epoch, got {scenes} and {epochs}")
+    if output is not None:
+        from semmem.outputs.writing import plan_output
+
+        plan_output(output, "classifier weights")  # refused before hours of training
     camera = CellCamera()
     knowledge = _knowledge(ontology)
     data = render_training_set(

@@ -70,6 +70,33 @@ def read_input(path: str | Path, what: str, limit: int, *,
         raise diagnose_os_error(exc, path, f"read the {what}") from None
 
 
+def file_kind(path: str | Path, what: str) -> os.stat_result:
+    """What ``path`` is, for a reader that takes files, FIFOs and pipes but no device (a
+    point cloud, an image: ``/dev/zero`` would be read to the size limit for nothing).
+
+    Raises:
+        BadInputError: missing (or a broken symbolic link), a folder, a socket, a device.
+        FileSystemError: it cannot be looked at (permissions, a loop of links), diagnosed.
+    """
+    source = Path(path)
+    try:
+        info = os.stat(source)
+    except FileNotFoundError:
+        kind = ("it is a symbolic link to a file that does not exist" if source.is_symlink()
+                else "it does not exist")
+        raise BadInputError(f"cannot read {what} {str(source)!r}: {kind}") from None
+    except OSError as exc:
+        raise diagnose_os_error(exc, source, f"read the {what}") from None
+    mode = info.st_mode
+    refused: str | None = (
+        "a folder" if stat.S_ISDIR(mode) else "a socket" if stat.S_ISSOCK(mode)
+        else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else None)
+    if refused is not None:
+        raise BadInputError(f"cannot read {what} {str(source)!r}: it is {refused}; expected a "
+                            "file")
+    return info
+
+
 def _stdin_bytes() -> BinaryIO:
     buffer = getattr(sys.stdin, "buffer", None)
     if buffer is not None:
@@ -125,7 +152,7 @@ def _read_fifo(path: Path, what: str, limit: int) -> bytes:
 def _too_large(what: str, name: str, limit: int) -> LimitError:
     size = f"{limit / MiB:g} MiB" if limit >= MiB else f"{limit:,} bytes"
     return LimitError(f"cannot read {what} {name!r}: it is larger than {size}, the limit for "
-                      f"{what}s",
+                      f"a {what}",
                       hint="split it, or check that it is the file you meant")
 
 

@@ -56,13 +56,19 @@ from semmem.memory.changes import Learning, SceneChange
 from semmem.memory.episodes import HISTORY_GRAPH
 from semmem.memory.files import default_memory_path, file_state, packaged_ontology
 from semmem.memory.history_changes import HistoryChange, Unlearning
-from semmem.memory.memory_file import MemoryFileState, create_memory_file, inspect_memory_file
+from semmem.memory.memory_file import (
+    MemoryFileState,
+    check_memory_place,
+    create_memory_file,
+    inspect_memory_file,
+)
 from semmem.memory.ontology_file import OntologyFile, digest
 from semmem.memory.signatures import signature_label
 from semmem.memory.sparql_parser import import_sparql_engine
 from semmem.memory.store import KnowledgeStore, Param, Row
 from semmem.memory.terms import BASE, IRI, SCENE_ROOT, SKOS_ALT, scene_graph, scene_iri
 from semmem.memory.vocabulary_cache import VocabularyCache
+from semmem.noise import prints_logged
 from semmem.reasoner.queries import load_query
 from semmem.reasoner.server import HermitServer
 from semmem.records import SceneObject, Signature
@@ -123,6 +129,7 @@ class EmbeddedStore(KnowledgeStore):
         self._version = ""
         self._lock_depth = 0
         self._closed = True
+        check_memory_place(self.memory_path, self.ontology_path)  # before its lock is made
         try:
             self.memory_path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
@@ -379,7 +386,8 @@ class EmbeddedStore(KnowledgeStore):
                 bound.append(entity)
             else:
                 bound.append(p)
-        return [tuple(_value(v) for v in row) for row in prepared.execute(bound)]
+        with prints_logged("owlready2"):  # its warnings (a cyclic subclass) go to the log
+            return [tuple(_value(v) for v in row) for row in prepared.execute(bound)]
 
     def _prepare(self, query: str) -> Any:
         """Prepare a query once per store.
@@ -441,7 +449,7 @@ class EmbeddedStore(KnowledgeStore):
         to disk before it returns (learning and forgetting, whose ontology file is replaced
         with it), where a scene or history change is synced at the next checkpoint
         (``use_write_ahead_log``)."""
-        with self._process_lock():
+        with self._process_lock(), prints_logged("owlready2"):
             self._refresh()
             if durable:
                 _synchronous(self.world.graph.db, "FULL")
@@ -747,6 +755,16 @@ class EmbeddedStore(KnowledgeStore):
         self._version = digest(data)
 
     # ------------------------------------------------------------------ history
+    def may_hold_instances(self, cls: str) -> bool:
+        # owlready2's tables: no resource of that IRI, or no rdf:type triple naming it
+        self._ensure_open()
+        storid = self.world._abbreviate(cls, False)
+        if storid is None:
+            return False
+        row = self.world.graph.db.execute("SELECT 1 FROM objs WHERE p = ? AND o = ? LIMIT 1",
+                                          (owlready2.rdf_type, storid)).fetchone()
+        return row is not None
+
     def history_token(self) -> object:
         # this store's own writes, and SQLite's count of other connections' commits
         self._ensure_open()

@@ -192,7 +192,8 @@ class Validator:
                              lambda n: f"learned term {str(n).rsplit('#', 1)[-1]!r}",
                              only={SEMMEM[c.name] for c in learning.classes}
                              | {SEMMEM[a.name] for a in learning.actions}
-                             | {SEMMEM[s.name] for s in learning.signatures})
+                             | {SEMMEM[s.name] for s in learning.signatures},
+                             name_datatypes=True)
         return _unique(problems) + _view_problems(learning)
 
     def check_action_graph(self, graph: rdflib.Graph) -> list[Problem]:
@@ -204,7 +205,8 @@ class Validator:
             kind = "signature" if node in signatures else "action"
             return f"{kind} {str(node).rsplit('#', 1)[-1]!r}"
 
-        return _unique(self._run(graph, ("ActionShape", "SignatureShape"), where))
+        return _unique(self._run(graph, ("ActionShape", "SignatureShape"), where,
+                                 name_datatypes=True))
 
     # ------------------------------------------------------------------ machinery
     def _vocabulary_graph(self, vocab: Vocabulary) -> rdflib.Graph:
@@ -257,7 +259,11 @@ class Validator:
         return out
 
     def _run(self, data: rdflib.Graph, shape_names: tuple[str, ...],
-             where: Callable[[object], str], only: set[URIRef] | None = None) -> list[Problem]:
+             where: Callable[[object], str], only: set[URIRef] | None = None,
+             name_datatypes: bool = False) -> list[Problem]:
+        """pySHACL's results as problems; ``name_datatypes``: a datatype violation also names
+        the datatype expected and the one given (ontology files: ``"10"^^xsd:integer`` where
+        ``xsd:double`` is expected reads as a number out of range otherwise)."""
         import pyshacl
 
         conforms, report, _ = pyshacl.validate(
@@ -274,12 +280,17 @@ class Validator:
             path = report.value(result, SH.resultPath)
             message = report.value(result, SH.resultMessage)
             value = report.value(result, SH.value)
-            problems.append(Problem(
-                where=str(where(focus)),
-                field=_field_name(path, report),
-                message=str(message) if message is not None else "does not conform",
-                value=_show(value),
-            ))
+            field = _field_name(path, report)
+            text = str(message) if message is not None else "does not conform"
+            shown = _show(value)
+            datatype = (_datatype_expected(report, result, self._shapes) if name_datatypes
+                        else None)
+            if datatype is not None:  # the shape's own words are about the range: add the type
+                kind = "a number" if datatype in NUMBER_TYPES else "a value"
+                text = f"{text}, as {kind} of type {datatype}"
+                shown = _typed(value)
+            problems.append(Problem(where=str(where(focus)), field=field, message=text,
+                                    value=shown))
         return sorted(problems, key=lambda p: (p.where, p.field))
 
 
@@ -390,6 +401,40 @@ def _field_name(path: object, report: rdflib.Graph) -> str:
         except Exception:
             return "value"
     return "value"
+
+
+NUMBER_TYPES = frozenset({"xsd:double", "xsd:float", "xsd:decimal", "xsd:integer"})
+
+
+def _datatype_expected(report: rdflib.Graph, result: rdflib.term.Node,
+                       shapes: rdflib.Graph) -> str | None:
+    """The datatype a result's shape asks for, when the result is a datatype violation
+    (``sh:DatatypeConstraintComponent``), as ``xsd:double``; else None."""
+    if report.value(result, SH.sourceConstraintComponent) != SH.DatatypeConstraintComponent:
+        return None
+    shape = report.value(result, SH.sourceShape)
+    expected = None
+    if shape is not None:
+        expected = report.value(shape, SH.datatype) or shapes.value(shape, SH.datatype)
+    if expected is None:
+        return "the one the shapes give"
+    return _xsd(expected)
+
+
+def _typed(value: object) -> str | None:
+    """A literal with its datatype (``'10' of type xsd:integer``), for a datatype violation."""
+    if isinstance(value, Literal):
+        kind = (f"of type {_xsd(value.datatype)}" if value.datatype is not None
+                else "a plain string" if value.language is None
+                else f"a string in language {value.language!r}")
+        return f"{str(value)!r}, {kind}"
+    return _show(value)
+
+
+def _xsd(iri: object) -> str:
+    text = str(iri)
+    xsd = "http://www.w3.org/2001/XMLSchema#"
+    return f"xsd:{text[len(xsd):]}" if text.startswith(xsd) else text
 
 
 def _show(value: object) -> str | None:

@@ -1,9 +1,9 @@
 """Point-cloud files: reading them with their labels and organisation, and organised clouds
 (a depth camera's pixels in its own coordinates) as RGB-D frames.
 
-Open3D's tensor reader (``open3d.t.io``) gives the points, the colours and extra fields such as
-the ``label`` of a labelled data set; a PCD's WIDTH and HEIGHT (read from its header) tell an
-organised cloud, whose pinhole intrinsics ``frame_from_organised`` fits to the points.
+``semmem.inputs.cloud_data`` gives the points, the colours and the ``label`` of a labelled
+data set; a PCD's WIDTH and HEIGHT (read from its header) tell an organised cloud, whose
+pinhole intrinsics ``frame_from_organised`` fits to the points.
 """
 
 from __future__ import annotations
@@ -15,7 +15,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semmem.errors import BadInputError
-from semmem.perception.deps import require
 from semmem.perception.frame import CameraIntrinsics, FloatArray, PoseSource, RGBDFrame
 from semmem.perception.io import check_depth_range
 
@@ -37,56 +36,37 @@ class PointCloud:
     shape: tuple[int, int] | None
 
 
-def _pcd_header(path: Path) -> dict[str, str]:
-    """The header fields of a PCD file (up to DATA)."""
-    fields: dict[str, str] = {}
-    with path.open("rb") as handle:
-        for _ in range(20):
-            line = handle.readline().decode("ascii", "replace").strip()
-            if not line or line.startswith("#"):
-                continue
-            key, _, value = line.partition(" ")
-            fields[key.upper()] = value
-            if key.upper() == "DATA":
-                break
-    return fields
-
-
 def read_cloud(path: str | Path, units: float = 1.0) -> PointCloud:
-    """Read a point cloud file (PCD, PLY, XYZ) with open3d, with labels and organisation.
+    """Read a point cloud file (PCD, PLY, XYZ, PTS) with its labels and organisation.
 
     Args:
         path: the file.
         units: metres per unit of the file's coordinates.
 
+    The file goes through the input layer (``semmem.inputs.clouds``): a device, a folder or
+    a FIFO nobody writes to is refused, and a header that claims more points than the file
+    holds (or than ``MAX_CLOUD_POINTS``) is refused before anything is allocated; its body
+    is decoded by ``semmem.inputs.cloud_data`` (not open3d, which a hostile file crashed).
+
     Raises:
-        BadInputError: the file is missing or holds no points.
+        BadInputError: the file is missing, not a whole cloud file, or holds no points.
     """
-    o3d = require("open3d")
+    from semmem.inputs.cloud_data import decode_cloud
+    from semmem.inputs.clouds import read_cloud_bytes
 
     target = Path(path)
-    if not target.exists():
-        raise BadInputError(f"expected a point cloud file at {target}, found none")
-    cloud = o3d.t.io.read_point_cloud(str(target))
-    if "positions" not in cloud.point or len(cloud.point.positions) == 0:
+    data, header = read_cloud_bytes(target)
+    decoded = decode_cloud(data, header, str(target))
+    del data
+    if len(decoded.points) == 0:
         raise BadInputError(f"expected points in {target} (PCD/PLY/XYZ), got none")
-    points = cloud.point.positions.numpy().astype(np.float64) * units
-    colours = None
-    if "colors" in cloud.point:
-        raw = cloud.point.colors.numpy()
-        colours = raw.astype(np.float64) * (255.0 if raw.dtype.kind == "f" else 1.0)
-    labels = cloud.point.label.numpy().reshape(-1).astype(np.int64) \
-        if "label" in cloud.point else None
+    points = decoded.points * units
     shape = None
-    if target.suffix.lower() == ".pcd":
-        header = _pcd_header(target)
-        try:
-            width, height = int(header.get("WIDTH", "0")), int(header.get("HEIGHT", "1"))
-        except ValueError:
-            width, height = 0, 1
-        if height > 1 and width * height == len(points):
-            shape = (height, width)
-    return PointCloud(points=points, colours=colours, labels=labels, shape=shape)
+    width, height = header.width or 0, header.height or 1
+    if height > 1 and width * height == len(points):  # an organised PCD
+        shape = (height, width)
+    return PointCloud(points=points, colours=decoded.colours, labels=decoded.labels,
+                      shape=shape)
 
 
 def frame_from_organised(cloud: PointCloud, where: str = "the cloud",

@@ -9,19 +9,20 @@ default) and, when known, the camera's pose in the robot base frame (``camera_to
 a 16-bit per-pixel label image of a labelled data set, relative to itself), ``pose_source``
 (``cell camera`` for frames of the simulated cell) and ``source`` (where it was converted from).
 
-A point cloud (PLY, PCD, XYZ) is read with open3d (``clouds``). An organised cloud (a PCD whose
-HEIGHT is more than 1: a depth camera's pixels in its own coordinates) becomes a frame directly,
-its pinhole intrinsics fitted to the points (``clouds.frame_from_organised``); any other cloud is
-taken to be in the robot base frame and projected into the cell camera (nearest point). Depths
-that no tabletop camera measures (millimetres read as metres, a wrong depth scale) are refused
-with the fix (``check_depth_range``).
+A point cloud (PLY, PCD, XYZ, PTS) is read by semmem itself (``clouds``, ``semmem.inputs``).
+An organised cloud (a PCD whose HEIGHT is more than 1: a depth camera's pixels in its own
+coordinates) becomes a frame directly, its pinhole intrinsics fitted to the points
+(``clouds.frame_from_organised``); any other cloud is taken to be in the robot base frame and
+projected into the cell camera (nearest point). Depths that no tabletop camera measures
+(millimetres read as metres, a wrong depth scale) are refused with the fix
+(``check_depth_range``).
 """
 
 from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -97,17 +98,30 @@ def write_rgbd(frame: RGBDFrame, stem: str | Path, depth_scale: float = 0.0001, 
 
     Returns:
         The JSON file's path.
-    """
-    cv2 = require("cv2")
 
+    Raises:
+        BadInputError, FileSystemError: a path the output layer refuses (a memory's file, a
+            folder, a device), a full or read-only disk; no file of the frame was written.
+    """
+    from semmem.outputs import write_outputs
+
+    files = rgbd_files(frame, stem, depth_scale, labels=labels, extra=extra)
+    write_outputs(files, what="RGB-D frame")
+    return files[-1][0]
+
+
+def rgbd_files(frame: RGBDFrame, stem: str | Path, depth_scale: float = 0.0001, *,
+               labels: NDArray[np.integer[Any]] | None = None,
+               extra: dict[str, Any] | None = None) -> list[tuple[Path, bytes]]:
+    """The files of ``write_rgbd`` and their bytes, the JSON file last."""
     base = Path(stem)
-    base.parent.mkdir(parents=True, exist_ok=True)
     color = base.with_name(base.name + "_color.png")
     depth = base.with_name(base.name + "_depth.png")
+    files: list[tuple[Path, bytes]] = []
     if frame.has_color:
-        cv2.imwrite(str(color), np.ascontiguousarray(frame.rgb[:, :, ::-1]))
+        files.append((color, _png(np.ascontiguousarray(frame.rgb[:, :, ::-1]))))
     units = np.round(np.where(frame.valid_mask(), frame.depth, 0.0) / depth_scale)
-    cv2.imwrite(str(depth), np.clip(units, 0, 65535).astype(np.uint16))
+    files.append((depth, _png(np.clip(units, 0, 65535).astype(np.uint16))))
     meta: dict[str, Any] = {**frame.intrinsics.to_dict(), "depth_scale": depth_scale}
     if frame.pose_source != PoseSource.FITTED:
         meta["camera_to_base"] = np.asarray(frame.camera_to_base).tolist()
@@ -117,12 +131,20 @@ def write_rgbd(frame: RGBDFrame, stem: str | Path, depth_scale: float = 0.0001, 
     meta["depth"] = depth.name
     if labels is not None:
         label_file = base.with_name(base.name + "_labels.png")
-        cv2.imwrite(str(label_file), np.asarray(labels, dtype=np.uint16))
+        files.append((label_file, _png(np.asarray(labels, dtype=np.uint16))))
         meta["labels"] = label_file.name
     meta.update(extra or {})
-    out = base.with_suffix(".json")
-    out.write_text(json.dumps(meta, indent=2), encoding="utf-8")
-    return out
+    files.append((base.with_suffix(".json"), json.dumps(meta, indent=2).encode("utf-8")))
+    return files
+
+
+def _png(image: NDArray[Any]) -> bytes:
+    """An image as PNG bytes."""
+    cv2 = require("cv2")
+    ok, buffer = cv2.imencode(".png", image)
+    if not ok:
+        raise BadInputError(f"OpenCV could not encode an image of shape {image.shape} as PNG")
+    return bytes(buffer.tobytes())
 
 
 def _read_json(path: Path) -> dict[str, Any]:
@@ -140,19 +162,35 @@ def _read_json(path: Path) -> dict[str, Any]:
 
 
 def _intrinsics(meta: dict[str, Any], where: Path) -> CameraIntrinsics:
-    try:
-        return CameraIntrinsics(
-            width=int(meta["width"]),
-            height=int(meta["height"]),
-            fx=float(meta["fx"]),
-            fy=float(meta["fy"]),
-            cx=float(meta["cx"]),
-            cy=float(meta["cy"]),
-        )
-    except (KeyError, TypeError, ValueError) as exc:
-        raise BadInputError(
-            f"expected width, height, fx, fy, cx, cy in {where}, got {sorted(meta)}"
-        ) from exc
+    missing = [k for k in ("width", "height", "fx", "fy", "cx", "cy") if k not in meta]
+    if missing:
+        raise BadInputError(f"expected width, height, fx, fy, cx, cy in {where}, got "
+                            f"{sorted(meta)}")
+    sizes = {k: _meta_number(meta, k, where, "a whole number of pixels, 1 or more",
+                             lambda v: v >= 1 and float(v).is_integer())
+             for k in ("width", "height")}
+    focal = {k: _meta_number(meta, k, where, "a focal length of 1 to 1,000,000 pixels",
+                             lambda v: 1 <= v <= 1e6) for k in ("fx", "fy")}
+    centre = {k: _meta_number(meta, k, where, f"a pixel coordinate within the image (0 to "
+                              f"{sizes[side]:g})", _within(sizes[side]))
+              for k, side in (("cx", "width"), ("cy", "height"))}
+    return CameraIntrinsics(width=int(sizes["width"]), height=int(sizes["height"]),
+                            fx=focal["fx"], fy=focal["fy"], cx=centre["cx"], cy=centre["cy"])
+
+
+def _within(size: float) -> Callable[[float], bool]:
+    return lambda value: 0 <= value <= size
+
+
+def _meta_number(meta: dict[str, Any], key: str, where: Path, expected: str,
+                 fits: Callable[[float], bool]) -> float:
+    """``meta[key]`` as a finite number that ``fits``, or a refusal naming what is expected."""
+    value = meta[key]
+    if isinstance(value, bool) or not isinstance(value, int | float) \
+            or not math.isfinite(value) or not fits(float(value)):
+        raise BadInputError(f"{key} in {where} is {json.dumps(value)[:60]}; expected "
+                            f"{expected}")
+    return float(value)
 
 
 def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
@@ -176,8 +214,6 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
             not those of a tabletop camera (the message gives the depth scale that fits);
             no pose is given and none can be fitted.
     """
-    cv2 = require("cv2")
-
     paths = [Path(f) for f in files]
     metas = [p for p in paths if p.suffix.lower() == ".json"]
     if len(metas) != 1:
@@ -191,9 +227,7 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
         if key in meta:
             pngs.append(metas[0].parent / str(meta[key]))
     for png in pngs:
-        img = cv2.imread(str(png), cv2.IMREAD_UNCHANGED)
-        if img is None:
-            raise BadInputError(f"expected a readable PNG image at {png}, got none")
+        img = read_image_file(png)
         if img.dtype == np.uint16 and img.ndim == 2:
             depth_img = img
         elif img.dtype == np.uint8 and img.ndim == 3:
@@ -206,11 +240,22 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
     if depth_img is None:
         raise BadInputError("expected a 16-bit depth PNG for the RGB-D frame, got none")
     intrinsics = _intrinsics(meta, metas[0])
+    for name, image in (("depth", depth_img), ("colour", colour_img)):
+        if image is not None and image.shape[:2] != (intrinsics.height, intrinsics.width):
+            raise BadInputError(
+                f"the {name} image of {metas[0]} is {image.shape[1]} x {image.shape[0]} "
+                f"pixels; its JSON file says {intrinsics.width} x {intrinsics.height}",
+                hint="give the images of this frame, or fix width and height in its JSON file")
     has_color = colour_img is not None
     if colour_img is None:
         colour_img = np.zeros((intrinsics.height, intrinsics.width, 3), np.uint8)
-    scale = float(depth_scale if depth_scale is not None
-                  else meta.get("depth_scale", DEFAULT_DEPTH_SCALE))
+    if depth_scale is not None:
+        scale = float(depth_scale)
+    elif "depth_scale" in meta:
+        scale = _meta_number(meta, "depth_scale", metas[0], "metres per depth unit, above 0",
+                             lambda v: v > 0)
+    else:
+        scale = DEFAULT_DEPTH_SCALE
     depth = depth_img.astype(np.float32) * np.float32(scale)
     check_depth_range(depth, str(metas[0]),
                       "--depth-scale" if depth_scale is not None
@@ -227,6 +272,38 @@ def read_rgbd(files: Sequence[str | Path], camera: CellCamera | None = None, *,
     return with_fitted_pose(frame)
 
 
+def read_image_file(path: str | Path, what: str = "image") -> NDArray[Any]:
+    """An image of an RGB-D frame, read through the input layer (``semmem.inputs.images``:
+    size, devices and FIFOs, the header's pixel count checked before decoding) and decoded
+    by OpenCV as it is stored (16-bit depth stays 16-bit).
+
+    Raises:
+        BadInputError: the input layer refuses it, or OpenCV cannot decode it (its error
+            named, never an exit 70).
+    """
+    from semmem.inputs.images import read_image
+
+    cv2 = require("cv2")
+    data, header = read_image(path, what)
+    from semmem.noise import c_stderr_muted
+
+    try:
+        with c_stderr_muted():  # libpng's own messages: semmem says what is wrong
+            img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    except cv2.error as exc:
+        raise BadInputError(f"cannot read {what} {str(path)!r}: OpenCV says "
+                            f"{str(exc).strip().splitlines()[-1][:300]}") from None
+    if img is None:
+        raise BadInputError(f"cannot read {what} {str(path)!r}: OpenCV cannot decode it (a "
+                            f"damaged or cut-off {header.format} file)",
+                            hint="check that it is a whole image file")
+    if img.shape[:2] != (header.height, header.width):
+        raise BadInputError(f"cannot read {what} {str(path)!r}: it decodes to {img.shape[1]} "
+                            f"x {img.shape[0]} pixels, and its header says {header.width} x "
+                            f"{header.height}")
+    return np.asarray(img)
+
+
 def with_pose(frame: RGBDFrame, pose: Any, source: PoseSource) -> RGBDFrame:
     """The frame with ``pose`` as its camera_to_base, from ``source``.
 
@@ -235,10 +312,14 @@ def with_pose(frame: RGBDFrame, pose: Any, source: PoseSource) -> RGBDFrame:
     """
     from dataclasses import replace
 
-    matrix = np.asarray(pose, dtype=np.float64)
+    try:
+        matrix = np.asarray(pose, dtype=np.float64)
+    except (TypeError, ValueError):  # texts, nulls, rows of different lengths
+        raise BadInputError("expected camera_to_base as a 4 x 4 matrix of numbers, got "
+                            f"{json.dumps(pose, default=str)[:80]}") from None
     if matrix.shape != (4, 4) or not np.all(np.isfinite(matrix)):
-        raise BadInputError(f"expected camera_to_base as a 4 x 4 matrix, got shape "
-                            f"{matrix.shape}")
+        raise BadInputError(f"expected camera_to_base as a 4 x 4 matrix of finite numbers, "
+                            f"got shape {matrix.shape}")
     rot = matrix[:3, :3]
     if not np.allclose(rot @ rot.T, np.eye(3), atol=1e-3) or np.linalg.det(rot) < 0:
         raise BadInputError("expected camera_to_base to be a rigid transform (a rotation and a "
@@ -286,7 +367,7 @@ def read_pose_file(path: str | Path) -> FloatArray:
 
 
 def read_point_cloud(path: str | Path) -> tuple[FloatArray, FloatArray | None]:
-    """Read a point cloud file with open3d.
+    """Read a point cloud file (``clouds.read_cloud``).
 
     Returns:
         ``(points, colours)``: the finite points and their sRGB colours 0..255, or None.
