@@ -36,8 +36,10 @@ DRIVER = _program("chromedriver", "chromium-driver")
 
 
 @pytest.fixture
-def open_page() -> Iterator[Callable[[str], WebDriver]]:
-    """Opens a page in a fresh headless Chromium (each its own browser); all closed after."""
+def open_page(tmp_path: Path) -> Iterator[Callable[[str], WebDriver]]:
+    """Opens a page in a fresh headless Chromium (each its own browser); all closed after.
+    The driver and the browser keep their temporary folders in the test's own (TMPDIR), so
+    that none is left in /tmp."""
     if CHROMIUM is None or DRIVER is None:
         pytest.skip("headless Chromium and its driver are not installed (Debian: apt-get "
                     "install chromium chromium-driver; scripts/setup.sh does it as root)")
@@ -52,7 +54,8 @@ def open_page() -> Iterator[Callable[[str], WebDriver]]:
                          "--disable-renderer-backgrounding"):
             options.add_argument(argument)
         options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-        driver = webdriver.Chrome(service=DriverService(DRIVER), options=options)
+        service = DriverService(DRIVER, env={**os.environ, "TMPDIR": str(tmp_path)})
+        driver = webdriver.Chrome(service=service, options=options)
         drivers.append(driver)
         driver.get(url)
         return driver
