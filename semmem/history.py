@@ -11,7 +11,9 @@ experience counted from it, what was learned and never used, and the history's b
   episodes, the oldest tenth of them becomes a ``HistorySummary`` of counts (episodes by kind
   and status, experience, use of words, types and actions), in the same transaction as their
   removal, so nothing that the counts are made of is lost. Learning episodes that are not
-  undone are never summarised: ``forget`` needs them.
+  undone are never summarised: ``forget`` needs them; an undone one carries its own mark
+  (``undoneBy``) and goes with the forgetting that undid it. At most ``MAX_SUMMARIES``
+  summaries are kept: the oldest are merged into one.
 - ``unused`` lists what was learned and is still known but never used since.
 - Settings (``max_episodes``, ``unseen_seconds``: how long a scene individual that perception
   stopped seeing is kept) are kept in the history graph, shared by every cell.
@@ -60,6 +62,8 @@ MAX_MAX_EPISODES = 1_000_000
 MAX_UNSEEN_SECONDS = 10_000_000.0
 PRUNE_SHARE = 0.1
 """When the history is full, this share of it (the oldest) becomes one summary."""
+MAX_SUMMARIES = 10
+"""Summaries the history keeps; beyond, the oldest are merged into one."""
 _WORD = re.compile(r"[a-z][a-z'-]*")
 
 
@@ -244,21 +248,68 @@ def prune_change(store: KnowledgeStore, limits: HistorySettings | None = None,
     """When the history holds (with ``adding`` more) more instruction and forgetting episodes
     than it keeps, the change that turns the oldest of them (``PRUNE_SHARE`` of the bound, at
     least the excess) into one summary of counts; None when it is not full. ``held``: the
-    count of those episodes, when the caller has it (``held_episodes``)."""
+    count of those episodes, when the caller has it (``held_episodes``).
+
+    The learning steps that a summarised forgetting undid go with it (they are undone: only
+    their counts remain), and so do undone steps whose forgetting went before; the steps
+    that are not undone stay, for ``forget``. When the summaries would be more than
+    ``MAX_SUMMARIES``, the oldest of them are merged into one in the same change, so that a
+    small bound keeps a small history."""
     if limits is None or held is None:
         counted_limits, counted = held_episodes(store)
         limits, held = limits or counted_limits, counted if held is None else held
     if held + adding <= limits.max_episodes:
         return None
-    kinds = [(parse_time(t), local_name(str(ep)), str(kind))
-             for ep, kind, t in store.history_select("history_kinds")]
-    prunable = sorted(e for e in kinds if e[2] != EpisodeKind.LEARNING)
+    everything = episodes(store)
+    prunable = [e for e in everything if e.kind != EpisodeKind.LEARNING]
     excess = len(prunable) + adding - limits.max_episodes
     if excess <= 0:
         return None
-    take = {ep for _, ep, _ in prunable[:max(excess, int(limits.max_episodes * PRUNE_SHARE))]}
-    old = [e for e in episodes(store) if e.id in take]
-    return summary_change(old)
+    old = prunable[:max(excess, int(limits.max_episodes * PRUNE_SHARE))]
+    taken = {e.id for e in old}
+    kept = {e.id for e in everything} - taken
+    undone = [e for e in everything if e.kind == EpisodeKind.LEARNING
+              and e.undone_by is not None and e.undone_by not in kept]
+    change = summary_change(sorted([*old, *undone], key=lambda e: (e.time, e.id)))
+    merged = _summaries_to_merge(store)
+    return change + merge_change(merged) if merged else change
+
+
+def _summaries_to_merge(store: KnowledgeStore) -> list[HeldSummary]:
+    """The oldest summaries, when one more would make more than ``MAX_SUMMARIES``: two or
+    more, to become one (the newer ones keep their times, which ``unused`` reads)."""
+    heads = sorted(store.history_select("history_summaries"),
+                   key=lambda r: (parse_time(r[2]), str(r[0])))
+    over = len(heads) + 1 - MAX_SUMMARIES
+    if over <= 0:
+        return []
+    chosen = heads[:over + 1]
+    names = {str(r[0]) for r in chosen}
+    counts: dict[str, list[tuple[str, int, int]]] = {n: [] for n in names}
+    for node, key, count, ok in store.history_select("history_counts"):
+        if str(node) in names:
+            counts[str(node)].append((str(key), int(str(count)),
+                                      int(str(ok)) if ok is not None else 0))
+    nodes: dict[str, list[IRI]] = {n: [] for n in names}
+    for node, summary in store.history_select("history_count_nodes"):
+        if str(summary) in names:
+            nodes[str(summary)].append(IRI(str(node)))
+    return [HeldSummary(node=IRI(str(r[0])), episodes=int(str(r[1])), start=parse_time(r[2]),
+                        until=parse_time(r[3]), counts=tuple(counts[str(r[0])]),
+                        count_nodes=tuple(nodes[str(r[0])])) for r in chosen]
+
+
+@dataclass(frozen=True)
+class HeldSummary:
+    """A summary the history holds, as read to merge it into another."""
+
+    node: IRI
+    episodes: int
+    start: dt.datetime
+    until: dt.datetime
+    counts: tuple[tuple[str, int, int], ...]
+    """(key, count, successes)."""
+    count_nodes: tuple[IRI, ...]
 
 
 def summary_change(old: Sequence[Episode]) -> HistoryChange:
@@ -277,20 +328,42 @@ def summary_change(old: Sequence[Episode]) -> HistoryChange:
                 key = f"experience|{s.action}|{s.type}"
                 counts[key] += 1
                 ok[key] += int(s.success)
+    drop = tuple(n for e in old for n in (e.node, *step_nodes(e)))
+    return HistoryChange(add=_summary_triples(counts, ok, len(old), min(e.time for e in old),
+                                              max(e.time for e in old)),
+                         drop=drop, require=tuple(e.node for e in old))
+
+
+def merge_change(summaries: Sequence[HeldSummary]) -> HistoryChange:
+    """Old summaries removed and one summary of all their counts added."""
+    counts: Counter[str] = Counter()
+    ok: Counter[str] = Counter()
+    for m in summaries:
+        for key, n, successes in m.counts:
+            counts[key] += n
+            ok[key] += successes
+    drop = tuple(n for m in summaries for n in (m.node, *m.count_nodes))
+    return HistoryChange(
+        add=_summary_triples(counts, ok, sum(m.episodes for m in summaries),
+                             min(m.start for m in summaries), max(m.until for m in summaries)),
+        drop=drop, require=tuple(m.node for m in summaries))
+
+
+def _summary_triples(counts: Counter[str], ok: Counter[str], summarised_episodes: int,
+                     start: dt.datetime, until: dt.datetime) -> tuple[HistoryTriple, ...]:
     summary = h(new_id("summary"))
     add: list[HistoryTriple] = [
         (summary, IRI(RDF_TYPE), sm("HistorySummary")),
-        (summary, sm("summarisedEpisodes"), len(old)),
-        (summary, sm("fromTime"), min(e.time for e in old)),
-        (summary, sm("untilTime"), max(e.time for e in old))]
+        (summary, sm("summarisedEpisodes"), summarised_episodes),
+        (summary, sm("fromTime"), start),
+        (summary, sm("untilTime"), until)]
     for k, key in enumerate(sorted(counts)):
         node = h(f"{summary.local}_{k}")
         add += [(node, sm("ofSummary"), summary), (node, sm("countKey"), key),
                 (node, sm("count"), counts[key])]
         if key.startswith("experience|"):
             add.append((node, sm("successes"), ok[key]))
-    drop = tuple(n for e in old for n in (e.node, *step_nodes(e)))
-    return HistoryChange(add=tuple(add), drop=drop, require=tuple(e.node for e in old))
+    return tuple(add)
 
 
 def learning_history(store: KnowledgeStore, learning: Learning, facts: Sequence[str],

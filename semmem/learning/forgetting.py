@@ -27,7 +27,7 @@ from rdflib import RDF, URIRef
 
 from semmem.errors import BadInputError, OntologyError
 from semmem.history import episodes
-from semmem.memory.episodes import Episode, EpisodeKind, new_id, now
+from semmem.memory.episodes import Episode, EpisodeKind, new_id, now, sm
 from semmem.memory.history_changes import HistoryChange, Restore, Unlearning
 from semmem.memory.prior_check import check_prior_source
 from semmem.memory.store import KnowledgeStore
@@ -80,7 +80,10 @@ def plan_forgetting(store: KnowledgeStore, term: str, *, cascade: bool = False) 
     forgetting = Episode(id=new_id(), kind=EpisodeKind.FORGETTING, time=now(), cell=store.cell,
                          facts=tuple(facts), terms=_terms(unlearning),
                          undoes=tuple(e.id for e in chosen))
-    history_change = HistoryChange(add=tuple(forgetting.triples()),
+    # each undone step carries its own mark: what was undone stays undone when the
+    # forgetting episode is summarised away (semmem.history.prune_change)
+    marks = tuple((e.node, sm("undoneBy"), forgetting.node) for e in chosen)
+    history_change = HistoryChange(add=(*forgetting.triples(), *marks),
                                    require=tuple(e.node for e in chosen))
     return Forgetting(steps=tuple(chosen), facts=tuple(facts),
                       unlearning=Unlearning(**{**_fields(unlearning), "history": history_change}))

@@ -203,7 +203,7 @@ def step_nodes(episode: Episode) -> list[IRI]:
 
 _SINGLE = {"episodeKind": "kind", "atTime": "time", "inCell": "cell",
            "instruction": "instruction", "status": "status", "message": "message",
-           "undoRecord": "undo", "learnedFrom": "source"}
+           "undoRecord": "undo", "learnedFrom": "source", "undoneBy": "undone_by"}
 _MANY = {"fact": "facts", "usedWord": "words", "usedType": "types", "aboutTerm": "terms",
          "undoes": "undoes", "hasStep": "steps"}
 
@@ -223,6 +223,8 @@ def episodes_from_rows(episode_rows: Iterable[Sequence[Any]],
     steps: dict[str, dict[str, Any]] = {}
     for node, prop, value in step_rows:
         steps.setdefault(_local(node), {})[_local(prop)] = value
+    # a learning step's own mark (``undoneBy``), which stays when the forgetting episode is
+    # summarised; else the forgetting's ``undoes`` (memories written before the mark)
     undone = {_local(t): key for key, e in found.items() for t in e["undoes"]}
     out = []
     for key, e in found.items():
@@ -239,7 +241,8 @@ def episodes_from_rows(episode_rows: Iterable[Sequence[Any]],
             types=tuple(sorted({_local(t) for t in e["types"]})),
             terms=tuple(sorted({_local(t) for t in e["terms"]})),
             undo=_text(e.get("undo")), undoes=tuple(sorted(_local(u) for u in e["undoes"])),
-            undone_by=undone.get(key), source=_text(e.get("source"))))
+            undone_by=_local(e["undone_by"]) if e.get("undone_by") is not None
+            else undone.get(key), source=_text(e.get("source"))))
     return sorted(out, key=lambda ep: (ep.time, ep.id))
 
 

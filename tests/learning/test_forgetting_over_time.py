@@ -1,0 +1,171 @@
+"""Forgetting that holds over time: what a forget undid stays undone whatever the history keeps
+(its summaries drop the forgetting episode), a word learned again is forgotten alone, a cascade
+follows dependants transitively, and a history limit bounds episodes and summaries both. On the
+embedded store and on the SPARQL servers."""
+
+from __future__ import annotations
+
+import pytest
+
+from semmem import history
+from semmem.dialogue.channels import NoInput, Scripted
+from semmem.errors import BadInputError
+from semmem.learning.forgetting import forget
+from semmem.learning.learner import Learner, new_type
+from semmem.memory.changes import Learning
+from semmem.memory.scene_update import load_scene
+from semmem.memory.scenefile import read_scene_file
+from semmem.memory.store import KnowledgeStore
+from semmem.memory.validation import Validator
+from semmem.session import Session
+from tests.conftest import SCENES, StoreOpener
+from tests.test_history import FakeCell
+
+
+def _instructions(store: KnowledgeStore, validator: Validator, n: int) -> None:
+    cell = FakeCell(store)
+    for k in range(n):
+        result = Session(store, validator, NoInput(), executor=cell).run(
+            "pick the green nut" if k % 2 else "pick the screw")
+        assert result.status == "done", result.to_json()
+
+
+def _learn_capscrew(store: KnowledgeStore, validator: Validator) -> None:
+    result = Session(store, validator, Scripted(["screw"])).run("pick the capscrew")
+    assert result.learned == ["'capscrew' now means Screw"], result.to_json()
+
+
+def _active(store: KnowledgeStore) -> list[history.Episode]:
+    return [e for e in history.episodes(store)
+            if e.kind == "learning" and e.undone_by is None]
+
+
+def _small_memory(open_store: StoreOpener, validator: Validator) -> KnowledgeStore:
+    store = open_store()
+    load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+    history.set_settings(store, max_episodes=10)
+    return store
+
+
+def test_a_forget_stays_undone_when_the_history_summarises_its_episode(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = _small_memory(open_store, validator)
+    try:
+        _learn_capscrew(store, validator)
+        assert forget(store, validator, "capscrew").facts == ("'capscrew' no longer means Screw",)
+        _instructions(store, validator, 12)   # the forgetting episode is summarised away
+        kinds = [e.kind for e in history.episodes(store)]
+        assert "forgetting" not in kinds and "learning" not in kinds  # both in a summary
+        assert _active(store) == []
+        with pytest.raises(BadInputError, match="'capscrew' is nothing this memory learned"):
+            forget(store, validator, "capscrew")
+        assert Session(store, validator, NoInput()).run(
+            "pick the capscrew").status == "unknown_concept"
+    finally:
+        store.close()
+
+
+def test_a_word_learned_again_after_a_forget_is_forgotten_alone(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = _small_memory(open_store, validator)
+    try:
+        _learn_capscrew(store, validator)
+        forget(store, validator, "capscrew")
+        _learn_capscrew(store, validator)
+        _instructions(store, validator, 12)
+        (again,) = _active(store)          # the first step stays undone
+        done = forget(store, validator, "capscrew")
+        assert [e.id for e in done.steps] == [again.id]
+        assert Session(store, validator, NoInput()).run(
+            "pick the capscrew").status == "unknown_concept"
+    finally:
+        store.close()
+
+
+def test_a_forget_marks_the_step_it_undid_itself(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """The mark is on the learning step, so that no summary of the forgetting can lose it."""
+    store = _small_memory(open_store, validator)
+    try:
+        _learn_capscrew(store, validator)
+        done = forget(store, validator, "capscrew")
+        (step,) = done.steps
+        graph = store.history_graph()
+        marks = [(str(s), str(o)) for s, p, o in graph
+                 if str(p) == "https://w3id.org/semmem/base#undoneBy"]
+        assert len(marks) == 1 and marks[0][0].endswith("#" + step.id)
+        (forgetting,) = [e for e in history.episodes(store) if e.kind == "forgetting"]
+        assert marks[0][1].endswith("#" + forgetting.id)
+    finally:
+        store.close()
+
+
+def test_a_cascade_follows_dependants_transitively(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """Sprocket <- Cog <- Flange, learned in three steps: forgetting Sprocket names both later
+    steps, and with --cascade removes all three types (no Flange is left without a parent)."""
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        learner = Learner(store, validator)
+        for label, name, parent in (("sprocket", "Sprocket", "Part"), ("cog", "Cog", "Sprocket"),
+                                    ("flange", "Flange", "Cog")):
+            learner.commit(Learning(classes=(new_type(label, name, parent),)))
+        steps = {e.terms[0]: e.id for e in _active(store)}
+        with pytest.raises(BadInputError) as refused:
+            forget(store, validator, "sprocket")
+        assert steps["Cog"] in str(refused.value) and steps["Flange"] in str(refused.value)
+        done = forget(store, validator, "sprocket", cascade=True)
+        assert [e.id for e in done.steps] == [steps["Flange"], steps["Cog"], steps["Sprocket"]]
+        assert done.unlearning.classes == ("Flange", "Cog", "Sprocket")
+        parents = store.vocabulary().parents
+        assert not {"Sprocket", "Cog", "Flange"} & set(parents)
+        assert _active(store) == []
+    finally:
+        store.close()
+
+
+def test_forgetting_the_middle_of_a_chain_takes_only_what_builds_on_it(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        learner = Learner(store, validator)
+        for label, name, parent in (("sprocket", "Sprocket", "Part"), ("cog", "Cog", "Sprocket"),
+                                    ("flange", "Flange", "Cog"), ("gear", "Gear", "Part")):
+            learner.commit(Learning(classes=(new_type(label, name, parent),)))
+        done = forget(store, validator, "cog", cascade=True)
+        assert done.unlearning.classes == ("Flange", "Cog")
+        assert {"Sprocket", "Gear"} <= set(store.vocabulary().parents)
+    finally:
+        store.close()
+
+
+def test_a_small_history_limit_bounds_episodes_and_summaries(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """Limit 10 and 150 instructions, a word learned and forgotten every 15: the history holds
+    at most 10 instruction and forgetting episodes, the steps they still need, and at most 10
+    summaries; the summaries and the episodes together count every instruction once."""
+    store = _small_memory(open_store, validator)
+    try:
+        for _ in range(10):
+            _learn_capscrew(store, validator)
+            _instructions(store, validator, 7)
+            forget(store, validator, "capscrew")
+            _instructions(store, validator, 8)
+            held = history.episodes(store)
+            counted = [e for e in held if e.kind != "learning"]
+            assert len(counted) <= 10
+            assert history.summarised(store)["summaries"] <= history.MAX_SUMMARIES
+            undone = [e for e in held if e.kind == "learning"]
+            assert all(e.undone_by in {f.id for f in counted} for e in undone)
+        held = history.episodes(store)
+        summed = history.summarised(store)
+        by_kind = summed["by_kind_and_status"]
+        instructions = sum(n for k, n in by_kind.items() if k.startswith("instruction|"))
+        assert instructions + sum(e.kind == "instruction" for e in held) == 160
+        forgettings = by_kind.get("forgetting|-", 0) + sum(e.kind == "forgetting" for e in held)
+        assert forgettings == 10
+        assert history.experience(store)[("pick_nut", "Nut")].attempts == 70
+    finally:
+        store.close()
