@@ -33,6 +33,7 @@ from semmem.language.nounphrase import (
     negate,
     not_negated,
     operator_frame,
+    operator_view,
 )
 from semmem.language.tagger import Tag
 
@@ -178,7 +179,7 @@ class ClauseReader:
             elif kind == "opframe":
                 cur.i += 1
                 for obj in objects:
-                    operator_frame(obj.relation)
+                    operator_view(obj)
                 operator_frame(tail.destination)
             else:
                 break

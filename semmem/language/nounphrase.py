@@ -820,3 +820,19 @@ def operator_frame(relation: Relation | None) -> None:
         if relation.relation in VIEW_RELATIONS:
             relation.frame = "operator"
         relation = relation.object.relation
+
+
+_VIEW_SIDES = ("left", "right", "front", "back")
+
+
+def operator_view(np: NounPhrase) -> None:
+    """What "from my point of view" turns round in a phrase: its view-dependent relations,
+    those it negates ("the nut not left of the box") and a row counted from a side ("the
+    leftmost nut")."""
+    for relation in np.all_relations():
+        operator_frame(relation)
+    negated = (np.negated or {}).get("relation")
+    if isinstance(negated, Relation):
+        operator_frame(negated)
+    if np.ordinal is not None and np.ordinal.frame is None and np.ordinal.side in _VIEW_SIDES:
+        np.ordinal.frame = "operator"

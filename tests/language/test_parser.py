@@ -126,3 +126,23 @@ def test_operator_left(lexicon: Lexicon) -> None:
         "object": {"pronoun": "me"},
         "frame": "operator",
     }
+
+
+@pytest.mark.parametrize(("text", "key", "expected"), [
+    ("pick the leftmost nut from my point of view", "ordinal",
+     {"rank": 1, "from": "left", "frame": "operator"}),
+    ("pick the second nut from the right from my point of view", "ordinal",
+     {"rank": 2, "from": "right", "frame": "operator"}),
+    ("pick the top clip from my point of view", "ordinal", {"rank": 1, "from": "top"}),
+    ("pick the nut that is not left of the box from my point of view", "negated",
+     {"relation": {"relation": "left_of", "object": {"type": "Box", "quantity": 1},
+                   "frame": "operator"}}),
+])
+def test_from_my_point_of_view_turns_rows_and_negated_relations(
+        text: str, key: str, expected: dict, lexicon: Lexicon) -> None:
+    """Regression: "from my point of view" turned only the relation of a phrase round; a row
+    counted from a side and a negated relation stayed the robot's, so the robot picked the
+    nut on the operator's right for "the leftmost nut from my point of view". Top and bottom
+    are the same from either side."""
+    (step,) = _steps(text, lexicon)
+    assert step["object"][key] == expected
