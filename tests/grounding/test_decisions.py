@@ -303,7 +303,7 @@ def test_a_destination_that_is_no_object_is_refused_with_or_without_a_referent(
         memory: EmbeddedStore, validator: Validator, text: str) -> None:
     t = _two_nuts_and_a_box(memory, validator)
     for previous in ((), (t["Box", "gray"],), (t["Nut", "red"],)):
-        kind, status, _ = t.asks(text, *previous)
+        _, status, _ = t.asks(text, *previous)
         assert status == "refused", (text, previous)
 
 
