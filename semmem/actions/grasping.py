@@ -435,6 +435,28 @@ def carry(
     )
 
 
+SET_DOWN_CLEARANCE = 0.005
+"""Metres between the part's bottom and the table where a part that cannot be carried on is
+let go."""
+
+
+def set_down(cell: SimCell, arm: str, params: GraspParameters,
+             dims: Sequence[float]) -> None:
+    """Put down what the arm holds where it stopped (a carry that met something): straight
+    down until the part is just above the table (or meets something on the way), open, and
+    back to the ready pose. The gripper is empty afterwards, wherever the part then rests:
+    a failed carry never leaves a part hanging in the fingers."""
+    pose = cell.robot.chains[arm].tcp(cell.robot.arm_q(arm))
+    down = pose.copy()
+    down[2, 3] = max(MIN_FINGERTIP_Z, params.grasp_offset * float(dims[2])) + SET_DOWN_CLEARANCE
+    held = cell.held.get(arm)
+    allowed = {cell.table} | ({cell.objects[held].body} if held else set())
+    if pose[2, 3] > down[2, 3]:
+        move_linear(cell, arm, down, speed=0.05, allowed=allowed)  # stops at a contact
+    release(cell, arm, params.opening_for(dims), params.grasp_force)
+    retreat(cell, arm)
+
+
 def release(cell: SimCell, arm: str, opening: float, force: float) -> None:
     """Open the fingers and forget what the arm held."""
     set_gripper(cell, arm, opening, force, timeout=0.8)

@@ -11,7 +11,8 @@ moved by other means (see ``semmem.actions.grasping``).
 The skill plans from ``request.target`` (the pose memory holds), and reports failures as
 ``SkillOutcome(success=False, cause=...)``: ``unreachable``, ``collision``, ``no_grasp``,
 ``slipped`` (lost while lifting or carrying), ``wrong_object`` or ``missed_destination`` (it
-did not end up in the output bin).
+did not end up in the output bin). A part that cannot be carried on (a collision on the way)
+is set down where the arm stopped, so the gripper is empty after every failure.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from semmem.actions.grasping import (
     outcome_reporter,
     release,
     retreat,
+    set_down,
     target_dimensions,
 )
 from semmem.sim.faults import SkillPhase
@@ -67,9 +69,11 @@ class PickSkill:
         cell.reached(SkillPhase.CARRYING, arm)
         carried = carry_to_output_bin(cell, arm, dims, params)
         if carried is not None:
+            set_down(cell, arm, params, dims)
             return outcome(
                 False,
-                f"could not take {request.target.name} to the output bin: {carried[1]}",
+                f"could not take {request.target.name} to the output bin: {carried[1]}; "
+                "set it down",
                 carried[0],
                 **result.details,
             )

@@ -34,6 +34,7 @@ from semmem.actions.grasping import (
     outcome_reporter,
     release,
     retreat,
+    set_down,
     target_dimensions,
 )
 from semmem.errors import SkillError
@@ -222,14 +223,18 @@ class PlaceSkill:
             if lowered.cause == "unreachable":
                 lowered = None
         elif moved.cause != "unreachable":
+            set_down(cell, arm, params, dims)
             return outcome(
-                False, f"could not carry {target.name}: {moved.message}", moved.cause, **details
+                False, f"could not carry {target.name}: {moved.message}; set it down",
+                moved.cause, **details
             )
         if lowered is None:  # the planned way: a joint motion above the spot, then down
             moved = move_joints(cell, arm, q_high, allowed={held_body})
             if not moved.ok:
+                set_down(cell, arm, params, dims)
                 return outcome(
-                    False, f"could not carry {target.name}: {moved.message}", moved.cause, **details
+                    False, f"could not carry {target.name}: {moved.message}; set it down",
+                    moved.cause, **details
                 )
             lowered = follow_line(cell, arm, path, speed=0.06, allowed={held_body})
         if not lowered.ok:

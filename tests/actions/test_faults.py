@@ -112,6 +112,10 @@ def test_a_collision_on_the_way_to_the_bin_stops_the_arm(
                                                             SkillPhase.CARRYING))
     assert_failed_and_reperceived(result, truth, store, "collision")
     assert "touched body" in (result.steps[0].message or "")
+    # regression: the part stayed in the gripper and memory said held; it is set down
+    assert not [r.label for r in truth if r.label and r.label.startswith("held by")]
+    assert nut_of(truth)[2] < 0.02
+    assert not any((o.label or "").startswith("held by") for o in store.scene_objects())
 
 
 def test_the_wrong_object_where_memory_says_the_nut_is_is_put_back(
