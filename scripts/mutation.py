@@ -106,7 +106,7 @@ def coverage_of(package: str, files: list[str]) -> CoverageMap:
     helpers = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "tests").rglob("*.py")
                      if not p.name.startswith("test_"))
     sources = digest([*files, *helpers], marker_of(package))
-    kept_file = WORK / f"coverage-{package.replace('/', '-')}-{digest(files)}.json"
+    kept_file = WORK / f"coverage-{package.replace('/', '-')}.json"
     kept = json.loads(kept_file.read_text(encoding="utf-8")) if kept_file.exists() else {}
     if kept.get("sources") != sources:
         kept = {"sources": sources, "files": {}}
@@ -162,9 +162,10 @@ def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
                 only: list[str] | None = None) -> int:
     """Generate, measure and run one package's mutants (of the files ``only``, when given),
     in this process (it forks)."""
-    files = [f for f in SCOPE[package] if not only or f in only]
+    files = list(SCOPE[package])
     started = time.perf_counter()
-    mutants = build_tree(ROOT, TREE, files)
+    mutants = {n: m for n, m in build_tree(ROOT, TREE, files).items()
+               if not only or m.path in only}
     names = sorted(mutants)
     if sample_size:
         names = sample(names, sample_size, package)
