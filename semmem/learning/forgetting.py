@@ -26,7 +26,7 @@ import rdflib
 from rdflib import RDF, URIRef
 
 from semmem.errors import BadInputError, OntologyError
-from semmem.history import episodes
+from semmem.history import episodes, prune_change
 from semmem.memory.episodes import Episode, EpisodeKind, new_id, now, sm
 from semmem.memory.history_changes import HistoryChange, Restore, Unlearning
 from semmem.memory.prior_check import check_prior_source
@@ -85,6 +85,9 @@ def plan_forgetting(store: KnowledgeStore, term: str, *, cascade: bool = False) 
     marks = tuple((e.node, sm("undoneBy"), forgetting.node) for e in chosen)
     history_change = HistoryChange(add=(*forgetting.triples(), *marks),
                                    require=tuple(e.node for e in chosen))
+    prune = prune_change(store, adding=1)  # the forgetting counts as an instruction does
+    if prune is not None:
+        history_change += prune
     return Forgetting(steps=tuple(chosen), facts=tuple(facts),
                       unlearning=Unlearning(**{**_fields(unlearning), "history": history_change}))
 
