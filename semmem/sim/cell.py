@@ -158,7 +158,7 @@ class SimCell:
             seed: seeds the cell's random generator (``cell.rng``).
             gui: open a PyBullet window instead of running headless.
             colors: colour term → RGBA; the ontology's ``srgb`` values by default.
-            settings: physics settings; ENVIRONMENT.md's measured ones by default.
+            settings: physics settings; those measured in docs/physics.md by default.
             stand_ins: for types learned in dialogue (which have no model of their own), the
                 type whose model a record without dimensions is built as (``part_model``).
             faults: faults to inject while skills run (``semmem.sim.faults``); None: none.

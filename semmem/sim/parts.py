@@ -30,7 +30,7 @@ Conventions every model keeps (the skills rely on them):
   there.
 - Collision shapes are boxes, cylinders, spheres and (nuts, hexagonal solids) one convex mesh;
   mesh shapes get a collision margin of 1e-4 m (PyBullet's default of about 1 mm makes small
-  meshes act 2 mm larger; see ENVIRONMENT.md, "Physical grasps of small parts").
+  meshes act 2 mm larger; see docs/physics.md).
 
 Public functions: ``part_model`` (the model of a type, size and — for an unknown type or a
 type learned in dialogue — shape and dimensions, or the model of a stand-in type),

@@ -1,6 +1,6 @@
 """The physics settings of the cell and connecting a PyBullet client with them.
 
-The settings are the ones measured in ENVIRONMENT.md ("Physical grasps of small parts"): a time
+The settings are the ones measured in docs/physics.md ("Physical grasps of small parts"): a time
 step of 1 ms and 200 solver iterations make two-finger friction grasps of 2–8 g parts reliable,
 where PyBullet's defaults (1/240 s, 50 iterations) let the fingers close through them. Mesh
 shapes get a collision margin of 1e-4 m (set where the shapes are made, ``semmem.sim.parts``);

@@ -39,7 +39,7 @@ FINGER_FRICTION = 1.0
 FINGER_GEAR_FORCE = 200.0
 """Newtons the gear between the two fingers of a gripper may exert to keep them together."""
 FINGER_SPEED = 0.03
-"""Finger closing speed, m/s per finger (ENVIRONMENT.md: 0.2 m/s kicks small parts away)."""
+"""Finger closing speed, m/s per finger (docs/physics.md: 0.2 m/s kicks small parts away)."""
 ARM_POSITION_GAIN = 0.3
 ARM_VELOCITY_GAIN = 1.0
 
