@@ -72,7 +72,8 @@ class Question:
 
 @dataclass(frozen=True)
 class PlannedStep:
-    """One grounded step: who does what with which individual, by which skill."""
+    """One grounded step: who does what with which individual, by which skill
+    (``obstacles``: the other objects memory holds when it is executed)."""
 
     action: str
     actor: str
@@ -83,6 +84,7 @@ class PlannedStep:
     destination: SceneObject | None = None
     relation: str | None = None
     keep_holding: bool = False
+    obstacles: tuple[SceneObject, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -102,6 +104,8 @@ class Grounding:
     steps: list[PlannedStep] = field(default_factory=list)
     question: Question | None = None
     explanation: list[str] = field(default_factory=list)
+    #: the scene individuals that fit the words of a reference, in the order found
+    candidates: list[str] = field(default_factory=list)
 
     @property
     def complete(self) -> bool:
