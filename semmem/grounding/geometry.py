@@ -8,6 +8,7 @@ the robot's right and the operator's "behind" is closer to the robot.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 
 from semmem.records import SceneObject
 
@@ -149,9 +150,11 @@ def between(a: SceneObject, b: SceneObject, c: SceneObject) -> bool:
     return 0.1 < t < 0.9 and off <= max(0.03, 0.35 * math.sqrt(length2))
 
 
-def on_table(obj: SceneObject) -> bool:
-    """Whether an object rests on the table surface (z = 0), not in or on something."""
-    return obj.position[2] - half_extents(obj)[2] <= 0.005
+def on_table(obj: SceneObject, containers: Iterable[SceneObject] = ()) -> bool:
+    """Whether an object rests on the table surface (z = 0), not on something nor in one of
+    ``containers`` (a box's floor lies on the table too: a part in it is not on the table)."""
+    return obj.position[2] - half_extents(obj)[2] <= 0.005 and not any(
+        holds("in", obj, c) for c in containers)
 
 
 #: Sort keys of the sides a row is counted from (robot's view): larger first.

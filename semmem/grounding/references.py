@@ -179,7 +179,9 @@ class ReferenceResolver:
                     kind=AMBIGUOUS, step=step, subject="table", status="refused",
                     text=f"Nothing I can reach is {words} the table: the table is the work "
                          "surface everything lies on."), explanation=explanation)
-            kept = [o for o in found if geometry.on_table(o)]
+            boxes = [c for c in self.view.visible(list(self.view.objects))
+                     if self.vocab.is_a(c.type, "Container")] if found else []
+            kept = [o for o in found if geometry.on_table(o, boxes)]
             explanation.append(f"on the table: {_names(kept) or 'none'}")
             return kept
         if anchor_np.pronoun in ("me", "you") and relation.relation == "next_to":

@@ -126,6 +126,19 @@ def _compass(memory: EmbeddedStore, validator: Validator) -> Table:
                  nut(0.50, 0.0, "blue"), nut(0.30, 0.0, "yellow"))
 
 
+def test_on_the_table_is_not_in_a_box_nor_on_a_tray(memory: EmbeddedStore,
+                                                   validator: Validator) -> None:
+    t = table(memory, validator, thing("Box", 0.45, -0.15, 0.025, BOX),
+              thing("Tray", 0.48, 0.12, 0.005, TRAY, "black"),
+              nut(0.45, -0.15, "red"), nut(0.48, 0.12, "blue", z=0.01 + NUT[2] / 2),
+              nut(0.30, -0.02, "green"))
+    # the box's floor lies on the table: the red nut's bottom is at z = 0, yet it is in the box
+    assert t.targets("pick the nut on the table") == [t["Nut", "green"]]
+    assert t.targets("pick the nuts on the table") == [t["Nut", "green"]]
+    assert t.targets("pick the nuts that are not on the table") == sorted(
+        [t["Nut", "red"], t["Nut", "blue"]])
+
+
 @pytest.mark.parametrize(("relation", "color"), [
     ("left of", "green"), ("right of", "red"), ("behind", "blue"), ("in front of", "yellow")])
 def test_a_negated_direction_keeps_the_other_three(memory: EmbeddedStore, validator: Validator,
