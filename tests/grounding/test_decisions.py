@@ -12,6 +12,7 @@ not read from the code, so that moving one is a failing test.
 from __future__ import annotations
 
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -365,6 +366,20 @@ def test_an_earlier_step_is_what_it_refers_to_in_one_instruction(
     assert [(s.target.name, s.destination.name if s.destination else None)
             for s in g.steps] == [(t["Nut", "green"], None),
                                   (t["Nut", "green"], t["Box", "gray"])]
+
+
+
+def test_a_step_never_picks_what_an_earlier_step_took_away(memory: EmbeddedStore,
+                                                          validator: Validator) -> None:
+    # the parser reads "pick the red nut, then pick it" as one pick; a frame built otherwise
+    # (two picks, the second of "it") must not plan a second pick of a part already in the bin
+    t = _two_nuts_and_a_box(memory, validator)
+    first, second = (parse(text, memory.lexicon()) for text in ("pick the red nut", "pick it"))
+    frame = replace(first, steps=[*first.steps, *second.steps])
+    g = ground(frame, memory, PlanContext(last_referents=[]))
+    assert g.question is not None and g.question.status == "no_match"
+    assert g.question.subject == t["Nut", "red"]
+    assert "an earlier step takes it away" in g.question.text
 
 
 # ---------------------------------------------------------------------- quantities
