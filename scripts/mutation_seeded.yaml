@@ -139,7 +139,10 @@ seeded:
     find: "by_realisation = 0 if vocab.is_a(object_type, obj) else 1"
     replace: "by_realisation = 0"
     what: an action for a defined class the part belongs to ranks as the part type's own
+    # the first run named only the three below and S17 survived: the test that kills it is
+    # the reasoner's (a red nut is a WarningPart, and pick_hazard would tie with pick_nut)
     tests: tests/grounding tests/test_scenarios.py tests/test_refusals.py
+      tests/reasoner/test_owl_semantics.py
   - id: S18
     file: semmem/grounding/actions.py
     find: "tied = [info for key, info in ranked if key[:4] == ranked[0][0][:4]]"

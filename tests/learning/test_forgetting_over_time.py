@@ -141,6 +141,30 @@ def test_forgetting_the_middle_of_a_chain_takes_only_what_builds_on_it(
         store.close()
 
 
+def test_a_word_two_steps_learned_is_not_forgotten_on_a_guess(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """'capscrew' learned for Screw in two steps (the learner takes the same word twice):
+    forgetting the word names both steps and forgets nothing; naming a step forgets that one
+    only, and then the word means the other step's."""
+    store = open_store()
+    try:
+        learner = Learner(store, validator)
+        for _ in range(2):
+            learner.commit(Learning(synonyms=(("Screw", "capscrew"),)))
+        first, second = (e.id for e in _active(store))
+        with pytest.raises(BadInputError, match="learned in several steps") as refused:
+            forget(store, validator, "capscrew")
+        assert first in str(refused.value) and second in str(refused.value)
+        assert len(_active(store)) == 2 and store.lexicon().types["capscrew"] == "Screw"
+        done = forget(store, validator, second)
+        assert [e.id for e in done.steps] == [second]
+        assert [e.id for e in _active(store)] == [first]
+        assert [e.id for e in forget(store, validator, "capscrew").steps] == [first]
+        assert "capscrew" not in store.lexicon().types
+    finally:
+        store.close()
+
+
 def test_a_small_history_limit_bounds_episodes_and_summaries(
         open_store: StoreOpener, validator: Validator) -> None:
     """Limit 10 and 150 instructions, a word learned and forgotten every 15: the history holds
@@ -156,7 +180,7 @@ def test_a_small_history_limit_bounds_episodes_and_summaries(
             held = history.episodes(store)
             counted = [e for e in held if e.kind != "learning"]
             assert len(counted) <= 10
-            assert history.summarised(store)["summaries"] <= history.MAX_SUMMARIES
+            assert history.summarised(store)["summaries"] <= 10  # docs/interfaces.md
             undone = [e for e in held if e.kind == "learning"]
             assert all(e.undone_by in {f.id for f in counted} for e in undone)
         held = history.episodes(store)
