@@ -165,6 +165,26 @@ def test_a_word_two_steps_learned_is_not_forgotten_on_a_guess(
         store.close()
 
 
+def test_a_term_that_names_two_learned_types_is_not_forgotten_on_a_guess(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """Types are told apart by case (Gear and GEAR, 'gear wheel'), forgetting is not: 'gear'
+    names both steps, so nothing is forgotten until the step is named."""
+    store = open_store()
+    try:
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("gear", "Gear", "Part"),)))
+        learner.commit(Learning(classes=(new_type("gear wheel", "GEAR", "Part"),)))
+        steps = {e.terms[0]: e.id for e in _active(store)}
+        with pytest.raises(BadInputError, match="learned in several steps") as refused:
+            forget(store, validator, "gear")
+        assert steps["Gear"] in str(refused.value) and steps["GEAR"] in str(refused.value)
+        assert {"Gear", "GEAR"} <= set(store.vocabulary().parents)
+        assert forget(store, validator, steps["GEAR"]).unlearning.classes == ("GEAR",)
+        assert "Gear" in store.vocabulary().parents
+    finally:
+        store.close()
+
+
 def test_a_small_history_limit_bounds_episodes_and_summaries(
         open_store: StoreOpener, validator: Validator) -> None:
     """Limit 10 and 150 instructions, a word learned and forgotten every 15: the history holds
