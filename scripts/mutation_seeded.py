@@ -67,8 +67,9 @@ def run_one(mutant: dict[str, Any], marker: str) -> tuple[str, str | None, float
             env={**os.environ, "PYTHONPATH": str(COPY)})
     finally:
         path.write_text(original, encoding="utf-8")
-    failed = next((ln.split(" ", 2)[1] for ln in run.stdout.splitlines()
-                   if ln.startswith("FAILED ")), None)
+    # "FAILED node id - message" (a parametrised id may hold spaces)
+    failed = next((ln.removeprefix("FAILED ").split(" - ", 1)[0]
+                   for ln in run.stdout.splitlines() if ln.startswith("FAILED ")), None)
     status = "killed" if run.returncode == 1 else "survived" if run.returncode == 0 else \
         f"exit {run.returncode}"
     return status, failed, time.perf_counter() - started, line

@@ -70,7 +70,9 @@ seeded:
     tests: tests/grounding tests/test_scenarios.py tests/test_refusals.py
   - id: S06
     file: semmem/grounding/references.py
-    find: "kept = [o for o in found if geometry.on_table(o)]"
+    # the code since changed to on_table(o, boxes) (a part in a box is not on the table:
+    # the bug this mutant's survival showed); the mutant is the same change to it
+    find: "kept = [o for o in found if geometry.on_table(o, boxes)]"
     replace: "kept = list(found)"
     what: '"on the table" keeps what lies in a box or on a tray'
     tests: tests/grounding tests/test_scenarios.py tests/test_refusals.py
