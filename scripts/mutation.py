@@ -138,9 +138,13 @@ def coverage_of(package: str, files: list[str]) -> CoverageMap:
 def tests_for(mutant: Mutant, coverage: CoverageMap) -> tuple[str, ...]:
     """The tests that run the statement the mutant changes (those that run its function,
     when it changes the signature), fastest first."""
-    tests = coverage.tests_of(mutant.path, mutant.lines)
-    if not tests and mutant.lines and mutant.lines[0] < mutant.body[0]:
+    if mutant.lines and mutant.lines[0] < mutant.body[0]:
+        # a signature (a default argument): its line runs once, when the module is imported,
+        # in whichever test imported it first; the tests that call the function are those
+        # that run its body
         tests = coverage.tests_of(mutant.path, range(mutant.body[0], mutant.body[1] + 1))
+    else:
+        tests = coverage.tests_of(mutant.path, mutant.lines)
     return tuple(sorted(tests, key=lambda t: (coverage.durations.get(t, 0.0), t)))
 
 
