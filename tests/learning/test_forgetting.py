@@ -91,13 +91,24 @@ def test_forgetting_an_action_or_a_word_undoes_only_that_step(
         store.close()
 
 
-@pytest.mark.parametrize(("term", "fragment"), [
-    ("nut", "prior knowledge"), ("pick_nut", "prior knowledge"), ("green", "prior knowledge"),
-    ("blorp", "nothing this memory learned"), ("", "nothing this memory learned")])
+_NOT_LEARNED = ("which this memory did not learn (or its learning is not in the history), so "
+                "there is nothing to forget")
+
+
+@pytest.mark.parametrize(("term", "message"), [
+    ("nut", f"'nut' is a type of the prior knowledge, {_NOT_LEARNED}"),
+    ("Nut", f"'Nut' is a type of the prior knowledge, {_NOT_LEARNED}"),
+    ("pick_nut", f"'pick_nut' is an action of the prior knowledge, {_NOT_LEARNED}"),
+    ("green", f"'green' is a word of the prior knowledge, {_NOT_LEARNED}"),
+    ("small", f"'small' is a word of the prior knowledge, {_NOT_LEARNED}"),
+    ("blorp", "'blorp' is nothing this memory learned"),
+    ("", "'' is nothing this memory learned")])
 def test_prior_knowledge_and_unknown_words_cannot_be_forgotten(
-        store: KnowledgeStore, validator: Validator, term: str, fragment: str) -> None:
-    with pytest.raises(BadInputError, match=fragment):
+        store: KnowledgeStore, validator: Validator, term: str, message: str) -> None:
+    with pytest.raises(BadInputError) as refused:
         plan_forgetting(store, term)
+    assert refused.value.message == message
+    assert refused.value.hint == "semmem history --learned lists what can be forgotten"
 
 
 def test_objects_perception_typed_later_become_unknown_in_every_cell(

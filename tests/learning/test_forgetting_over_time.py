@@ -114,7 +114,12 @@ def test_a_cascade_follows_dependants_transitively(
         steps = {e.terms[0]: e.id for e in _active(store)}
         with pytest.raises(BadInputError) as refused:
             forget(store, validator, "sprocket")
-        assert steps["Cog"] in str(refused.value) and steps["Flange"] in str(refused.value)
+        assert refused.value.message == (
+            f"'sprocket' was learned in step {steps['Sprocket']}, and later steps build on it: "
+            f"{steps['Cog']} (new type Cog ('cog'), a kind of Sprocket); "
+            f"{steps['Flange']} (new type Flange ('flange'), a kind of Cog); "
+            "nothing was forgotten")
+        assert refused.value.hint == "forget those first, or give --cascade to forget them too"
         done = forget(store, validator, "sprocket", cascade=True)
         assert [e.id for e in done.steps] == [steps["Flange"], steps["Cog"], steps["Sprocket"]]
         assert done.unlearning.classes == ("Flange", "Cog", "Sprocket")
