@@ -135,7 +135,7 @@ def _functions(source: str) -> dict[str, tuple[tuple[int, int], list[tuple[int, 
                     if isinstance(sub, ast.stmt) and sub is not node:
                         body = getattr(sub, "body", None)
                         header = (body[0].lineno - 1 if isinstance(body, list) and body
-                                  and isinstance(body[0], ast.AST) else sub.end_lineno)
+                                  and isinstance(body[0], ast.stmt) else sub.end_lineno)
                         statements.append((sub.lineno, sub.end_lineno or sub.lineno,
                                            max(sub.lineno, header or sub.lineno)))
                 out[name] = ((node.body[0].lineno, node.end_lineno or node.lineno), statements)
