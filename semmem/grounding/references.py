@@ -102,6 +102,14 @@ class ReferenceResolver:
         #: the objects that fitted a reference's type and attributes, in the order found
         self.candidates: list[str] = []
 
+    def _containers(self) -> list[SceneObject]:
+        """The containers of the scene as the plan has it (a part in one is not on the
+        table)."""
+        objects = self.view.visible(list(self.view.objects))
+        kinds = {o.type for o in objects}
+        boxes = {k for k in kinds if self.vocab.is_a(k, "Container")}
+        return [o for o in objects if o.type in boxes]
+
     # ------------------------------------------------------------------ public
     def resolve(self, np: NounPhrase, *, referents: Sequence[str] = (), step: int = 0,
                 want_one: bool | None = None, anchor: bool = False,
@@ -179,8 +187,7 @@ class ReferenceResolver:
                     kind=AMBIGUOUS, step=step, subject="table", status="refused",
                     text=f"Nothing I can reach is {words} the table: the table is the work "
                          "surface everything lies on."), explanation=explanation)
-            boxes = [c for c in self.view.visible(list(self.view.objects))
-                     if self.vocab.is_a(c.type, "Container")] if found else []
+            boxes = self._containers() if found else []
             kept = [o for o in found if geometry.on_table(o, boxes)]
             explanation.append(f"on the table: {_names(kept) or 'none'}")
             return kept
