@@ -15,8 +15,9 @@ world's records, loaded as a camera's would be). Each operation is drawn at rand
 - learn a word for a type in dialogue ("pick the red capscrew", answered "screw") or a chain of
   new types (Sprocket <- Cog <- Flange, by the learner);
 - forget a word or a type (with --cascade for a chain): what it undid must be undone at once
-  and stay undone — the word unknown, forgetting it again refused, the learned terms those of
-  the model — *at every later operation*, whatever the history summarises.
+  and stay undone — the word unknown to the lexicon, and the learning steps still active
+  exactly those the model has learned (so no step is left for forgetting it again to undo) —
+  *at every later operation*, whatever the history summarises.
 
 After every operation the history must be bounded: at most the limit of instruction and
 forgetting episodes, at most 10 summaries, and no more learning episodes than the steps still
