@@ -12,7 +12,7 @@ from semmem.dialogue.channels import NoInput, Scripted
 from semmem.errors import BadInputError
 from semmem.learning.forgetting import forget
 from semmem.learning.learner import Learner, new_type
-from semmem.memory.changes import Learning
+from semmem.memory.changes import Learning, NewAction
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
@@ -125,6 +125,34 @@ def test_a_cascade_follows_dependants_transitively(
         assert done.unlearning.classes == ("Flange", "Cog", "Sprocket")
         parents = store.vocabulary().parents
         assert not {"Sprocket", "Cog", "Flange"} & set(parents)
+        assert _active(store) == []
+    finally:
+        store.close()
+
+
+def test_a_cascade_follows_a_word_and_a_destination_type(open_store: StoreOpener,
+                                                         validator: Validator) -> None:
+    """A later word for a learned type, and a later action whose destination is that type,
+    build on it: forgetting the type names both and, with --cascade, undoes both."""
+    store = open_store()
+    try:
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("sprocket", "Sprocket", "Part"),)))
+        learner.commit(Learning(synonyms=(("Sprocket", "sprock"),)))
+        learner.commit(Learning(actions=(NewAction(
+            name="place_nut_on_sprocket", action_class="Place", actor_type="YuMi",
+            object_type="Nut", skill="place", destination_type="Sprocket"),)))
+        first, word, action = (e.id for e in _active(store))
+        with pytest.raises(BadInputError, match="later steps build on it") as refused:
+            forget(store, validator, "sprocket")
+        assert word in str(refused.value) and action in str(refused.value)
+        assert first not in refused.value.message.split("build on it", 1)[1]
+        done = forget(store, validator, "sprocket", cascade=True)
+        assert [e.id for e in done.steps] == [action, word, first]
+        assert done.unlearning.synonyms == (("Sprocket", "sprock"),)
+        assert done.unlearning.actions == ("place_nut_on_sprocket",)
+        assert "sprock" not in store.lexicon().types
+        assert "place_nut_on_sprocket" not in {a.name for a in store.vocabulary().actions}
         assert _active(store) == []
     finally:
         store.close()
