@@ -12,11 +12,12 @@ from semmem.dialogue.channels import NoInput, Scripted
 from semmem.errors import BadInputError
 from semmem.learning.forgetting import forget
 from semmem.learning.learner import Learner, new_type
-from semmem.memory.changes import Learning, NewAction
+from semmem.memory.changes import Learning, NewAction, Relink
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.validation import Validator
+from semmem.records import Signature
 from semmem.session import Session
 from tests.conftest import SCENES, StoreOpener
 from tests.test_history import FakeCell
@@ -153,6 +154,32 @@ def test_a_cascade_follows_a_word_and_a_destination_type(open_store: StoreOpener
         assert done.unlearning.actions == ("place_nut_on_sprocket",)
         assert "sprock" not in store.lexicon().types
         assert "place_nut_on_sprocket" not in {a.name for a in store.vocabulary().actions}
+        assert _active(store) == []
+    finally:
+        store.close()
+
+
+def test_a_cascade_follows_a_signature_and_a_relink(open_store: StoreOpener,
+                                                    validator: Validator) -> None:
+    """A later signature of a learned type, and a later re-link of an individual to it, build
+    on it: forgetting the type names both and, with --cascade, undoes both."""
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment3.yaml"), validator)
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("sprocket", "Sprocket", "Part"),)))
+        learner.commit(Learning(signatures=(Signature(
+            name="signature_sprocket_1", type="Sprocket", long_side=0.028, short_side=0.028,
+            height=0.012, source="observed"),)))
+        learner.commit(Learning(relinks=(Relink(individual="new_obj_1", new_type="Sprocket"),)))
+        first, signature, relink = (e.id for e in _active(store))
+        with pytest.raises(BadInputError, match="later steps build on it") as refused:
+            forget(store, validator, "sprocket")
+        assert signature in str(refused.value) and relink in str(refused.value)
+        done = forget(store, validator, "sprocket", cascade=True)
+        assert [e.id for e in done.steps] == [relink, signature, first]
+        assert done.unlearning.signatures == ("signature_sprocket_1",)
+        assert store.scene_snapshot()["new_obj_1"].type == "NewObject"
         assert _active(store) == []
     finally:
         store.close()
