@@ -26,8 +26,8 @@ import rdflib
 from rdflib import RDF, URIRef
 
 from semmem.errors import BadInputError, OntologyError
-from semmem.history import episodes
-from semmem.memory.episodes import Episode, EpisodeKind, new_id, now
+from semmem.history import episodes, prune_change
+from semmem.memory.episodes import Episode, EpisodeKind, new_id, now, sm
 from semmem.memory.history_changes import HistoryChange, Restore, Unlearning
 from semmem.memory.prior_check import check_prior_source
 from semmem.memory.store import KnowledgeStore
@@ -93,10 +93,16 @@ def plan_undoing(store: KnowledgeStore, steps: Sequence[Episode], *,
     forgetting = Episode(id=new_id(), kind=EpisodeKind.FORGETTING, time=now(), cell=store.cell,
                          facts=tuple(facts), terms=_terms(unlearning),
                          undoes=tuple(e.id for e in chosen))
-    history_change = HistoryChange(add=tuple(forgetting.triples()),
+    # each undone step carries its own mark: what was undone stays undone when the
+    # forgetting episode is summarised away (semmem.history.prune_change)
+    marks = tuple((e.node, sm("undoneBy"), forgetting.node) for e in chosen)
+    history_change = HistoryChange(add=(*forgetting.triples(), *marks),
                                    require=tuple(e.node for e in chosen))
     if also is not None:
         history_change = history_change + also
+    prune = prune_change(store, adding=1)  # the forgetting counts as an instruction does
+    if prune is not None:
+        history_change += prune
     return Forgetting(steps=tuple(chosen), facts=tuple(facts),
                       unlearning=Unlearning(**{**_fields(unlearning), "history": history_change}))
 
