@@ -12,7 +12,7 @@ from semmem.dialogue.channels import NoInput, Scripted
 from semmem.errors import BadInputError
 from semmem.learning.forgetting import forget
 from semmem.learning.learner import Learner, new_type
-from semmem.memory.changes import Learning, NewAction, Relink
+from semmem.memory.changes import Learning, NewAction, NewClass, Relink
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
@@ -180,6 +180,39 @@ def test_a_cascade_follows_a_signature_and_a_relink(open_store: StoreOpener,
         assert [e.id for e in done.steps] == [relink, signature, first]
         assert done.unlearning.signatures == ("signature_sprocket_1",)
         assert store.scene_snapshot()["new_obj_1"].type == "NewObject"
+        assert _active(store) == []
+    finally:
+        store.close()
+
+
+def test_a_cascade_follows_an_action_of_a_learned_action_class(open_store: StoreOpener,
+                                                              validator: Validator) -> None:
+    """A task verb learned with its first action (as teaching a new task does), and a later
+    action of that class for another type (the same task taught again): forgetting the verb
+    names the later step and, with --cascade, undoes both, so no action is left whose class
+    is gone."""
+    store = open_store()
+    try:
+        learner = Learner(store, validator)
+        learner.commit(Learning(
+            classes=(NewClass(name="Polish", label="polish", parent="Action"),),
+            actions=(NewAction(name="polish_nut", action_class="Polish", actor_type="YuMi",
+                               object_type="Nut", skill="pick"),)))
+        learner.commit(Learning(actions=(NewAction(
+            name="polish_screw", action_class="Polish", actor_type="YuMi",
+            object_type="Screw", skill="pick"),)))
+        first, later = (e.id for e in _active(store))
+        with pytest.raises(BadInputError, match="later steps build on it") as refused:
+            forget(store, validator, "polish")
+        assert later in refused.value.message.split("build on it", 1)[1]
+        assert {"polish_nut", "polish_screw"} <= {a.name for a in store.vocabulary().actions}
+        done = forget(store, validator, "polish", cascade=True)
+        assert [e.id for e in done.steps] == [later, first]
+        assert done.unlearning.classes == ("Polish",)
+        assert done.unlearning.actions == ("polish_screw", "polish_nut")
+        vocab = store.vocabulary()
+        assert "Polish" not in vocab.parents
+        assert not {"polish_nut", "polish_screw"} & {a.name for a in vocab.actions}
         assert _active(store) == []
     finally:
         store.close()
