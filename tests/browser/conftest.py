@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import tempfile
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -36,14 +37,17 @@ DRIVER = _program("chromedriver", "chromium-driver")
 
 
 @pytest.fixture
-def open_page(tmp_path: Path) -> Iterator[Callable[[str], WebDriver]]:
+def open_page() -> Iterator[Callable[[str], WebDriver]]:
     """Opens a page in a fresh headless Chromium (each its own browser); all closed after.
-    The driver and the browser keep their temporary folders in the test's own (TMPDIR), so
-    that none is left in /tmp."""
+    The driver and the browser keep their temporary folders in a folder of their own (TMPDIR),
+    removed after, so that none is left in /tmp. Not the test's ``tmp_path``: Chromium puts a
+    Unix socket in it, and under pytest-xdist that path passes the 107 bytes a socket's path
+    may have (the browser then exits at once: "session not created")."""
     if CHROMIUM is None or DRIVER is None:
         pytest.skip("headless Chromium and its driver are not installed (Debian: apt-get "
                     "install chromium chromium-driver; scripts/setup.sh does it as root)")
     drivers: list[WebDriver] = []
+    scratch = tempfile.mkdtemp(prefix="semmem-browser-")
 
     def open_one(url: str) -> WebDriver:
         options = webdriver.ChromeOptions()
@@ -54,15 +58,18 @@ def open_page(tmp_path: Path) -> Iterator[Callable[[str], WebDriver]]:
                          "--disable-renderer-backgrounding"):
             options.add_argument(argument)
         options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-        service = DriverService(DRIVER, env={**os.environ, "TMPDIR": str(tmp_path)})
+        service = DriverService(DRIVER, env={**os.environ, "TMPDIR": scratch})
         driver = webdriver.Chrome(service=service, options=options)
         drivers.append(driver)
         driver.get(url)
         return driver
 
-    yield open_one
-    for driver in drivers:
-        driver.quit()
+    try:
+        yield open_one
+    finally:
+        for driver in drivers:
+            driver.quit()
+        shutil.rmtree(scratch, ignore_errors=True)
 
 
 def screenshot(driver: WebDriver, name: str) -> Path:
