@@ -17,6 +17,7 @@ from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.validation import Validator
+from semmem.reasoner.hermit import ConsistencyReport
 from semmem.records import Signature
 from semmem.session import Session
 from tests.conftest import SCENES, StoreOpener
@@ -247,7 +248,10 @@ def test_a_word_two_steps_learned_is_not_forgotten_on_a_guess(
         first, second = (e.id for e in _active(store))
         with pytest.raises(BadInputError, match="learned in several steps") as refused:
             forget(store, validator, "capscrew")
-        assert first in str(refused.value) and second in str(refused.value)
+        assert refused.value.message == (
+            f"'capscrew' was learned in several steps: {first}, {second}")
+        assert refused.value.hint == ("name the step: semmem forget STEP_ID (semmem history "
+                                      "lists them)")
         assert len(_active(store)) == 2 and store.lexicon().types["capscrew"] == "Screw"
         done = forget(store, validator, second)
         assert [e.id for e in done.steps] == [second]
@@ -274,6 +278,80 @@ def test_a_term_that_names_two_learned_types_is_not_forgotten_on_a_guess(
         assert {"Gear", "GEAR"} <= set(store.vocabulary().parents)
         assert forget(store, validator, steps["GEAR"]).unlearning.classes == ("GEAR",)
         assert "Gear" in store.vocabulary().parents
+    finally:
+        store.close()
+
+
+def test_a_term_one_step_learned_and_another_only_used_is_the_first_steps(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """'gear' names the type Gear (learned as 'cog') and is, in a later step, a word for
+    Sprocket: forgetting 'gear' undoes the step that learned Gear itself, not the word's."""
+    store = open_store()
+    try:
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("sprocket", "Sprocket", "Part"),)))
+        learner.commit(Learning(classes=(new_type("cog", "Gear", "Part"),)))
+        learner.commit(Learning(synonyms=(("Sprocket", "gear"),)))
+        sprocket, gear, word = (e.id for e in _active(store))
+        done = forget(store, validator, "gear")
+        assert [e.id for e in done.steps] == [gear]
+        assert done.unlearning.classes == ("Gear",) and done.unlearning.synonyms == ()
+        assert [e.id for e in _active(store)] == [sprocket, word]
+        assert store.lexicon().types["gear"] == "Sprocket"
+        assert "Gear" not in store.vocabulary().parents
+    finally:
+        store.close()
+
+
+def test_a_forget_that_would_leave_the_prior_malformed_forgets_nothing(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """The cell's skills are checked against what remains: where an action of the prior uses
+    a skill the cell no longer has, the forget is refused, saying why, and nothing changes."""
+    store = _small_memory(open_store, validator)
+    try:
+        _learn_capscrew(store, validator)
+        with pytest.raises(BadInputError) as refused:
+            forget(store, validator, "capscrew", skill_names=["pick"])
+        assert refused.value.message.startswith(
+            "forgetting 'capscrew' would leave memory malformed, so nothing was forgotten: ")
+        assert refused.value.message.endswith(
+            "names the skill 'place', which is not registered (registered: pick)")
+        assert store.lexicon().types["capscrew"] == "Screw" and len(_active(store)) == 1
+        assert [e.kind for e in history.episodes(store)].count("forgetting") == 0
+    finally:
+        store.close()
+
+
+def test_a_forget_that_would_make_memory_inconsistent_forgets_nothing(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """The individuals a forget puts back are checked beside what remains, with their
+    colour, size and shape; where the reasoner finds that inconsistent, the forget is refused
+    with its words and nothing changes (the check is the reasoner's, stood in for here)."""
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment3.yaml"), validator)
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("sprocket", "Sprocket", "Part"),)))
+        learner.commit(Learning(relinks=(Relink(individual="new_obj_1", new_type="Sprocket"),)))
+        seen: list[bytes] = []
+
+        def inconsistent(data: bytes) -> ConsistencyReport:
+            seen.append(data)
+            return ConsistencyReport(consistent=False, message="new_obj_1 cannot be a NewObject")
+
+        with pytest.raises(BadInputError) as refused:
+            forget(store, validator, "sprocket", cascade=True, consistency=inconsistent)
+        assert refused.value.message == (
+            "forgetting 'sprocket' would make memory inconsistent, so nothing was forgotten: "
+            "new_obj_1 cannot be a NewObject")
+        (data,) = seen
+        restored = [line for line in data.decode().splitlines() if "new_obj_1" in line]
+        record = store.scene_snapshot()["new_obj_1"]
+        assert any(line.endswith("#NewObject> .") for line in restored)
+        for value in (record.color, record.size, record.shape):
+            assert any(line.endswith(f"#{value}> .") for line in restored), (value, restored)
+        assert record.type == "Sprocket" and len(_active(store)) == 2
+        assert "Sprocket" in store.vocabulary().parents
     finally:
         store.close()
 
