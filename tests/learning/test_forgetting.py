@@ -13,7 +13,7 @@ from rdflib.compare import isomorphic
 from semmem.cli import main
 from semmem.dialogue.channels import NoInput, Scripted
 from semmem.errors import BadInputError
-from semmem.learning.forgetting import forget, plan_forgetting
+from semmem.learning.forgetting import forget, plan_forgetting, plan_undoing
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
@@ -99,6 +99,8 @@ _NOT_LEARNED = ("which this memory did not learn (or its learning is not in the 
     ("nut", f"'nut' is a type of the prior knowledge, {_NOT_LEARNED}"),
     ("Nut", f"'Nut' is a type of the prior knowledge, {_NOT_LEARNED}"),
     ("pick_nut", f"'pick_nut' is an action of the prior knowledge, {_NOT_LEARNED}"),
+    ("bucket", f"'bucket' is a type of the prior knowledge, {_NOT_LEARNED}"),  # a word only
+    ("PhysicalObject", f"'PhysicalObject' is a type of the prior knowledge, {_NOT_LEARNED}"),
     ("green", f"'green' is a word of the prior knowledge, {_NOT_LEARNED}"),
     ("small", f"'small' is a word of the prior knowledge, {_NOT_LEARNED}"),
     ("blorp", "'blorp' is nothing this memory learned"),
@@ -109,6 +111,12 @@ def test_prior_knowledge_and_unknown_words_cannot_be_forgotten(
         plan_forgetting(store, term)
     assert refused.value.message == message
     assert refused.value.hint == "semmem history --learned lists what can be forgotten"
+
+
+def test_undoing_no_step_is_refused(store: KnowledgeStore) -> None:
+    with pytest.raises(BadInputError) as refused:
+        plan_undoing(store, [])
+    assert refused.value.message == "no learning step to undo"
 
 
 def test_objects_perception_typed_later_become_unknown_in_every_cell(

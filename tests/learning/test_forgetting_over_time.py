@@ -199,21 +199,24 @@ def test_a_cascade_follows_an_action_of_a_learned_action_class(open_store: Store
             classes=(NewClass(name="Polish", label="polish", parent="Action"),),
             actions=(NewAction(name="polish_nut", action_class="Polish", actor_type="YuMi",
                                object_type="Nut", skill="pick"),)))
-        learner.commit(Learning(actions=(NewAction(
-            name="polish_screw", action_class="Polish", actor_type="YuMi",
-            object_type="Screw", skill="pick"),)))
-        first, later = (e.id for e in _active(store))
+        learner.commit(Learning(actions=tuple(NewAction(
+            name=f"polish_{t.lower()}", action_class="Polish", actor_type="YuMi",
+            object_type=t, skill="pick") for t in ("Screw", "Box"))))
+        (first, _), (later, facts) = ((e.id, e.facts) for e in _active(store))
+        assert len(facts) == 2 and all(f.startswith("new action polish_") for f in facts)
         with pytest.raises(BadInputError, match="later steps build on it") as refused:
             forget(store, validator, "polish")
-        assert later in refused.value.message.split("build on it", 1)[1]
+        assert refused.value.message == (
+            f"'polish' was learned in step {first}, and later steps build on it: "
+            f"{later} ({facts[0]}, {facts[1]}); nothing was forgotten")
         assert {"polish_nut", "polish_screw"} <= {a.name for a in store.vocabulary().actions}
         done = forget(store, validator, "polish", cascade=True)
         assert [e.id for e in done.steps] == [later, first]
         assert done.unlearning.classes == ("Polish",)
-        assert done.unlearning.actions == ("polish_screw", "polish_nut")
+        assert done.unlearning.actions == ("polish_screw", "polish_box", "polish_nut")
         vocab = store.vocabulary()
         assert "Polish" not in vocab.parents
-        assert not {"polish_nut", "polish_screw"} & {a.name for a in vocab.actions}
+        assert not {"polish_nut", "polish_screw", "polish_box"} & {a.name for a in vocab.actions}
         assert _active(store) == []
     finally:
         store.close()
@@ -348,6 +351,8 @@ def test_a_forget_that_would_make_memory_inconsistent_forgets_nothing(
         restored = [line for line in data.decode().splitlines() if "new_obj_1" in line]
         record = store.scene_snapshot()["new_obj_1"]
         assert any(line.endswith("#NewObject> .") for line in restored)
+        assert any(line.endswith("<http://www.w3.org/2002/07/owl#NamedIndividual> .")
+                   for line in restored)
         for value in (record.color, record.size, record.shape):
             assert any(line.endswith(f"#{value}> .") for line in restored), (value, restored)
         assert record.type == "Sprocket" and len(_active(store)) == 2
