@@ -4,6 +4,7 @@
     .venv/bin/python scripts/mutation.py --package semmem/memory   # one package (repeatable)
     .venv/bin/python scripts/mutation.py --since main       # the packages touched since main
     .venv/bin/python scripts/mutation.py --sample 60        # 60 mutants per package, at random
+    .venv/bin/python scripts/mutation.py --survivors        # again, those not killed last time
     .venv/bin/python scripts/mutation.py --report           # the table of the results kept
     .venv/bin/python scripts/mutation.py --show NAME        # what one mutant changes
 
@@ -163,9 +164,10 @@ def sample(names: list[str], n: int, package: str) -> list[str]:
 
 
 def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
-                only: list[str] | None = None) -> int:
-    """Generate, measure and run one package's mutants (of the files ``only``, when given),
-    in this process (it forks)."""
+                only: list[str] | None = None, survivors: bool = False) -> int:
+    """Generate, measure and run one package's mutants (of the files ``only``, when given;
+    with ``survivors``, only those a kept result says survived or had no tests, equivalent
+    ones left out), in this process (it forks)."""
     files = list(SCOPE[package])
     started = time.perf_counter()
     mutants = {n: m for n, m in build_tree(ROOT, TREE, files).items()
@@ -173,6 +175,10 @@ def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
     names = sorted(mutants)
     if sample_size:
         names = sample(names, sample_size, package)
+    if survivors:
+        before, equivalent = load_results(), equivalents()
+        names = [n for n in names if n in before and before[n].status not in KILLED
+                 and n not in equivalent]
     coverage = coverage_of(package, files)
     test_hashes = {}
     for t in {t.split("::", 1)[0] for ts in coverage.lines.values() for n in ts.values()
@@ -327,6 +333,10 @@ def main() -> int:
     parser.add_argument("--show", metavar="NAME", help="print what one mutant changes")
     parser.add_argument("--jobs", type=int, default=2, help="mutants run at once")
     parser.add_argument("--rerun", action="store_true", help="run kept mutants again")
+    parser.add_argument("--survivors", action="store_true",
+                        help="only the mutants not killed in their kept result (those whose "
+                        "tests changed since; with --rerun all of them), equivalent ones left "
+                        "out")
     parser.add_argument("--file", action="append", metavar="PATH",
                         help="only the mutants of this source file of the package (repeatable)")
     parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
@@ -336,7 +346,8 @@ def main() -> int:
     packages = args.package or (touched_since(args.since) if args.since else list(SCOPE))
     if args.worker:
         (package,) = packages
-        return run_package(package, args.sample, args.jobs, args.rerun, args.file)
+        return run_package(package, args.sample, args.jobs, args.rerun, args.file,
+                           args.survivors)
     WORK.mkdir(exist_ok=True)
     if not args.report:
         if not packages:
@@ -346,6 +357,7 @@ def main() -> int:
             code = subprocess.run([sys.executable, __file__, "--worker", "--package", package,
                                    "--sample", str(args.sample), "--jobs", str(args.jobs),
                                    *(["--rerun"] if args.rerun else []),
+                                   *(["--survivors"] if args.survivors else []),
                                    *(f"--file={f}" for f in args.file or [])],
                                   check=False, env={**os.environ, "PYTHONHASHSEED": "0"}
                                   ).returncode
