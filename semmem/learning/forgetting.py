@@ -161,10 +161,9 @@ def _find_step(store: KnowledgeStore, active: Sequence[Episode], term: str) -> E
     matches = []
     for e in active:
         record = json.loads(e.undo or "{}")
-        names = {n.lower() for n in _record_terms(record)}
+        names = {n.lower() for n in _record_terms(record)}  # with the words it learned
         labels = {c["label"].lower() for c in record.get("classes", [])}
-        words = {w.lower() for _, w in record.get("synonyms", [])}
-        words |= {w.lower() for c in record.get("classes", []) for w in c.get("synonyms", [])}
+        words = {w.lower() for c in record.get("classes", []) for w in c.get("synonyms", [])}
         if low == e.id.lower() or low in names or low in labels or low in words:
             matches.append(e)
     if len(matches) == 1:

@@ -10,7 +10,7 @@ import pytest
 from semmem import history
 from semmem.dialogue.channels import NoInput, Scripted
 from semmem.errors import BadInputError
-from semmem.learning.forgetting import forget
+from semmem.learning.forgetting import forget, plan_forgetting
 from semmem.learning.learner import Learner, new_type
 from semmem.memory.changes import Learning, NewAction, NewClass, Relink
 from semmem.memory.scene_update import load_scene
@@ -122,6 +122,9 @@ def test_a_cascade_follows_dependants_transitively(
             f"{steps['Flange']} (new type Flange ('flange'), a kind of Cog); "
             "nothing was forgotten")
         assert refused.value.hint == "forget those first, or give --cascade to forget them too"
+        with pytest.raises(BadInputError) as planned:  # planning alone does not cascade either
+            plan_forgetting(store, "sprocket")
+        assert planned.value.message == refused.value.message
         done = forget(store, validator, "sprocket", cascade=True)
         assert [e.id for e in done.steps] == [steps["Flange"], steps["Cog"], steps["Sprocket"]]
         assert done.unlearning.classes == ("Flange", "Cog", "Sprocket")
@@ -218,6 +221,49 @@ def test_a_cascade_follows_an_action_of_a_learned_action_class(open_store: Store
         assert "Polish" not in vocab.parents
         assert not {"polish_nut", "polish_screw", "polish_box"} & {a.name for a in vocab.actions}
         assert _active(store) == []
+    finally:
+        store.close()
+
+
+def test_a_step_learned_in_the_same_millisecond_still_builds_on_the_first(
+        open_store: StoreOpener, validator: Validator, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Episodes keep their time to the millisecond, so two steps (two cells, a quick script)
+    can share it: Cog, learned as a kind of Sprocket at the same instant, still stops a
+    forget of Sprocket that does not cascade."""
+    instant = history.now()
+    monkeypatch.setattr(history, "now", lambda: instant)
+    store = open_store()
+    try:
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("sprocket", "Sprocket", "Part"),)))
+        learner.commit(Learning(classes=(new_type("cog", "Cog", "Sprocket"),)))
+        first, later = sorted(_active(store), key=lambda e: e.terms != ("Sprocket",))
+        assert first.time == later.time
+        with pytest.raises(BadInputError, match="later steps build on it") as refused:
+            forget(store, validator, "sprocket")
+        assert later.id in refused.value.message
+        assert {"Sprocket", "Cog"} <= set(store.vocabulary().parents)
+    finally:
+        store.close()
+
+
+@pytest.mark.parametrize("term", ["gear wheel", "  Gear   WHEEL ", "cogwheel"])
+def test_a_type_is_forgotten_by_its_label_or_a_word_learned_with_it(
+        open_store: StoreOpener, validator: Validator, term: str) -> None:
+    """A type is named by its label (spaces and case as the operator types them) or by a
+    word learned with it, not only by its class name."""
+    store = open_store()
+    try:
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("sprocket", "Sprocket", "Part"),)))
+        learner.commit(Learning(classes=(NewClass(name="GearWheel", label="gear wheel",
+                                                  parent="Part", synonyms=("cogwheel",)),)))
+        sprocket, gear = (e.id for e in _active(store))
+        done = forget(store, validator, term)
+        assert [e.id for e in done.steps] == [gear]
+        assert done.unlearning.classes == ("GearWheel",)
+        assert [e.id for e in _active(store)] == [sprocket]
+        assert "GearWheel" not in store.vocabulary().parents
     finally:
         store.close()
 
