@@ -18,7 +18,7 @@ from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.validation import Validator
 from semmem.reasoner.hermit import ConsistencyReport
-from semmem.records import Signature
+from semmem.records import PerceivedObject, SceneSpec, Signature
 from semmem.session import Session
 from tests.conftest import SCENES, StoreOpener
 from tests.test_history import FakeCell
@@ -268,6 +268,54 @@ def test_a_type_is_forgotten_by_its_label_or_a_word_learned_with_it(
         store.close()
 
 
+def test_an_individual_put_back_into_a_type_forgotten_with_it_is_a_new_object(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """sprocket_1, perceived as a Sprocket, re-linked to Cog (a kind of Sprocket): forgetting
+    Sprocket with --cascade would put it back into Sprocket, which goes too, so it becomes a
+    NewObject again, with its colour, size and shape kept."""
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("sprocket", "Sprocket", "Part"),)))
+        load_scene(store, SceneSpec(objects=(PerceivedObject(
+            position=(0.4, 0.1, 0.006), type="Sprocket", color="red",
+            dimensions=(0.028, 0.028, 0.012)),)), validator)
+        before = store.scene_snapshot()["sprocket_1"]
+        learner.commit(Learning(classes=(new_type("cog", "Cog", "Sprocket"),)))
+        learner.commit(Learning(relinks=(Relink(individual="sprocket_1", new_type="Cog"),)))
+        assert store.scene_snapshot()["sprocket_1"].type == "Cog"
+        done = forget(store, validator, "sprocket", cascade=True)
+        assert [(r.individual, r.type) for r in done.unlearning.restores] == [
+            ("sprocket_1", "NewObject")]
+        after = store.scene_snapshot()["sprocket_1"]
+        assert after.type == "NewObject"
+        assert (after.color, after.size, after.shape) == (before.color, before.size,
+                                                          before.shape)
+        assert "sprocket_1 is a NewObject again" in done.facts
+    finally:
+        store.close()
+
+
+def test_a_signature_learned_for_a_prior_type_is_forgotten_by_its_name(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store()
+    try:
+        learner = Learner(store, validator)
+        learner.commit(Learning(signatures=(Signature(
+            name="signature_nut_9", type="Nut", long_side=0.02, short_side=0.02,
+            height=0.008, source="observed"),)))
+        assert "signature_nut_9" in {s.name for s in store.vocabulary().signatures["Nut"]}
+        done = forget(store, validator, "signature_nut_9")
+        assert done.unlearning.signatures == ("signature_nut_9",)
+        assert done.unlearning.classes == ()
+        assert "signature_nut_9" not in {
+            s.name for sigs in store.vocabulary().signatures.values() for s in sigs}
+        assert "Nut" in store.vocabulary().parents
+    finally:
+        store.close()
+
+
 def test_forgetting_the_middle_of_a_chain_takes_only_what_builds_on_it(
         open_store: StoreOpener, validator: Validator) -> None:
     store = open_store()
@@ -361,9 +409,9 @@ def test_a_forget_that_would_leave_the_prior_malformed_forgets_nothing(
         _learn_capscrew(store, validator)
         with pytest.raises(BadInputError) as refused:
             forget(store, validator, "capscrew", skill_names=["pick"])
-        assert refused.value.message.startswith(
-            "forgetting 'capscrew' would leave memory malformed, so nothing was forgotten: ")
-        assert refused.value.message.endswith(
+        assert refused.value.message == (
+            "forgetting 'capscrew' would leave memory malformed, so nothing was forgotten: "
+            "ontology file 'the prior knowledge after forgetting': action 'place_in_container' "
             "names the skill 'place', which is not registered (registered: pick)")
         assert store.lexicon().types["capscrew"] == "Screw" and len(_active(store)) == 1
         assert [e.kind for e in history.episodes(store)].count("forgetting") == 0
