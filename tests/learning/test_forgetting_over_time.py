@@ -98,6 +98,8 @@ def test_a_forget_marks_the_step_it_undid_itself(
         assert len(marks) == 1 and marks[0][0].endswith("#" + step.id)
         (forgetting,) = [e for e in history.episodes(store) if e.kind == "forgetting"]
         assert marks[0][1].endswith("#" + forgetting.id)
+        assert forgetting.undoes == (step.id,) and forgetting.terms == ("Screw",)
+        assert forgetting.facts == ("'capscrew' no longer means Screw",)
     finally:
         store.close()
 
@@ -451,6 +453,24 @@ def test_a_forget_that_would_make_memory_inconsistent_forgets_nothing(
             assert any(line.endswith(f"#{value}> .") for line in restored), (value, restored)
         assert record.type == "Sprocket" and len(_active(store)) == 2
         assert "Sprocket" in store.vocabulary().parents
+    finally:
+        store.close()
+
+
+def test_a_forget_into_a_full_history_keeps_it_full_not_past_it(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """Limit 10, ten instructions held: the forgetting episode counts as an instruction does,
+    so the oldest instruction goes into a summary in the same change, and ten are held."""
+    store = _small_memory(open_store, validator)
+    try:
+        _learn_capscrew(store, validator)
+        _instructions(store, validator, 10)
+        assert sum(e.kind != "learning" for e in history.episodes(store)) == 10
+        summaries = history.summarised(store)["summaries"]
+        forget(store, validator, "capscrew")
+        counted = [e.kind for e in history.episodes(store) if e.kind != "learning"]
+        assert counted.count("forgetting") == 1 and len(counted) == 10
+        assert history.summarised(store)["summaries"] == summaries + 1
     finally:
         store.close()
 
