@@ -5,6 +5,8 @@ embedded store and on the SPARQL servers."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from semmem import history
@@ -13,6 +15,7 @@ from semmem.errors import BadInputError
 from semmem.learning.forgetting import forget, plan_forgetting
 from semmem.learning.learner import Learner, new_type
 from semmem.memory.changes import Learning, NewAction, NewClass, Relink
+from semmem.memory.files import packaged_shapes
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
@@ -417,6 +420,31 @@ def test_a_forget_that_would_leave_the_prior_malformed_forgets_nothing(
             "names the skill 'place', which is not registered (registered: pick)")
         assert store.lexicon().types["capscrew"] == "Screw" and len(_active(store)) == 1
         assert [e.kind for e in history.episodes(store)].count("forgetting") == 0
+    finally:
+        store.close()
+
+
+def test_a_forget_is_checked_with_the_shapes_it_is_given(
+        open_store: StoreOpener, validator: Validator, tmp_path: Path) -> None:
+    """The checks of what remains use the memory's shapes, not the shipped ones: a cell whose
+    shapes ask every action for an approval refuses a forget that leaves actions without."""
+    store = _small_memory(open_store, validator)
+    try:
+        _learn_capscrew(store, validator)
+        strict = tmp_path / "strict.ttl"
+        strict.write_text(packaged_shapes().read_text(encoding="utf-8") + (
+            "\nshapes:ActionShape sh:property [ sh:path semmem:approvedBy ; "
+            'sh:name "approvedBy" ; sh:minCount 1 ] .\n'), encoding="utf-8")
+        with pytest.raises(BadInputError) as refused:
+            forget(store, Validator(strict), "capscrew")
+        assert refused.value.message.startswith(
+            "forgetting 'capscrew' would leave memory malformed, so nothing was forgotten: "
+            "ontology file 'the prior knowledge after forgetting' has malformed action "
+            "individuals: ")
+        assert "approvedBy" in refused.value.message
+        assert store.lexicon().types["capscrew"] == "Screw" and len(_active(store)) == 1
+        assert forget(store, validator, "capscrew").facts == (
+            "'capscrew' no longer means Screw",)
     finally:
         store.close()
 
