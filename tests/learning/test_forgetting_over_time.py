@@ -287,9 +287,12 @@ def test_an_individual_put_back_into_a_type_forgotten_with_it_is_a_new_object(
             position=(0.4, 0.1, 0.006), type="Sprocket", color="red",
             dimensions=(0.028, 0.028, 0.012)),)), validator)
         before = store.scene_snapshot()["sprocket_1"]
+        assert before.shape != "ring"
         learner.commit(Learning(classes=(new_type("cog", "Cog", "Sprocket"),)))
-        learner.commit(Learning(relinks=(Relink(individual="sprocket_1", new_type="Cog"),)))
-        assert store.scene_snapshot()["sprocket_1"].type == "Cog"
+        learner.commit(Learning(relinks=(Relink(individual="sprocket_1", new_type="Cog",
+                                                values={"shape": "ring"}),)))
+        relinked = store.scene_snapshot()["sprocket_1"]
+        assert (relinked.type, relinked.shape) == ("Cog", "ring")
         done = forget(store, validator, "sprocket", cascade=True)
         assert [(r.individual, r.type) for r in done.unlearning.restores] == [
             ("sprocket_1", "NewObject")]
@@ -298,6 +301,43 @@ def test_an_individual_put_back_into_a_type_forgotten_with_it_is_a_new_object(
         assert (after.color, after.size, after.shape) == (before.color, before.size,
                                                           before.shape)
         assert "sprocket_1 is a NewObject again" in done.facts
+    finally:
+        store.close()
+
+
+def test_an_individual_put_back_into_a_prior_type_is_of_that_type_again(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """nut_1 (a Nut of Experiment 1) re-linked to a learned Locknut: forgetting Locknut puts
+    it back into Nut, not among the new objects."""
+    store = _small_memory(open_store, validator)
+    try:
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("locknut", "Locknut", "Nut"),)))
+        learner.commit(Learning(relinks=(Relink(individual="nut_1", new_type="Locknut"),)))
+        assert store.scene_snapshot()["nut_1"].type == "Locknut"
+        done = forget(store, validator, "locknut", cascade=True)
+        assert [(r.individual, r.type) for r in done.unlearning.restores] == [("nut_1", "Nut")]
+        assert store.scene_snapshot()["nut_1"].type == "Nut"
+    finally:
+        store.close()
+
+
+def test_a_cascade_forgets_every_signature_of_the_steps_it_undoes(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """A later step that builds on Sprocket (a word for it) and also learned what a Nut looks
+    like: forgetting Sprocket with --cascade forgets that signature too, though Nut stays."""
+    store = open_store()
+    try:
+        learner = Learner(store, validator)
+        learner.commit(Learning(classes=(new_type("sprocket", "Sprocket", "Part"),)))
+        learner.commit(Learning(synonyms=(("Sprocket", "sprock"),), signatures=(Signature(
+            name="signature_nut_9", type="Nut", long_side=0.02, short_side=0.02,
+            height=0.008, source="observed"),)))
+        done = forget(store, validator, "sprocket", cascade=True)
+        assert done.unlearning.signatures == ("signature_nut_9",)
+        assert "signature_nut_9" not in {
+            s.name for sigs in store.vocabulary().signatures.values() for s in sigs}
+        assert _active(store) == []
     finally:
         store.close()
 
