@@ -154,10 +154,11 @@ def _word_problems(graph: rdflib.Graph, origin: str) -> list[PriorProblem]:
     """Labels and synonyms that name two terms (a verb given to a type as its label): the
     lexicon keeps one, and instructions would be misread."""
     from semmem.language.lexicon import describe_clash, word_clashes
-    from semmem.reasoner.queries import load_query
+    from semmem.reasoner.queries import prepared_query
 
     rows = [(str(row[0]), str(row[1]), str(row[2]))  # type: ignore[index]
-            for query in ("lexicon", "lexicon_extra") for row in graph.query(load_query(query))]
+            for query in ("lexicon", "lexicon_extra")
+            for row in graph.query(prepared_query(query))]
     clashes = word_clashes(rows)
     if not clashes:
         return []

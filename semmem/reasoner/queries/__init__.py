@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from functools import cache
 from importlib.resources import files
+from typing import Any
 
 
 @cache
@@ -18,3 +19,12 @@ def load_query(name: str) -> str:
         FileNotFoundError: there is no such query file.
     """
     return files(__package__).joinpath(f"{name}.rq").read_text(encoding="utf-8")
+
+
+@cache
+def prepared_query(name: str) -> Any:
+    """``load_query(name)`` parsed for rdflib's own engine (``rdflib.Graph.query``), once per
+    process: pyparsing takes some 40 ms to parse one of these, on every call of a text."""
+    from rdflib.plugins.sparql import prepareQuery
+
+    return prepareQuery(load_query(name))
