@@ -171,12 +171,12 @@ def lexicon_from_ontology_file(path: str | Path) -> Lexicon:
     """
 
     from semmem.inputs.rdf import read_rdf_file
-    from semmem.reasoner.queries import load_query
+    from semmem.reasoner.queries import prepared_query
 
     graph = read_rdf_file(str(path), "https://w3id.org/semmem/base#")  # safely: semmem.inputs
     rows = []
     for query in ("lexicon", "lexicon_extra"):
-        for kind, term, word in graph.query(load_query(query)):  # type: ignore[misc]
+        for kind, term, word in graph.query(prepared_query(query)):  # type: ignore[misc]
             rows.append((str(kind), local_name(str(term)), str(word)))
     return Lexicon.from_rows(rows)
 

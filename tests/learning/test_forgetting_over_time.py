@@ -45,6 +45,10 @@ def _active(store: KnowledgeStore) -> list[history.Episode]:
             if e.kind == "learning" and e.undone_by is None]
 
 
+def _signature_names(store: KnowledgeStore) -> set[str]:
+    return {s.name for sigs in store.vocabulary().signatures.values() for s in sigs}
+
+
 def _small_memory(open_store: StoreOpener, validator: Validator) -> KnowledgeStore:
     store = open_store()
     load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
@@ -335,8 +339,7 @@ def test_a_cascade_forgets_every_signature_of_the_steps_it_undoes(
             height=0.008, source="observed"),)))
         done = forget(store, validator, "sprocket", cascade=True)
         assert done.unlearning.signatures == ("signature_nut_9",)
-        assert "signature_nut_9" not in {
-            s.name for sigs in store.vocabulary().signatures.values() for s in sigs}
+        assert "signature_nut_9" not in _signature_names(store)
         assert _active(store) == []
     finally:
         store.close()
@@ -354,8 +357,7 @@ def test_a_signature_learned_for_a_prior_type_is_forgotten_by_its_name(
         done = forget(store, validator, "signature_nut_9")
         assert done.unlearning.signatures == ("signature_nut_9",)
         assert done.unlearning.classes == ()
-        assert "signature_nut_9" not in {
-            s.name for sigs in store.vocabulary().signatures.values() for s in sigs}
+        assert "signature_nut_9" not in _signature_names(store)
         assert "Nut" in store.vocabulary().parents
     finally:
         store.close()
