@@ -3,6 +3,8 @@ is handed to the reasoner before anything is written, and what is said about it.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 import rdflib
 
@@ -13,7 +15,8 @@ from semmem.memory.embedded import EmbeddedStore
 from semmem.memory.scene_update import load_scene
 from semmem.memory.validation import Validator
 from semmem.reasoner.hermit import ConsistencyReport
-from semmem.records import PerceivedObject, SceneSpec
+from semmem.records import PerceivedObject, SceneSpec, Signature
+from semmem.view_format import MeasuredView
 
 BASE = "https://w3id.org/semmem/base#"
 
@@ -52,8 +55,14 @@ def test_a_linked_action_copies_the_skill_and_parameters(store: EmbeddedStore) -
     assert (place.name, place.destination_type) == ("place_sprocket", "Container")
 
 
-def test_a_linked_action_takes_the_next_free_name(store: EmbeddedStore) -> None:
+def test_a_linked_action_takes_the_next_free_name(store: EmbeddedStore,
+                                                  validator: Validator) -> None:
     assert linked_action(store, "pick_clip", "Nut").name == "pick_nut_2"
+    learner = Learner(store, validator, consistency=Reasoner())
+    learner.commit(Learning(actions=(linked_action(store, "pick_clip", "Nut"),)))
+    assert linked_action(store, "pick_clip", "Nut").name == "pick_nut_3"
+    learner.commit(Learning(actions=(linked_action(store, "pick_clip", "Nut"),)))
+    assert linked_action(store, "pick_clip", "Nut").name == "pick_nut_4"
     with pytest.raises(OntologyError, match="no action individual 'pick_sprocket'"):
         linked_action(store, "pick_sprocket", "Nut")
 
@@ -64,9 +73,17 @@ def test_a_taught_demonstration_is_not_copied_into_a_linked_action(store: Embedd
     from tests.learning.test_teaching import DEMO
 
     taught = lesson_learning(store, Lesson(object_type="Nut", task="shift", demonstration=DEMO))
-    Learner(store, validator, consistency=Reasoner()).commit(taught)
+    reasoner = Reasoner()
+    Learner(store, validator, consistency=reasoner).commit(taught)
     shift = next(a.name for a in store.vocabulary().actions if a.skill == "replay")
     assert "demonstration" in store.action_parameters(shift)
+    # the reasoner saw the action as the prior keeps it: the demonstration a string literal
+    (checked,) = reasoner.graphs
+    node = rdflib.URIRef(BASE + shift)
+    handed = set(checked.predicate_objects(node))
+    assert handed <= set(store.export("prior").predicate_objects(node))
+    assert (rdflib.URIRef(BASE + "demonstration"), rdflib.Literal(
+        store.action_parameters(shift)["demonstration"], datatype=rdflib.XSD.string)) in handed
     assert "demonstration" not in linked_action(store, shift, "Washer").parameters
 
 
@@ -92,6 +109,11 @@ def test_the_reasoner_sees_the_prior_and_the_new_axioms(store: EmbeddedStore,
     assert said == ["new type Sprocket ('sprocket'), a kind of Part",
                     "new action pick_sprocket: YuMi pick Sprocket with skill pick"]
     assert "pick_sprocket" in {a.name for a in store.vocabulary().actions}
+    # the action as the prior will keep it: its skill's parameters with their datatypes
+    handed = set(graph.predicate_objects(b.pick_sprocket))
+    assert handed <= set(store.export("prior").predicate_objects(b.pick_sprocket))
+    assert {o.datatype for _, o in handed if isinstance(o, rdflib.Literal)} == {
+        rdflib.XSD.string, rdflib.XSD.double}
 
 
 def test_a_relinked_object_goes_to_the_reasoner_with_its_values(store: EmbeddedStore,
@@ -126,8 +148,10 @@ def test_a_step_that_fails_the_shapes_never_reaches_the_reasoner(store: Embedded
     reasoner = Reasoner()
     bad = NewAction(name="pick_x", action_class="Pick", actor_type="YuMi", object_type="Nut",
                     skill="", parameters={"graspForce": -3.0})
-    with pytest.raises(ValidationError, match="does not fit the ontology; nothing was learned"):
+    with pytest.raises(ValidationError) as refused:
         Learner(store, validator, consistency=reasoner).commit(Learning(actions=(bad,)))
+    assert str(refused.value).splitlines()[0] == (
+        "what I was told does not fit the ontology; nothing was learned")
     assert reasoner.graphs == []
 
 
@@ -177,3 +201,30 @@ def test_a_taught_task_is_named_for_its_verb_and_type(store: EmbeddedStore) -> N
     assert (action.name, action.action_class, action.actor_type, action.object_type,
             action.skill) == ("re_stack_washer_taught", "ReStack", "YuMi", "Washer", "replay")
     assert re.fullmatch(STAMP + r"taught by demonstration \(6 poses\)", action.note)
+
+
+def test_a_signature_goes_to_the_reasoner_as_it_will_be_kept(store: EmbeddedStore,
+                                                             validator: Validator) -> None:
+    """What the reasoner checks is the prior as it will be: the signature's triples, its
+    measured view among them, are those the ontology holds afterwards; and what is said
+    names what was measured."""
+    view = MeasuredView(yaw=0.3, position=(0.36, 0.10), extents=(0.015, 0.013, 0.0065),
+                        histogram=(0.004,) * 244, crh=(0.011,) * 90,
+                        points=((0.001, -0.001, 0.006),) * 40).to_json()
+    signature = Signature(name="signature_nut_9", type="Nut", long_side=0.015,
+                          short_side=0.013, height=0.0065, color="green", shape="hexagonal",
+                          view=view)
+    reasoner = Reasoner()
+    said = Learner(store, validator, consistency=reasoner).commit(
+        Learning(signatures=(signature,)))
+    assert said == ["what Nut looks like: 15 x 13 x 6 mm, green, hexagonal, a view measured "
+                    "by the camera (signature_nut_9)"]
+    (checked,) = reasoner.graphs
+    node = rdflib.URIRef(BASE + "signature_nut_9")
+    handed = set(checked.predicate_objects(node))
+    kept = set(store.export("prior").predicate_objects(node))
+    assert (rdflib.URIRef(BASE + "viewDescriptor"),
+            rdflib.Literal(view, datatype=rdflib.XSD.string)) in handed
+    assert handed <= kept
+    assert describe(Learning(signatures=(replace(signature, view=None, color=None),))) == [
+        "what Nut looks like: 15 x 13 x 6 mm, hexagonal (signature_nut_9)"]

@@ -23,7 +23,7 @@ from semmem.memory.scenefile import read_scene_file
 from semmem.memory.validation import Validator
 from semmem.reasoner.hermit import ConsistencyReport
 from semmem.session import Session
-from tests.conftest import SCENES, StoreOpener
+from tests.conftest import DATA, SCENES, StoreOpener
 
 DEMO = json.dumps({"format": "semmem-demonstration", "version": 1, "object_type": "Nut",
                    "steps": [
@@ -133,3 +133,70 @@ def test_a_new_task_is_taught_on_every_store(open_store: StoreOpener,
     result = Session(store, validator, NoInput()).run("YuMi, slide the green nut!")
     assert result.status == "done", result.to_json()
     store.close()
+
+
+def test_a_recording_is_taught_relative_to_the_part(demo_store: EmbeddedStore) -> None:
+    """A recording in the robot's frame (millimetres, the part's pose given) becomes a
+    demonstration relative to the part: the grasp 2.4 mm below the part's origin, straight
+    above it."""
+    recording = json.loads((DATA / "demonstrations" / "sprocket-pick.recording.json")
+                           .read_text())
+    recording["object_type"] = "Nut"
+    learning = lesson_learning(demo_store, Lesson("nut", "pick", json.dumps(recording)))
+    action = learning.actions[0]
+    assert (action.name, action.action_class, action.skill) == ("pick_nut_taught", "Pick",
+                                                                "replay")
+    demo = Demonstration.from_json(action.parameters["demonstration"])
+    assert (demo.object_type, demo.task) == ("Nut", "pick")
+    grasp = next(s for s in demo.steps if s.gripper == "close")
+    assert grasp.pose == pytest.approx((0.0, 0.0, -0.0024, 0.0), abs=1e-6)
+
+
+def test_refusals_of_a_lesson_say_what_to_do(demo_store: EmbeddedStore) -> None:
+    with pytest.raises(BadInputError) as not_a_verb:
+        lesson_learning(demo_store, Lesson("Nut", "Shift It", DEMO))
+    assert str(not_a_verb.value).splitlines()[0] == (
+        "the task 'Shift It' must be one verb (lowercase letters), e.g. 'pick' or 'shift'")
+    with pytest.raises(BadInputError) as not_a_demo:
+        lesson_learning(demo_store, Lesson("Nut", "shift", json.dumps({"steps": "x"})))
+    assert str(not_a_demo.value).splitlines()[0].startswith("the demonstration cannot be "
+                                                            "taught: ")
+    assert str(not_a_demo.value).splitlines()[0].endswith("; nothing was learned")
+    assert not_a_demo.value.hint == ("record it again with semmem teach … --save FILE, or see "
+                                     "docs/formats.md (Demonstrations)")
+    # 'new-object' is a free word, but the action class it would name is a type already
+    with pytest.raises(BadInputError) as a_type:
+        lesson_learning(demo_store, Lesson("Nut", "new-object", DEMO))
+    assert str(a_type.value).splitlines()[0] == (
+        "'NewObject' is already a term of the ontology, not an action")
+    picking = json.dumps(dict(json.loads(DEMO), task="pick"))
+    with pytest.raises(BadInputError) as other_task:
+        lesson_learning(demo_store, Lesson("Nut", "shift", picking))
+    assert str(other_task.value).splitlines()[0] == (
+        "the demonstration shows the task 'pick', not 'shift'; nothing was learned")
+    assert other_task.value.hint == ("teach it with --task pick, or record a demonstration of "
+                                     "'shift'")
+    with pytest.raises(BadInputError) as synonym:
+        lesson_learning(demo_store, Lesson("Nut", "shift", DEMO, synonyms=("slide", "red")))
+    assert str(synonym.value).splitlines()[0] == (
+        "'red' cannot be a new synonym: it is a colour (red); nothing was learned")
+    with pytest.raises(BadInputError) as taken:
+        lesson_learning(demo_store, Lesson("Nut", "grab", DEMO))
+    assert str(taken.value).splitlines()[0] == (
+        "'grab' cannot be a new task verb: it is a verb of the action 'pick'; nothing was "
+        "learned")
+
+
+def test_a_taught_actions_name_is_its_task_and_type_numbered_when_taken(
+        demo_store: EmbeddedStore, validator: Validator) -> None:
+    undeclared = json.loads(DEMO)
+    del undeclared["object_type"]
+    learning = lesson_learning(demo_store, Lesson("NewObject", "shift", json.dumps(undeclared)))
+    assert learning.actions[0].name == "shift_new_object_taught"   # the type in snake case
+    learner = Learner(demo_store, validator)
+    names = []
+    for _ in range(3):
+        learning = lesson_learning(demo_store, Lesson("Nut", "shift", DEMO))
+        names.append(learning.actions[0].name)
+        learner.commit(learning)
+    assert names == ["shift_nut_taught", "shift_nut_taught_2", "shift_nut_taught_3"]

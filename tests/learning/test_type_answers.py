@@ -119,3 +119,22 @@ def test_refusals_carry_a_hint_of_what_to_say(vocab: Vocabulary) -> None:
     assert not_understood.value.hint == (
         "answer with a known type (e.g. 'washer') or define a new one: 'sprocket is a part' or "
         "'a sprocket, a kind of part'")
+
+
+def test_a_known_type_said_to_be_under_an_unknown_word_is_the_known_type(
+        vocab: Vocabulary) -> None:
+    """"nut is a gizmo": the nut is known and 'gizmo' is no type, so nothing contradicts what
+    memory knows: the answer is the known Nut (not a refusal naming an empty parent)."""
+    assert parse_type_answer("nut is a gizmo", vocab) == TypeAnswer(existing="Nut")
+    assert parse_type_answer("a washer, a kind of widgets", vocab) == TypeAnswer(
+        existing="Washer")
+
+
+def test_a_contradicting_answer_says_how_to_answer_instead(vocab: Vocabulary) -> None:
+    with pytest.raises(BadInputError) as caught:
+        parse_type_answer("nut is a container", vocab)
+    assert str(caught.value).splitlines()[0] == (
+        "'nut' is already a Nut, which is not a kind of Container: that contradicts what I "
+        "know, so nothing was learned")
+    assert caught.value.hint == (
+        "answer 'nut' to use the known type, or name the new thing with a new word")
