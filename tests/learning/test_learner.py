@@ -8,7 +8,7 @@ from dataclasses import replace
 import pytest
 import rdflib
 
-from semmem.errors import OntologyError, ValidationError
+from semmem.errors import MemoryFileError, OntologyError, ValidationError
 from semmem.learning.learner import Learner, describe, linked_action, new_type, relink
 from semmem.memory.changes import Learning, NewAction
 from semmem.memory.embedded import EmbeddedStore
@@ -228,3 +228,41 @@ def test_a_signature_goes_to_the_reasoner_as_it_will_be_kept(store: EmbeddedStor
     assert handed <= kept
     assert describe(Learning(signatures=(replace(signature, view=None, color=None),))) == [
         "what Nut looks like: 15 x 13 x 6 mm, hexagonal (signature_nut_9)"]
+
+
+def test_a_step_keeps_where_it_came_from(store: EmbeddedStore, validator: Validator) -> None:
+    from semmem import history
+
+    learner = Learner(store, validator, consistency=Reasoner())
+    learner.commit(Learning(synonyms=(("Nut", "hexagon"),)))
+    learner.commit(Learning(synonyms=(("Screw", "bolty"),)), source="teach")
+    sources = [(e.facts, e.source) for e in history.episodes(store) if e.kind == "learning"]
+    assert sources == [(("'hexagon' now means Nut",), "dialogue"),
+                       (("'bolty' now means Screw",), "teach")]
+
+
+def test_a_relink_of_an_object_not_in_the_scene_is_refused(demo_store: EmbeddedStore,
+                                                          validator: Validator) -> None:
+    before = {o.name: o.type for o in demo_store.scene_objects()}
+    learner = Learner(demo_store, validator, consistency=Reasoner())
+    with pytest.raises(MemoryFileError) as refused:
+        learner.commit(Learning(relinks=(relink("nut_9", "Washer"),)))
+    assert str(refused.value).splitlines()[0] == "no scene individual 'nut_9'"
+    assert {o.name: o.type for o in demo_store.scene_objects()} == before
+
+
+def test_the_new_prior_is_classified_once(demo_store: EmbeddedStore, validator: Validator,
+                                          monkeypatch: pytest.MonkeyPatch) -> None:
+    """HermiT's check of a step classifies the new prior; the next vocabulary takes that
+    classification (a second run of HermiT would cost a learning step its speed)."""
+    import semmem.reasoner.classification as classification
+
+    Learner(demo_store, validator).commit(
+        Learning(classes=(new_type("sprocket", "Sprocket", "Part"),)))
+
+    def classify_again(*args: object, **kwargs: object) -> None:
+        raise AssertionError("the new prior was classified again")
+
+    monkeypatch.setattr(classification, "classify", classify_again)
+    vocab = demo_store.vocabulary()
+    assert vocab.is_a("Sprocket", "Part") and vocab.is_a("Sprocket", "PhysicalObject")

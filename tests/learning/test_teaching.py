@@ -200,3 +200,13 @@ def test_a_taught_actions_name_is_its_task_and_type_numbered_when_taken(
         names.append(learning.actions[0].name)
         learner.commit(learning)
     assert names == ["shift_nut_taught", "shift_nut_taught_2", "shift_nut_taught_3"]
+
+
+def test_a_place_is_taught_for_the_destination_type_it_was_shown_on(
+        demo_store: EmbeddedStore) -> None:
+    learning = lesson_learning(demo_store, Lesson("Nut", "place", DEMO, destination_type="box"))
+    action = learning.actions[0]
+    assert (action.name, action.action_class, action.destination_type) == (
+        "place_nut_taught", "Place", "Box")
+    anywhere = lesson_learning(demo_store, Lesson("Nut", "place", DEMO)).actions[0]
+    assert anywhere.destination_type is None

@@ -138,3 +138,22 @@ def test_a_contradicting_answer_says_how_to_answer_instead(vocab: Vocabulary) ->
         "know, so nothing was learned")
     assert caught.value.hint == (
         "answer 'nut' to use the known type, or name the new thing with a new word")
+
+
+def test_a_known_type_named_in_the_plural_is_the_known_type(vocab: Vocabulary) -> None:
+    """"washers is a part": the plural of a known type is that type (not a new type
+    'washers'), whichever form the definition takes."""
+    assert parse_type_answer("washers is a part", vocab) == TypeAnswer(existing="Washer")
+    assert parse_type_answer("nuts, a kind of part", vocab) == TypeAnswer(existing="Nut")
+
+
+def test_a_phrase_of_the_grammar_cannot_be_a_new_name(vocab: Vocabulary) -> None:
+    with pytest.raises(BadInputError) as caught:
+        check_new_word("go  ahead and", vocab)
+    assert str(caught.value).splitlines()[0] == (
+        "'go  ahead and' cannot be a new type name: it is a word of the grammar (like 'the', "
+        "'and', 'left'); nothing was learned")
+    with pytest.raises(BadInputError) as in_an_answer:
+        parse_type_answer("red is a part", vocab)
+    assert str(in_an_answer.value).splitlines()[0] == (
+        "'red' cannot be a new type name: it is a colour (red); nothing was learned")
