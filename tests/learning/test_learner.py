@@ -266,3 +266,10 @@ def test_the_new_prior_is_classified_once(demo_store: EmbeddedStore, validator: 
     monkeypatch.setattr(classification, "classify", classify_again)
     vocab = demo_store.vocabulary()
     assert vocab.is_a("Sprocket", "Part") and vocab.is_a("Sprocket", "PhysicalObject")
+
+
+def test_a_relink_with_several_values_names_each() -> None:
+    said = describe(Learning(relinks=(relink("new_obj_1", "Washer",
+                                             {"shape": "ring", "size": "small"}),)))
+    assert said == ["new_obj_1 is now a Washer; its shape is now ring, as for every Washer; "
+                    "its size is now small, as for every Washer"]
