@@ -303,6 +303,9 @@ def _targets(step: Step, index: int, frame: Frame, resolver: ReferenceResolver,
     chosen = context.chosen_objects.get(index)
     if chosen is not None:
         objects = resolver.view.known(chosen)
+        if len(objects) < len(chosen):  # the scene changed after the answer: ask again
+            out.question = _gone_since_chosen(chosen, objects, index)
+            return None
         out.explanation.append(f"step {index + 1}: {', '.join(chosen)} (chosen by the operator)")
         return objects
     np = step.object or NounPhrase(pronoun="it")
@@ -320,8 +323,11 @@ def _destination(step: Step, index: int, resolver: ReferenceResolver, context: P
     chosen = context.chosen_destinations.get(index)
     if chosen is not None:
         found = resolver.view.visible([chosen])
+        if not found:
+            out.question = _gone_since_chosen([chosen], found, index)
+            return None
         out.explanation.append(f"destination: {chosen} (chosen by the operator)")
-        return found[0] if found else None
+        return found[0]
     np = replace(step.destination.object, quantity=1)
     resolved = resolver.resolve(np, referents=previous, step=index, anchor=True,
                                 others=others)
@@ -329,6 +335,17 @@ def _destination(step: Step, index: int, resolver: ReferenceResolver, context: P
         resolved.question = replace(resolved.question, context={"role": "destination"})
     objects = _take(resolved, out)
     return objects[0] if objects else None
+
+
+def _gone_since_chosen(chosen: Sequence[str], found: Sequence[SceneObject], step: int
+                       ) -> Question:
+    """The operator chose objects that the scene no longer holds (it changed after the
+    answer): nothing is acted on, neither those nor the rest of the choice."""
+    names = {o.name for o in found}
+    gone = [n for n in chosen if n not in names]
+    return Question(kind="ambiguous", step=step, subject=gone[0], status="no_match",
+                    text=f"{', '.join(gone)} {'is' if len(gone) == 1 else 'are'} no longer in "
+                         "the scene (it changed after you chose); say again what you mean.")
 
 
 def _take(resolved: Resolved, out: Grounding) -> list[SceneObject] | None:
