@@ -196,7 +196,8 @@ def check_frame(frame: Frame, view: SceneView, vocab: Vocabulary) -> Question | 
             if isinstance(q, int) and q > 1 and q > max(count := physical(), 1):
                 return Question(kind=AMBIGUOUS, step=index, status="refused",
                                 subject=str(q), text=f"You asked for {q} objects, but the "
-                                f"cell holds only {count} objects in all.")
+                                f"cell holds only {count} object{'' if count == 1 else 's'} "
+                                "in all.")
         dest = step.destination
         if dest is not None and dest.object.pronoun in ("you", "table"):
             return Question(

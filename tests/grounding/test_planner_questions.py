@@ -162,6 +162,20 @@ def test_a_noun_not_known_is_asked_about_with_the_scene_not_refused(bench: Table
     assert (q.kind, q.subject, q.context) == ("unknown_noun", "gizmo", {"role": "destination"})
 
 
+def test_a_number_is_refused_from_one_more_than_the_cell_holds(memory: EmbeddedStore,
+                                                              validator: Validator) -> None:
+    t = Table(memory, validator, nut(0.30, 0.05, "red"))
+    assert steps(t, "pick 1 nut") == [("pick", "nut_1", None, None, False)]
+    assert asked(t, "pick 2 nuts") == Question(
+        kind="ambiguous", status="refused", subject="2",
+        text="You asked for 2 objects, but the cell holds only 1 object in all.")
+
+
+def test_a_noun_under_a_negated_relation_is_asked_about_not_refused(bench: Table) -> None:
+    q = asked(bench, "pick the nut not in the gizmo")
+    assert (q.kind, q.step, q.subject) == ("unknown_noun", 0, "gizmo")
+
+
 def test_five_objects_may_be_asked_for_where_five_are(bench: Table) -> None:
     q = asked(bench, "pick 5 nuts")  # five objects, two nuts: the count, not the refusal
     assert (q.kind, q.status) != ("ambiguous", "refused")
@@ -258,6 +272,17 @@ def test_a_missing_place_action_is_asked_with_its_destination(bench: Table) -> N
     assert (q.kind, q.step, q.subject, q.status) == ("missing_action", 0, "box_1", "refused")
     assert q.context == {"object_type": "Box", "action_class": "Place", "robot_type": "YuMi",
                          "destination": "tray_1"}
+    later = asked(bench, "pick the red nut and put the box on the tray")
+    assert (later.kind, later.step, later.subject) == ("missing_action", 1, "box_1")
+
+
+def test_the_place_action_is_chosen_for_the_destinations_type(bench: Table) -> None:
+    """A container takes the place action for containers; a part, the one for parts."""
+    for text, action in (("put the red nut in the box", "place_in_container"),
+                         ("put the red nut on the tray", "place_in_container"),
+                         ("put the red nut next to the screw", "place_part")):
+        (step,) = plan(bench, text).steps
+        assert (step.action_individual, step.skill) == (action, "place"), text
 
 
 # ---------------------------------------------------------------------- step after step
