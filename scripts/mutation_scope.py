@@ -113,7 +113,10 @@ TESTS: dict[str, str] = {
 _END_TO_END = ("tests/test_scenarios.py", "tests/test_refusals.py", "tests/test_misreadings.py",
                "tests/test_end_to_end.py", "tests/test_history.py", "tests/test_learning_lasts.py")
 TEST_PATHS: dict[str, tuple[str, ...]] = {
-    "semmem/grounding": ("tests/grounding", "tests/dialogue", "tests/learning", *_END_TO_END),
+    # the reasoner's grounding tests: defined classes, property characteristics in grounding
+    "semmem/grounding": ("tests/grounding", "tests/dialogue", "tests/learning",
+                         "tests/reasoner/test_owl_semantics.py",
+                         "tests/reasoner/test_property_characteristics.py", *_END_TO_END),
     "semmem/language": ("tests/language", "tests/grounding", *_END_TO_END),
     "semmem/learning": ("tests/learning", "tests/dialogue", "tests/cli", *_END_TO_END),
     "semmem/memory": ("tests/memory", "tests/remote", "tests/learning", "tests/grounding",

@@ -23,3 +23,12 @@ def table(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedStore]:
     load_scene(store, read_scene_file(SCENES / "workbench.yaml"), Validator(packaged_shapes()))
     yield store
     store.close()
+
+
+@pytest.fixture(scope="module")
+def memory(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedStore]:
+    """An empty memory with the cell's skills, one per test module (its tests make the scene)."""
+    store = EmbeddedStore(Path(tmp_path_factory.mktemp("memory")) / "m.sqlite3",
+                          skill_names=SKILLS)
+    yield store
+    store.close()

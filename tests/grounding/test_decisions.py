@@ -11,9 +11,7 @@ not read from the code, so that moving one is a failing test.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from dataclasses import replace
-from pathlib import Path
 
 import pytest
 
@@ -22,11 +20,9 @@ from semmem.grounding.planner import PlanContext, ground
 from semmem.language.parser import parse
 from semmem.memory.changes import SceneChange
 from semmem.memory.embedded import EmbeddedStore
-from semmem.memory.files import packaged_shapes
 from semmem.memory.scene_update import load_scene
 from semmem.memory.validation import Validator
 from semmem.records import PerceivedObject, SceneSpec
-from tests.conftest import SKILLS
 
 NUT = (0.015, 0.013, 0.0065)
 SCREW = (0.0267, 0.010, 0.0105)
@@ -42,19 +38,6 @@ def nut(x: float, y: float, color: str, z: float = NUT[2] / 2,
 def thing(kind: str, x: float, y: float, z: float, dims: tuple[float, float, float],
           color: str = "gray") -> PerceivedObject:
     return PerceivedObject(position=(x, y, z), type=kind, color=color, dimensions=dims)
-
-
-@pytest.fixture(scope="module")
-def memory(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedStore]:
-    store = EmbeddedStore(Path(tmp_path_factory.mktemp("decisions")) / "m.sqlite3",
-                          skill_names=SKILLS)
-    yield store
-    store.close()
-
-
-@pytest.fixture(scope="module")
-def validator() -> Validator:
-    return Validator(packaged_shapes())
 
 
 class Table:

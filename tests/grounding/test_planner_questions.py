@@ -8,7 +8,6 @@ placed part seen where it was put, a part put down again seen again).
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
 
@@ -20,25 +19,11 @@ from semmem.language.parser import parse
 from semmem.learning.learner import Learner
 from semmem.learning.teaching import Lesson, lesson_learning
 from semmem.memory.embedded import EmbeddedStore
-from semmem.memory.files import packaged_shapes
 from semmem.memory.validation import Validator
 from semmem.reasoner.hermit import ConsistencyReport
 from semmem.records import PerceivedObject
 from tests.conftest import SKILLS
 from tests.grounding.test_decisions import BOX, SCREW, TRAY, Table, nut, thing
-
-
-@pytest.fixture(scope="module")
-def memory(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedStore]:
-    store = EmbeddedStore(Path(tmp_path_factory.mktemp("questions")) / "m.sqlite3",
-                          skill_names=SKILLS)
-    yield store
-    store.close()
-
-
-@pytest.fixture(scope="module")
-def validator() -> Validator:
-    return Validator(packaged_shapes())
 
 
 @pytest.fixture
