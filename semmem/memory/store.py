@@ -369,7 +369,7 @@ def inferred_class_words(vocab: Vocabulary, class_rows: Sequence[Row],
             kind = "type"
         elif vocab.is_a(term, "Robot"):
             kind = "robot"
-        elif "Action" in vocab.parents.get(term, ()):
+        elif term != "Action" and vocab.is_a(term, "Action"):
             kind = "action"
         else:
             continue

@@ -1,0 +1,99 @@
+"""Action classes below a grouping class: in Protégé one may gather Pick and Place under a class
+of their own ("Manipulation", itself under Action). They stay actions: their verbs are words,
+their individuals are chosen, and a sub-action's individuals apply to its parent's verb.
+
+Found by a mutant of ``choose_action`` (an action the SPARQL rows name but the vocabulary did
+not hold): the vocabulary's action and verb queries asked for *direct* subclasses of Action, so
+with Pick under a grouping class every pick action was gone ("No action lets YuMi pick a nut").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from semmem.grounding.actions import choose_action
+from semmem.grounding.planner import ground
+from semmem.language.parser import parse
+from semmem.memory.embedded import EmbeddedStore
+from semmem.memory.files import packaged_ontology, packaged_shapes
+from semmem.memory.scene_update import load_scene
+from semmem.memory.scenefile import read_scene_file
+from semmem.memory.validation import Validator
+from tests.conftest import SCENES, SKILLS
+
+TOLD = '<owl:Class rdf:about="#{cls}">\n  <rdfs:subClassOf rdf:resource="#Action"/>'
+GROUPED = ('<owl:Class rdf:about="#Manipulation">\n'
+           '  <rdfs:subClassOf rdf:resource="#Action"/>\n'
+           '  <rdfs:label xml:lang="en">manipulation</rdfs:label>\n'
+           '</owl:Class>\n\n'
+           '<owl:Class rdf:about="#{cls}">\n  <rdfs:subClassOf rdf:resource="#Manipulation"/>')
+# a kind of pick with an individual of its own, for one robot and one type, as Protégé writes it
+GENTLE = """
+<owl:Class rdf:about="https://w3id.org/semmem/base#GentlePick">
+    <rdfs:subClassOf rdf:resource="https://w3id.org/semmem/base#Pick"/>
+    <rdfs:label xml:lang="en">gentle pick</rdfs:label>
+</owl:Class>
+<owl:NamedIndividual rdf:about="https://w3id.org/semmem/base#pick_washer_gently">
+    <rdf:type rdf:resource="https://w3id.org/semmem/base#GentlePick"/>
+    <actorType rdf:resource="https://w3id.org/semmem/base#YuMi"/>
+    <objectType rdf:resource="https://w3id.org/semmem/base#Washer"/>
+    <skillName rdf:datatype="http://www.w3.org/2001/XMLSchema#string">pick</skillName>
+</owl:NamedIndividual>
+"""
+
+
+def grouped_ontology() -> str:
+    text = packaged_ontology().read_text(encoding="utf-8")
+    for cls in ("Pick", "Place"):
+        told = TOLD.format(cls=cls)
+        assert text.count(told) == 1, cls
+        text = text.replace(told, GROUPED.format(cls=cls) if cls == "Pick" else
+                            told.replace("#Action", "#Manipulation"))
+    end = text.rindex("</rdf:RDF>")
+    return text[:end] + GENTLE + text[end:]
+
+
+@pytest.fixture(scope="module")
+def grouped(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedStore]:
+    folder = Path(tmp_path_factory.mktemp("grouped"))
+    (folder / "memory.owl").write_text(grouped_ontology(), encoding="utf-8")
+    store = EmbeddedStore(folder / "memory.sqlite3", skill_names=SKILLS)
+    load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), Validator(packaged_shapes()))
+    yield store
+    store.close()
+
+
+def test_actions_under_a_grouping_class_are_the_vocabularys(grouped: EmbeddedStore) -> None:
+    vocab = grouped.vocabulary()
+    assert vocab.parents["Pick"] == ("Manipulation",)
+    picks = {a.name: a.action_class for a in vocab.actions if vocab.is_a(a.action_class, "Pick")}
+    assert picks == {"pick_bolt": "Pick", "pick_clip": "Pick", "pick_nut": "Pick",
+                     "pick_screw": "Pick", "pick_washer": "Pick",
+                     "pick_washer_gently": "GentlePick"}
+    assert {a.name for a in vocab.actions if a.action_class == "Place"} >= {"place_in_container"}
+    lexicon = grouped.lexicon()
+    assert lexicon.actions["pick"] == "pick" and lexicon.actions["put"] == "place"
+    assert "place" in lexicon.placing
+
+
+def test_a_pick_under_a_grouping_class_is_planned(grouped: EmbeddedStore) -> None:
+    plan = ground(parse("pick the green nut", grouped.lexicon()), grouped)
+    assert plan.question is None, plan.question
+    green = [o.name for o in grouped.scene_objects() if o.type == "Nut" and o.color == "green"]
+    assert [(s.target.name, s.action_individual, s.skill) for s in plan.steps] == [
+        (green[0], "pick_nut", "pick")]
+
+
+def test_a_sub_actions_individual_applies_to_its_parents_verb(grouped: EmbeddedStore) -> None:
+    vocab = grouped.vocabulary()
+    choice = choose_action(grouped, vocab, term="pick", robot_type="YuMi", object_type="Washer")
+    assert choice.action is not None
+    # as specific as the Washer's own pick: the two tie, and the tie goes by name
+    assert choice.action.name == "pick_washer"
+    assert "pick_washer_gently" in choice.explanation
+    nut = choose_action(grouped, vocab, term="pick", robot_type="YuMi", object_type="Nut")
+    assert nut.action is not None and nut.action.name == "pick_nut"
+    assert "pick_washer_gently" not in nut.explanation
