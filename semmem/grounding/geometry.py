@@ -137,7 +137,8 @@ def placed_position(obj: SceneObject, destination: SceneObject,
 
 def between(a: SceneObject, b: SceneObject, c: SceneObject) -> bool:
     """Whether ``a`` lies between ``b`` and ``c`` in the table plane: its centre projects
-    inside the segment from ``b`` to ``c`` (clear of both ends) and lies near that segment."""
+    inside the segment from ``b`` to ``c`` (clear of both ends) and lies near that segment.
+    Anchors less than 0.1 mm apart are one place: nothing lies between them."""
     if a.name in (b.name, c.name) or b.name == c.name:
         return False
     (ax, ay, _), (bx, by, _), (cx, cy, _) = a.position, b.position, c.position
