@@ -134,7 +134,7 @@ def closest_actions(vocab: Vocabulary, action_class: str, object_type: str, robo
         if not any(vocab.is_a(robot_type, a) for a in info.actor_types):
             continue
         distance = vocab.tree_distance(object_type, info.object_type)
-        tree = f"{distance} steps from {object_type} in the type tree"
+        tree = f"{distance} step{'' if distance == 1 else 's'} from {object_type} in the type tree"
         if target is not None and target.dimensions is not None:
             seen = type_evidence(target, info.object_type, vocab)
             ranked.append(((-seen.rank, distance, info.name), Proposal(

@@ -1,15 +1,19 @@
-"""The evidence of a type, figure by figure: on a vocabulary written here (no ontology file),
-each score is worked out by hand from the rule in ``semmem.grounding.evidence``'s docstring and
-asserted as a literal, at both sides of each tolerance (20 % as a ratio, 2 mm absolute), with the
-reason in words, so that a changed tolerance, factor or comparison shows."""
+"""The evidence of a type, and the actions proposed by it, figure by figure: on a vocabulary
+written here (no ontology file), each score is worked out by hand from the rule in
+``semmem.grounding.evidence``'s docstring and asserted as a literal, at both sides of each
+tolerance (20 % as a ratio, 2 mm absolute), with the reason in words, so that a changed
+tolerance, factor or comparison shows."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
+from semmem.grounding.actions import closest_actions
 from semmem.grounding.evidence import candidate_types, rank_types, type_evidence
 from semmem.language.lexicon import Lexicon
-from semmem.memory.vocabulary import Vocabulary
+from semmem.memory.vocabulary import ActionInfo, Vocabulary
 from semmem.records import SceneObject, Signature
 
 
@@ -173,3 +177,49 @@ def test_the_candidates_are_the_leaf_types_of_physical_object(vocab: Vocabulary)
                                       "Sprocket", "Twin", "Widget"]
     ranked = rank_types(_object((20, 10, 5), shape="hexagonal"), vocab)
     assert [e.type for e in ranked][:1] == ["Gizmo"] and len(ranked) == 8
+
+
+def _with_actions(vocab: Vocabulary) -> Vocabulary:
+    parents = {**vocab.parents, "Action": (), "Pick": ("Action",), "Place": ("Action",),
+               "Robot": (), "YuMi": ("Robot",), "Gofa": ("Robot",)}
+
+    def pick(name: str, obj: str, robot: str = "YuMi") -> ActionInfo:
+        return ActionInfo(name=name, action_class="Pick", actor_types=(robot,), object_type=obj,
+                          destination_types=(), skill="pick")
+    actions = (pick("pick_gizmo", "Gizmo"), pick("pick_widget", "Widget"),
+               pick("pick_bracket", "Bracket"), pick("pick_mini", "MiniGadget"),
+               pick("pick_gizmo_gofa", "Gizmo", "Gofa"),
+               ActionInfo(name="place_gizmo", action_class="Place", actor_types=("YuMi",),
+                          object_type="Gizmo", destination_types=(), skill="place"))
+    return replace(vocab, parents=parents, actions=actions, _ancestors={})
+
+
+def test_the_actions_proposed_are_ranked_by_the_evidence_for_their_object_type(
+        vocab: Vocabulary) -> None:
+    with_actions = _with_actions(vocab)
+    target = _object((24.5, 10, 5))                      # a gizmo 22 % too long
+    proposals = closest_actions(with_actions, "Pick", "NewObject", "YuMi", target=target)
+    assert [(p.answer, p.evidence, p.score) for p in proposals] == [
+        ("pick_gizmo", 0.538, 0.462), ("pick_bracket", 0.2, 0.8), ("pick_widget", 0.0, 1.0),
+        ("pick_mini", 0.0, 1.0)]
+    assert proposals[0].reason == (
+        "skill pick for Gizmo: 24 x 10 x 5 mm, a gizmo is 20 x 10 x 5 mm (long side differs); "
+        "evidence 0.54; 3 steps from NewObject in the type tree")
+    # the widget and the mini gadget look alike (40 x 30 x 10): the nearer type in the tree first
+    assert [p.answer for p in closest_actions(with_actions, "Pick", "NewObject", "YuMi",
+                                              limit=2, target=target)] == [
+        "pick_gizmo", "pick_bracket"]
+
+
+def test_without_measurements_the_actions_proposed_go_by_the_type_tree_and_carry_no_evidence(
+        vocab: Vocabulary) -> None:
+    with_actions = _with_actions(vocab)
+    for target in (None, _object(None, shape="hexagonal")):
+        proposals = closest_actions(with_actions, "Pick", "Gadget", "YuMi", target=target)
+        assert [(p.answer, p.score, p.evidence) for p in proposals] == [
+            ("pick_mini", 1.0, None), ("pick_bracket", 2.0, None), ("pick_gizmo", 2.0, None),
+            ("pick_widget", 2.0, None)]
+        assert proposals[0].reason == ("skill pick for MiniGadget, 1 step from Gadget in the "
+                                       "type tree")
+    gofa = closest_actions(with_actions, "Pick", "Gadget", "Gofa")
+    assert [p.answer for p in gofa] == ["pick_gizmo_gofa"]

@@ -30,11 +30,15 @@ GROUPED = ('<owl:Class rdf:about="#Manipulation">\n'
            '  <rdfs:label xml:lang="en">manipulation</rdfs:label>\n'
            '</owl:Class>\n\n'
            '<owl:Class rdf:about="#{cls}">\n  <rdfs:subClassOf rdf:resource="#Manipulation"/>')
-# a kind of pick with an individual of its own, for one robot and one type, as Protégé writes it
+# a kind of pick with an individual of its own, for one robot and one type, and a class Protégé
+# saved without a label, as Protégé writes them
 GENTLE = """
 <owl:Class rdf:about="https://w3id.org/semmem/base#GentlePick">
     <rdfs:subClassOf rdf:resource="https://w3id.org/semmem/base#Pick"/>
     <rdfs:label xml:lang="en">gentle pick</rdfs:label>
+</owl:Class>
+<owl:Class rdf:about="https://w3id.org/semmem/base#Crate">
+    <rdfs:subClassOf rdf:resource="https://w3id.org/semmem/base#Container"/>
 </owl:Class>
 <owl:NamedIndividual rdf:about="https://w3id.org/semmem/base#pick_washer_gently">
     <rdf:type rdf:resource="https://w3id.org/semmem/base#GentlePick"/>
@@ -97,3 +101,12 @@ def test_a_sub_actions_individual_applies_to_its_parents_verb(grouped: EmbeddedS
     nut = choose_action(grouped, vocab, term="pick", robot_type="YuMi", object_type="Nut")
     assert nut.action is not None and nut.action.name == "pick_nut"
     assert "pick_washer_gently" not in nut.explanation
+
+
+def test_a_type_without_a_label_is_named_by_its_class_in_a_question(
+        grouped: EmbeddedStore) -> None:
+    choice = choose_action(grouped, grouped.vocabulary(), term="pick", robot_type="YuMi",
+                           object_type="Crate")
+    assert choice.action is None and choice.question is not None
+    assert choice.question.text.startswith("No action lets YuMi pick a Crate. The closest is ")
+    assert "Should picking a Crate use it?" in choice.question.text
