@@ -37,8 +37,10 @@ def _vocabulary() -> Vocabulary:
                           source="observed"),
                      _sig("sig_sprocket_2", "Sprocket", (31, 30, 6), color="blue",
                           source="observed")),
-        "Cog": (_sig("sig_cog_1", "Cog", (30, 30, 6), color="blue", source="observed"),
-                _sig("sig_cog_2", "Cog", (31, 30, 6), color="green", source="observed")),
+        "Cog": (_sig("sig_cog_1", "Cog", (30, 30, 6), color="blue", shape="ring",
+                     source="observed"),
+                _sig("sig_cog_2", "Cog", (31, 30, 6), color="green", shape="cylindrical",
+                     source="observed")),
         "Gadget": (_sig("sig_gadget", "Gadget", (60, 50, 20)),),
         "MiniGadget": (_sig("sig_mini", "MiniGadget", (40, 30, 10), source="observed"),),
         "Twin": (_sig("sig_twin", "Twin", (100, 100, 100)),),
@@ -80,6 +82,7 @@ def test_measurements_that_agree_give_full_evidence_whatever_the_footprints_orde
     ((20, 7.5, 5), 0.288, "20 x 8 x 5 mm, a gizmo is 20 x 10 x 5 mm (short side differs)"),
     # 1.9 mm off is within the 2 mm tolerance, however large the ratio: exactly at its edge
     ((20, 10, 6.9), 0.607, "20 x 10 x 7 mm like a gizmo (20 x 10 x 5 mm)"),
+    ((20, 10, 7), 0.607, "20 x 10 x 7 mm like a gizmo (20 x 10 x 5 mm)"),        # 2 mm exactly
     ((20, 10, 7.1), 0.157, "20 x 10 x 7 mm, a gizmo is 20 x 10 x 5 mm (height differs)"),
     ((20, 10, 3.1), 0.607, "20 x 10 x 3 mm like a gizmo (20 x 10 x 5 mm)"),
 ])
@@ -223,3 +226,11 @@ def test_without_measurements_the_actions_proposed_go_by_the_type_tree_and_carry
                                        "type tree")
     gofa = closest_actions(with_actions, "Pick", "Gadget", "Gofa")
     assert [p.answer for p in gofa] == ["pick_gizmo_gofa"]
+
+
+def test_the_shapes_a_types_examples_were_seen_with_are_each_like_it(vocab: Vocabulary) -> None:
+    ring = type_evidence(_object((30, 30, 6), shape="ring"), "Cog", vocab)
+    assert ring.score == 1.0 and ring.reasons[1] == "ring like it"
+    hexagonal = type_evidence(_object((30, 30, 6), shape="hexagonal"), "Cog", vocab)
+    assert hexagonal.score == 0.3
+    assert hexagonal.reasons[1] == "hexagonal, a cog is cylindrical or ring"
