@@ -28,7 +28,7 @@ def _vocabulary() -> Vocabulary:
     parents = {"PhysicalObject": (), "NewObject": ("PhysicalObject",), "Part": ("PhysicalObject",),
                "Gizmo": ("Part",), "Widget": ("Part",), "Sprocket": ("Part",), "Cog": ("Part",),
                "Bracket": ("Part",), "Gadget": ("Part",), "MiniGadget": ("Gadget",),
-               "Twin": ("Part",), "Alike": ("Part",), "Color": ()}
+               "Twin": ("Part",), "Alike": ("Part",), "Spacer": ("Part",), "Color": ()}
     signatures = {
         # a model signature's colour is no evidence (only what was seen of named objects is)
         "Gizmo": (_sig("sig_gizmo", "Gizmo", (20, 10, 5), shape="hexagonal", color="gray"),),
@@ -46,7 +46,7 @@ def _vocabulary() -> Vocabulary:
         "Twin": (_sig("sig_twin", "Twin", (100, 100, 100)),),
         "Alike": (_sig("sig_alike", "Alike", (100, 100, 100)),),
     }
-    labels = {c: c.lower() for c in parents}
+    labels = {c: c.lower() for c in parents if c != "Spacer"}  # a class saved without a label
     return Vocabulary(parents=parents, labels=labels, prefixes={}, colors={}, sizes={},
                       shapes=frozenset({"hexagonal", "ring", "cylindrical"}),
                       fixed_values={"Widget": {"color": "red", "shape": "ring"}}, actions=(),
@@ -148,6 +148,8 @@ def test_without_dimensions_only_the_shape_speaks_and_never_above_0_4(
 def test_a_type_whose_size_is_not_known(vocab: Vocabulary) -> None:
     sized = type_evidence(_object((20, 10, 5)), "Bracket", vocab)
     assert sized.score == 0.2 and sized.reasons == ("nothing known of a bracket's size",)
+    unlabelled = type_evidence(_object((20, 10, 5)), "Spacer", vocab)
+    assert unlabelled.reasons == ("nothing known of a Spacer's size",)
     unsized = type_evidence(_object(None, shape="hexagonal"), "Bracket", vocab)
     assert unsized.score == 0.2  # a shape the type says nothing of is no evidence either
 
@@ -177,9 +179,9 @@ def test_equal_evidence_is_ranked_by_name(vocab: Vocabulary) -> None:
 
 def test_the_candidates_are_the_leaf_types_of_physical_object(vocab: Vocabulary) -> None:
     assert candidate_types(vocab) == ["Alike", "Bracket", "Cog", "Gizmo", "MiniGadget",
-                                      "Sprocket", "Twin", "Widget"]
+                                      "Spacer", "Sprocket", "Twin", "Widget"]
     ranked = rank_types(_object((20, 10, 5), shape="hexagonal"), vocab)
-    assert [e.type for e in ranked][:1] == ["Gizmo"] and len(ranked) == 8
+    assert [e.type for e in ranked][:1] == ["Gizmo"] and len(ranked) == 9
 
 
 def _with_actions(vocab: Vocabulary) -> Vocabulary:
