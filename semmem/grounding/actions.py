@@ -45,8 +45,9 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
 
     Specificity: an action for the object's type before one for a defined class the object
     is an instance of, then fewest 'is' steps from the object's type to the action's object
-    type, then from the destination's type to the action's destination type, then from the
-    robot's type to the action's actor type. Between equally specific actions, the one that
+    type, then from the destination's type to the action's destination type (an action that
+    names none fits any destination, after every one that names a superclass of it), then
+    from the robot's type to the action's actor type. Between equally specific actions, the one that
     worked best on this type (``semmem.memory.experience``: successes and attempts, one of
     each assumed beforehand), then one the operator taught or linked over prior knowledge,
     then by name.
@@ -70,6 +71,10 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
             if not fitting:
                 continue
             dest_cost = min(fitting)
+        elif destination_type is not None:
+            # no destination type: it fits any destination, so it is the least specific
+            # there, after an action for any of the destination type's superclasses
+            dest_cost = len(vocab.ancestors(destination_type))
         # an action for the object's type (or a superclass) before one that applies only
         # because the object is an instance of a defined class (a red part: WarningPart)
         by_realisation = 0 if vocab.is_a(object_type, obj) else 1

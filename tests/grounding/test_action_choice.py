@@ -34,6 +34,7 @@ EXTRA_ACTIONS = [
     action_xml("pick_any_nut", "Pick", "Robot", "Nut"),         # actor one step more general
     action_xml("a_pick_washer", "Pick", "YuMi", "Washer"),      # as specific as pick_washer
     action_xml("z_place_in_box", "Place", "YuMi", "Part", "Box"),  # destination most specific
+    action_xml("a_place_anywhere", "Place", "YuMi", "Part"),    # no destination type at all
     # an action class whose name is not its term capitalised
     '<owl:Class rdf:about="#PutAway">\n  <rdfs:subClassOf rdf:resource="#Action"/>\n'
     '  <rdfs:label xml:lang="en">putaway</rdfs:label>\n</owl:Class>\n',
@@ -90,13 +91,29 @@ def test_the_destination_type_decides_among_place_actions(store: EmbeddedStore) 
     into_box = choose(store, "place", "Nut", "Box")
     assert into_box.action is not None and into_box.action.name == "z_place_in_box"
     assert into_box.explanation.endswith(
-        "(more specific than place_in_container, place_part)")
+        "(more specific than place_in_container, place_part, a_place_anywhere)")
     into_tray = choose(store, "place", "Nut", "Tray")   # z_place_in_box does not fit a tray
     assert into_tray.action is not None and into_tray.action.name == "place_in_container"
-    assert into_tray.explanation.endswith("(more specific than place_part)")
+    assert into_tray.explanation.endswith("(more specific than place_part, a_place_anywhere)")
     beside = choose(store, "place", "Nut", "Screw")
     assert beside.action is not None and beside.action.name == "place_part"
-    assert "more specific" not in beside.explanation
+    assert beside.explanation.endswith("(more specific than a_place_anywhere)")
+
+
+def test_an_action_that_names_no_destination_type_is_the_least_specific_there(
+        store: EmbeddedStore) -> None:
+    """a_place_anywhere fits every destination; it sorts first by name, and ranked as specific
+    as an action for the destination's own type it would be chosen over place_in_container."""
+    into_container = choose(store, "place", "Nut", "Container")
+    assert into_container.action is not None
+    assert into_container.action.name == "place_in_container"
+    assert into_container.explanation == (
+        "YuMi place Nut -> place_in_container, skill place "
+        "(more specific than place_part, a_place_anywhere)")
+    # without a destination (a pick's term, an API call) the destination decides nothing
+    anywhere = choose(store, "place", "Nut")
+    assert anywhere.action is not None and anywhere.action.name == "a_place_anywhere"
+    assert anywhere.explanation.startswith("YuMi place Nut -> a_place_anywhere, skill place (")
 
 
 def test_an_action_that_does_not_fit_the_object_is_not_chosen(store: EmbeddedStore) -> None:
@@ -125,7 +142,8 @@ def test_the_closest_actions_are_ranked_by_tree_distance_then_name(store: Embedd
     assert [p.answer for p in everything][5:] == ["pick_nut", "pick_screw", "pick_washer"]
     places = closest_actions(vocab, "Place", "Nut", "YuMi", limit=20)
     assert [(p.answer, p.score) for p in places] == [
-        ("place_in_container", 1.0), ("place_part", 1.0), ("z_place_in_box", 1.0)]
+        ("a_place_anywhere", 1.0), ("place_in_container", 1.0), ("place_part", 1.0),
+        ("z_place_in_box", 1.0)]
     assert closest_actions(vocab, "Pick", "Nut", "YuMi", limit=2) == [
         p for p in closest_actions(vocab, "Pick", "Nut", "YuMi") if p.score == 0.0][:2]
 

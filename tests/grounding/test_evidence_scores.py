@@ -6,6 +6,7 @@ tolerance, factor or comparison shows."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import pytest
@@ -28,7 +29,8 @@ def _vocabulary() -> Vocabulary:
     parents = {"PhysicalObject": (), "NewObject": ("PhysicalObject",), "Part": ("PhysicalObject",),
                "Gizmo": ("Part",), "Widget": ("Part",), "Sprocket": ("Part",), "Cog": ("Part",),
                "Bracket": ("Part",), "Gadget": ("Part",), "MiniGadget": ("Gadget",),
-               "Twin": ("Part",), "Alike": ("Part",), "Spacer": ("Part",), "Color": ()}
+               "Twin": ("Part",), "Alike": ("Part",), "Spacer": ("Part",), "Pallet": ("Part",),
+               "Color": ()}
     signatures = {
         # a model signature's colour is no evidence (only what was seen of named objects is)
         "Gizmo": (_sig("sig_gizmo", "Gizmo", (20, 10, 5), shape="hexagonal", color="gray"),),
@@ -45,6 +47,7 @@ def _vocabulary() -> Vocabulary:
         "MiniGadget": (_sig("sig_mini", "MiniGadget", (40, 30, 10), source="observed"),),
         "Twin": (_sig("sig_twin", "Twin", (100, 100, 100)),),
         "Alike": (_sig("sig_alike", "Alike", (100, 100, 100)),),
+        "Pallet": (_sig("sig_pallet", "Pallet", (1200, 800, 150)),),
     }
     labels = {c: c.lower() for c in parents if c != "Spacer"}  # a class saved without a label
     return Vocabulary(parents=parents, labels=labels, prefixes={}, colors={}, sizes={},
@@ -179,9 +182,9 @@ def test_equal_evidence_is_ranked_by_name(vocab: Vocabulary) -> None:
 
 def test_the_candidates_are_the_leaf_types_of_physical_object(vocab: Vocabulary) -> None:
     assert candidate_types(vocab) == ["Alike", "Bracket", "Cog", "Gizmo", "MiniGadget",
-                                      "Spacer", "Sprocket", "Twin", "Widget"]
+                                      "Pallet", "Spacer", "Sprocket", "Twin", "Widget"]
     ranked = rank_types(_object((20, 10, 5), shape="hexagonal"), vocab)
-    assert [e.type for e in ranked][:1] == ["Gizmo"] and len(ranked) == 9
+    assert [e.type for e in ranked][:1] == ["Gizmo"] and len(ranked) == 10
 
 
 def _with_actions(vocab: Vocabulary) -> Vocabulary:
@@ -236,3 +239,21 @@ def test_the_shapes_a_types_examples_were_seen_with_are_each_like_it(vocab: Voca
     hexagonal = type_evidence(_object((30, 30, 6), shape="hexagonal"), "Cog", vocab)
     assert hexagonal.score == 0.3
     assert hexagonal.reasons[1] == "hexagonal, a cog is cylindrical or ring"
+
+
+def test_types_far_beyond_what_was_measured_are_ranked_though_their_score_is_0(
+        vocab: Vocabulary) -> None:
+    """A flake 0.1 mm thick against a pallet 150 mm high: 1,500 times, 40 tolerances, whose
+    score exp(-40² / 2) is 0 in floating point; its rank is still the (finite) exponent."""
+    flake = _object((1190, 790, 0.1))
+    ranked = rank_types(flake, vocab, ["Gizmo", "Pallet"])
+    assert [(e.type, e.score) for e in ranked] == [("Gizmo", 0.0), ("Pallet", 0.0)]
+    # the gizmo is off by 24 tolerances (the short side, 79 times), the pallet by 40
+    assert [round(e.rank, 1) for e in ranked] == [-287.2, -804.5]
+
+
+def test_without_dimensions_a_shape_unlike_the_types_ranks_below_knowing_nothing(
+        vocab: Vocabulary) -> None:
+    ranked = rank_types(_object(None, shape="cylindrical"), vocab, ["Gizmo", "Bracket"])
+    assert [(e.type, e.score) for e in ranked] == [("Bracket", 0.2), ("Gizmo", 0.12)]
+    assert [e.rank for e in ranked] == pytest.approx([math.log(0.2), math.log(0.12)])

@@ -100,7 +100,7 @@ def test_a_sub_actions_individual_applies_to_its_parents_verb(grouped: EmbeddedS
     assert "pick_washer_gently" in choice.explanation
     nut = choose_action(grouped, vocab, term="pick", robot_type="YuMi", object_type="Nut")
     assert nut.action is not None and nut.action.name == "pick_nut"
-    assert "pick_washer_gently" not in nut.explanation
+    assert nut.explanation == "YuMi pick Nut -> pick_nut, skill pick"  # the only one
 
 
 def test_a_type_without_a_label_is_named_by_its_class_in_a_question(
