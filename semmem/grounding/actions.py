@@ -59,7 +59,7 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
     told = {(local_name(a), local_name(actor), local_name(obj)) for a, actor, obj, *_ in rows}
     rows_named = sorted(told | _entailed_rows(vocab, action_class, robot_type, object_type,
                                                object_types or frozenset()))
-    ranked = []
+    ranked: list[tuple[tuple[int, int, int, int, str], ActionInfo]] = []
     for action_name, actor, obj in rows_named:
         info = by_name.get(action_name)
         if info is None:
@@ -81,7 +81,13 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
         ranked.append(((by_realisation, vocab.distance(object_type, obj) or 0, dest_cost,
                         vocab.distance(robot_type, actor) or 0, info.name), info))
     if ranked:
+        # an action with two actor (or object) types the robot's fit comes as several rows:
+        # each action once, by its most specific row
         ranked.sort(key=lambda r: r[0])
+        best_row: dict[str, tuple[tuple[int, int, int, int, str], ActionInfo]] = {}
+        for row in ranked:
+            best_row.setdefault(row[1].name, row)
+        ranked = list(best_row.values())
         tied = [info for key, info in ranked if key[:4] == ranked[0][0][:4]]  # all but the name
         why = ""
         if len(tied) > 1:

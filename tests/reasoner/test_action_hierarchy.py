@@ -30,13 +30,40 @@ GROUPED = ('<owl:Class rdf:about="#Manipulation">\n'
            '  <rdfs:label xml:lang="en">manipulation</rdfs:label>\n'
            '</owl:Class>\n\n'
            '<owl:Class rdf:about="#{cls}">\n  <rdfs:subClassOf rdf:resource="#Manipulation"/>')
-# a kind of pick with an individual of its own, for one robot and one type, and a class Protégé
-# saved without a label, as Protégé writes them
+# a kind of pick with an individual of its own, for one robot and one type; a pick for a
+# defined class (Nut and Washer are Fixings only by HermiT), for two robot types one step above
+# YuMi each, named to sort after the place actions; and a class Protégé saved without a label;
+# as Protégé writes them
 GENTLE = """
 <owl:Class rdf:about="https://w3id.org/semmem/base#GentlePick">
     <rdfs:subClassOf rdf:resource="https://w3id.org/semmem/base#Pick"/>
     <rdfs:label xml:lang="en">gentle pick</rdfs:label>
 </owl:Class>
+<owl:Class rdf:about="https://w3id.org/semmem/base#Fixing">
+    <owl:equivalentClass>
+        <owl:Class>
+            <owl:unionOf rdf:parseType="Collection">
+                <rdf:Description rdf:about="https://w3id.org/semmem/base#Nut"/>
+                <rdf:Description rdf:about="https://w3id.org/semmem/base#Washer"/>
+            </owl:unionOf>
+        </owl:Class>
+    </owl:equivalentClass>
+    <rdfs:label xml:lang="en">fixing</rdfs:label>
+</owl:Class>
+<owl:Class rdf:about="https://w3id.org/semmem/base#DualArmRobot">
+    <rdfs:subClassOf rdf:resource="https://w3id.org/semmem/base#Robot"/>
+    <rdfs:label xml:lang="en">dual-arm robot</rdfs:label>
+</owl:Class>
+<owl:Class rdf:about="https://w3id.org/semmem/base#YuMi">
+    <rdfs:subClassOf rdf:resource="https://w3id.org/semmem/base#DualArmRobot"/>
+</owl:Class>
+<owl:NamedIndividual rdf:about="https://w3id.org/semmem/base#reach_fixing">
+    <rdf:type rdf:resource="https://w3id.org/semmem/base#Pick"/>
+    <actorType rdf:resource="https://w3id.org/semmem/base#Robot"/>
+    <actorType rdf:resource="https://w3id.org/semmem/base#DualArmRobot"/>
+    <objectType rdf:resource="https://w3id.org/semmem/base#Fixing"/>
+    <skillName rdf:datatype="http://www.w3.org/2001/XMLSchema#string">pick</skillName>
+</owl:NamedIndividual>
 <owl:Class rdf:about="https://w3id.org/semmem/base#Crate">
     <rdfs:subClassOf rdf:resource="https://w3id.org/semmem/base#Container"/>
 </owl:Class>
@@ -76,7 +103,7 @@ def test_actions_under_a_grouping_class_are_the_vocabularys(grouped: EmbeddedSto
     picks = {a.name: a.action_class for a in vocab.actions if vocab.is_a(a.action_class, "Pick")}
     assert picks == {"pick_bolt": "Pick", "pick_clip": "Pick", "pick_nut": "Pick",
                      "pick_screw": "Pick", "pick_washer": "Pick",
-                     "pick_washer_gently": "GentlePick"}
+                     "pick_washer_gently": "GentlePick", "reach_fixing": "Pick"}
     assert {a.name for a in vocab.actions if a.action_class == "Place"} >= {"place_in_container"}
     lexicon = grouped.lexicon()
     assert lexicon.actions["pick"] == "pick" and lexicon.actions["put"] == "place"
@@ -100,7 +127,26 @@ def test_a_sub_actions_individual_applies_to_its_parents_verb(grouped: EmbeddedS
     assert "pick_washer_gently" in choice.explanation
     nut = choose_action(grouped, vocab, term="pick", robot_type="YuMi", object_type="Nut")
     assert nut.action is not None and nut.action.name == "pick_nut"
-    assert nut.explanation == "YuMi pick Nut -> pick_nut, skill pick"  # the only one
+    assert nut.explanation == "YuMi pick Nut -> pick_nut, skill pick (more specific than " \
+        "reach_fixing)"
+
+
+def test_an_action_for_an_inferred_superclass_and_two_robot_types_is_ranked_once(
+        grouped: EmbeddedStore) -> None:
+    """reach_fixing applies to a nut by the inferred hierarchy alone (no told subClassOf, so
+    no SPARQL row), once, though both its actor types are one step above YuMi."""
+    vocab = grouped.vocabulary()
+    assert vocab.is_a("Nut", "Fixing") and vocab.is_a("YuMi", "DualArmRobot")
+    clip = choose_action(grouped, vocab, term="pick", robot_type="YuMi", object_type="Clip")
+    assert clip.action is not None and clip.action.name == "pick_clip"
+    assert "reach_fixing" not in clip.explanation
+    washer = choose_action(grouped, vocab, term="pick", robot_type="YuMi", object_type="Washer")
+    assert washer.explanation == (
+        "YuMi pick Washer -> pick_washer, skill pick (pick_washer: never tried; "
+        "pick_washer_gently: never tried) (more specific than reach_fixing)")
+    fixing = choose_action(grouped, vocab, term="pick", robot_type="YuMi", object_type="Fixing")
+    assert fixing.action is not None and fixing.action.name == "reach_fixing"
+    assert fixing.explanation == "YuMi pick Fixing -> reach_fixing, skill pick"
 
 
 def test_a_type_without_a_label_is_named_by_its_class_in_a_question(
@@ -108,5 +154,6 @@ def test_a_type_without_a_label_is_named_by_its_class_in_a_question(
     choice = choose_action(grouped, grouped.vocabulary(), term="pick", robot_type="YuMi",
                            object_type="Crate")
     assert choice.action is None and choice.question is not None
+    assert choice.question.step == 0
     assert choice.question.text.startswith("No action lets YuMi pick a Crate. The closest is ")
     assert "Should picking a Crate use it?" in choice.question.text
