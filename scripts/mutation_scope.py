@@ -113,10 +113,12 @@ TESTS: dict[str, str] = {
 _END_TO_END = ("tests/test_scenarios.py", "tests/test_refusals.py", "tests/test_misreadings.py",
                "tests/test_end_to_end.py", "tests/test_history.py", "tests/test_learning_lasts.py")
 TEST_PATHS: dict[str, tuple[str, ...]] = {
-    # the reasoner's grounding tests: defined classes, property characteristics in grounding
+    # the reasoner's grounding tests: defined classes, property characteristics and action
+    # hierarchies in grounding
     "semmem/grounding": ("tests/grounding", "tests/dialogue", "tests/learning",
                          "tests/reasoner/test_owl_semantics.py",
-                         "tests/reasoner/test_property_characteristics.py", *_END_TO_END),
+                         "tests/reasoner/test_property_characteristics.py",
+                         "tests/reasoner/test_action_hierarchy.py", *_END_TO_END),
     "semmem/language": ("tests/language", "tests/grounding", *_END_TO_END),
     "semmem/learning": ("tests/learning", "tests/dialogue", "tests/cli", *_END_TO_END),
     "semmem/memory": ("tests/memory", "tests/remote", "tests/learning", "tests/grounding",

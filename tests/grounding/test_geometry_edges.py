@@ -172,3 +172,12 @@ def test_a_part_placed_above_lies_on_the_top() -> None:
     part = obj(0.25, 0.0, 0.00390625, PART)
     assert geometry.placed_position(part, BOX, "above") == pytest.approx(
         (0.5, 0.25, 0.0625 + 0.00390625))
+
+
+@pytest.mark.parametrize(("relation", "who"), [("left_of", "you"), ("right_of", "me")])
+def test_the_sides_of_the_table_begin_past_5_mm_from_its_middle(relation: str, who: str) -> None:
+    assert not geometry.side_of_table(relation, obj(0.4, 0.005, 0.0), who)
+    assert geometry.side_of_table(relation, obj(0.4, 0.00501, 0.0), who)
+    other = "right_of" if relation == "left_of" else "left_of"
+    assert not geometry.side_of_table(other, obj(0.4, -0.005, 0.0), who)
+    assert geometry.side_of_table(other, obj(0.4, -0.00501, 0.0), who)
