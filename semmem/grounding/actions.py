@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from semmem.grounding.evidence import type_evidence
-from semmem.grounding.model import MISSING_ACTION, Proposal, Question
+from semmem.grounding.model import AMBIGUOUS, MISSING_ACTION, Proposal, Question
 from semmem.memory.experience import Experience, experience
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.terms import base, local_name
@@ -88,6 +88,9 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
         for row in ranked:
             best_row.setdefault(row[1].name, row)
         ranked = list(best_row.values())
+        kinds = _kinds_apart(vocab, [info.action_class for _, info in ranked])
+        if kinds:
+            return _several_kinds(action_class, object_type, kinds, vocab, step, subject)
         tied = [info for key, info in ranked if key[:4] == ranked[0][0][:4]]  # all but the name
         why = ""
         if len(tied) > 1:
@@ -114,6 +117,32 @@ def choose_action(store: KnowledgeStore, vocab: Vocabulary, *, term: str, robot_
                                  context={"object_type": object_type,
                                           "action_class": action_class,
                                           "robot_type": robot_type}))
+
+
+def _kinds_apart(vocab: Vocabulary, classes: list[str]) -> list[str]:
+    """Two or more of the action classes neither of which is a kind of the other (a verb of a
+    class that groups Pick and Place finds picks and places), sorted; empty when they form
+    one line (Pick and a GentlePick under it)."""
+    distinct = sorted(set(classes))
+    apart = {c for c in distinct for d in distinct
+             if not vocab.is_a(c, d) and not vocab.is_a(d, c)}
+    return sorted(apart)
+
+
+def _several_kinds(action_class: str, object_type: str, kinds: list[str], vocab: Vocabulary,
+                   step: int, subject: str) -> ActionChoice:
+    """The refusal of a verb whose actions for the object are of several kinds: choosing one
+    would be a guess."""
+    verb = vocab.labels.get(action_class, action_class.lower())
+    label = vocab.labels.get(object_type, object_type)
+    names = ", ".join(vocab.labels.get(k, k) for k in kinds)
+    text = (f"'{verb}' names several kinds of action for a {label} ({names}), so I will not "
+            f"choose one. Say which, with its own verb.")
+    why = f"{action_class} {object_type}: actions of several kinds ({', '.join(kinds)})"
+    return ActionChoice(None, why,
+                        Question(kind=AMBIGUOUS, text=text, step=step,
+                                 subject=subject or object_type, status="refused",
+                                 context={"object_type": object_type, "kinds": kinds}))
 
 
 def _entailed_rows(vocab: Vocabulary, action_class: str, robot_type: str, object_type: str,

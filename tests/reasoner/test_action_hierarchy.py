@@ -1,6 +1,7 @@
 """Action classes below a grouping class: in Protégé one may gather Pick and Place under a class
 of their own ("Manipulation", itself under Action). They stay actions: their verbs are words,
-their individuals are chosen, and a sub-action's individuals apply to its parent's verb.
+their individuals are chosen, and a sub-action's individuals apply to its parent's verb. The
+grouping class's own verb ("handle") finds picks and places alike: it is refused, not guessed.
 
 Found by a mutant of ``choose_action`` (an action the SPARQL rows name but the vocabulary did
 not hold): the vocabulary's action and verb queries asked for *direct* subclasses of Action, so
@@ -27,7 +28,7 @@ from tests.conftest import SCENES, SKILLS
 TOLD = '<owl:Class rdf:about="#{cls}">\n  <rdfs:subClassOf rdf:resource="#Action"/>'
 GROUPED = ('<owl:Class rdf:about="#Manipulation">\n'
            '  <rdfs:subClassOf rdf:resource="#Action"/>\n'
-           '  <rdfs:label xml:lang="en">manipulation</rdfs:label>\n'
+           '  <rdfs:label xml:lang="en">handle</rdfs:label>\n'
            '</owl:Class>\n\n'
            '<owl:Class rdf:about="#{cls}">\n  <rdfs:subClassOf rdf:resource="#Manipulation"/>')
 # a kind of pick with an individual of its own, for one robot and one type; a pick for a
@@ -157,3 +158,21 @@ def test_a_type_without_a_label_is_named_by_its_class_in_a_question(
     assert choice.question.step == 0
     assert choice.question.text.startswith("No action lets YuMi pick a Crate. The closest is ")
     assert "Should picking a Crate use it?" in choice.question.text
+
+
+def test_a_verb_whose_actions_are_of_several_kinds_is_refused_not_guessed(
+        grouped: EmbeddedStore) -> None:
+    assert grouped.lexicon().actions["handle"] == "manipulation"
+    before = grouped.scene_snapshot()
+    plan = ground(parse("handle the green nut", grouped.lexicon()), grouped)
+    assert plan.steps == [] and plan.question is not None
+    assert (plan.question.kind, plan.question.status) == ("ambiguous", "refused")
+    assert plan.question.text == ("'handle' names several kinds of action for a nut (pick, "
+                                  "place), so I will not choose one. Say which, with its own "
+                                  "verb.")
+    assert plan.question.context == {"object_type": "Nut", "kinds": ["Pick", "Place"]}
+    assert grouped.scene_snapshot() == before
+    # a pick and a kind of pick are one line: "pick" still chooses between them
+    washer = choose_action(grouped, grouped.vocabulary(), term="pick", robot_type="YuMi",
+                           object_type="Washer")
+    assert washer.action is not None and washer.question is None
