@@ -7,7 +7,7 @@ hot path never re-reads the ontology.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -359,26 +359,6 @@ class Vocabulary:
             attr = QUALITY_PROPERTIES.get(local_name(p_iri))
             if kind == "value" and attr is not None:
                 fixed.setdefault(local_name(c_iri), {})[attr] = local_name(value).lower()
-        grouped: dict[str, dict[str, set[str] | str]] = {}
-        for a_iri, k_iri, actor, obj, dest, skill, *rest in action_rows:
-            entry = grouped.setdefault(local_name(a_iri), {
-                "class": local_name(k_iri), "actors": set(), "object": local_name(obj),
-                "dests": set(), "skill": str(skill),
-                "learned": "yes" if rest and rest[0] is not None else ""})
-            actors = entry["actors"]
-            dests = entry["dests"]
-            assert isinstance(actors, set) and isinstance(dests, set)
-            actors.add(local_name(actor))
-            if dest is not None:
-                dests.add(local_name(dest))
-        actions = tuple(
-            ActionInfo(name=name, action_class=str(e["class"]),
-                       actor_types=tuple(sorted(e["actors"])),
-                       object_type=str(e["object"]),
-                       destination_types=tuple(sorted(e["dests"])),
-                       skill=str(e["skill"]), learned=bool(e["learned"]))
-            for name, e in sorted(grouped.items())
-        )
         told = {c: tuple(ps) for c, ps in parents.items()}
         individual_types: dict[str, set[str]] = {}
         for t_iri, kind_iri, *_ in quality_rows_list:
@@ -393,6 +373,30 @@ class Vocabulary:
             for i_iri, i_types in classification.instance_types.items():
                 individual_types.setdefault(local_name(i_iri).lower(), set()).update(
                     local_name(t) for t in i_types)
+        grouped: dict[str, dict[str, set[str] | str]] = {}
+        for a_iri, k_iri, actor, obj, dest, skill, *rest in action_rows:
+            if not _under(parents, local_name(k_iri), "Action"):
+                continue  # owl:NamedIndividual, or a class of another kind
+            entry = grouped.setdefault(local_name(a_iri), {
+                "class": local_name(k_iri), "actors": set(), "object": local_name(obj),
+                "dests": set(), "skill": str(skill),
+                "learned": "yes" if rest and rest[0] is not None else ""})
+            if _under(parents, local_name(k_iri), str(entry["class"])):
+                entry["class"] = local_name(k_iri)  # of two action classes, the narrower
+            actors = entry["actors"]
+            dests = entry["dests"]
+            assert isinstance(actors, set) and isinstance(dests, set)
+            actors.add(local_name(actor))
+            if dest is not None:
+                dests.add(local_name(dest))
+        actions = tuple(
+            ActionInfo(name=name, action_class=str(e["class"]),
+                       actor_types=tuple(sorted(e["actors"])),
+                       object_type=str(e["object"]),
+                       destination_types=tuple(sorted(e["dests"])),
+                       skill=str(e["skill"]), learned=bool(e["learned"]))
+            for name, e in sorted(grouped.items())
+        )
         return cls(
             parents={c: tuple(ps) for c, ps in parents.items()},
             labels=labels, prefixes=prefixes, colors=colors, sizes=sizes,
@@ -404,6 +408,19 @@ class Vocabulary:
             individual_types={i: tuple(sorted(t)) for i, t in individual_types.items()},
             signatures=_signatures(signature_rows),
         )
+
+
+def _under(parents: Mapping[str, Sequence[str]], cls: str, top: str) -> bool:
+    """Whether ``cls`` is a class strictly below ``top`` in ``parents``."""
+    seen, frontier = set(), list(parents.get(cls, ()))
+    while frontier:
+        c = frontier.pop()
+        if c == top:
+            return True
+        if c not in seen:
+            seen.add(c)
+            frontier.extend(parents.get(c, ()))
+    return False
 
 
 def _add_inferred(parents: dict[str, list[str]], classification: Classification) -> None:
