@@ -10,7 +10,7 @@ import pytest
 from hypothesis import settings
 
 from semmem.memory.embedded import EmbeddedStore
-from semmem.memory.files import packaged_shapes
+from semmem.memory.files import packaged_ontology, packaged_shapes
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
@@ -32,6 +32,14 @@ settings.load_profile("deterministic")
 DATA = Path(__file__).parent / "data"
 SCENES = DATA / "scenes"
 SKILLS = {"pick", "place", "replay"}
+
+
+def with_fragment(fragment: str, text: str | None = None) -> str:
+    """The base ontology's RDF/XML (or ``text``, an edited copy of it) with ``fragment``
+    (axioms as Protégé writes them) added before its closing ``</rdf:RDF>``."""
+    text = packaged_ontology().read_text(encoding="utf-8") if text is None else text
+    end = text.rindex("</rdf:RDF>")
+    return text[:end] + fragment + text[end:]
 SERVER_KINDS = [pytest.param("oxigraph", marks=pytest.mark.server),
                 pytest.param("virtuoso", marks=[pytest.mark.server, pytest.mark.virtuoso])]
 STORE_KINDS = ["embedded", *SERVER_KINDS]

@@ -7,8 +7,8 @@ hot path never re-reads the ontology.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
 from semmem.errors import UnknownTermError, did_you_mean
@@ -373,34 +373,10 @@ class Vocabulary:
             for i_iri, i_types in classification.instance_types.items():
                 individual_types.setdefault(local_name(i_iri).lower(), set()).update(
                     local_name(t) for t in i_types)
-        grouped: dict[str, dict[str, set[str] | str]] = {}
-        for a_iri, k_iri, actor, obj, dest, skill, *rest in action_rows:
-            if not _under(parents, local_name(k_iri), "Action"):
-                continue  # owl:NamedIndividual, or a class of another kind
-            entry = grouped.setdefault(local_name(a_iri), {
-                "class": local_name(k_iri), "actors": set(), "object": local_name(obj),
-                "dests": set(), "skill": str(skill),
-                "learned": "yes" if rest and rest[0] is not None else ""})
-            if _under(parents, local_name(k_iri), str(entry["class"])):
-                entry["class"] = local_name(k_iri)  # of two action classes, the narrower
-            actors = entry["actors"]
-            dests = entry["dests"]
-            assert isinstance(actors, set) and isinstance(dests, set)
-            actors.add(local_name(actor))
-            if dest is not None:
-                dests.add(local_name(dest))
-        actions = tuple(
-            ActionInfo(name=name, action_class=str(e["class"]),
-                       actor_types=tuple(sorted(e["actors"])),
-                       object_type=str(e["object"]),
-                       destination_types=tuple(sorted(e["dests"])),
-                       skill=str(e["skill"]), learned=bool(e["learned"]))
-            for name, e in sorted(grouped.items())
-        )
-        return cls(
+        vocab = cls(
             parents={c: tuple(ps) for c, ps in parents.items()},
             labels=labels, prefixes=prefixes, colors=colors, sizes=sizes,
-            shapes=frozenset(shapes), fixed_values=fixed, actions=actions,
+            shapes=frozenset(shapes), fixed_values=fixed, actions=(),
             lexicon=lexicon, version=version, told_parents=told,
             definitions=dict(definitions or {}),
             property_axioms=property_axioms or PropertyAxioms(),
@@ -408,19 +384,42 @@ class Vocabulary:
             individual_types={i: tuple(sorted(t)) for i, t in individual_types.items()},
             signatures=_signatures(signature_rows),
         )
+        # an action's class is read from the class tree (told and inferred) built above
+        return replace(vocab, actions=_actions(action_rows, vocab))
 
 
-def _under(parents: Mapping[str, Sequence[str]], cls: str, top: str) -> bool:
-    """Whether ``cls`` is a class strictly below ``top`` in ``parents``."""
-    seen, frontier = set(), list(parents.get(cls, ()))
-    while frontier:
-        c = frontier.pop()
-        if c == top:
-            return True
-        if c not in seen:
-            seen.add(c)
-            frontier.extend(parents.get(c, ()))
-    return False
+def _actions(rows: Iterable[tuple[Any, ...]], vocab: Vocabulary) -> tuple[ActionInfo, ...]:
+    """The action individuals from the rows of ``actions.rq`` (one per class, actor and
+    destination of each): of an individual's classes, the narrowest under Action."""
+
+    def action_class(c: str) -> bool:
+        return c != "Action" and vocab.is_a(c, "Action")
+
+    grouped: dict[str, dict[str, set[str] | str]] = {}
+    for a_iri, k_iri, actor, obj, dest, skill, *rest in rows:
+        cls = local_name(k_iri)
+        if not action_class(cls):
+            continue  # owl:NamedIndividual, or a class of another kind
+        entry = grouped.setdefault(local_name(a_iri), {
+            "class": cls, "actors": set(), "object": local_name(obj),
+            "dests": set(), "skill": str(skill),
+            "learned": "yes" if rest and rest[0] is not None else ""})
+        if cls != entry["class"] and vocab.is_a(cls, str(entry["class"])):
+            entry["class"] = cls  # of two action classes, the narrower
+        actors = entry["actors"]
+        dests = entry["dests"]
+        assert isinstance(actors, set) and isinstance(dests, set)
+        actors.add(local_name(actor))
+        if dest is not None:
+            dests.add(local_name(dest))
+    return tuple(
+        ActionInfo(name=name, action_class=str(e["class"]),
+                   actor_types=tuple(sorted(e["actors"])),
+                   object_type=str(e["object"]),
+                   destination_types=tuple(sorted(e["dests"])),
+                   skill=str(e["skill"]), learned=bool(e["learned"]))
+        for name, e in sorted(grouped.items())
+    )
 
 
 def _add_inferred(parents: dict[str, list[str]], classification: Classification) -> None:

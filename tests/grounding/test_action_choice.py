@@ -10,8 +10,7 @@ import pytest
 
 from semmem.grounding.actions import action_class_for, choose_action, closest_actions
 from semmem.memory.embedded import EmbeddedStore
-from semmem.memory.files import packaged_ontology
-from tests.conftest import SKILLS
+from tests.conftest import SKILLS, with_fragment
 
 
 def action_xml(name: str, action_class: str, actor: str, object_type: str,
@@ -44,10 +43,7 @@ EXTRA_ACTIONS = [
 @pytest.fixture(scope="module")
 def store(tmp_path_factory: pytest.TempPathFactory) -> Iterator[EmbeddedStore]:
     folder = Path(tmp_path_factory.mktemp("actions"))
-    text = packaged_ontology().read_text(encoding="utf-8")
-    end = text.rindex("</rdf:RDF>")
-    (folder / "m.owl").write_text(text[:end] + "\n".join(EXTRA_ACTIONS) + text[end:],
-                                  encoding="utf-8")
+    (folder / "m.owl").write_text(with_fragment("\n".join(EXTRA_ACTIONS)), encoding="utf-8")
     s = EmbeddedStore(folder / "m.sqlite3", folder / "m.owl", skill_names=SKILLS)
     yield s
     s.close()

@@ -23,7 +23,7 @@ from semmem.memory.files import packaged_ontology, packaged_shapes
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.validation import Validator
-from tests.conftest import SCENES, SKILLS
+from tests.conftest import SCENES, SKILLS, with_fragment
 
 TOLD = '<owl:Class rdf:about="#{cls}">\n  <rdfs:subClassOf rdf:resource="#Action"/>'
 GROUPED = ('<owl:Class rdf:about="#Manipulation">\n'
@@ -84,8 +84,7 @@ def grouped_ontology() -> str:
         assert text.count(told) == 1, cls
         text = text.replace(told, GROUPED.format(cls=cls) if cls == "Pick" else
                             told.replace("#Action", "#Manipulation"))
-    end = text.rindex("</rdf:RDF>")
-    return text[:end] + GENTLE + text[end:]
+    return with_fragment(GENTLE, text)
 
 
 @pytest.fixture(scope="module")

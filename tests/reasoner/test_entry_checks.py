@@ -23,7 +23,7 @@ from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.validation import Validator
 from semmem.reasoner.owl_files import OntologyFormat, detect_format, parse_bytes
-from tests.conftest import SCENES, SKILLS
+from tests.conftest import SCENES, SKILLS, with_fragment
 
 S = "https://w3id.org/semmem/base#"
 
@@ -75,12 +75,6 @@ CATALOG = """<?xml version="1.0" encoding="UTF-8" standalone="no"?>
 
 def base_text() -> str:
     return packaged_ontology().read_text(encoding="utf-8")
-
-
-def with_fragment(fragment: str) -> str:
-    text = base_text()
-    end = text.rindex("</rdf:RDF>")
-    return text[:end] + fragment + text[end:]
 
 
 def with_import(iri: str) -> str:

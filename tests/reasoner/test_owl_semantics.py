@@ -30,7 +30,7 @@ from semmem.memory.terms import BASE
 from semmem.memory.validation import Validator
 from semmem.reasoner.classification import classify
 from semmem.records import PerceivedObject, SceneSpec
-from tests.conftest import SCENES, SKILLS
+from tests.conftest import SCENES, SKILLS, with_fragment
 
 PROTEGE = Path(__file__).parents[1] / "data" / "protege"
 
@@ -149,12 +149,6 @@ GOLD = {
 }
 CLASS_OF = {"fastener": "Fastener", "hazard": "WarningPart", "roller": "RoundPart",
             "ember": "WarmPart", "gadget": "PaintedPart", "danger": "HazardFastener"}
-
-
-def with_fragment(rdfxml: str) -> str:
-    text = packaged_ontology().read_text(encoding="utf-8")
-    end = text.rindex("</rdf:RDF>")
-    return text[:end] + rdfxml + text[end:]
 
 
 def workshop_scene() -> SceneSpec:
