@@ -200,7 +200,11 @@ def _child(job: Job, folder: Path, caches: dict[str, Path], marker: str) -> None
 
         set_mutant_under_test(job.mutant)
         first = _FirstFailure()
-        code = int(pytest.main(["-x", "-q", "-p", "no:cacheprovider", "-p", "no:randomly",
+        # --tb=no: a traceback through a mutated file (every mutant of a module in one file,
+        # tens of thousands of lines) has pytest parse that file once per frame, 10 s or more
+        # for a failure; only the failing test's id is wanted
+        code = int(pytest.main(["-x", "-q", "--tb=no", "-p", "no:cacheprovider",
+                                "-p", "no:randomly",
                                 "--basetemp", str(folder / "tmp"), "-m", marker,
                                 *job.tests], plugins=[first]))
         (folder / "outcome.json").write_text(json.dumps({"code": code, "failed": first.failed}),
