@@ -24,6 +24,7 @@ from semmem.grounding.model import (
     Question,
 )
 from semmem.language.frames import NounPhrase, Proximity, Relation
+from semmem.language.morphology import plural as plural_of
 from semmem.memory.snapshot import SceneSnapshot
 from semmem.memory.store import KnowledgeStore
 from semmem.memory.vocabulary import Vocabulary
@@ -487,7 +488,9 @@ class ReferenceResolver:
             if len(found) > 1:
                 return self._ambiguous(np, found, phrase, step, explanation)
         quantity = np.quantity
-        if want_one is False:
+        if want_one is False:  # an anchor: any of what fits, but as many as a number says
+            if isinstance(quantity, int) and quantity > 1 and len(found) != quantity:
+                return self._anchor_count(np, quantity, found, phrase, step, explanation)
             return Resolved(objects=found, explanation=explanation)
         if quantity == "all":
             explanation.append(f"all: {_names(found)}")
@@ -510,6 +513,19 @@ class ReferenceResolver:
             proposals=(Proposal(answer="yes", targets=tuple(o.name for o in found),
                                 reason=f"the {len(found)} that fit"),)),
             explanation=explanation)
+
+    def _anchor_count(self, np: NounPhrase, quantity: int, found: list[SceneObject],
+                      phrase: str, step: int, explanation: list[str]) -> Resolved:
+        """ "between the two boxes" with three boxes (or one): which are meant is a guess, so
+        it is asked (the caller makes it a question about the anchor)."""
+        shown = found[:MAX_LISTED]
+        more = f" and {len(found) - len(shown)} more" if len(found) > len(shown) else ""
+        seen = "only " if len(found) < quantity else ""
+        explanation.append(f"'{phrase}': {len(found)} fit, not {quantity}")
+        return Resolved(question=Question(
+            kind=QUANTITY, step=step, subject=phrase,
+            text=f"You said {quantity} {self._noun(np, plural=True)}, but I see {seen}"
+                 f"{len(found)}: {_names(shown)}{more}."), explanation=explanation)
 
     def _ambiguous(self, np: NounPhrase, found: list[SceneObject], phrase: str, step: int,
                    explanation: list[str]) -> Resolved:
@@ -603,7 +619,7 @@ class ReferenceResolver:
 
     def _noun(self, np: NounPhrase, plural: bool = False) -> str:
         noun = self.vocab.labels.get(np.type or "PhysicalObject", "object")
-        return noun + ("s" if plural and not noun.endswith("s") else "")
+        return plural_of(noun) if plural else noun
 
 
 def is_demonstrative(np: NounPhrase) -> bool:
@@ -622,9 +638,10 @@ def _about_anchor(resolved: Resolved) -> Resolved:
     assert resolved.question is not None
     if resolved.question.kind not in (AMBIGUOUS, CLOSEST_MATCH, QUANTITY):
         return resolved  # an unknown word of the anchor is taught as any other
+    which = "ones" if resolved.question.kind == QUANTITY else "one"
     question = replace(resolved.question, proposals=(),
                        text=resolved.question.text + " Say the instruction again naming the "
-                       "one you mean.", context={"role": "anchor"})
+                       f"{which} you mean.", context={"role": "anchor"})
     return Resolved(question=question, explanation=resolved.explanation)
 
 

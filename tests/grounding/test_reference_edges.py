@@ -1,0 +1,175 @@
+"""The branches of reference resolution that the mutation run of ``references.py`` found no
+test for (2026-12-25): a rank past the end of a row or a ranking, a question about a
+relation's anchor (not fitting, or not as many as its number says), demonstratives that fit
+nothing or several, a negated list of types, and the closest match of a negated attribute.
+
+Each test asserts the objects chosen, or that nothing is planned and what is asked.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from semmem.memory.embedded import EmbeddedStore
+from semmem.memory.validation import Validator
+from tests.grounding.test_decisions import BOX, SCREW, Table, nut, table, thing
+
+AGAIN = " Say the instruction again naming the one you mean."
+
+
+def _row(memory: EmbeddedStore, validator: Validator) -> Table:
+    """Three nuts in a row from the robot's left (y 0.10, 0.0, -0.10), a box and a screw."""
+    return table(memory, validator, thing("Box", 0.55, -0.25, 0.025, BOX),
+                 nut(0.40, 0.10, "green"), nut(0.30, 0.0, "blue"), nut(0.45, -0.10, "red"),
+                 thing("Screw", 0.25, 0.25, SCREW[2] / 2, SCREW, "red"))
+
+
+# --------------------------------------------------------------------- ranks past the end
+def test_the_last_place_of_a_row_is_taken_and_one_past_it_is_asked(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _row(memory, validator)
+    assert t.targets("pick the third nut from the left") == [t["Nut", "red"]]
+    assert t.targets("pick the third nut from the right") == [t["Nut", "green"]]
+    g = t.plan("pick the fourth nut from the left")
+    assert g.steps == [] and g.question is not None
+    assert (g.question.kind, g.question.status) == ("closest_match", "no_match")
+    assert g.question.proposals == ()
+    assert g.question.text == (f"There is no fourth nut from the left: only 3 fit "
+                               f"({t['Nut', 'green']}, {t['Nut', 'blue']}, {t['Nut', 'red']}).")
+
+
+def test_the_last_place_of_a_ranking_by_distance_is_taken_and_one_past_it_is_asked(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    # from the robot's base at the origin: blue 0.30, green 0.41, red 0.46
+    t = _row(memory, validator)
+    assert t.targets("pick the third closest nut to you") == [t["Nut", "red"]]
+    assert t.targets("pick the second furthest nut from you") == [t["Nut", "green"]]
+    g = t.plan("pick the nut fourth closest to you")
+    assert g.steps == [] and g.question is not None
+    assert (g.question.kind, g.question.status) == ("closest_match", "no_match")
+    assert g.question.text == (f"There is no fourth nut closest to me (the robot): only 3 fit "
+                               f"({t['Nut', 'blue']}, {t['Nut', 'green']}, {t['Nut', 'red']}).")
+
+
+# --------------------------------------------------------------- questions about an anchor
+@pytest.mark.parametrize("text", [
+    "pick the nut in the red box",              # a relation's anchor
+    "pick the nut closest to the red box",      # a ranking's anchor
+    "pick the nut between the screw and the red box",  # the second anchor of "between"
+])
+def test_an_anchor_that_only_comes_close_is_asked_about_and_not_offered(
+        memory: EmbeddedStore, validator: Validator, text: str) -> None:
+    """The only box is gray: taking it would be a guess, and an answer naming it could not
+    be taken as the step's object, so the question offers nothing and asks again."""
+    t = _row(memory, validator)
+    kind, status, offered = t.asks(text)
+    assert (kind, status, offered) == ("closest_match", "needs_answer", [])
+    g = t.plan(text)
+    assert g.question is not None and g.question.context == {"role": "anchor"}
+    assert g.question.text == (f"I see no red box. The closest is {t['Box', 'gray']}: "
+                               f"{t['Box', 'gray']} is a gray big box; is gray, not red. Do you "
+                               "mean it?" + AGAIN)
+
+
+def _three_boxes(memory: EmbeddedStore, validator: Validator) -> Table:
+    return table(memory, validator, thing("Box", 0.45, -0.15, 0.025, BOX),
+                 thing("Box", 0.45, 0.15, 0.025, BOX, "blue"),
+                 thing("Box", 0.30, 0.0, 0.025, BOX, "black"),
+                 nut(0.45, -0.15, "red"), nut(0.40, 0.0, "green"), nut(0.55, 0.30, "blue"))
+
+
+@pytest.mark.parametrize("text", [
+    "pick the nut between the two boxes", "pick the nut next to the two boxes",
+    "pick the nut closest to the two boxes", "pick the nut next to both boxes"])
+def test_an_anchor_with_a_number_that_does_not_fit_is_asked_about(
+        memory: EmbeddedStore, validator: Validator, text: str) -> None:
+    """Regression: "the two boxes" among three took all three as anchors and picked the green
+    nut (between, next to) or the red one (closest), choosing which two on a guess."""
+    t = _three_boxes(memory, validator)
+    g = t.plan(text)
+    assert g.steps == [] and g.question is not None
+    assert (g.question.kind, g.question.proposals) == ("quantity", ())
+    assert g.question.context == {"role": "anchor"}
+    boxes = ", ".join(t["Box", c] for c in ("gray", "blue", "black"))
+    assert g.question.text == (f"You said 2 boxes, but I see 3: {boxes}. Say the instruction "
+                               "again naming the ones you mean.")
+
+
+def test_an_anchor_with_a_number_fewer_than_it_says_is_asked_about(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _row(memory, validator)
+    g = t.plan("pick the nut next to the two boxes")
+    assert g.steps == [] and g.question is not None
+    assert g.question.kind == "quantity"
+    assert g.question.text == (f"You said 2 boxes, but I see only 1: {t['Box', 'gray']}. Say "
+                               "the instruction again naming the ones you mean.")
+
+
+def test_an_anchor_with_as_many_as_its_number_or_no_number_is_taken(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _three_boxes(memory, validator)
+    # "the box" and "the boxes" stand for any of them: the green nut alone is next to one
+    assert t.targets("pick the nut next to the box") == [t["Nut", "green"]]
+    assert t.targets("pick the nut in the boxes") == [t["Nut", "red"]]
+    assert t.targets("pick the nut between the three boxes") == [t["Nut", "green"]]
+
+
+# --------------------------------------------------------------------------- demonstratives
+def test_a_demonstrative_that_fits_nothing_offers_the_closest(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _row(memory, validator)
+    g = t.plan("pick that yellow nut")
+    assert g.steps == [] and g.question is not None
+    assert g.question.kind == "closest_match"
+    assert g.question.text.startswith("I see no yellow nut. The closest is ")
+    assert sorted(p.answer for p in g.question.proposals) == sorted(
+        t["Nut", c] for c in ("green", "blue", "red"))
+    assert any("(I cannot see where you point)" in line for line in g.explanation)
+
+
+def test_a_plural_demonstrative_offers_all_that_fit_first(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _row(memory, validator)
+    nuts = tuple(sorted(t["Nut", c] for c in ("green", "blue", "red")))
+    g = t.plan("pick those nuts")
+    assert g.steps == [] and g.question is not None
+    assert g.question.kind == "ambiguous"
+    first = g.question.proposals[0]
+    assert (first.answer, tuple(sorted(first.targets))) == ("all", nuts)
+    assert first.reason == "all 3 that fit"
+    assert g.question.text == ("I cannot see where you point: which ones do you mean by "
+                               f"'those nuts'? 3 fit: {', '.join(nuts)}.")
+
+
+def test_a_demonstrative_with_a_number_is_taken_only_when_exactly_that_many_fit(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _row(memory, validator)
+    nuts = sorted(t["Nut", c] for c in ("green", "blue", "red"))
+    assert t.targets("pick these three nuts") == nuts
+    kind, _, offered = t.asks("pick these two nuts")
+    assert (kind, offered) == ("ambiguous", [])
+
+
+# ------------------------------------------------------------------------- negated types
+def test_a_negated_list_of_types_excludes_each_of_them(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _row(memory, validator)
+    assert t.targets("pick the object that is not a nut or a box") == [t["Screw", "red"]]
+    # three nuts are left for one object: asked, offering each of them
+    kind, _, offered = t.asks("pick the object that is not a screw or a box")
+    assert (kind, offered) == ("ambiguous", sorted(t["Nut", c] for c in ("green", "blue", "red")))
+    assert t.targets("pick the objects that are neither nuts nor boxes") == [t["Screw", "red"]]
+
+
+def test_the_closest_match_of_a_negated_colour_says_the_colour_it_has(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """The only screw is red: "not red" leaves none, and the red screw comes close, saying
+    why it does not fit."""
+    t = _row(memory, validator)
+    g = t.plan("pick the screw that is not red")
+    assert g.steps == [] and g.question is not None
+    assert g.question.kind == "closest_match"
+    assert [p.answer for p in g.question.proposals] == [t["Screw", "red"]]
+    assert g.question.text == (f"I see no screw. The closest is {t['Screw', 'red']}: "
+                               f"{t['Screw', 'red']} is a red small screw; is red. Do you mean "
+                               "it?")
