@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from operator import attrgetter
+from typing import Any
 
 from semmem.grounding import geometry
 from semmem.grounding.evidence import type_evidence
@@ -31,6 +32,7 @@ from semmem.memory.vocabulary import Vocabulary
 from semmem.records import SceneObject
 
 ATTRIBUTES = ("color", "size", "shape")
+_SPEAKER = {"you": "me", "me": "you", "table": "the table"}
 MAX_PROPOSAL_COST = 2.0
 MAX_LISTED = 10  # candidates a question lists by name
 ROW_GAP = 0.005  # metres: two objects closer than this along a row are level: asked about
@@ -208,8 +210,8 @@ class ReferenceResolver:
         if anchor_np.pronoun in ("me", "you"):
             return Resolved(question=Question(
                 kind=AMBIGUOUS, step=step, subject=anchor_np.pronoun, status="refused",
-                text=f"I cannot tell what is {words} "
-                     f"{'you' if anchor_np.pronoun == 'me' else 'me'}: name an object."),
+                text=f"I cannot tell what is {self._relation_words(relation)}: name "
+                     + ("two objects." if relation.relation == "between" else "an object.")),
                 explanation=explanation)
         anchor = self.resolve(anchor_np, referents=referents, step=step, want_one=False,
                               anchor=True)
@@ -429,10 +431,64 @@ class ReferenceResolver:
                             if m is None or abs(m - best) > 0.05 * best]
             else:
                 kept = [o for o in kept if getattr(o, key, None) != value]
-        words = ", ".join(f"not {v if isinstance(v, str) else ' or '.join(v)}"
-                          for k, v in np.negated.items() if k != "relation")
-        explanation.append(f"{words}: {_names(kept) or 'none'}")
+        words = self._negation_words(np.negated)
+        if words:  # a negated relation alone is explained where it is resolved
+            explanation.append(f"{words}: {_names(kept) or 'none'}")
         return kept
+
+    def _negated_held(self, np: NounPhrase, obj: SceneObject) -> list[str]:
+        """What ``obj`` is of what ``np`` says it must not be: "is red", "is a nut"."""
+        held = []
+        for key, value in (np.negated or {}).items():
+            if key in ATTRIBUTES and getattr(obj, key) == value:
+                held.append(f"is {value}")
+            elif key == "colors" and obj.color in value:
+                held.append(f"is {obj.color}")
+            elif key in ("type", "types"):
+                types = [value] if isinstance(value, str) else value
+                entailed = self.vocab.entailed_types(obj)
+                held.extend(f"is a {self.vocab.labels.get(k, k)}" for k in types
+                            if k in entailed)
+        return held
+
+    def _negation_words(self, negated: Mapping[str, Any]) -> str:
+        """ "not red or blue, not a nut, not that one" (a negated relation left out)."""
+        words = []
+        for key, value in negated.items():
+            if key == "relation":
+                continue
+            values = [value] if isinstance(value, str) else list(value)
+            if key in ("type", "types"):
+                values = [f"a {self.vocab.labels.get(v, v)}" for v in values]
+            words.append("not " + " or ".join(values))
+        return ", ".join(words)
+
+    def _relation_words(self, relation: Relation) -> str:
+        """ "next to the box", "between the red screw and the tray", "left of me"."""
+        anchor = self._anchor_words(relation.object)
+        if relation.second is not None:
+            return f"between {anchor} and {self._anchor_words(relation.second)}"
+        return f"{relation.relation.replace('_', ' ')} {anchor}"
+
+    def _anchor_words(self, np: NounPhrase) -> str:
+        # the robot speaks: the operator's "you" is "me", their "me" is "you"
+        if np.pronoun in _SPEAKER:
+            return _SPEAKER[np.pronoun]
+        phrase = describe_phrase(np, self.vocab)
+        return phrase if np.pronoun is not None else f"the {phrase}"
+
+    def _in_full(self, np: NounPhrase, phrase: str) -> str:
+        """The phrase with what it says of relations and negations, for "I see no …":
+        "nut next to the box", "screw that is not red", "nut not in the box"."""
+        parts = [phrase, *map(self._relation_words, np.all_relations())]
+        negated = np.negated or {}
+        relation = negated.get("relation")
+        if isinstance(relation, Relation):
+            parts.append("not " + self._relation_words(relation))
+        said = self._negation_words({k: v for k, v in negated.items() if k != "pronoun"})
+        if said:
+            parts.append("that is " + said)
+        return " ".join(parts)
 
     def _resolve_pronoun(self, np: NounPhrase, referents: Sequence[str], phrase: str,
                          step: int) -> Resolved:
@@ -449,22 +505,14 @@ class ReferenceResolver:
                            ) -> Resolved:
         """"not that one, the red one": another object like the one referred to before.
 
-        The phrase keeps the type of the previous referent unless it names one, and excludes
-        the previous referent when it says "not that one".
+        The phrase keeps the type of the previous referent unless it names one; "not that
+        one" excludes the previous referent before anything is chosen or asked, so that a
+        question never offers it again.
         """
         referred = self.view.visible(referents)
         type_name = np.type or (referred[0].type if referred else None)
-        negated = dict(np.negated or {})
-        excluded = set(referents) if negated.pop("pronoun", None) else set()
-        other = replace(np, type=type_name, negated=negated or None, pronoun=None)
-        resolved = self.resolve(other, step=step)
-        if resolved.objects and excluded:
-            resolved.objects = [o for o in resolved.objects if o.name not in excluded]
-            if not resolved.objects:
-                return self._closest(other, type_name or "PhysicalObject",
-                                     describe_phrase(other, self.vocab), step,
-                                     resolved.explanation)
-        return resolved
+        return self.resolve(replace(np, type=type_name, pronoun=None), referents=referents,
+                            step=step)
 
     def _choose(self, np: NounPhrase, found: list[SceneObject], phrase: str, step: int,
                 explanation: list[str], want_one: bool | None) -> Resolved:
@@ -543,17 +591,18 @@ class ReferenceResolver:
     def _closest(self, np: NounPhrase, type_name: str, phrase: str, step: int,
                  explanation: list[str]) -> Resolved:
         ranked = self.closest(np, type_name)
+        in_full = self._in_full(np, phrase)
         if not ranked:
             explanation.append(f"nothing fits '{phrase}' and nothing comes close")
             return Resolved(question=Question(
                 kind=CLOSEST_MATCH, step=step, subject=phrase, status="no_match",
-                text=f"I see no {phrase}, and nothing close to it."), explanation=explanation)
+                text=f"I see no {in_full}, and nothing close to it."), explanation=explanation)
         best = ranked[0]
-        explanation.append(f"no {phrase}; closest: "
+        explanation.append(f"no {in_full}; closest: "
                            + "; ".join(f"{p.answer} ({p.reason})" for p in ranked))
         return Resolved(question=Question(
             kind=CLOSEST_MATCH, step=step, subject=phrase,
-            text=f"I see no {phrase}. The closest is {best.answer}: {best.reason}. "
+            text=f"I see no {in_full}. The closest is {best.answer}: {best.reason}. "
                  "Do you mean it?",
             proposals=tuple(ranked), context={"type": type_name}), explanation=explanation)
 
@@ -594,15 +643,12 @@ class ReferenceResolver:
                 if wanted is not None and have != wanted:
                     cost += 1
                     diffs.append(f"is {have or f'of unknown {attr}'}, not {wanted}")
-            if np.negated:
-                for attr, value in np.negated.items():
-                    if attr in ATTRIBUTES and getattr(obj, attr, None) == value:
-                        cost += 1
-                        diffs.append(f"is {value}")
+            for said in self._negated_held(np, obj):
+                cost += 1
+                diffs.append(said)
             if np.relation is not None:
                 cost += 0.5
-                diffs.append(f"not {np.relation.relation.replace('_', ' ')} the "
-                             f"{describe_phrase(np.relation.object, self.vocab)}")
+                diffs.append("not " + self._relation_words(np.relation))
             if 0 < cost <= MAX_PROPOSAL_COST:
                 ranked.append(Proposal(
                     answer=obj.name, targets=(obj.name,), score=cost,

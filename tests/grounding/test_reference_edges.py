@@ -170,6 +170,151 @@ def test_the_closest_match_of_a_negated_colour_says_the_colour_it_has(
     assert g.steps == [] and g.question is not None
     assert g.question.kind == "closest_match"
     assert [p.answer for p in g.question.proposals] == [t["Screw", "red"]]
-    assert g.question.text == (f"I see no screw. The closest is {t['Screw', 'red']}: "
-                               f"{t['Screw', 'red']} is a red small screw; is red. Do you mean "
-                               "it?")
+    screw = t["Screw", "red"]
+    assert g.question.text == (f"I see no screw that is not red. The closest is {screw}: "
+                               f"{screw} is a red small screw; is red. Do you mean it?")
+
+
+# ------------------------------------------------------------------- corrections
+def _reds(memory: EmbeddedStore, validator: Validator) -> Table:
+    """Two red nuts and a blue one, and a box none of them is in."""
+    return table(memory, validator, thing("Box", 0.55, -0.25, 0.025, BOX),
+                 nut(0.40, 0.10, "red"), nut(0.30, 0.0, "blue"), nut(0.45, -0.10, "red"))
+
+
+def test_not_that_one_excludes_it_before_choosing(memory: EmbeddedStore,
+                                                  validator: Validator) -> None:
+    """Regression: "not that one, the red one" after nut_3 asked between nut_1 and nut_3,
+    offering again the one the operator had just refused; the exclusion came only after a
+    choice, so an ambiguity kept it."""
+    t = _reds(memory, validator)
+    assert t.names[("Nut", "blue")] == "nut_2"
+    assert t.targets("not that one, the red one", "nut_3") == ["nut_1"]
+    assert t.targets("not that one, the red one", "nut_1") == ["nut_3"]
+    for text in ("not that one", "not that one, the nut", "not that one, the one not in the box"):
+        kind, _, offered = t.asks(text, "nut_1")
+        assert (kind, offered) == ("ambiguous", ["nut_2", "nut_3"]), text
+    g = t.plan("not that one, the red one", "nut_3")
+    assert "not that one: nut_1" in g.explanation
+
+
+def test_a_correction_without_not_that_one_may_name_the_same_object(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _reds(memory, validator)
+    kind, _, offered = t.asks("no, the red one", "nut_3")
+    assert (kind, offered) == ("ambiguous", ["nut_1", "nut_3"])
+    assert t.targets("no, the blue one", "nut_3") == ["nut_2"]
+
+
+def test_a_correction_that_leaves_nothing_offers_the_closest_but_not_the_one_refused(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _reds(memory, validator)
+    g = t.plan("not that one, the blue one", "nut_2")
+    assert g.steps == [] and g.question is not None
+    assert g.question.kind == "closest_match"
+    assert [p.answer for p in g.question.proposals] == ["nut_1", "nut_3"]
+
+
+def test_not_that_one_with_nothing_before_is_refused(memory: EmbeddedStore,
+                                                     validator: Validator) -> None:
+    t = _reds(memory, validator)
+    kind, status, offered = t.asks("not that one, the red one")
+    assert (kind, status, offered) == ("ambiguous", "refused", [])
+
+
+# ------------------------------------------------------------- the closest, in full
+def _near_misses(memory: EmbeddedStore, validator: Validator) -> Table:
+    """Red and blue nuts, a green screw, a black washer, a green object of no known type."""
+    return table(memory, validator, thing("Box", 0.55, -0.25, 0.025, BOX),
+                 nut(0.40, 0.10, "red"), nut(0.30, 0.0, "blue"), nut(0.45, -0.10, "red"),
+                 thing("Screw", 0.25, 0.25, SCREW[2] / 2, SCREW, "green"),
+                 thing("NewObject", 0.35, -0.20, 0.01, (0.03, 0.03, 0.02), "green"),
+                 thing("Washer", 0.20, -0.10, 0.001, (0.02, 0.02, 0.002), "black"))
+
+
+def _offered(t: Table, text: str, *previous: str) -> tuple[str, list[tuple[str, float, str]]]:
+    g = t.plan(text, *previous)
+    assert g.steps == [] and g.question is not None
+    assert g.question.kind == "closest_match"
+    return g.question.text, [(p.answer, p.score, p.reason) for p in g.question.proposals]
+
+
+def test_the_closest_ranks_an_unknown_object_then_attributes_then_other_types(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _near_misses(memory, validator)
+    assert t.names[("NewObject", "green")] == "new_obj_1"
+    text, offered = _offered(t, "pick the green nut")
+    unknown = ("new_obj_1 is an object I do not know (green small new object); it may be a "
+               "nut: 30 x 30 x 20 mm, a nut is 15 x 13 x 6 mm (height differs); evidence 0.00")
+    assert offered == [
+        ("new_obj_1", 0.5, unknown),
+        ("nut_1", 1.0, "nut_1 is a red small nut; is red, not green"),
+        ("nut_2", 1.0, "nut_2 is a blue small nut; is blue, not green"),
+        ("nut_3", 1.0, "nut_3 is a red small nut; is red, not green"),
+        ("screw_1", 2.0, "screw_1 is a green small screw; is a screw, not a nut")]
+    assert text == f"I see no green nut. The closest is new_obj_1: {unknown}. Do you mean it?"
+    g = t.plan("pick the green nut")
+    assert g.question is not None
+    assert [p.evidence for p in g.question.proposals] == [0.0, None, None, None, None]
+    # an unknown object of another colour than the one asked for is not offered
+    _, offered = _offered(t, "pick the black nut")
+    assert [a for a, _, _ in offered] == ["nut_1", "nut_2", "nut_3", "washer_1"]
+
+
+def test_the_closest_says_the_relation_and_the_negations_that_failed(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _near_misses(memory, validator)
+    text, offered = _offered(t, "pick the nut next to the box")
+    assert text.startswith("I see no nut next to the box. The closest is new_obj_1")
+    assert offered[1:] == [(f"nut_{i}", 0.5, f"nut_{i} is a {c} small nut; not next to the box")
+                           for i, c in ((1, "red"), (2, "blue"), (3, "red"))]
+    text, offered = _offered(t, "pick the nut next to it", "box_1")
+    assert text.startswith("I see no nut next to it. ")
+    assert offered[1][2] == "nut_1 is a red small nut; not next to it"
+    # a negated list of colours: each nut has one of them
+    text, offered = _offered(t, "pick the nut that is not red and not blue")
+    assert text.startswith("I see no nut that is not red or blue. ")
+    assert offered[1:] == [("nut_1", 1.0, "nut_1 is a red small nut; is red"),
+                           ("nut_2", 1.0, "nut_2 is a blue small nut; is blue"),
+                           ("nut_3", 1.0, "nut_3 is a red small nut; is red")]
+
+
+def test_the_closest_of_a_negated_type_says_the_type(memory: EmbeddedStore,
+                                                     validator: Validator) -> None:
+    t = table(memory, validator, nut(0.40, 0.10, "red"), nut(0.30, 0.0, "blue"))
+    text, offered = _offered(t, "pick the part that is not a nut")
+    assert text == ("I see no part that is not a nut. The closest is nut_1: nut_1 is a red "
+                    "small nut; is a nut. Do you mean it?")
+    assert offered == [("nut_1", 1.0, "nut_1 is a red small nut; is a nut"),
+                       ("nut_2", 1.0, "nut_2 is a blue small nut; is a nut")]
+
+
+def test_the_closest_offers_at_most_five(memory: EmbeddedStore, validator: Validator) -> None:
+    colours = ("red", "blue", "green", "black", "white", "orange")
+    t = table(memory, validator, *(nut(0.30 + 0.04 * i, 0.0, c) for i, c in enumerate(colours)))
+    _, offered = _offered(t, "pick the yellow nut")
+    assert [a for a, _, _ in offered] == [f"nut_{i}" for i in range(1, 6)]
+
+
+def test_a_refusal_of_between_the_robot_and_an_object_names_both(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _reds(memory, validator)
+    g = t.plan("pick the nut between you and the box")
+    assert g.question is not None and g.question.status == "refused"
+    assert g.question.text == "I cannot tell what is between me and the box: name two objects."
+
+
+# ----------------------------------------------------- pronouns and "same" as anchors
+def test_a_pronoun_anchor_is_what_was_mentioned_before(memory: EmbeddedStore,
+                                                       validator: Validator) -> None:
+    t = _reds(memory, validator)
+    assert t.targets("pick the nut closest to it", "box_1") == ["nut_3"]
+    kind, _, _ = t.asks("pick the nut closest to it")
+    assert kind == "ambiguous"
+
+
+def test_the_same_nut_is_the_last_nut_mentioned_not_the_last_object(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _reds(memory, validator)
+    assert t.targets("pick the same nut", "nut_2", "box_1") == ["nut_2"]
+    assert t.targets("pick the same one", "nut_3") == ["nut_3"]

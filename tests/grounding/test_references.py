@@ -280,7 +280,7 @@ def test_a_row_counted_from_the_operators_side(table: EmbeddedStore) -> None:
 
 def test_a_type_negation_keeps_the_other_types(table: EmbeddedStore) -> None:
     g = plan(table, "pick the screw that is not a nut")
-    assert "not Nut: screw_1, screw_2" in g.explanation
+    assert "not a nut: screw_1, screw_2" in g.explanation
 
 
 def test_a_part_picked_earlier_is_gone_for_a_later_step(table: EmbeddedStore) -> None:
