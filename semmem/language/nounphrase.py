@@ -267,6 +267,11 @@ class NounPhraseReader:
                              "the left')")
         if both and not plural and np.pronoun is None and _is_and_tag(cur.peek()):
             np.quantity = 1  # "both the nut and the washer": one of each
+        if (np.ordinal is not None and np.ordinal.side is None and np.ordinal.frame is None
+                and np.proximity is not None and np.proximity.rank == 1):
+            # "the second nut closest to you": the second closest, one rank, not two
+            np.proximity.rank = np.ordinal.rank
+            np.ordinal = None
         if sum(x is not None for x in (np.ordinal, np.superlative, np.proximity)) > 1:
             cur.notes.append("two ranks for one object ('the leftmost nut closest to you'): say "
                              "one, and the other as a place ('the nut closest to you on the "

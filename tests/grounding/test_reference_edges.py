@@ -44,6 +44,9 @@ def test_the_last_place_of_a_ranking_by_distance_is_taken_and_one_past_it_is_ask
     t = _row(memory, validator)
     assert t.targets("pick the third closest nut to you") == [t["Nut", "red"]]
     assert t.targets("pick the second furthest nut from you") == [t["Nut", "green"]]
+    # a rank before the head with proximity after it is the rank of proximity
+    assert t.targets("pick the second nut closest to you") == [t["Nut", "green"]]
+    assert t.targets("pick the third nut furthest from you") == [t["Nut", "blue"]]
     g = t.plan("pick the nut fourth closest to you")
     assert g.steps == [] and g.question is not None
     assert (g.question.kind, g.question.status) == ("closest_match", "no_match")
