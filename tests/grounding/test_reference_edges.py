@@ -321,3 +321,12 @@ def test_the_same_nut_is_the_last_nut_mentioned_not_the_last_object(
     t = _reds(memory, validator)
     assert t.targets("pick the same nut", "nut_2", "box_1") == ["nut_2"]
     assert t.targets("pick the same one", "nut_3") == ["nut_3"]
+
+
+def test_a_quantity_below_what_fits_takes_the_nearest_by_distance_not_along_an_axis(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """From the robot's base: blue 0.350 m, red 0.380 m, green 0.391 m (but nearest in x
+    alone, and in x² - y²)."""
+    t = table(memory, validator, nut(0.30, 0.25, "green"), nut(0.35, 0.0, "blue"),
+              nut(0.38, 0.0, "red"))
+    assert t.targets("pick two nuts") == sorted([t["Nut", "blue"], t["Nut", "red"]])
