@@ -242,3 +242,95 @@ def test_a_superlative_exactly_5_percent_apart_is_level(memory: EmbeddedStore,
     assert (kind, offered) == ("ambiguous", sorted([t["Nut", "green"], t["Nut", "red"]]))
     # 18 units is 10 % below: not level with 20
     assert t.targets("pick the nuts other than the biggest") == [t["Nut", "blue"]]
+
+
+@pytest.mark.parametrize(("text", "lines"), [
+    ("pick those nuts",
+     ["'those nuts' -> Nut: candidates nut_1, nut_2, nut_3 (I cannot see where you point)"]),
+    ("pick these three nuts",
+     ["'those 3 nuts' -> Nut: candidates nut_1, nut_2, nut_3 (I cannot see where you point)",
+      "'those 3 nuts': nut_1, nut_2, nut_3, the only nuts that fit"]),
+    ("pick the second nut", ["'nut' -> Nut: candidates nut_1, nut_2, nut_3"]),
+    ("pick the nut closest to the table", ["'nut' -> Nut: candidates nut_1, nut_2, nut_3"]),
+])
+def test_a_question_keeps_what_was_found_before_it(t: Table, text: str,
+                                                   lines: list[str]) -> None:
+    g = t.plan(FIRST + text)
+    assert said(g)[:len(lines)] == lines
+
+
+def test_a_demonstrative_that_fits_nothing_asks_about_its_own_step(t: Table) -> None:
+    g = t.plan(FIRST + "pick that yellow nut")
+    assert g.question is not None
+    assert (g.question.kind, g.question.step) == ("closest_match", 1)
+    assert said(g)[0] == ("'that yellow nut' -> Nut with color yellow: candidates none (I "
+                          "cannot see where you point)")
+
+
+def test_an_unknown_word_lists_the_objects_memory_could_not_type(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = table(memory, validator, nut(0.40, 0.10, "red"),
+              thing("NewObject", 0.35, -0.20, 0.01, (0.03, 0.03, 0.02), "green"))
+    g = t.plan("pick the sprocket")
+    assert g.question is not None and g.question.kind == "unknown_noun"
+    assert g.question.text == (
+        "I do not know what a 'sprocket' is. Answer with the type it is another word for "
+        "(e.g. 'nut'), or say what kind of thing it is: 'a sprocket is a part'. I also see "
+        "objects I do not know: new_obj_1 (green small new object).")
+
+
+def _box_and_screws(memory: EmbeddedStore, validator: Validator) -> Table:
+    """A red nut in the box; a green nut between the box and the blue screw; a black screw
+    away from both."""
+    return table(memory, validator, thing("Box", 0.45, -0.15, 0.025, BOX),
+                 nut(0.45, -0.15, "red"), nut(0.45, 0.0, "green"),
+                 thing("Screw", 0.45, 0.15, SCREW[2] / 2, SCREW, "blue"),
+                 thing("Screw", 0.30, -0.40, SCREW[2] / 2, SCREW, "black"))
+
+
+def test_between_an_anchor_and_any_of_a_second_one(memory: EmbeddedStore,
+                                                   validator: Validator) -> None:
+    """ "the screw" stands for either screw: the green nut is between the box and one."""
+    t = _box_and_screws(memory, validator)
+    assert t.names[("Screw", "blue")] == "screw_1"
+    g = t.plan("pick the nut between the box and the screw")
+    assert [s.target.name for s in g.steps] == [t["Nut", "green"]]
+    assert (f"between box_1 and screw_1, box_1 and screw_2: {t['Nut', 'green']}"
+            in g.explanation)
+    # a pronoun as the second anchor is what was mentioned before
+    assert t.targets("pick the nut between the box and it", "screw_1") == [t["Nut", "green"]]
+    kind, _, _ = t.asks("pick the nut between the box and it", "screw_2")
+    assert kind == "closest_match"
+
+
+def test_not_in_the_box_that_leaves_nothing_says_so(memory: EmbeddedStore,
+                                                    validator: Validator) -> None:
+    t = _box_and_screws(memory, validator)
+    g = t.plan("pick the red nut that is not in the box")
+    assert g.question is not None and g.question.kind == "closest_match"
+    assert "not in: none" in g.explanation
+    assert g.question.text.startswith("I see no red nut not in the box. ")
+
+
+def test_in_the_table_is_on_the_table(memory: EmbeddedStore, validator: Validator) -> None:
+    t = _box_and_screws(memory, validator)
+    assert t.targets("pick the nut in the table") == [t["Nut", "green"]]
+
+
+def test_a_ranking_whose_anchor_is_the_only_candidate_asks(memory: EmbeddedStore,
+                                                           validator: Validator) -> None:
+    t = table(memory, validator, nut(0.40, 0.10, "red"),
+              thing("Screw", 0.25, 0.25, SCREW[2] / 2, SCREW, "blue"))
+    kind, status, offered = t.asks("pick the nut closest to the red nut")
+    assert (kind, status, offered) == ("closest_match", "no_match", [])
+
+
+def test_a_later_step_sees_where_an_earlier_one_put_the_object(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _box_and_screws(memory, validator)
+    g = t.plan("put the red nut next to the black screw, then pick it")
+    placed, picked = g.steps
+    assert placed.target.name == picked.target.name == t["Nut", "red"]
+    assert placed.target.position[:2] == (0.45, -0.15)
+    x, y, _ = picked.target.position
+    assert ((x - 0.30) ** 2 + (y + 0.40) ** 2) ** 0.5 < 0.1  # beside the black screw
