@@ -330,3 +330,19 @@ def test_a_quantity_below_what_fits_takes_the_nearest_by_distance_not_along_an_a
     t = table(memory, validator, nut(0.30, 0.25, "green"), nut(0.35, 0.0, "blue"),
               nut(0.38, 0.0, "red"))
     assert t.targets("pick two nuts") == sorted([t["Nut", "blue"], t["Nut", "red"]])
+
+
+def test_the_closest_of_a_part_is_a_part_not_a_container_of_the_same_colour(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = table(memory, validator, thing("Box", 0.55, -0.25, 0.025, BOX, "yellow"),
+              nut(0.40, 0.10, "red"))
+    _, offered = _offered(t, "pick the yellow nut")
+    assert [a for a, _, _ in offered] == [t["Nut", "red"]]
+
+
+def test_the_words_of_a_reference_are_explained_each(memory: EmbeddedStore,
+                                                     validator: Validator) -> None:
+    t = table(memory, validator, nut(0.40, 0.10, "red"), nut(0.30, 0.0, "blue"))
+    g = t.plan("pick the small red nut")
+    assert f"'red small nut' -> Nut with color red, size small: candidates {t['Nut', 'red']}" \
+        in g.explanation
