@@ -346,3 +346,13 @@ def test_the_words_of_a_reference_are_explained_each(memory: EmbeddedStore,
     g = t.plan("pick the small red nut")
     assert f"'red small nut' -> Nut with color red, size small: candidates {t['Nut', 'red']}" \
         in g.explanation
+
+
+def test_an_unknown_object_is_offered_once(memory: EmbeddedStore, validator: Validator) -> None:
+    """The closest of a part are parts (and each object memory could not type, once, as what
+    the word may name), not every physical object: else the unknown object came again as
+    "a new object, not a part"."""
+    t = table(memory, validator, nut(0.40, 0.10, "red"),
+              thing("NewObject", 0.35, -0.20, 0.01, (0.03, 0.03, 0.02), "yellow"))
+    _, offered = _offered(t, "pick the yellow part")
+    assert [(a, s) for a, s, _ in offered] == [("new_obj_1", 0.5), (t["Nut", "red"], 1.0)]
