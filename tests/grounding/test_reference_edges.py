@@ -12,6 +12,7 @@ import pytest
 
 from semmem.memory.embedded import EmbeddedStore
 from semmem.memory.validation import Validator
+from semmem.records import PerceivedObject
 from tests.grounding.test_decisions import BOX, SCREW, Table, nut, table, thing
 
 AGAIN = " Say the instruction again naming the one you mean."
@@ -356,3 +357,52 @@ def test_an_unknown_object_is_offered_once(memory: EmbeddedStore, validator: Val
               thing("NewObject", 0.35, -0.20, 0.01, (0.03, 0.03, 0.02), "yellow"))
     _, offered = _offered(t, "pick the yellow part")
     assert [(a, s) for a, s, _ in offered] == [("new_obj_1", 0.5), (t["Nut", "red"], 1.0)]
+
+
+def test_a_row_exactly_5_mm_apart_is_not_level(memory: EmbeddedStore,
+                                               validator: Validator) -> None:
+    """y = 0.005 and y = 0.0: the difference is the float 0.005 itself, the edge of the row's
+    tolerance (level when closer than 5 mm)."""
+    t = table(memory, validator, nut(0.30, 0.005, "green"), nut(0.40, 0.0, "red"),
+              nut(0.35, -0.10, "blue"))
+    assert t.targets("pick the leftmost nut") == [t["Nut", "green"]]
+    t = table(memory, validator, nut(0.30, 0.004, "green"), nut(0.40, 0.0, "red"),
+              nut(0.35, -0.10, "blue"))
+    kind, _, offered = t.asks("pick the leftmost nut")
+    assert (kind, offered) == ("ambiguous", sorted([t["Nut", "green"], t["Nut", "red"]]))
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("pick the nut next to another nut", "relation"),
+    ("pick the screw between the red nut and another nut", "between"),
+    ("pick the screw closest to another nut", "proximity")])
+def test_another_as_an_anchor_needs_nothing_mentioned_before(
+        memory: EmbeddedStore, validator: Validator, text: str, kind: str) -> None:
+    """ "another nut" in an anchor is another than the object related, which the relation
+    ensures: it is not refused as "other than which?"."""
+    t = table(memory, validator, nut(0.40, 0.10, "red"), nut(0.40, 0.13, "green"),
+              nut(0.40, -0.15, "blue"),
+              thing("Screw", 0.40, -0.02, SCREW[2] / 2, SCREW, "black"))
+    g = t.plan(text)
+    assert g.question is None or g.question.status != "refused", g.question.text
+    if kind == "relation":  # red and green lie next to each other
+        kind_, _, offered = t.asks(text)
+        assert (kind_, offered) == ("ambiguous", sorted([t["Nut", "red"], t["Nut", "green"]]))
+    else:
+        assert [s.target.name for s in g.steps] == [t["Screw", "black"]]
+
+
+@pytest.mark.parametrize("text", [
+    "pick the nut under the table", "pick the nut next to you", "pick the nut above you",
+    "pick the nut fourth closest to you", "pick the fourth nut from the left",
+    "pick four nuts", "pick the biggest washer"])
+def test_a_refusal_or_question_keeps_the_words_found_before_it(
+        memory: EmbeddedStore, validator: Validator, text: str) -> None:
+    t = table(memory, validator, nut(0.40, 0.10, "green"), nut(0.30, 0.0, "blue"),
+              nut(0.45, -0.10, "red"),
+              PerceivedObject(position=(0.35, -0.20, 0.003), type="Washer", color="black"))
+    g = t.plan(text)
+    assert g.question is not None
+    noun = "washer" if "washer" in text else "nut"
+    assert any(line.startswith("'") and f"-> {noun.capitalize()}" in line
+               for line in g.explanation), g.explanation
