@@ -205,7 +205,13 @@ def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
     if todo:
         todo.sort(key=lambda j: j.limit)  # the quick ones first
         runner = Runner(TREE, marker_of(package), _caches(), jobs=jobs)
-        runner.warm_up(sorted({t.split("::", 1)[0] for j in todo for t in j.tests}))
+        collected = runner.warm_up(sorted({t.split("::", 1)[0] for j in todo for t in j.tests}))
+        missing = sorted({t for j in todo for t in j.tests} - collected)
+        if missing:  # a test the copy cannot collect would count its mutants as errors
+            raise SystemExit(f"{package}: {len(missing)} of the tests measured are not "
+                             f"collected in {TREE} (a file the tests read is not copied "
+                             f"there? see COPIED in scripts/mutation_mutants.py), e.g. "
+                             f"{', '.join(missing[:3])}")
         runner.check(min((j.tests for j in todo), key=len)[:3])
         counts: Counter[str] = Counter()
 

@@ -21,7 +21,8 @@ from pathlib import Path
 
 from mutation_scope import in_scope, module_of
 
-COPIED = ("semmem", "tests", "ontology", "bench", "pyproject.toml", "setup.py", "cli.py")
+COPIED = ("semmem", "tests", "ontology", "bench", "docs", "pyproject.toml", "setup.py",
+          "cli.py")
 """What the tree holds besides the mutated files (the tests read data beside them)."""
 
 

@@ -74,8 +74,12 @@ class Runner:
         # beside the caches: a hard link cannot cross file systems
         self.scratch = Path(tempfile.mkdtemp(prefix="run-", dir=self.tree.parent))
 
-    def warm_up(self, test_files: Sequence[str]) -> None:
-        """Enter the copy and import the tests (and, through them, the mutated code)."""
+    def warm_up(self, test_files: Sequence[str]) -> set[str]:
+        """Enter the copy and import the tests (and, through them, the mutated code).
+
+        Returns:
+            The ids of the tests collected in the copy.
+        """
         os.chdir(self.tree)
         sys.path[:] = [str(self.tree), *(p for p in sys.path
                                           if Path(p or ".").resolve() != self.tree)]
@@ -85,9 +89,11 @@ class Runner:
         from mutmut.mutation.trampoline import set_mutant_under_test
 
         set_mutant_under_test("")
+        collected = _Collected()
         with _quiet():
             pytest.main(["--collect-only", "-q", "-p", "no:cacheprovider", "-m", self.marker,
-                         *test_files])
+                         *test_files], plugins=[collected])
+        return collected.ids
 
     def check(self, tests: Sequence[str]) -> None:
         """The tests pass with no mutant active, and fail with every function broken
@@ -182,6 +188,16 @@ class Runner:
         if not keep:
             shutil.rmtree(folder, ignore_errors=True)
         return Outcome(job.mutant, outcome, failed, round(seconds, 2), len(job.tests))
+
+
+class _Collected:
+    """A pytest plugin that keeps the ids of the tests a collection found."""
+
+    def __init__(self) -> None:
+        self.ids: set[str] = set()
+
+    def pytest_collection_finish(self, session: Any) -> None:
+        self.ids.update(item.nodeid for item in session.items)
 
 
 def _child(job: Job, folder: Path, caches: dict[str, Path], marker: str) -> None:
