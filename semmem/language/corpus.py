@@ -50,7 +50,11 @@ class CorpusCase:
     refuse: str | None = None
 
 
-def _expected(case: Mapping[str, Any], source: str) -> dict[str, Any]:
+def _expected(case: object, source: str) -> dict[str, Any]:
+    if not isinstance(case, Mapping):
+        raise BadInputError(
+            f"corpus case {source}: expected a mapping with 'text', got {type(case).__name__}"
+        )
     extra = set(case) - _CASE_KEYS
     if case.get("refuse") not in (None, *REFUSE_KINDS):
         extra.add("refuse")
@@ -103,14 +107,20 @@ def load_corpus(directory: str | Path) -> list[CorpusCase]:
                 f"corpus file {path.name}: expected a mapping with 'category' and 'cases', "
                 f"got {type(data).__name__}"
             )
+        if not isinstance(data["cases"], list):
+            raise BadInputError(
+                f"corpus file {path.name}: expected 'cases' to be a list of cases, "
+                f"got {type(data['cases']).__name__}"
+            )
         corpus = str(data.get("source") or OWN_CORPUS)
         for index, case in enumerate(data["cases"]):
             source = f"{path.name}:{index}"
+            expected = _expected(case, source)  # refuses a case without its text first
             cases.append(
                 CorpusCase(
                     category=str(data["category"]),
                     text=str(case["text"]),
-                    expected=_expected(case, source),
+                    expected=expected,
                     source=source,
                     corpus=corpus,
                     refuse=case.get("refuse"),

@@ -211,6 +211,8 @@ class NounPhraseReader:
                 cur.i += 1
                 if cur.kind() == "pron":
                     pron = cur.take()
+                    if quantity != "all":  # "one of them": not all, and not which ones
+                        cur.notes.append(_PART_OF_REFERENTS.format(_said(cur, start)))
                     return self.postmodifiers(cur, NounPhrase(pronoun=pron.value, quantity=None))
             elif tag.kind in ("table", "unknown_robot", "me", "you") and seen_det:
                 return self.read(cur)
@@ -222,6 +224,10 @@ class NounPhraseReader:
         if cur.kind() == "of" and (modifiers or seen_det) and cur.kind(1) in NP_START:
             cur.i += 1
             inner = self.read(cur)
+            if inner is not None and inner.pronoun in ("it", "them", "that one"):
+                # "the biggest of them": ranked among what was mentioned, which a frame
+                # cannot say (a pronoun phrase has no rank)
+                cur.notes.append(_PART_OF_REFERENTS.format(_said(cur, start)))
             if inner is not None:
                 for key in ("type", *ATTRS, "superlative", "relation", "noun"):
                     if getattr(np, key) is None:
@@ -712,6 +718,16 @@ def add_negated(np: NounPhrase, key: str, value: str) -> None:
     else:
         negated[key] = value
     np.negated = negated
+
+
+_PART_OF_REFERENTS = ("'{}': I cannot pick out part of what was mentioned before; name the "
+                      "ones you mean ('the red nut', 'the two nuts on the left'), or say 'all "
+                      "of them'")
+
+
+def _said(cur: Cursor, start: int) -> str:
+    """The words read from ``start`` up to the cursor, as written."""
+    return " ".join(w for t in cur.tags[start:cur.i] for w in t.words)
 
 
 def negate(target: NounPhrase, other: NounPhrase) -> list[str]:

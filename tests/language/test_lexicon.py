@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from semmem.language.lexicon import DEFAULT_PLACING, Lexicon
+from semmem.language.lexicon import DEFAULT_PLACING, Lexicon, describe_clash, word_clashes
 from semmem.language.parser import parse
 
 
@@ -149,3 +149,99 @@ def test_labels_with_capitals_and_punctuation_match_as_typed() -> None:
         frame = parse(text, lex)
         assert frame.unknown == [], text
         assert frame.steps[0].object is not None and frame.steps[0].object.type == cls, text
+
+
+def test_a_label_with_parentheses_is_matched_with_them() -> None:
+    lex = Lexicon(types={"M8 nut (hex)": "Nut", "cap (m3) screw": "Screw", "nut": "Plain",
+                         "box": "Box"},
+                  actions={"pick": "pick"}, colors={"red": "red"})
+    for text, obj in (
+        ("pick the M8 nut (hex)", {"type": "Nut", "quantity": 1}),
+        ("pick the red m8 nut (hex)", {"type": "Nut", "color": "red", "quantity": 1}),
+        # the closing parenthesis is part of the label: what follows it is read on
+        ("pick the M8 nut (hex) next to the box",
+         {"type": "Nut", "quantity": 1,
+          "relation": {"relation": "next_to", "object": {"type": "Box", "quantity": 1}}}),
+        ("pick the cap (M3) screw", {"type": "Screw", "quantity": 1}),
+        ("pick the cap (m3) screw next to the box",
+         {"type": "Screw", "quantity": 1,
+          "relation": {"relation": "next_to", "object": {"type": "Box", "quantity": 1}}}),
+    ):
+        frame = parse(text, lex).to_json()
+        assert frame["unknown"] == [] and frame["ok"], text
+        assert frame["steps"] == [{"action": "pick", "object": obj, "destination": None}], text
+    # a parenthesis the label does not have is no part of it
+    frame = parse("pick the nut (hex)", lex).to_json()
+    assert frame["steps"][0]["object"] == {"type": "Plain", "quantity": 1}
+    assert frame["unknown"] == ["hex"]
+
+
+def test_every_word_of_every_entry_is_a_word_of_the_lexicon() -> None:
+    lex = Lexicon(types={"hex nut": "Nut"}, robots={"yumi": "YuMi"}, colors={"dark red": "red"},
+                  sizes={"tiny": "small"}, shapes={"round": "round"},
+                  actions={"pick up": "pick"}, plurals={"mice": "mouse"})
+    assert lex.all_words() == {"hex", "nut", "yumi", "dark", "red", "tiny", "round", "pick",
+                               "up", "mice"}
+    assert Lexicon().all_words() == set()
+
+
+def test_rows_without_a_word_or_of_another_kind_are_skipped_not_the_rest() -> None:
+    lex = Lexicon.from_rows([
+        ("type", "Nut", "nut"),
+        ("type", "Blank", "  "),
+        ("type", "Box", "box"),
+        ("comment", "Nut", "a part"),
+        ("color", "Red", "Red"),
+        ("size", "BIG", "large"),
+        ("robot", "YuMi", "YuMi"),
+    ])
+    assert dict(lex.types) == {"nut": "Nut", "box": "Box"}
+    assert dict(lex.colors) == {"red": "red"} and dict(lex.sizes) == {"large": "big"}
+    assert dict(lex.robots) == {"yumi": "YuMi"}
+
+
+def test_placing_actions_added_to_the_ontologys_own_are_both_kept() -> None:
+    own = Lexicon.from_rows([("placing", "Stow", ""), ("action", "Stow", "stow")])
+    assert own.placing == frozenset({"stow"})
+    both = own.extended([("placing", "Drop", ""), ("action", "Drop", "drop")])
+    assert both.placing == frozenset({"stow", "drop"})
+    # rows with no placing keep what there was; the default is replaced, not added to
+    assert own.extended([("type", "Nut", "nut")]).placing == frozenset({"stow"})
+    assert Lexicon().extended([("placing", "Drop", "")]).placing == frozenset({"drop"})
+
+
+def test_an_irregular_plural_of_a_class_with_several_nouns_takes_the_first_in_order() -> None:
+    lex = Lexicon.from_rows([
+        ("type", "Fastener", "nut"),
+        ("type", "Fastener", "hex nut"),
+        ("type", "Bolt", "cap bolt"),
+        ("plural", "Fastener", "nutz"),
+        ("plural", "Cap  Bolt", "cap bolts!"),
+    ])
+    assert dict(lex.plurals) == {"nutz": "hex nut", "cap bolts!": "cap bolt"}
+
+
+def test_a_word_of_two_terms_is_a_clash_and_is_described_in_full() -> None:
+    rows = [
+        ("action", "http://example.org/onto#Pick", "pick"),
+        ("type", "http://example.org/onto#Nut", "Pick"),
+        ("type", "Nut", "nut"),
+        ("robot", "Nut", "nut"),  # a robot class is also a type: no clash
+        ("plural", "Nut", "pick"),  # a plural is a fact about a word, not a term
+        ("placing", "Pick", "pick"),
+        ("color", "red", "red"),
+        ("size", "big", " Red "),
+        ("shape", "round", "ring"),
+    ]
+    clashes = word_clashes(rows)
+    assert clashes == {"pick": [("action", "Pick"), ("type", "Nut")],
+                       "red": [("color", "red"), ("size", "big")]}
+    assert list(clashes) == ["pick", "red"]
+    assert describe_clash("pick", clashes["pick"]) == (
+        "'pick' is the word of the action Pick and of the type Nut")
+    assert describe_clash("red", clashes["red"]) == (
+        "'red' is the word of the colour red and of the size big")
+    assert describe_clash("ring", [("action", "Ring"), ("color", "gold"), ("type", "Ring"),
+                                   ("shape", "round")]) == (
+        "'ring' is the word of the action Ring, the colour gold, the type Ring and of the "
+        "shape round")

@@ -1,0 +1,126 @@
+"""Constructions of the noun-phrase reader that no other test read (found by the mutation run
+of semmem/language): ranks counted from a side, two ranks or two directions at once, what a
+negation can and cannot leave out, partitives over a pronoun, parenthesised appositions and
+anchors said after the head. Each asserts the whole object of the frame, or the whole refusal.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from semmem.language.lexicon import Lexicon
+from semmem.language.parser import parse
+
+BOX = {"type": "Box", "quantity": 1}
+TRAY = {"type": "Tray", "quantity": 1}
+
+OBJECTS: list[tuple[str, dict[str, Any]]] = [
+    # a side with no rank is the first from it
+    ("pick the nut from the left", {"type": "Nut", "quantity": 1,
+                                    "ordinal": {"rank": 1, "from": "left"}}),
+    ("pick the nut from the back", {"type": "Nut", "quantity": 1,
+                                    "ordinal": {"rank": 1, "from": "back"}}),
+    # the last from one side is the first from the other
+    ("pick the last nut from the left", {"type": "Nut", "quantity": 1,
+                                         "ordinal": {"rank": 1, "from": "right"}}),
+    ("pick the last screw from the front", {"type": "Screw", "quantity": 1,
+                                            "ordinal": {"rank": 1, "from": "back"}}),
+    ("pick the nut third from the front", {"type": "Nut", "quantity": 1,
+                                           "ordinal": {"rank": 3, "from": "front"}}),
+    ("pick the second leftmost nut", {"type": "Nut", "quantity": 1,
+                                      "ordinal": {"rank": 2, "from": "left"}}),
+    # "except the nut in the box": what is in the box is left out
+    ("pick the nuts except the nut in the box",
+     {"type": "Nut", "quantity": "all",
+      "negated": {"relation": {"relation": "in", "object": BOX}}}),
+    ("pick the nuts except the one on the tray",
+     {"type": "Nut", "quantity": "all",
+      "negated": {"relation": {"relation": "on", "object": TRAY}}}),
+    ("pick everything except those in the box",
+     {"type": "PhysicalObject", "quantity": "all",
+      "negated": {"relation": {"relation": "in", "object": BOX}}}),
+    ("pick the nuts except them in the box",
+     {"type": "Nut", "quantity": "all",
+      "negated": {"relation": {"relation": "in", "object": BOX}}}),
+    # an anchor's own relation stays with the anchor
+    ("pick the nuts except the nut in the box next to the tray",
+     {"type": "Nut", "quantity": "all",
+      "negated": {"relation": {"relation": "in", "object": {
+          "type": "Box", "quantity": 1,
+          "relation": {"relation": "next_to", "object": TRAY}}}}}),
+    # all of them is them
+    ("pick all of them", {"pronoun": "them"}),
+    ("pick each of them", {"pronoun": "them"}),
+    # parentheses that say more about the object
+    ("pick the nut (the green one)", {"type": "Nut", "color": "green", "quantity": 1}),
+    ("pick the nut (the one in the box)",
+     {"type": "Nut", "quantity": 1, "relation": {"relation": "in", "object": BOX}}),
+    ("pick the nut (please)", {"type": "Nut", "quantity": 1}),
+    ("pick the (green) nut", {"type": "Nut", "color": "green", "quantity": 1}),
+    # the anchor of a distance said after the head: only a participant
+    ("pick the farthest clip from you",
+     {"type": "Clip", "quantity": 1,
+      "proximity": {"relation": "furthest", "object": {"pronoun": "you"}}}),
+    ("pick the nearest nut to me",
+     {"type": "Nut", "quantity": 1,
+      "proximity": {"relation": "nearest", "object": {"pronoun": "me"}}}),
+    ("pick the nut that is not blue nor red",
+     {"type": "Nut", "quantity": 1, "negated": {"colors": ["blue", "red"]}}),
+]
+
+
+@pytest.mark.parametrize(("text", "obj"), OBJECTS, ids=[t for t, _ in OBJECTS])
+def test_the_object_read(text: str, obj: dict[str, Any], lexicon: Lexicon) -> None:
+    frame = parse(text, lexicon).to_json()
+    assert frame["ok"] and frame["unknown"] == [], frame
+    assert frame["steps"] == [{"action": "pick", "object": obj, "destination": None}]
+
+
+PART = ("I cannot pick out part of what was mentioned before; name the ones you mean ('the red "
+        "nut', 'the two nuts on the left'), or say 'all of them'")
+NOT_LEFT_OUT = ": say which ones to take instead ('the nuts on the tray')"
+
+REFUSED = [
+    ("pick the leftmost frontmost nut",
+     "'leftmost frontmost': two directions at once; say one ('the leftmost nut', 'the nut at "
+     "the back')"),
+    ("pick the leftmost rightmost nut",
+     "'leftmost rightmost': two directions at once; say one ('the leftmost nut', 'the nut at "
+     "the back')"),
+    ("pick the leftmost nut second from the right",
+     "two ranks for one object ('the leftmost … second from the right'): say one"),
+    ("pick the nut closest to you furthest from the box",
+     "two distances for one object ('closest to you … furthest from the box'): say one"),
+    ("pick the nuts except the screw in the box",
+     "I cannot leave out an object by a type and a place together" + NOT_LEFT_OUT),
+    ("pick the nuts except the one closest to you",
+     "I cannot leave out an object by a distance" + NOT_LEFT_OUT),
+    ("pick the nuts except the leftmost one", "I cannot leave out an object by a rank"
+     + NOT_LEFT_OUT),
+    ("pick the closest nut to the box",
+     "'nearest … to …': the anchor, or where it goes? say 'the nut closest to the box'"),
+    # part of what was mentioned before: "one of them" must not become all of them
+    ("pick one of them", "'one of them': " + PART),
+    ("Pick Two of Them please", "'two of them': " + PART),
+    ("pick the two of them", "'the two of them': " + PART),
+    ("pick the biggest of them", "'the biggest of them': " + PART),
+    ("pick the smallest of it", "'the smallest of it': " + PART),
+]
+
+
+@pytest.mark.parametrize(("text", "error"), REFUSED, ids=[t for t, _ in REFUSED])
+def test_the_refusal(text: str, error: str, lexicon: Lexicon) -> None:
+    frame = parse(text, lexicon).to_json()
+    assert (frame["ok"], frame["steps"], frame["error"]) == (False, [], error)
+
+
+def test_a_rank_among_named_objects_is_still_read(lexicon: Lexicon) -> None:
+    # "of the clips" names them: not part of what was mentioned before
+    frame = parse("pick the biggest of the clips", lexicon).to_json()
+    assert frame["ok"]
+    assert frame["steps"][0]["object"] == {"type": "Clip", "quantity": 1,
+                                           "superlative": "biggest"}
+    frame = parse("pick one of the nuts", lexicon).to_json()
+    assert frame["steps"][0]["object"] == {"type": "Nut", "quantity": 1}
