@@ -204,6 +204,10 @@ class NounPhraseReader:
                 tag.kind == "one"
                 and cur.kind(1) in ("type", "color", "size", "shape", "unknown", "of", "super")
             ):
+                if isinstance(quantity, int):
+                    # "5 20 nuts", "two of the three nuts": which number, is not said
+                    cur.notes.append(f"'{_said(cur, start)} {tag.text}': two numbers for one "
+                                     "object; say one ('two nuts', 'all three nuts')")
                 quantity = tag.value
                 both = tag.words == ("both",)
                 cur.i += 1

@@ -66,6 +66,8 @@ OBJECTS: list[tuple[str, dict[str, Any]]] = [
     ("pick the nearest nut to me",
      {"type": "Nut", "quantity": 1,
       "proximity": {"relation": "nearest", "object": {"pronoun": "me"}}}),
+    ("pick all two nuts", {"type": "Nut", "quantity": 2}),
+    ("pick twenty one nuts", {"type": "Nut", "quantity": 21}),
     ("pick the nut that is not blue nor red",
      {"type": "Nut", "quantity": 1, "negated": {"colors": ["blue", "red"]}}),
 ]
@@ -107,6 +109,15 @@ REFUSED = [
     ("pick the two of them", "'the two of them': " + PART),
     ("pick the biggest of them", "'the biggest of them': " + PART),
     ("pick the smallest of it", "'the smallest of it': " + PART),
+    # two numbers for one object: neither is taken
+    ("pick 5 20 nuts", "'5 20': two numbers for one object; say one ('two nuts', 'all three "
+     "nuts')"),
+    ("pick five twenty nuts", "'five twenty': two numbers for one object; say one ('two nuts', "
+     "'all three nuts')"),
+    ("pick two of the three nuts", "'two of the three': two numbers for one object; say one "
+     "('two nuts', 'all three nuts')"),
+    ("pick one of the two nuts", "'one of the two': two numbers for one object; say one ('two "
+     "nuts', 'all three nuts')"),
 ]
 
 

@@ -1,0 +1,76 @@
+"""The tagger's re-reading of tags in context (``tagger._in_context``) and its numbers in words,
+tag by tag: kind, value and the words each tag covers (the words are what refusals quote)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from semmem.language.lexicon import Lexicon
+from semmem.language.tagger import Vocabulary
+
+PICK = ("action", "pick", ("pick",))
+THE = ("det", "def", ("the",))
+NUTS = ("type", ("Nut", True), ("nuts",))
+NUT = ("type", ("Nut", False), ("nut",))
+
+TAGGED: list[tuple[str, list[tuple[str, Any, tuple[str, ...]]]]] = [
+    ("pick twenty one nuts", [PICK, ("num", 21, ("twenty", "one")), NUTS]),
+    ("pick ninety nine nuts", [PICK, ("num", 99, ("ninety", "nine")), NUTS]),
+    ("pick one hundred nuts", [PICK, ("num", 100, ("one", "hundred")), NUTS]),
+    ("pick three hundred twenty one nuts",
+     [PICK, ("num", 321, ("three", "hundred", "twenty", "one")), NUTS]),
+    ("pick one hundred and five nuts",
+     [PICK, ("num", 105, ("one", "hundred", "and", "five")), NUTS]),
+    ("pick one thousand nuts", [PICK, ("num", 1000, ("one", "thousand")), NUTS]),
+    ("pick two thousand five hundred nuts",
+     [PICK, ("num", 2500, ("two", "thousand", "five", "hundred")), NUTS]),
+    # numbers that do not join are two numbers
+    ("pick twenty twenty nuts", [PICK, ("num", 20, ("twenty",)), ("num", 20, ("twenty",)), NUTS]),
+    ("pick five twenty nuts", [PICK, ("num", 5, ("five",)), ("num", 20, ("twenty",)), NUTS]),
+    ("pick twenty nineteen nuts",
+     [PICK, ("num", 20, ("twenty",)), ("num", 19, ("nineteen",)), NUTS]),
+    ("pick the 3rd nut", [PICK, THE, ("ordnum", 3, ("3rd",)), NUT]),
+    ("pick the x nut", [PICK, THE, ("filler", None, ("x",)), NUT]),
+    ("put the washer on the left tray",
+     [("action", "place", ("put",)), THE, ("type", ("Washer", False), ("washer",)),
+      ("rel", ("on", "at"), ("on",)), THE, ("extreme", "left", ("left",)),
+      ("type", ("Tray", False), ("tray",))]),
+    ("put the washer to the right box",
+     [("action", "place", ("put",)), THE, ("type", ("Washer", False), ("washer",)),
+      ("rel", ("to", "dest"), ("to",)), THE, ("extreme", "right", ("right",)),
+      ("type", ("Box", False), ("box",))]),
+    ("pick the back black nut",
+     [PICK, THE, ("extreme", "back", ("back",)), ("color", "black", ("black",)), NUT]),
+    ("wait , not the nut",
+     [("corr", None, ("wait",)), ("comma", None, (",",)), ("neg", None, ("not",)), THE, NUT]),
+    ("pick the nut at the very top right above the washer",
+     [PICK, THE, NUT, ("rowend", "top", ("at", "the", "very", "top")),
+      ("compound", "top right", ("right",)), ("rel", ("above", "at"), ("above",)), THE,
+      ("type", ("Washer", False), ("washer",))]),
+    ("pick the nut and next to the box",
+     [PICK, THE, NUT, ("conj", "and", ("and",)), ("rel", ("next_to", "at"), ("next", "to")),
+      THE, ("type", ("Box", False), ("box",))]),
+    ("pick the same", [PICK, ("pron", "it", ("the", "same"))]),
+    ("pick the same box", [PICK, ("same", None, ("the", "same")), ("type", ("Box", False),
+                                                                    ("box",))]),
+    ("put it in my hand",
+     [("action", "place", ("put",)), ("pron", "it", ("it",)), ("rel", ("in", "at"), ("in",)),
+      ("filler", None, ("my",)), ("unknown", "hand", ("hand",))]),
+]
+
+
+@pytest.mark.parametrize(("text", "tags"), TAGGED, ids=[t for t, _ in TAGGED])
+def test_the_tags(text: str, tags: list[tuple[str, Any, tuple[str, ...]]],
+                  lexicon: Lexicon) -> None:
+    got = [(t.kind, t.value, t.words) for t in Vocabulary(lexicon).tag(text.split())]
+    assert got == tags
+
+
+def test_digits_past_the_limit_are_an_unknown_word(lexicon: Lexicon) -> None:
+    vocab = Vocabulary(lexicon)  # docs/language.md: a quantity has at most nine digits
+    assert [(t.kind, t.value) for t in vocab.tag(["pick", "999999999", "nuts"])][1] == (
+        "num", 999999999)
+    assert [(t.kind, t.value, t.words) for t in vocab.tag(["pick", "1000000000", "nuts"])][1] \
+        == ("unknown", "1000000000", ("1000000000",))
