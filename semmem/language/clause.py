@@ -164,7 +164,9 @@ class ClauseReader:
                     tail.destination = self._nps.relation(tag.value[0], copy.deepcopy(context))
                     tail.used_context = True
             elif kind in ("neg", "except", "but") and objects:
-                turned = kind == "but" and tail.negated_before
+                # "not X but Y": Y is what it is; X may be the phrase's own ("the nut not
+                # in the box but the red one")
+                turned = kind == "but" and (tail.negated_before or _negation_before(cur))
                 cur.i += 1
                 read, moved = self._negation(cur, objects[-1], positive=turned,
                                              placing=action in self._placing
@@ -406,6 +408,16 @@ def _share_heads(objects: list[NounPhrase]) -> None:
 def _is_colon(tag: Tag | None) -> bool:
     return tag is not None and tag.kind == "comma" and tag.words == (":",)
 
+
+
+def _negation_before(cur: Cursor) -> bool:
+    """Whether a "not" was said in this clause, after its verb, before the cursor."""
+    for tag in reversed(cur.tags[:cur.i]):
+        if tag.kind == "neg":
+            return True
+        if tag.kind in ("action", "conj", "end"):
+            return False
+    return False
 
 
 def _apposition(np: NounPhrase, other: NounPhrase) -> bool:

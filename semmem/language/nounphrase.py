@@ -427,6 +427,16 @@ class NounPhraseReader:
                     cur.i = save
                     break
                 np.negated = {**(np.negated or {}), "relation": relation}
+                if (cur.kind() == "but" and cur.kind(1) == "rel" and np.relation is None
+                        and cur.peek(1).value[1] in ("at", "src")):  # type: ignore[union-attr]
+                    # "the nut not in the box but in the tray": where it is, after all
+                    save = cur.i
+                    cur.i += 1
+                    rel_tag = cur.take()
+                    np.relation = self.read_relation(cur, rel_tag.value[0])
+                    if np.relation is None:
+                        cur.i = save
+                        break
             elif tag.kind == "rowend" and np.ordinal is None and np.pronoun is None:
                 cur.i += 1  # "the washer at the back": the first counted from the back
                 np.ordinal = Ordinal(1, tag.value)
