@@ -59,6 +59,20 @@ OBJECTS: list[tuple[str, dict[str, Any]]] = [
      {"type": "Nut", "quantity": 1, "relation": {"relation": "in", "object": BOX}}),
     ("pick the nut (please)", {"type": "Nut", "quantity": 1}),
     ("pick the (green) nut", {"type": "Nut", "color": "green", "quantity": 1}),
+    ("pick the nut (please) next to the box",
+     {"type": "Nut", "quantity": 1, "relation": {"relation": "next_to", "object": BOX}}),
+    ("pick the nut (, the green one)", {"type": "Nut", "color": "green", "quantity": 1}),
+    ("pick the nut (please,)", {"type": "Nut", "quantity": 1}),
+    ("pick the nut (that one)", {"type": "Nut", "quantity": 1}),
+    ("pick the nut (it)", {"type": "Nut", "quantity": 1}),
+    ("pick the green nut (the green one)", {"type": "Nut", "color": "green", "quantity": 1}),
+    ("pick them all", {"pronoun": "them"}),
+    ("pick the nut closest", {"type": "Nut", "quantity": 1,
+                              "proximity": {"relation": "nearest", "object": {"pronoun": "you"}}}),
+    ("pick the nut furthest away from the box",
+     {"type": "Nut", "quantity": 1, "proximity": {"relation": "furthest", "object": BOX}}),
+    ("pick the nuts, not the red one and the blue one",
+     {"type": "Nut", "quantity": "all", "negated": {"colors": ["red", "blue"]}}),
     # the anchor of a distance said after the head: only a participant
     ("pick the farthest clip from you",
      {"type": "Clip", "quantity": 1,
@@ -103,6 +117,19 @@ REFUSED = [
      + NOT_LEFT_OUT),
     ("pick the closest nut to the box",
      "'nearest … to …': the anchor, or where it goes? say 'the nut closest to the box'"),
+    # parentheses that contradict the phrase, or say no phrase
+    ("pick the nut (green)", "I could not place 'green' in the instruction: expected one action "
+     "per clause, such as 'pick the green nut' or 'put it in the box'"),
+    ("pick the nut (the screw)", "I could not place 'the screw' in the instruction: expected "
+     "one action per clause, such as 'pick the green nut' or 'put it in the box'"),
+    ("pick the green nut (the blue one)", "I could not place 'the blue one' in the instruction: "
+     "expected one action per clause, such as 'pick the green nut' or 'put it in the box'"),
+    ("pick the nut (them)", "I could not place 'them' in the instruction: expected one action "
+     "per clause, such as 'pick the green nut' or 'put it in the box'"),
+    ("pick the last nut", "'last' of which row? say from which side ('the last nut from the "
+     "left')"),
+    ("pick different nuts", "'different' parts: different in what? name them ('a red nut and a "
+     "blue nut')"),
     # part of what was mentioned before: "one of them" must not become all of them
     ("pick one of them", "'one of them': " + PART),
     ("Pick Two of Them please", "'two of them': " + PART),
