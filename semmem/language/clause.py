@@ -299,6 +299,12 @@ class ClauseReader:
             save = cur.i
             cur.i += 1
             other = self._nps.read(cur) if cur.kind() in NP_START else None
+            if other is not None and other.pronoun == "it" and other.type is None:
+                # "except the red one and it": left out too, or taken after all?
+                cur.notes.append("'… and it' after 'except' or 'not': left out too, or "
+                                 "taken? name what to leave out ('except the red one and the "
+                                 "blue one')")
+                return
             if other is None or other.type is not None or other.noun is not None or (
                     other.pronoun is not None and other.pronoun not in ("that one", "them")):
                 cur.i = save
