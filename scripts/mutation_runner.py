@@ -219,10 +219,15 @@ def _child(job: Job, folder: Path, caches: dict[str, Path], marker: str) -> None
         # --tb=no: a traceback through a mutated file (every mutant of a module in one file,
         # tens of thousands of lines) has pytest parse that file once per frame, 10 s or more
         # for a failure; only the failing test's id is wanted
-        code = int(pytest.main(["-x", "-q", "--tb=no", "-p", "no:cacheprovider",
-                                "-p", "no:randomly",
-                                "--basetemp", str(folder / "tmp"), "-m", marker,
-                                *job.tests], plugins=[first]))
+        options = ["-x", "-q", "--tb=no", "-p", "no:cacheprovider", "-p", "no:randomly",
+                   "--basetemp", str(folder / "tmp"), "-m", marker]
+        code = int(pytest.main([*options, *job.tests], plugins=[first]))
+        if code == 4:
+            # a test id not found: the mutant changed what a parametrisation's ids are made
+            # of (every id was collected on the clean copy), so run the tests' functions
+            # with whatever parameters they now have
+            functions = sorted({t.split("[", 1)[0] for t in job.tests})
+            code = int(pytest.main([*options, *functions], plugins=[first]))
         (folder / "outcome.json").write_text(json.dumps({"code": code, "failed": first.failed}),
                                              encoding="utf-8")
     finally:
