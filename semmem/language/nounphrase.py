@@ -728,7 +728,10 @@ def add_negated(np: NounPhrase, key: str, value: str) -> None:
         values = list(negated.pop(plural, None) or [negated.pop(key)])
         if value not in values:
             values.append(value)
-        negated[plural] = values
+        if len(values) > 1:
+            negated[plural] = values
+        else:  # the same value said twice ("not the red nut or the red screw")
+            negated[key] = values[0]
     else:
         negated[key] = value
     np.negated = negated

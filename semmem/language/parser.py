@@ -470,7 +470,7 @@ class Parser:
         """A verbless correction: what is meant, with what is not meant as ``negated``."""
         positive: NounPhrase | None = None
         negatives: list[NounPhrase] = []
-        negate_next = False
+        negate_next = last_negative = False
         while cur.peek() is not None:
             kind = cur.kind()
             if kind in ("neg", "except"):
@@ -488,14 +488,23 @@ class Parser:
                     negatives.append(np)
                 elif positive is None:
                     positive = np
-                negate_next = False
+                else:
+                    cur.notes.append("a correction names one object: say which one you mean "
+                                     "('no, the blue one')")
+                last_negative, negate_next = negate_next, False
             else:
-                if kind in ("comma", "end", "conj", "corr"):
-                    negate_next = False if kind != "comma" else negate_next
+                if kind in ("conj", "or", "nor"):  # "not the red nut or the red screw"
+                    negate_next = last_negative
+                elif kind in ("end", "corr"):
+                    negate_next = False
                 cur.i += 1
         if positive is None and not negatives:
             return None
         target = positive if positive is not None else NounPhrase()
+        heads = {neg.type for neg in negatives if neg.type is not None}
+        if (positive is not None and positive.type is None and positive.noun is None
+                and positive.pronoun is None and len(heads) == 1):
+            target.type = heads.pop()  # "not the red nut but the blue one": a blue nut
         for neg in negatives:
             not_negated(cur, negate(target, neg))
         return Step(action=None, object=target, destination=None)

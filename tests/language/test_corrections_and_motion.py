@@ -1,0 +1,90 @@
+"""Verbless corrections ("no, not the red one but the blue one") and motion clauses ("go to the
+box and …"), whole: the step a correction gives, what a motion gives the next clause, and the
+refusals (found by the mutation run of semmem/language)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from semmem.language.lexicon import Lexicon
+from semmem.language.parser import parse
+
+CORRECTIONS: list[tuple[str, dict[str, Any]]] = [
+    ("no, not the red one but the blue one",
+     {"type": None, "color": "blue", "quantity": 1, "negated": {"color": "red"}}),
+    ("not the red one, the blue one",
+     {"type": None, "color": "blue", "quantity": 1, "negated": {"color": "red"}}),
+    ("no, the blue one, not the red one",
+     {"type": None, "color": "blue", "quantity": 1, "negated": {"color": "red"}}),
+    # "one" takes the head of the phrase it is set against
+    ("not the red nut but the blue one",
+     {"type": "Nut", "color": "blue", "quantity": 1, "negated": {"color": "red"}}),
+    ("no, not the nut, the red one", {"type": "Nut", "color": "red", "quantity": 1}),
+    ("wait, not the nut, the washer",
+     {"type": "Washer", "quantity": 1, "negated": {"type": "Nut"}}),
+    # a list of what is not meant, joined by "or", "nor" or "and not"
+    ("not the nut nor the screw, the washer",
+     {"type": "Washer", "quantity": 1, "negated": {"types": ["Nut", "Screw"]}}),
+    ("no, not the red nut or the red screw, the blue one",
+     {"type": None, "color": "blue", "quantity": 1,
+      "negated": {"color": "red", "types": ["Nut", "Screw"]}}),
+    ("no, not the red nut and not the screw, the blue one",
+     {"type": None, "color": "blue", "quantity": 1,
+      "negated": {"color": "red", "types": ["Nut", "Screw"]}}),
+    ("no, not that one", {"type": None, "quantity": 1, "negated": {"pronoun": "that one"}}),
+    ("no, the blue one", {"type": None, "color": "blue", "quantity": 1}),
+]
+
+
+@pytest.mark.parametrize(("text", "obj"), CORRECTIONS, ids=[t for t, _ in CORRECTIONS])
+def test_a_correction(text: str, obj: dict[str, Any], lexicon: Lexicon) -> None:
+    frame = parse(text, lexicon).to_json()
+    assert frame["ok"] and frame.get("correction") is True, frame
+    assert frame["steps"] == [{"action": None, "object": obj, "destination": None}]
+
+
+def test_a_correction_names_one_object(lexicon: Lexicon) -> None:
+    frame = parse("no, the blue one, the green one", lexicon).to_json()
+    assert (frame["ok"], frame["steps"], frame["error"]) == (
+        False, [], "a correction names one object: say which one you mean ('no, the blue one')")
+
+
+NUT = {"type": "Nut", "quantity": 1}
+BOX = {"type": "Box", "quantity": 1}
+
+MOTIONS: list[tuple[str, list[dict[str, Any]]]] = [
+    # "here", "there": where the operator stands or points; the robot's base does not move
+    ("come here and pick the nut", [{"action": "pick", "object": NUT, "destination": None}]),
+    ("go over there and pick the nut", [{"action": "pick", "object": NUT, "destination": None}]),
+    ("go and pick the nut", [{"action": "pick", "object": NUT, "destination": None}]),
+    # where a motion goes is the next clause's "it", or its destination
+    ("go to the box and pick it", [{"action": "pick", "object": BOX, "destination": None}]),
+    ("go to the box and put the nut",
+     [{"action": "place", "object": NUT, "destination": {"relation": "to", "object": BOX}}]),
+    ("go to the box and then put the nut there",
+     [{"action": "place", "object": NUT, "destination": {"relation": "to", "object": BOX}}]),
+    ("find the washer and pick it up",
+     [{"action": "pick", "object": {"type": "Washer", "quantity": 1}, "destination": None}]),
+    # after a motion that went somewhere, "find … there" is there
+    ("walk over to the tray, find a nut there and pick it",
+     [{"action": "pick", "object": NUT, "destination": None}]),
+    ("go to the box, find a nut there and put it in the tray",
+     [{"action": "place", "object": NUT,
+       "destination": {"relation": "in", "object": {"type": "Tray", "quantity": 1}}}]),
+]
+
+
+@pytest.mark.parametrize(("text", "steps"), MOTIONS, ids=[t for t, _ in MOTIONS])
+def test_a_motion_clause(text: str, steps: list[dict[str, Any]], lexicon: Lexicon) -> None:
+    frame = parse(text, lexicon).to_json()
+    assert frame["ok"], frame
+    assert frame["steps"] == steps
+
+
+def test_there_with_no_place_gone_to_is_refused(lexicon: Lexicon) -> None:
+    frame = parse("find a nut there and pick it", lexicon).to_json()
+    assert (frame["ok"], frame["error"]) == (
+        False, "I could not place 'there' in the instruction: 'there'/'here' is a place only "
+               "you see: name it ('in the box')")
