@@ -162,3 +162,62 @@ def test_a_rank_among_named_objects_is_still_read(lexicon: Lexicon) -> None:
                                            "superlative": "biggest"}
     frame = parse("pick one of the nuts", lexicon).to_json()
     assert frame["steps"][0]["object"] == {"type": "Nut", "quantity": 1}
+
+
+def _pick(obj: dict[str, Any]) -> dict[str, Any]:
+    return {"action": "pick", "object": obj, "destination": None}
+
+
+SCREW = {"type": "Screw", "quantity": 1}
+
+# each construction of a phrase's opening, with more after it (what follows is read on)
+STEPS: list[tuple[str, list[dict[str, Any]]]] = [
+    ("pick the same box and the nut",
+     [_pick({"pronoun": "same", "type": "Box"}), _pick({"type": "Nut", "quantity": 1})]),
+    ("pick them both and the screw", [_pick({"pronoun": "them"}), _pick(SCREW)]),
+    ("pick these three nuts and the screw",
+     [_pick({"pronoun": "them", "type": "Nut", "quantity": 3}), _pick(SCREW)]),
+    ("pick this nut and the screw", [_pick({"pronoun": "that one", "type": "Nut"}),
+                                     _pick(SCREW)]),
+    ("pick a nut and a screw", [_pick({"type": "Nut", "quantity": 1}), _pick(SCREW)]),
+    ("pick all the nuts and the screw", [_pick({"type": "Nut", "quantity": "all"}),
+                                         _pick(SCREW)]),
+    ("pick each nut in the box",
+     [_pick({"type": "Nut", "quantity": "all", "relation": {"relation": "in", "object": BOX}})]),
+    ("pick everything on the tray",
+     [_pick({"type": "PhysicalObject", "quantity": "all",
+             "relation": {"relation": "on", "object": TRAY}})]),
+    ("pick the biggest of the clips next to the box",
+     [_pick({"type": "Clip", "quantity": 1, "superlative": "biggest",
+             "relation": {"relation": "next_to", "object": BOX}})]),
+    ("pick the biggest of the clips and the nut",
+     [_pick({"type": "Clip", "quantity": 1, "superlative": "biggest"}),
+      _pick({"type": "Nut", "quantity": 1})]),
+    ("pick the grasped object", [_pick({"pronoun": "it", "type": "PhysicalObject"})]),
+    ("put the held part in the box",
+     [{"action": "place", "object": {"pronoun": "it", "type": "Part"},
+       "destination": {"relation": "in", "object": BOX}}]),
+    ("put the nut in my box",
+     [{"action": "place", "object": {"type": "Nut", "quantity": 1},
+       "destination": {"relation": "in", "object": BOX}}]),
+    ("put the nut on my left",
+     [{"action": "place", "object": {"type": "Nut", "quantity": 1},
+       "destination": {"relation": "left_of", "object": {"pronoun": "me"},
+                       "frame": "operator"}}]),
+    ("put the nut on the table and pick the screw",
+     [{"action": "place", "object": {"type": "Nut", "quantity": 1},
+       "destination": {"relation": "on", "object": {"pronoun": "table"}}}, _pick(SCREW)]),
+]
+
+
+@pytest.mark.parametrize(("text", "steps"), STEPS, ids=[t for t, _ in STEPS])
+def test_the_steps(text: str, steps: list[dict[str, Any]], lexicon: Lexicon) -> None:
+    frame = parse(text, lexicon).to_json()
+    assert frame["ok"] and frame["unknown"] == [], frame
+    assert frame["steps"] == steps
+
+
+def test_a_robot_name_not_known_is_asked_about(lexicon: Lexicon) -> None:
+    frame = parse("robbie, pick the nut", lexicon).to_json()
+    assert frame["unknown"] == ["robbie"] and frame["actor"] is None
+    assert frame["steps"] == [_pick({"type": "Nut", "quantity": 1})]
