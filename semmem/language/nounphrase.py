@@ -224,6 +224,9 @@ class NounPhraseReader:
                 break
         np = NounPhrase(quantity=None)
         modifiers = self.modifiers(cur, np)
+        if (modifiers and cur.kind() == "one" and cur.kind(1) == "of"
+                and cur.kind(2) in NP_START):
+            cur.i += 1  # "the biggest one of the clips": as "the biggest of the clips"
         # "the biggest of the clips": the phrase after "of" gives the head
         if cur.kind() == "of" and (modifiers or seen_det) and cur.kind(1) in NP_START:
             cur.i += 1

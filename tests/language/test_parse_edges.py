@@ -136,6 +136,7 @@ REFUSED = [
     ("pick the two of them", "'the two of them': " + PART),
     ("pick the biggest of them", "'the biggest of them': " + PART),
     ("pick the smallest of it", "'the smallest of it': " + PART),
+    ("pick the biggest one of them", "'the biggest one of them': " + PART),
     # two numbers for one object: neither is taken
     ("pick 5 20 nuts", "'5 20': two numbers for one object; say one ('two nuts', 'all three "
      "nuts')"),
@@ -193,6 +194,9 @@ STEPS: list[tuple[str, list[dict[str, Any]]]] = [
     ("pick the biggest of the clips and the nut",
      [_pick({"type": "Clip", "quantity": 1, "superlative": "biggest"}),
       _pick({"type": "Nut", "quantity": 1})]),
+    ("pick the biggest one of the clips",
+     [_pick({"type": "Clip", "quantity": 1, "superlative": "biggest"})]),
+    ("pick the red one of the nuts", [_pick({"type": "Nut", "color": "red", "quantity": 1})]),
     ("pick the grasped object", [_pick({"pronoun": "it", "type": "PhysicalObject"})]),
     ("put the held part in the box",
      [{"action": "place", "object": {"pronoun": "it", "type": "Part"},
