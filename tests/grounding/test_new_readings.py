@@ -1,0 +1,61 @@
+"""What the robot acts on for the readings the parser's mutation run changed (2026-12-25):
+"not in the box but in the tray", a correction's "one" that takes the head of what is not
+meant, "the biggest one of the clips", and the refusals that replaced silent guesses ("one of
+them", "two of the three nuts"). Each asserts the object chosen or that nothing is acted on."""
+
+from __future__ import annotations
+
+import pytest
+
+from semmem.grounding.planner import PlanContext, ground
+from semmem.language.parser import parse
+from semmem.memory.embedded import EmbeddedStore
+from semmem.memory.validation import Validator
+from tests.grounding.test_decisions import BOX, NUT, TRAY, Table, nut, table, thing
+
+
+def _box_and_tray(memory: EmbeddedStore, validator: Validator) -> Table:
+    """A red nut in the box, a blue one on the tray, a green one on the table."""
+    return table(memory, validator, thing("Box", 0.45, -0.15, 0.025, BOX),
+                 thing("Tray", 0.48, 0.12, 0.005, TRAY, "black"),
+                 nut(0.45, -0.15, "red"), nut(0.48, 0.12, "blue", z=0.01 + NUT[2] / 2),
+                 nut(0.30, -0.02, "green"))
+
+
+def test_not_in_the_box_but_on_the_tray_is_the_nut_on_the_tray(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _box_and_tray(memory, validator)
+    assert t.targets("pick the nut not in the box but on the tray") == [t["Nut", "blue"]]
+    assert t.targets("pick the nut not on the tray but in the box") == [t["Nut", "red"]]
+
+
+def test_a_corrections_one_is_of_the_type_it_is_set_against(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = table(memory, validator, nut(0.40, 0.10, "red"), nut(0.30, 0.0, "blue"),
+              thing("Screw", 0.25, 0.25, 0.005, (0.0267, 0.010, 0.0105), "blue"))
+    frame = parse("not the red nut but the blue one", t.store.lexicon())
+    assert frame.ok
+    g = ground(frame, t.store, PlanContext(last_referents=[t["Nut", "red"]]))
+    assert g.question is None
+    assert [s.target.name for s in g.steps] == [t["Nut", "blue"]]  # not the blue screw
+
+
+def test_the_biggest_one_of_the_clips_is_the_biggest_clip(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = table(memory, validator,
+              thing("Clip", 0.40, 0.10, 0.005, (0.02, 0.01, 0.01), "red"),
+              thing("Clip", 0.30, 0.0, 0.008, (0.04, 0.02, 0.016), "blue"),
+              thing("Box", 0.45, -0.15, 0.025, BOX))
+    assert t.targets("pick the biggest one of the clips") == [t["Clip", "blue"]]
+
+
+@pytest.mark.parametrize("text", ["pick one of them", "pick the biggest of them",
+                                  "pick two of the three nuts", "pick 5 20 nuts",
+                                  "pick the nuts except the red one and it"])
+def test_what_was_guessed_before_is_refused_and_nothing_is_acted_on(
+        memory: EmbeddedStore, validator: Validator, text: str) -> None:
+    t = _box_and_tray(memory, validator)
+    frame = parse(text, t.store.lexicon())
+    assert not frame.ok and frame.error
+    g = ground(frame, t.store, PlanContext(last_referents=[t["Nut", "red"], t["Nut", "blue"]]))
+    assert g.steps == []
