@@ -250,6 +250,10 @@ class ClauseReader:
         for index, obj in enumerate(objects):
             if is_plain_pronoun(obj):
                 objects[index] = _with_relations_of(copy.deepcopy(context), obj)
+            else:  # "find the box and pick the nut in it": the box, not what came before
+                for anchor in _anchors_of(obj):
+                    if is_plain_pronoun(anchor.object):
+                        anchor.object = copy.deepcopy(context)
         if (destination is not None and not used_context
                 and is_plain_pronoun(destination.object)):
             destination.object = copy.deepcopy(context)
@@ -370,6 +374,13 @@ def is_plain_pronoun(np: NounPhrase) -> bool:
         and not np.negated
     )
 
+
+
+def _anchors_of(np: NounPhrase) -> list[Relation]:
+    """The relations whose anchor a motion's "it" may be: the phrase's own and the one it
+    negates."""
+    negated = (np.negated or {}).get("relation")
+    return [*np.all_relations(), *([negated] if isinstance(negated, Relation) else [])]
 
 
 def _with_relations_of(context: NounPhrase, pronoun: NounPhrase) -> NounPhrase:

@@ -67,6 +67,21 @@ MOTIONS: list[tuple[str, list[dict[str, Any]]]] = [
      [{"action": "place", "object": NUT, "destination": {"relation": "to", "object": BOX}}]),
     ("find the washer and pick it up",
      [{"action": "pick", "object": {"type": "Washer", "quantity": 1}, "destination": None}]),
+    # and the "it" of an anchor in the next clause
+    ("find the box and pick the nut in it",
+     [{"action": "pick", "object": {**NUT, "relation": {"relation": "in", "object": BOX}},
+       "destination": None}]),
+    ("go to the tray and pick the nut next to it",
+     [{"action": "pick", "object": {**NUT, "relation": {
+         "relation": "next_to", "object": {"type": "Tray", "quantity": 1}}},
+       "destination": None}]),
+    ("find the box and pick the nuts not in it",
+     [{"action": "pick", "object": {"type": "Nut", "quantity": "all",
+                                    "negated": {"relation": {"relation": "in", "object": BOX}}},
+       "destination": None}]),
+    ("go to the box and put the nut next to it",
+     [{"action": "place", "object": NUT, "destination": {"relation": "next_to",
+                                                          "object": BOX}}]),
     # after a motion that went somewhere, "find … there" is there
     ("walk over to the tray, find a nut there and pick it",
      [{"action": "pick", "object": NUT, "destination": None}]),
