@@ -29,6 +29,14 @@ def test_not_in_the_box_but_on_the_tray_is_the_nut_on_the_tray(
     assert t.targets("pick the nut not on the tray but in the box") == [t["Nut", "red"]]
 
 
+def test_the_it_of_an_anchor_after_a_search_is_what_was_searched_for(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _box_and_tray(memory, validator)
+    tray = t["Tray", "black"]  # mentioned before: "it" without the search would be the tray
+    assert t.targets("find the box and pick the nut in it", tray) == [t["Nut", "red"]]
+    assert t.targets("pick the nut on it", tray) == [t["Nut", "blue"]]
+
+
 def test_a_corrections_one_is_of_the_type_it_is_set_against(
         memory: EmbeddedStore, validator: Validator) -> None:
     t = table(memory, validator, nut(0.40, 0.10, "red"), nut(0.30, 0.0, "blue"),
