@@ -507,6 +507,9 @@ def _detach_destination(np: NounPhrase, fixed: set[int]) -> Relation | None:
         relation = holder.relation
         if id(relation) not in fixed:
             holder.relation = None
+            if holder.relations:  # a further relation is now the phrase's relation
+                holder.relation, *rest = holder.relations
+                holder.relations = rest or None
             return relation
         holder = relation.object
     return None

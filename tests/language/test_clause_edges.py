@@ -106,6 +106,16 @@ STEPS: list[tuple[str, list[dict[str, Any]]]] = [
     # the recipient is the destination
     ("give me the nut", [_step("place", NUT, TO_ME)]),
     ("give me the nut in the box", [_step("place", {**NUT, "relation": IN_BOX}, TO_ME)]),
+    # a place said before a placing verb whose object has its own destination: where the
+    # object is
+    ("under the clip, put the nut in the box",
+     [_step("place", {**NUT, "relation": {"relation": "under", "object": {"type": "Clip",
+                                                                           "quantity": 1}}},
+            IN_BOX)]),
+    ("in the tray, put the nut next to the box",
+     [_step("place", {**NUT, "relation": IN_TRAY}, {"relation": "next_to", "object": BOX})]),
+    ("on the tray, put the nut from the box",
+     [_step("place", {**NUT, "relation": IN_BOX}, {"relation": "on", "object": TRAY})]),
     ("underneath the clip, place the nut",
      [_step("place", NUT, {"relation": "under", "object": {"type": "Clip", "quantity": 1}})]),
     ("put these parts in the box: a nut, a washer",
