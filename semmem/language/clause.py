@@ -502,6 +502,16 @@ def _detach_destination(np: NounPhrase, fixed: set[int]) -> Relation | None:
     or a relative clause) is taken off its phrase and returned: "put the nut in the box"
     puts into the box; "put the nut that is in the box on the tray" onto the tray.
     """
+    for further in reversed(np.relations or []):
+        # "put the object left of the nut from the tray in the box": said after "from the
+        # tray", "in the box" is where it goes, not "left of the nut"
+        found = _detach_from_chain(further.object, fixed)
+        if found is not None:
+            return found
+    return _detach_from_chain(np, fixed)
+
+
+def _detach_from_chain(np: NounPhrase, fixed: set[int]) -> Relation | None:
     holder: NounPhrase | None = np
     while holder is not None and holder.relation is not None:
         relation = holder.relation

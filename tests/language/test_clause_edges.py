@@ -106,6 +106,19 @@ STEPS: list[tuple[str, list[dict[str, Any]]]] = [
     # the recipient is the destination
     ("give me the nut", [_step("place", NUT, TO_ME)]),
     ("give me the nut in the box", [_step("place", {**NUT, "relation": IN_BOX}, TO_ME)]),
+    # after "from …", a further place is where it goes
+    ("put the object left of the nut from the tray in the box",
+     [_step("place", {"type": "PhysicalObject", "quantity": 1,
+                      "relation": {"relation": "left_of", "object": NUT},
+                      "relations": [IN_TRAY]}, IN_BOX)]),
+    ("pick the object left of the nut from the tray",
+     [_step("pick", {"type": "PhysicalObject", "quantity": 1,
+                     "relation": {"relation": "left_of", "object": NUT},
+                     "relations": [IN_TRAY]})]),
+    ("pick the screw next to the nut from the box and the washer",
+     [_step("pick", {"type": "Screw", "quantity": 1,
+                     "relation": {"relation": "next_to", "object": NUT}, "relations": [IN_BOX]}),
+      _step("pick", {"type": "Washer", "quantity": 1})]),
     # a place said before a placing verb whose object has its own destination: where the
     # object is
     ("under the clip, put the nut in the box",
@@ -134,6 +147,9 @@ REFUSED = [
     ("pick it in the box",
      "I cannot attach a place to 'it', 'them', 'me', 'you' or 'the table' ('them in the box', "
      "'the table to the right'): name the objects instead, e.g. 'the nuts in the box'"),
+    ("pick the object left of the nut from",
+     "I could not place 'from' in the instruction: a relation without its object: say what it "
+     "is said of ('in the box')"),
     ("pick the nut from",
      "I could not place 'from' in the instruction: a relation without its object: say what it "
      "is said of ('in the box')"),
