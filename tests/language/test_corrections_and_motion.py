@@ -82,6 +82,19 @@ MOTIONS: list[tuple[str, list[dict[str, Any]]]] = [
     ("go to the box and put the nut next to it",
      [{"action": "place", "object": NUT, "destination": {"relation": "next_to",
                                                           "object": BOX}}]),
+    ("go to the tray, put the nut on it",
+     [{"action": "place", "object": NUT,
+       "destination": {"relation": "on", "object": {"type": "Tray", "quantity": 1}}}]),
+    # two verbs sharing one object: the first on it, the second on "it"
+    ("go to the box then pick and place the nut",
+     [{"action": "pick", "object": NUT, "destination": None},
+      {"action": "place", "object": {"pronoun": "it"},
+       "destination": {"relation": "to", "object": BOX}}]),
+    ("pick up and place the nut in the box",
+     [{"action": "pick", "object": NUT, "destination": None},
+      {"action": "place", "object": {"pronoun": "it"},
+       "destination": {"relation": "in", "object": BOX}}]),
+    ("grab and lift the nut", [{"action": "pick", "object": NUT, "destination": None}]),
     # after a motion that went somewhere, "find … there" is there
     ("walk over to the tray, find a nut there and pick it",
      [{"action": "pick", "object": NUT, "destination": None}]),
@@ -103,3 +116,10 @@ def test_there_with_no_place_gone_to_is_refused(lexicon: Lexicon) -> None:
     assert (frame["ok"], frame["error"]) == (
         False, "I could not place 'there' in the instruction: 'there'/'here' is a place only "
                "you see: name it ('in the box')")
+
+
+def test_a_negated_verb_is_refused(lexicon: Lexicon) -> None:
+    frame = parse("do not pick the nut", lexicon).to_json()
+    assert (frame["ok"], frame["steps"], frame["error"]) == (
+        False, [], "'pick' is negated ('do not …', 'never …'): I only carry out what is to be "
+                   "done; say what to do instead")

@@ -245,3 +245,14 @@ def test_a_word_of_two_terms_is_a_clash_and_is_described_in_full() -> None:
                                    ("shape", "round")]) == (
         "'ring' is the word of the action Ring, the colour gold, the type Ring and of the "
         "shape round")
+
+
+def test_a_local_name_is_what_follows_the_last_hash_or_slash() -> None:
+    from semmem.language.lexicon import local_name
+
+    assert local_name("https://w3id.org/semmem/base#Nut") == "Nut"
+    assert local_name("http://example.org/parts/M8/Nut") == "Nut"
+    assert local_name("http://example.org/a#b#Nut") == "Nut"
+    assert local_name("http://example.org/onto#parts/Nut") == "Nut"
+    assert local_name("http://example.org/a/b/c/Hex Nut") == "Hex Nut"
+    assert local_name("Nut") == "Nut"
