@@ -524,6 +524,11 @@ class NounPhraseReader:
             return self._set_ordinal(cur, np, ordinal)
         if tag.kind == "extreme" and (rank is not None or _is_extreme_after_head(tag)):
             cur.i += 1  # "furthest to your right", "the second leftmost"
+            if rank is None and np.ordinal is not None and np.ordinal.side is None:
+                if np.ordinal.frame == "last":  # "the last nut furthest to the left"
+                    cur.notes.append("'last' and '" + tag.text + "': two ranks for one "
+                                     "object; say one ('the nut furthest to the left')")
+                rank = np.ordinal.rank  # "the second nut furthest to the left"
             return self._set_ordinal(cur, np, Ordinal(rank or 1, tag.value))
         cur.i = save
         return False

@@ -48,6 +48,16 @@ def test_a_corrections_one_is_of_the_type_it_is_set_against(
     assert [s.target.name for s in g.steps] == [t["Nut", "blue"]]  # not the blue screw
 
 
+def test_a_rank_before_the_head_counts_from_the_side_said_after_it(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    # three nuts in a row from the robot's left (y 0.10, 0.0, -0.10)
+    t = table(memory, validator, nut(0.40, 0.10, "green"), nut(0.30, 0.0, "blue"),
+              nut(0.45, -0.10, "red"))
+    assert t.targets("pick the second nut furthest to the left") == [t["Nut", "blue"]]
+    assert t.targets("pick the nut furthest to the left") == [t["Nut", "green"]]
+    assert t.targets("pick the third nut furthest to the right") == [t["Nut", "green"]]
+
+
 def test_the_biggest_one_of_the_clips_is_the_biggest_clip(
         memory: EmbeddedStore, validator: Validator) -> None:
     t = table(memory, validator,

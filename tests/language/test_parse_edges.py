@@ -31,6 +31,24 @@ OBJECTS: list[tuple[str, dict[str, Any]]] = [
                                            "ordinal": {"rank": 3, "from": "front"}}),
     ("pick the second leftmost nut", {"type": "Nut", "quantity": 1,
                                       "ordinal": {"rank": 2, "from": "left"}}),
+    # a rank before the head counts from the side said after it
+    ("pick the second nut furthest to the left",
+     {"type": "Nut", "quantity": 1, "ordinal": {"rank": 2, "from": "left"}}),
+    ("pick the third screw furthest to your right",
+     {"type": "Screw", "quantity": 1, "ordinal": {"rank": 3, "from": "right"}}),
+    ("pick the nut furthest to the left",
+     {"type": "Nut", "quantity": 1, "ordinal": {"rank": 1, "from": "left"}}),
+    ("pick the nut far left", {"type": "Nut", "quantity": 1,
+                               "ordinal": {"rank": 1, "from": "left"}}),
+    ("pick the second nut from the back",
+     {"type": "Nut", "quantity": 1, "ordinal": {"rank": 2, "from": "back"}}),
+    # an ordinal before a distance is the distance's rank
+    ("pick the second closest clip",
+     {"type": "Clip", "quantity": 1,
+      "proximity": {"relation": "nearest", "object": {"pronoun": "you"}, "rank": 2}}),
+    ("pick the nut that is red", {"type": "Nut", "color": "red", "quantity": 1}),
+    ("pick the nut which is in the box",
+     {"type": "Nut", "quantity": 1, "relation": {"relation": "in", "object": BOX}}),
     # "except the nut in the box": what is in the box is left out
     ("pick the nuts except the nut in the box",
      {"type": "Nut", "quantity": "all",
@@ -115,6 +133,16 @@ REFUSED = [
      "I cannot leave out an object by a distance" + NOT_LEFT_OUT),
     ("pick the nuts except the leftmost one", "I cannot leave out an object by a rank"
      + NOT_LEFT_OUT),
+    ("pick the last nut furthest to the left",
+     "'last' and 'furthest to the left': two ranks for one object; say one ('the nut "
+     "furthest to the left')"),
+    ("pick the leftmost nut furthest to the right",
+     "two ranks for one object ('the leftmost … second from the right'): say one"),
+    ("pick the leftmost closest nut",
+     "two ranks for one object ('the leftmost nut closest to you'): say one, and the other as "
+     "a place ('the nut closest to you on the left')"),
+    ("pick the nut closest to", "'closest to' what? say 'closest to you', 'furthest from the "
+     "box'"),
     ("pick the closest nut to the box",
      "'nearest … to …': the anchor, or where it goes? say 'the nut closest to the box'"),
     # parentheses that contradict the phrase, or say no phrase
