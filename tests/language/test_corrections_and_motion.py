@@ -95,6 +95,25 @@ MOTIONS: list[tuple[str, list[dict[str, Any]]]] = [
       {"action": "place", "object": {"pronoun": "it"},
        "destination": {"relation": "in", "object": BOX}}]),
     ("grab and lift the nut", [{"action": "pick", "object": NUT, "destination": None}]),
+    ("pick up and place two nuts in the box",
+     [{"action": "pick", "object": {"type": "Nut", "quantity": 2}, "destination": None},
+      {"action": "place", "object": {"pronoun": "them"},
+       "destination": {"relation": "in", "object": BOX}}]),
+    ("pick and place them in the box",
+     [{"action": "pick", "object": {"pronoun": "them"}, "destination": None},
+      {"action": "place", "object": {"pronoun": "them"},
+       "destination": {"relation": "in", "object": BOX}}]),
+    ("pick and place the red nuts",
+     [{"action": "pick", "object": {"type": "Nut", "color": "red", "quantity": "all"},
+       "destination": None},
+      {"action": "place", "object": {"pronoun": "them"}, "destination": None}]),
+    # a place before the verb, with politeness between
+    ("in the tray, please pick the nut",
+     [{"action": "pick", "object": {**NUT, "relation": {
+         "relation": "in", "object": {"type": "Tray", "quantity": 1}}}, "destination": None}]),
+    ("on the left side, pick the nut",
+     [{"action": "pick", "object": {**NUT, "relation": {
+         "relation": "left_of", "object": {"pronoun": "you"}}}, "destination": None}]),
     # after a motion that went somewhere, "find … there" is there
     ("walk over to the tray, find a nut there and pick it",
      [{"action": "pick", "object": NUT, "destination": None}]),
