@@ -105,6 +105,15 @@ STEPS: list[tuple[str, list[dict[str, Any]]]] = [
       _step("pick", {"type": "Clip", "colors": ["red", "blue"], "quantity": 1})]),
     # the recipient is the destination
     ("give me the nut", [_step("place", NUT, TO_ME)]),
+    ("give me: a red nut", [_step("place", {**NUT, "color": "red"}, TO_ME)]),
+    ("give me: one nut, one screw",
+     [_step("place", NUT, TO_ME), _step("place", {"type": "Screw", "quantity": 1}, TO_ME)]),
+    ("bring me my red clip", [_step("place", {"type": "Clip", "color": "red", "quantity": 1},
+                                    TO_ME)]),
+    # "take off": a particle before the object
+    ("take off the red clip", [_step("pick", {"type": "Clip", "color": "red", "quantity": 1})]),
+    ("take off the top clip", [_step("pick", {"type": "Clip", "quantity": 1,
+                                              "ordinal": {"rank": 1, "from": "top"}})]),
     ("give me the nut in the box", [_step("place", {**NUT, "relation": IN_BOX}, TO_ME)]),
     # after "from …", a further place is where it goes
     ("put the object left of the nut from the tray in the box",
