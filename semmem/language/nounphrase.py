@@ -763,6 +763,19 @@ def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
     leaving it out would leave out too little.
     """
     lost = []
+    said = [a for a in ATTRS if getattr(other, a) is not None] + (["colors"] if other.colors
+                                                                  else [])
+    if isinstance(other.quantity, int) and other.quantity > 1:
+        lost.append("a number")  # "except two nuts": which two is not said
+    elif (other.type is None and other.pronoun is None and other.noun is None and not said
+          and other.relation is None and other.superlative is None and other.ordinal is None
+          and other.proximity is None and not other.negated):
+        lost.append("a number")  # "except one": which one is not said
+    if other.type is not None and other.type != target.type and said:
+        # "everything but the red nut": not red and not a nut would leave out every red
+        # object and every nut; the negation cannot say "not a red nut"
+        lost.append("a type and its " + ("colour" if said[0] in ("color", "colors")
+                                         else said[0]) + " together")
     if other.pronoun is not None and other.type is None and not any(
             getattr(other, a) for a in ATTRS):
         if other.relation is not None and other.pronoun in ("them", "that one"):

@@ -25,14 +25,10 @@ CORRECTIONS: list[tuple[str, dict[str, Any]]] = [
     ("wait, not the nut, the washer",
      {"type": "Washer", "quantity": 1, "negated": {"type": "Nut"}}),
     # a list of what is not meant, joined by "or", "nor" or "and not"
+    ("not the nut and not the screw, the washer",
+     {"type": "Washer", "quantity": 1, "negated": {"types": ["Nut", "Screw"]}}),
     ("not the nut nor the screw, the washer",
      {"type": "Washer", "quantity": 1, "negated": {"types": ["Nut", "Screw"]}}),
-    ("no, not the red nut or the red screw, the blue one",
-     {"type": None, "color": "blue", "quantity": 1,
-      "negated": {"color": "red", "types": ["Nut", "Screw"]}}),
-    ("no, not the red nut and not the screw, the blue one",
-     {"type": None, "color": "blue", "quantity": 1,
-      "negated": {"color": "red", "types": ["Nut", "Screw"]}}),
     ("no, not that one", {"type": None, "quantity": 1, "negated": {"pronoun": "that one"}}),
     ("no, the blue one", {"type": None, "color": "blue", "quantity": 1}),
 ]
@@ -43,6 +39,17 @@ def test_a_correction(text: str, obj: dict[str, Any], lexicon: Lexicon) -> None:
     frame = parse(text, lexicon).to_json()
     assert frame["ok"] and frame.get("correction") is True, frame
     assert frame["steps"] == [{"action": None, "object": obj, "destination": None}]
+
+
+@pytest.mark.parametrize("text", ["no, not the red nut or the red screw, the blue one",
+                                  "no, not the red nut and not the screw, the blue one"])
+def test_a_correction_that_leaves_out_a_type_with_its_colour_is_refused(
+        text: str, lexicon: Lexicon) -> None:
+    # not red and not a nut would leave out every red object
+    frame = parse(text, lexicon).to_json()
+    assert (frame["ok"], frame["steps"], frame["error"]) == (
+        False, [], "I cannot leave out an object by a type and its colour together: say which "
+                   "ones to take instead ('the nuts on the tray')")
 
 
 def test_a_correction_names_one_object(lexicon: Lexicon) -> None:

@@ -99,6 +99,12 @@ OBJECTS: list[tuple[str, dict[str, Any]]] = [
      {"type": "Nut", "quantity": 1,
       "proximity": {"relation": "nearest", "object": {"pronoun": "me"}}}),
     ("pick all two nuts", {"type": "Nut", "quantity": 2}),
+    ("pick the parts except the nuts",
+     {"type": "Part", "quantity": "all", "negated": {"type": "Nut"}}),
+    ("pick all nuts except the big one",
+     {"type": "Nut", "quantity": "all", "negated": {"size": "big"}}),
+    ("pick all except the red ones", {"type": None, "quantity": "all",
+                                      "negated": {"color": "red"}}),
     ("pick twenty one nuts", {"type": "Nut", "quantity": 21}),
     ("pick the nut that is not blue nor red",
      {"type": "Nut", "quantity": 1, "negated": {"colors": ["blue", "red"]}}),
@@ -133,6 +139,19 @@ REFUSED = [
      "I cannot leave out an object by a distance" + NOT_LEFT_OUT),
     ("pick the nuts except the leftmost one", "I cannot leave out an object by a rank"
      + NOT_LEFT_OUT),
+    # a number left out does not say which; a type with its colour cannot be left out as one
+    ("pick the nuts except one", "I cannot leave out an object by a number" + NOT_LEFT_OUT),
+    ("pick all nuts except two", "I cannot leave out an object by a number" + NOT_LEFT_OUT),
+    ("pick everything except two nuts", "I cannot leave out an object by a number"
+     + NOT_LEFT_OUT),
+    ("pick all but the red nut", "I cannot leave out an object by a type and its colour "
+     "together" + NOT_LEFT_OUT),
+    ("pick everything but the red nut", "I cannot leave out an object by a type and its "
+     "colour together" + NOT_LEFT_OUT),
+    ("pick the screws except the red nut", "I cannot leave out an object by a type and its "
+     "colour together" + NOT_LEFT_OUT),
+    ("pick the parts except the big nut", "I cannot leave out an object by a type and its "
+     "size together" + NOT_LEFT_OUT),
     ("pick the last nut furthest to the left",
      "'last' and 'furthest to the left': two ranks for one object; say one ('the nut "
      "furthest to the left')"),
