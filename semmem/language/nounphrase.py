@@ -771,6 +771,14 @@ def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
           and other.relation is None and other.superlative is None and other.ordinal is None
           and other.proximity is None and not other.negated):
         lost.append("a number")  # "except one": which one is not said
+    if other.negated:
+        # "not red and not in the box" read as one phrase, or "except the red one not in the
+        # box": which of the two is meant is not said
+        lost.append("a second 'not' inside the first")
+    if said and other.relation is not None and other.pronoun is None:
+        # "except the red one in the box": not red and not in the box would leave out more
+        lost.append("its " + ("colour" if said[0] in ("color", "colors") else said[0])
+                    + " and a place together")
     if other.type is not None and other.type != target.type and said:
         # "everything but the red nut": not red and not a nut would leave out every red
         # object and every nut; the negation cannot say "not a red nut"

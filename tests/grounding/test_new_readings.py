@@ -71,7 +71,9 @@ def test_the_biggest_one_of_the_clips_is_the_biggest_clip(
                                   "pick two of the three nuts", "pick 5 20 nuts",
                                   "pick the nuts except the red one and it",
                                   "pick the nuts except one", "pick everything but the red nut",
-                                  "pick all but two nuts"])
+                                  "pick all but two nuts",
+                                  "pick the nuts not red and not in the box",
+                                  "pick the nuts except the red one in the box"])
 def test_what_was_guessed_before_is_refused_and_nothing_is_acted_on(
         memory: EmbeddedStore, validator: Validator, text: str) -> None:
     t = _box_and_tray(memory, validator)

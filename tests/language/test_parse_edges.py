@@ -99,6 +99,12 @@ OBJECTS: list[tuple[str, dict[str, Any]]] = [
      {"type": "Nut", "quantity": 1,
       "proximity": {"relation": "nearest", "object": {"pronoun": "me"}}}),
     ("pick all two nuts", {"type": "Nut", "quantity": 2}),
+    ("pick the nuts that are not red and not in the box",
+     {"type": "Nut", "quantity": "all",
+      "negated": {"color": "red", "relation": {"relation": "in", "object": BOX}}}),
+    ("pick the nuts except the red one and those in the box",
+     {"type": "Nut", "quantity": "all",
+      "negated": {"color": "red", "relation": {"relation": "in", "object": BOX}}}),
     ("pick the parts except the nuts",
      {"type": "Part", "quantity": "all", "negated": {"type": "Nut"}}),
     ("pick all nuts except the big one",
@@ -152,6 +158,10 @@ REFUSED = [
      "colour together" + NOT_LEFT_OUT),
     ("pick the parts except the big nut", "I cannot leave out an object by a type and its "
      "size together" + NOT_LEFT_OUT),
+    ("pick the nuts except the red one in the box", "I cannot leave out an object by its "
+     "colour and a place together" + NOT_LEFT_OUT),
+    ("pick the nuts not red and not in the box", "I cannot leave out an object by a second "
+     "'not' inside the first" + NOT_LEFT_OUT),
     ("pick the last nut furthest to the left",
      "'last' and 'furthest to the left': two ranks for one object; say one ('the nut "
      "furthest to the left')"),
