@@ -81,3 +81,12 @@ def test_what_was_guessed_before_is_refused_and_nothing_is_acted_on(
     assert not frame.ok and frame.error
     g = ground(frame, t.store, PlanContext(last_referents=[t["Nut", "red"], t["Nut", "blue"]]))
     assert g.steps == []
+
+
+def test_two_negations_in_a_relative_clause_both_hold(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = table(memory, validator, thing("Box", 0.45, -0.15, 0.025, BOX),
+              nut(0.45, -0.15, "green"), nut(0.30, 0.10, "red"), nut(0.35, -0.02, "blue"))
+    assert t.targets("pick the nuts that are not red and not in the box") == [t["Nut", "blue"]]
+    assert t.targets("pick the nuts except the red one and those in the box") == [
+        t["Nut", "blue"]]
