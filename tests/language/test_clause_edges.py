@@ -103,6 +103,14 @@ STEPS: list[tuple[str, list[dict[str, Any]]]] = [
     ("pick the clip: the red and blue one",
      [_step("pick", {"type": "Clip", "quantity": 1}),
       _step("pick", {"type": "Clip", "colors": ["red", "blue"], "quantity": 1})]),
+    # an object without a destination goes where the next one with one goes
+    ("put the nut and the screw in the box and the washer on the tray",
+     [_step("place", NUT, IN_BOX), _step("place", {"type": "Screw", "quantity": 1}, IN_BOX),
+      _step("place", {"type": "Washer", "quantity": 1}, {"relation": "on", "object": TRAY})]),
+    ("put the red nut and the blue nut in the box and the washer on the tray",
+     [_step("place", {**NUT, "color": "red"}, IN_BOX),
+      _step("place", {**NUT, "color": "blue"}, IN_BOX),
+      _step("place", {"type": "Washer", "quantity": 1}, {"relation": "on", "object": TRAY})]),
     # the recipient is the destination
     ("give me the nut", [_step("place", NUT, TO_ME)]),
     ("give me: a red nut", [_step("place", {**NUT, "color": "red"}, TO_ME)]),

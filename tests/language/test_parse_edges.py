@@ -105,6 +105,23 @@ OBJECTS: list[tuple[str, dict[str, Any]]] = [
     ("pick the nuts except the red one and those in the box",
      {"type": "Nut", "quantity": "all",
       "negated": {"color": "red", "relation": {"relation": "in", "object": BOX}}}),
+    # a phrase without a head rests on an adjective, a rank or a distance
+    ("pick the blue", {"type": None, "color": "blue", "quantity": 1}),
+    ("pick the small", {"type": None, "size": "small", "quantity": 1}),
+    ("pick the round", {"type": None, "shape": "cylindrical", "quantity": 1}),
+    ("pick the biggest", {"type": None, "quantity": 1, "superlative": "biggest"}),
+    ("pick the closest", {"type": None, "quantity": 1,
+                          "proximity": {"relation": "nearest", "object": {"pronoun": "you"}}}),
+    ("pick the leftmost", {"type": None, "quantity": 1, "ordinal": {"rank": 1, "from": "left"}}),
+    ("pick the far left nut", {"type": "Nut", "quantity": 1,
+                               "ordinal": {"rank": 1, "from": "left"}}),
+    # extremes after the head: "farthest", "most", "far"
+    ("pick the nut farthest to the right", {"type": "Nut", "quantity": 1,
+                                            "ordinal": {"rank": 1, "from": "right"}}),
+    ("pick the screw most to the left", {"type": "Screw", "quantity": 1,
+                                         "ordinal": {"rank": 1, "from": "left"}}),
+    ("pick the nut far right", {"type": "Nut", "quantity": 1,
+                                "ordinal": {"rank": 1, "from": "right"}}),
     ("pick the parts except the nuts",
      {"type": "Part", "quantity": "all", "negated": {"type": "Nut"}}),
     ("pick all nuts except the big one",
@@ -183,6 +200,11 @@ REFUSED = [
      "expected one action per clause, such as 'pick the green nut' or 'put it in the box'"),
     ("pick the nut (them)", "I could not place 'them' in the instruction: expected one action "
      "per clause, such as 'pick the green nut' or 'put it in the box'"),
+    ("pick the second", "'the second' names no object: say which one ('the top nut', 'the "
+     "leftmost one')"),
+    ("pick the top", "'the top' names no object: say which one ('the top nut', 'the leftmost "
+     "one')"),
+    ("pick the most left nut", "'most' says no number: say how many (or 'all')"),
     ("pick the last nut", "'last' of which row? say from which side ('the last nut from the "
      "left')"),
     ("pick different nuts", "'different' parts: different in what? name them ('a red nut and a "
