@@ -39,6 +39,17 @@ def test_plural(noun: str, plural: str) -> None:
         ("bus", None),
         ("gear", None),
         ("its", None),
+        # four letters is the shortest plural undone; endings of words that are no plural
+        ("cogs", "cog"),
+        ("nuts", "nut"),
+        ("axis", None),
+        ("famous", None),
+        ("m8s", None),
+        # -es after s, x, z, ch, sh
+        ("classes", "class"),
+        ("buzzes", "buzz"),
+        ("benches", "bench"),
+        ("flies", "fly"),
     ],
 )
 def test_singular(word: str, singular: str | None) -> None:
