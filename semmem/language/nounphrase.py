@@ -755,6 +755,11 @@ def _said(cur: Cursor, start: int) -> str:
     return " ".join(w for t in cur.tags[start:cur.i] for w in t.words)
 
 
+def _attribute_word(key: str) -> str:
+    """The word of a phrase's attribute key: ``colour`` for ``color``/``colors``."""
+    return "colour" if key in ("color", "colors") else key
+
+
 def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
     """Put what ``other`` says into ``target.negated``.
 
@@ -777,13 +782,11 @@ def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
         lost.append("a second 'not' inside the first")
     if said and other.relation is not None and other.pronoun is None:
         # "except the red one in the box": not red and not in the box would leave out more
-        lost.append("its " + ("colour" if said[0] in ("color", "colors") else said[0])
-                    + " and a place together")
+        lost.append(f"its {_attribute_word(said[0])} and a place together")
     if other.type is not None and other.type != target.type and said:
         # "everything but the red nut": not red and not a nut would leave out every red
         # object and every nut; the negation cannot say "not a red nut"
-        lost.append("a type and its " + ("colour" if said[0] in ("color", "colors")
-                                         else said[0]) + " together")
+        lost.append(f"a type and its {_attribute_word(said[0])} together")
     if other.pronoun is not None and other.type is None and not any(
             getattr(other, a) for a in ATTRS):
         if other.relation is not None and other.pronoun in ("them", "that one"):
