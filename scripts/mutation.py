@@ -40,7 +40,14 @@ from pathlib import Path
 from mutation_coverage import CoverageMap, measure, test_files
 from mutation_mutants import Mutant, build_tree, show
 from mutation_runner import CACHE_VARIABLES, Job, Outcome, Runner
-from mutation_scope import SCOPE, core_files, marker_of, package_of_path, test_paths_of
+from mutation_scope import (
+    SCOPE,
+    cache_tests_of,
+    core_files,
+    marker_of,
+    package_of_path,
+    test_paths_of,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 WORK = ROOT / ".mutation"
@@ -146,7 +153,20 @@ def tests_for(mutant: Mutant, coverage: CoverageMap) -> tuple[str, ...]:
         tests = coverage.tests_of(mutant.path, range(mutant.body[0], mutant.body[1] + 1))
     else:
         tests = coverage.tests_of(mutant.path, mutant.lines)
+    if tests:  # code no test runs stays "no tests", cache or not
+        files = cache_tests_of(mutant.path, mutant.function)
+        tests |= {t for t in coverage.durations if t.split("::", 1)[0] in files} \
+            - coverage.failed
     return tuple(sorted(tests, key=lambda t: (coverage.durations.get(t, 0.0), t)))
+
+
+def killer_first(tests: tuple[str, ...], before: Result | None) -> tuple[str, ...]:
+    """``tests`` with the one that killed the mutant in its kept result first, when it is
+    still among them: a mutant run again (its tests changed) is then most often decided by
+    one test instead of all those quicker than its killer."""
+    if before is None or before.killed_by not in tests:
+        return tests
+    return (before.killed_by, *(t for t in tests if t != before.killed_by))
 
 
 def result_key(mutant: Mutant, tests: tuple[str, ...], test_hashes: dict[str, str]) -> str:
@@ -164,10 +184,12 @@ def sample(names: list[str], n: int, package: str) -> list[str]:
 
 
 def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
-                only: list[str] | None = None, survivors: bool = False) -> int:
+                only: list[str] | None = None, survivors: bool = False,
+                unfinished: bool = False) -> int:
     """Generate, measure and run one package's mutants (of the files ``only``, when given;
-    with ``survivors``, only those a kept result says survived or had no tests, equivalent
-    ones left out), in this process (it forks)."""
+    with ``survivors``, only those a kept result says survived or had no tests; with
+    ``unfinished``, those and the ones with no kept result; equivalent ones left out), in
+    this process (it forks)."""
     files = list(SCOPE[package])
     started = time.perf_counter()
     mutants = {n: m for n, m in build_tree(ROOT, TREE, files).items()
@@ -175,10 +197,17 @@ def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
     names = sorted(mutants)
     if sample_size:
         names = sample(names, sample_size, package)
-    if survivors:
+    if survivors or unfinished:
         before, equivalent = load_results(), equivalents()
-        names = [n for n in names if n in before and before[n].status not in KILLED
-                 and n not in equivalent]
+
+        def chosen(name: str) -> bool:
+            if name in equivalent:
+                return False
+            if name not in before:
+                return unfinished
+            return before[name].status not in KILLED
+
+        names = [n for n in names if chosen(n)]
     coverage = coverage_of(package, files)
     test_hashes = {}
     for t in {t.split("::", 1)[0] for ts in coverage.lines.values() for n in ts.values()
@@ -193,6 +222,7 @@ def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
         keys[name] = key = result_key(mutant, tests, test_hashes)
         if not rerun and name in kept and kept[name].key == key:
             continue
+        tests = killer_first(tests, kept.get(name))
         if not tests:
             keep(Result(name, "no tests", None, 0.0, 0, key))
             continue
@@ -343,6 +373,9 @@ def main() -> int:
                         help="only the mutants not killed in their kept result (those whose "
                         "tests changed since; with --rerun all of them), equivalent ones left "
                         "out")
+    parser.add_argument("--unfinished", action="store_true",
+                        help="as --survivors, and the mutants with no kept result (a run "
+                        "stopped before them)")
     parser.add_argument("--file", action="append", metavar="PATH",
                         help="only the mutants of this source file of the package (repeatable)")
     parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
@@ -353,7 +386,7 @@ def main() -> int:
     if args.worker:
         (package,) = packages
         return run_package(package, args.sample, args.jobs, args.rerun, args.file,
-                           args.survivors)
+                           args.survivors, args.unfinished)
     WORK.mkdir(exist_ok=True)
     if not args.report:
         if not packages:
@@ -364,6 +397,7 @@ def main() -> int:
                                    "--sample", str(args.sample), "--jobs", str(args.jobs),
                                    *(["--rerun"] if args.rerun else []),
                                    *(["--survivors"] if args.survivors else []),
+                                   *(["--unfinished"] if args.unfinished else []),
                                    *(f"--file={f}" for f in args.file or [])],
                                   check=False, env={**os.environ, "PYTHONHASHSEED": "0"}
                                   ).returncode

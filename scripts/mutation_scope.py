@@ -103,6 +103,35 @@ SCOPE: dict[str, dict[str, tuple[str, ...]]] = {
     },
 }
 
+# The parser's words, compiled once per lexicon and kept (``parser_for``), and the tests'
+# lexicon, read once per session: coverage names only the test that happened to fill the cache
+# first, so a mutant of the code that fills it ran that one test (mutants that break how
+# "smaller" is tagged survived although 1,973 corpus tests notice). Their mutants run these
+# tests too (quickest first, until one fails).
+_PARSES = ("tests/language/test_corpus.py", "tests/language/test_parser.py",
+           "tests/language/test_tagger.py", "tests/language/test_spelling.py",
+           "tests/language/test_robustness.py", "tests/language/test_lexicon.py")
+FILLS_A_CACHE: dict[str, dict[str, tuple[str, ...]]] = {
+    "semmem/language/tagger.py": {"xǁVocabularyǁ__init__": _PARSES},
+    "semmem/language/parser.py": {"xǁParserǁ__init__": _PARSES, "x__fingerprint": _PARSES,
+                                  "x_parser_for": _PARSES},
+    "semmem/language/grammar.py": {"x_function_phrases": _PARSES},
+    "semmem/language/lexicon.py": {"x_lexicon_from_ontology_file": _PARSES,
+                                   "x_local_name": _PARSES},
+    "semmem/language/spelling.py": {"x_common_english_words": _PARSES,
+                                    "x__deletion_index": _PARSES,
+                                    "xǁSpellingCorrectorǁ__init__": _PARSES},
+}
+"""Per source file, the functions whose results are cached, and the test files whose tests
+use what they fill."""
+
+
+def cache_tests_of(path: str, function: str) -> tuple[str, ...]:
+    """The test files a mutant of ``function`` (of ``path``) runs as well: none unless the
+    function fills a cache (``FILLS_A_CACHE``)."""
+    return FILLS_A_CACHE.get(path, {}).get(function, ())
+
+
 FAST = "not server and not slow"
 TESTS: dict[str, str] = {
     "semmem/memory": "not slow and not virtuoso",
