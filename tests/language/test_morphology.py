@@ -44,6 +44,8 @@ def test_plural(noun: str, plural: str) -> None:
         ("nuts", "nut"),
         ("axis", None),
         ("famous", None),
+        ("cactus", None),
+        ("status", None),
         ("m8s", None),
         # -es after s, x, z, ch, sh
         ("classes", "class"),
@@ -87,6 +89,9 @@ def test_graded(adjective: str, superlative: str, comparative: str) -> None:
         ("get", "getting"),
         ("insert", "inserting"),
         ("tie", "tying"),
+        # two letters: no consonant doubled
+        ("go", "going"),
+        ("do", "doing"),
     ],
 )
 def test_gerund(verb: str, gerund: str) -> None:

@@ -40,7 +40,17 @@ TAGGED: list[tuple[str, list[tuple[str, Any, tuple[str, ...]]]]] = [
      [PICK, ("num", 3200, ("three", "thousand", "two", "hundred")), NUTS]),
     ("pick one hundred thousand nuts",
      [PICK, ("num", 100, ("one", "hundred")), ("mult", 1000, ("thousand",)), NUTS]),
+    # a number in words ends where the next word cannot continue it
+    ("pick twenty one thirty nuts",
+     [PICK, ("num", 21, ("twenty", "one")), ("num", 30, ("thirty",)), NUTS]),
+    ("pick twenty one two nuts",
+     [PICK, ("num", 21, ("twenty", "one")), ("num", 2, ("two",)), NUTS]),
+    ("pick twenty one zero nuts",
+     [PICK, ("num", 21, ("twenty", "one")), ("num", 0, ("zero",)), NUTS]),
     ("pick the 3rd nut", [PICK, THE, ("ordnum", 3, ("3rd",)), NUT]),
+    ("pick the 1st nut", [PICK, THE, ("ordnum", 1, ("1st",)), NUT]),
+    ("pick the 0th nut", [PICK, THE, ("unknown", "0th", ("0th",)), NUT]),
+    ("pick the nut .", [PICK, THE, NUT, ("end", None, (".",))]),
     ("pick the x nut", [PICK, THE, ("filler", None, ("x",)), NUT]),
     ("put the washer on the left tray",
      [("action", "place", ("put",)), THE, ("type", ("Washer", False), ("washer",)),
@@ -83,3 +93,38 @@ def test_digits_past_the_limit_are_an_unknown_word(lexicon: Lexicon) -> None:
         "num", 999999999)
     assert [(t.kind, t.value, t.words) for t in vocab.tag(["pick", "1000000000", "nuts"])][1] \
         == ("unknown", "1000000000", ("1000000000",))
+
+
+def test_comparatives_and_superlatives_of_one_word_sizes_only() -> None:
+    # "bigger" is a size word of its own: no "biggerer"; "extra large" has no "extra larger"
+    lex = Lexicon(types={"nut": "Nut"}, actions={"pick": "pick"},
+                  sizes={"extra large": "big", "bigger": "big", "small": "small"})
+    vocab = Vocabulary(lex)
+
+    def tags(text: str) -> list[tuple[str, Any, tuple[str, ...]]]:
+        return [(t.kind, t.value, t.words) for t in vocab.tag(text.split())][2:-1]
+
+    assert tags("pick the smaller nut") == [("size", "small", ("smaller",))]
+    assert tags("pick the smallest nut") == [("super", "smallest", ("smallest",))]
+    assert tags("pick the bigger nut") == [("size", "big", ("bigger",))]
+    assert tags("pick the extra large nut") == [("size", "big", ("extra", "large"))]
+    assert tags("pick the biggerer nut") == [("unknown", "biggerer", ("biggerer",))]
+    assert tags("pick the biggerest nut") == [("unknown", "biggerest", ("biggerest",))]
+    assert tags("pick the extra larger nut") == [("unknown", "extra", ("extra",)),
+                                                 ("unknown", "larger", ("larger",))]
+
+
+def test_a_label_with_parentheses_is_one_tag_with_them() -> None:
+    lex = Lexicon(types={"nut": "Nut", "pin (long)": "Pin"}, actions={"pick": "pick"})
+    vocab = Vocabulary(lex)
+
+    def tags(text: str) -> list[tuple[str, Any, tuple[str, ...]]]:
+        return [(t.kind, t.value, t.words) for t in vocab.tag(text.split())][2:]
+
+    # two words and the parentheses, the closing one included
+    assert tags("pick the pin ( long ) now") == [
+        ("type", ("Pin", False), ("pin", "(", "long", ")")), ("filler", None, ("now",))]
+    # parentheses around a one-word label are no part of it
+    assert tags("pick the ( nut ) now") == [
+        ("paren", "(", ("(",)), ("type", ("Nut", False), ("nut",)), ("paren", ")", (")",)),
+        ("filler", None, ("now",))]
