@@ -220,11 +220,9 @@ class ClauseReader:
         if destination is None and action in self._placing and objects:
             destinations = _detach_destinations(objects, cur.fixed)
             destination = destinations[-1]
-        if context is not None:
+        if context is not None:  # keeps a destination it is given ("me" among them)
             destination = self._with_context(action, objects, destination, context,
                                              used_context)
-        if destination is None and recipient:
-            destination = Relation("to", NounPhrase(pronoun="me", quantity=None))
         if (
             destination is not None
             and action not in self._placing
@@ -319,8 +317,9 @@ class ClauseReader:
         """The objects of a clause: ``NP {("," | "and") NP}``.
 
         Also read: a list after a colon that spells out a plural phrase ("put these parts in
-        the box: a nut, a washer and a bolt"; the relation of the plural phrase is returned,
-        as a destination for a placing verb); an apposition after a comma that only adds
+        the box: a nut, a washer and a bolt", "put the parts …", "put two parts …"; the
+        relation of the plural phrase is returned, as a destination for a placing verb; a
+        listed "one" takes the plural's head); an apposition after a comma that only adds
         attributes ("the clip: the yellow one"); noun phrases in a row without commas when
         the list ends with "and" ("pick up the nut the screw and the washer").
         """
@@ -329,12 +328,15 @@ class ClauseReader:
         if first is None:
             return objects, None
         listed_at: Relation | None = None
-        if (first.pronoun == "them" and _is_colon(cur.peek()) and cur.kind(1) in NP_START):
+        if _is_plural(first) and _is_colon(cur.peek()) and cur.kind(1) in NP_START:
             cur.i += 1
             listed_at = first.relation if id(first.relation) not in cur.fixed else None
+            head = first.type
             first = self._nps.read(cur)
             if first is None:
                 return objects, None
+        else:
+            head = None
         objects.append(first)
         while True:
             save = cur.i
@@ -360,6 +362,10 @@ class ClauseReader:
                     continue
             cur.i = save
             break
+        if head is not None:  # "the nuts: the red one and the blue one" are nuts
+            for obj in objects:
+                if obj.type is None and obj.noun is None and obj.pronoun is None:
+                    obj.type = head
         _share_heads(objects)
         return objects, listed_at
 
@@ -420,6 +426,13 @@ def _share_heads(objects: list[NounPhrase]) -> None:
         elif after:
             obj.type = after[0]
 
+
+
+def _is_plural(np: NounPhrase) -> bool:
+    """ "them", "these parts", "the parts", "two parts": a phrase a colon list can spell out."""
+    return (np.pronoun == "them"
+            or (np.pronoun is None and (np.quantity == "all"
+                                        or (isinstance(np.quantity, int) and np.quantity > 1))))
 
 
 def _is_colon(tag: Tag | None) -> bool:

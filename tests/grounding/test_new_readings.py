@@ -11,7 +11,7 @@ from semmem.grounding.planner import PlanContext, ground
 from semmem.language.parser import parse
 from semmem.memory.embedded import EmbeddedStore
 from semmem.memory.validation import Validator
-from tests.grounding.test_decisions import BOX, NUT, TRAY, Table, nut, table, thing
+from tests.grounding.test_decisions import BOX, NUT, SCREW, TRAY, Table, nut, table, thing
 
 
 def _box_and_tray(memory: EmbeddedStore, validator: Validator) -> Table:
@@ -90,3 +90,19 @@ def test_two_negations_in_a_relative_clause_both_hold(
     assert t.targets("pick the nuts that are not red and not in the box") == [t["Nut", "blue"]]
     assert t.targets("pick the nuts except the red one and those in the box") == [
         t["Nut", "blue"]]
+
+
+def test_a_colon_list_after_the_parts_moves_only_the_parts_listed(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    # "the parts" was all the parts (then a nut and a washer with no destination): every part
+    # on the table went into the box
+    t = table(memory, validator, thing("Box", 0.45, -0.15, 0.025, BOX),
+              nut(0.30, 0.10, "red"), nut(0.35, 0.0, "blue"),
+              thing("Washer", 0.25, 0.20, 0.0015, (0.016, 0.016, 0.003), "gray"),
+              thing("Screw", 0.40, 0.20, 0.005, SCREW, "gray"))
+    plan = t.plan("put the parts in the box: the red nut and the washer")
+    assert plan.question is None
+    assert [(s.action, s.target.name) for s in plan.steps] == [
+        ("place", t["Nut", "red"]), ("place", t["Washer", "gray"])]
+    assert all(s.destination is not None and s.destination.name == t["Box", "gray"]
+               for s in plan.steps)
