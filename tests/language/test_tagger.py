@@ -124,6 +124,9 @@ def test_a_label_with_parentheses_is_one_tag_with_them() -> None:
     # two words and the parentheses, the closing one included
     assert tags("pick the pin ( long ) now") == [
         ("type", ("Pin", False), ("pin", "(", "long", ")")), ("filler", None, ("now",))]
+    # the label written without its opening parenthesis: a stray ")" after it is no part of it
+    assert tags("pick the pin long ) and the nut ( x )")[:2] == [
+        ("type", ("Pin", False), ("pin", "long")), ("paren", ")", (")",))]
     # parentheses around a one-word label are no part of it
     assert tags("pick the ( nut ) now") == [
         ("paren", "(", ("(",)), ("type", ("Nut", False), ("nut",)), ("paren", ")", (")",)),
