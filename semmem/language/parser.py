@@ -399,7 +399,7 @@ class Parser:
             and nxt.value[1] == "dest"
         )
 
-    def _motion(self, cur: Cursor, find: bool = False, went: bool = False) -> NounPhrase | None:
+    def _motion(self, cur: Cursor, *, find: bool, went: bool) -> NounPhrase | None:
         """The place or object a motion clause goes to ("to the box"), or None.
 
         After a clause that went to a place, "there" in "find a nut there" is that place and

@@ -127,6 +127,9 @@ def test_a_label_with_parentheses_is_one_tag_with_them() -> None:
     # the label written without its opening parenthesis: a stray ")" after it is no part of it
     assert tags("pick the pin long ) and the nut ( x )")[:2] == [
         ("type", ("Pin", False), ("pin", "long")), ("paren", ")", (")",))]
+    # an opening parenthesis before a one-word label is no part of it either
+    assert tags("pick the ( nut ( x )")[:2] == [("paren", "(", ("(",)),
+                                                ("type", ("Nut", False), ("nut",))]
     # parentheses around a one-word label are no part of it
     assert tags("pick the ( nut ) now") == [
         ("paren", "(", ("(",)), ("type", ("Nut", False), ("nut",)), ("paren", ")", (")",)),
