@@ -664,6 +664,11 @@ class NounPhraseReader:
             elif tag.kind == "super" and not negate:
                 np.superlative = tag.value
                 said = True
+            elif tag.kind in ("prox", "ordnum", "extreme") and negate and fresh:
+                # "that is red and not closest to you": read on, it was the nut closest
+                # to you; a frame's negation holds no rank and no distance
+                not_negated(cur, ["a distance" if tag.kind == "prox" else "a rank"])
+                break
             elif tag.kind in ("prox", "ordnum", "extreme") and not negate:
                 # "that is closest to you", "that is the second furthest from you", "that
                 # is second from the right", "that is the furthest to the right"
@@ -705,7 +710,8 @@ class NounPhraseReader:
                 and said
                 and cur.kind(1) in ("neg", "cop", "rel", "side", "prox", "participle", *ATTRS)
             ):
-                negate = False
+                # "that is red except big": what follows "except" is left out
+                negate = fresh = tag.kind == "except"
                 joined = True
             elif tag.kind == "cop" and said:
                 pass

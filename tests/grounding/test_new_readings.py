@@ -11,6 +11,7 @@ from semmem.grounding.planner import PlanContext, ground
 from semmem.language.parser import parse
 from semmem.memory.embedded import EmbeddedStore
 from semmem.memory.validation import Validator
+from semmem.records import PerceivedObject
 from tests.grounding.test_decisions import BOX, NUT, SCREW, TRAY, Table, nut, table, thing
 
 
@@ -106,3 +107,26 @@ def test_a_colon_list_after_the_parts_moves_only_the_parts_listed(
         ("place", t["Nut", "red"]), ("place", t["Washer", "gray"])]
     assert all(s.destination is not None and s.destination.name == t["Box", "gray"]
                for s in plan.steps)
+
+
+def test_except_inside_a_relative_clause_leaves_out_what_follows(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    # "that is red except big" chose the big red nut, the one left out
+    t = table(memory, validator, nut(0.30, 0.10, "red"),
+              PerceivedObject(position=(0.40, -0.10, NUT[2] / 2), type="Nut", color="red",
+                              size="big", dimensions=NUT),
+              nut(0.35, 0.0, "blue"))
+    small_red = next(o.name for o in t.store.scene_objects()
+                     if o.color == "red" and o.size != "big")
+    assert t.targets("pick the nut that is red except big") == [small_red]
+    assert t.targets("pick nut that is red except big one") == [small_red]
+
+
+def test_a_distance_after_not_in_a_relative_clause_acts_on_nothing(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    # "that is red and not closest to you" picked the red nut closest to the robot
+    t = table(memory, validator, nut(0.30, 0.10, "red"), nut(0.45, -0.10, "red"))
+    frame = parse("pick the nut that is red and not closest to you", t.store.lexicon())
+    assert not frame.ok and frame.steps == []
+    assert frame.error == ("I cannot leave out an object by a distance: say which ones to take "
+                           "instead ('the nuts on the tray')")
