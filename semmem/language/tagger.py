@@ -11,6 +11,7 @@ wins over a function phrase, so that what the ontology says comes first.
 from __future__ import annotations
 
 import re
+from collections.abc import Collection
 from dataclasses import dataclass
 from typing import Any
 
@@ -179,6 +180,19 @@ class Vocabulary:
             j += 1
         return best if best is not None and "(" in best.words else None
 
+    def _article_dropped(self, words: list[str], i: int) -> Tag | None:
+        """A side, an end of a row or a relation said without its "the" ("put the nut on
+        left side", "pick nut on far right", "put nut to left of box"): the phrase with "the"
+        after its preposition, over the words as written. Without it, "on far right" was
+        "on" the rightmost object, and "pick front nut" any nut."""
+        if words[i] not in _DROPS_ITS_ARTICLE or i + 1 >= len(words) or words[i + 1] == "the":
+            return None
+        for length in range(min(self.max_len - 1, len(words) - i), 1, -1):
+            entry = self.function.get((words[i], "the", *words[i + 1:i + length]))
+            if entry is not None and entry[0] in ("side", "rowend", "rel", "fromside"):
+                return Tag(entry[0], entry[1], tuple(words[i:i + length]))
+        return None
+
     def tag(self, words: list[str], written: list[str] | None = None) -> list[Tag]:
         """Tag words by longest match over the domain and function phrases.
 
@@ -213,6 +227,9 @@ class Vocabulary:
                 if entry is not None:
                     found = Tag(entry[0], entry[1], key)
                     break
+            dropped = self._article_dropped(words, i)
+            if dropped is not None and (found is None or len(dropped.words) > len(found.words)):
+                found = dropped
             span = self._domain_across_parens(words, i)
             if span is not None and (found is None or len(span.words) > len(found.words)):
                 found = span
@@ -233,17 +250,18 @@ class Vocabulary:
                         found = Tag("unknown", original, (original,))
             tags.append(found)
             i += len(found.words)
-        return _in_context(tags)
+        return _in_context(tags, self.lexicon.placing)
 
 
-def _in_context(tags: list[Tag]) -> list[Tag]:
+def _in_context(tags: list[Tag], placing: Collection[str] = ()) -> list[Tag]:
     """Re-read the tags whose kind depends on their neighbours.
 
     - number words in a row are one number ("twenty one", "one hundred");
     - "on the left" / "to the right" followed by a noun is the preposition and "the left
       tray" ("put the washer on the left tray");
     - "front", "back", "rear" between a determiner or an adjective and a noun name the end of
-      a row ("the back black nut");
+      a row ("the back black nut"), and so right after a verb ("pick front nut"; not "back"
+      after a placing verb, ``placing``: "put back nut" puts the nut back);
     - a verb of the lexicon after a possessive or an article is a noun nobody defined ("put
       it in my hand");
     - "wait" opening an instruction before a comma is a correction marker ("wait, not the
@@ -275,7 +293,10 @@ def _in_context(tags: list[Tag]) -> list[Tag]:
             i += 1
             continue
         if (len(tag.words) == 1 and tag.words[0] in _ROW_WORDS and out and nxt is not None
-                and out[-1].kind in ("det", "quant", "num", "color", "size", "shape", "dem")
+                and (out[-1].kind in ("det", "quant", "num", "color", "size", "shape", "dem")
+                     # "pick front nut"; not "put back nut": a placing verb's "back"
+                     or (out[-1].kind == "action"
+                         and (tag.words[0] != "back" or out[-1].value not in placing)))
                 and nxt.kind in _NOUN_CONTINUES):
             out.append(Tag("extreme", _ROW_WORDS[tag.words[0]], tag.words))
             i += 1
@@ -318,6 +339,10 @@ def _in_context(tags: list[Tag]) -> list[Tag]:
 
 
 _UNIT_KINDS = ("num", "one")
+
+#: Prepositions whose "the" telegraphic instructions leave out before a side or an end of a
+#: row ("on left", "at back", "to left of"); not "in": "in front" is not "in the front".
+_DROPS_ITS_ARTICLE = frozenset({"on", "at", "to", "from"})
 
 
 def _number_in_words(tags: list[Tag], i: int) -> tuple[int, int] | None:

@@ -130,3 +130,17 @@ def test_a_distance_after_not_in_a_relative_clause_acts_on_nothing(
     assert not frame.ok and frame.steps == []
     assert frame.error == ("I cannot leave out an object by a distance: say which ones to take "
                            "instead ('the nuts on the tray')")
+
+
+def test_a_side_said_without_its_article_is_the_same_side(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    # "on far right" was "on" the rightmost object, "front nut" any nut
+    t = table(memory, validator, nut(0.30, 0.10, "green"), nut(0.40, 0.0, "blue"),
+              nut(0.50, -0.10, "red"))
+    for telegraphic, written in (("pick nut on far right", "pick the nut on the far right"),
+                                 ("pick front nut", "pick the front nut"),
+                                 ("pick back nut", "pick the back nut"),
+                                 ("pick nut on left", "pick the nut on the left")):
+        chosen = t.targets(telegraphic)
+        assert len(chosen) == 1 and chosen == t.targets(written), telegraphic
+    assert t.targets("pick nut on far right") == [t["Nut", "red"]]
