@@ -306,7 +306,8 @@ def _in_context(tags: list[Tag], placing: Collection[str] = ()) -> list[Tag]:
             out.append(Tag("unknown", tag.words[-1], tag.words))
             i += 1
             continue
-        if (not out and tag.kind == "unknown" and tag.value == "wait" and nxt is not None
+        if (all(t.kind in ("robot", "comma", "filler") for t in out)  # "YuMi, wait, …"
+                and tag.kind == "unknown" and tag.value == "wait" and nxt is not None
                 and nxt.kind == "comma"):
             out.append(Tag("corr", None, tag.words))
             i += 1

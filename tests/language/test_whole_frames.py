@@ -1115,6 +1115,21 @@ WHOLE: list[tuple[str, dict[str, Any]]] = [
                             'quantity': 1,
                             'ordinal': {'rank': 1, 'from': 'back'}},
                  'destination': None}]}),
+    # "wait, …" after the robot's name corrects as it does alone (it was a word not known)
+    ('YuMi, wait, the blue one',
+     {'ok': True,
+      'actor': 'YuMi',
+      'steps': [{'action': None,
+                 'object': {'type': None, 'color': 'blue', 'quantity': 1},
+                 'destination': None}],
+      'correction': True}),
+    ('hey YuMi, wait, the blue one',
+     {'ok': True,
+      'actor': 'YuMi',
+      'steps': [{'action': None,
+                 'object': {'type': None, 'color': 'blue', 'quantity': 1},
+                 'destination': None}],
+      'correction': True}),
 ]
 
 
