@@ -182,15 +182,19 @@ class Vocabulary:
 
     def _article_dropped(self, words: list[str], i: int) -> Tag | None:
         """A side, an end of a row or a relation said without its "the" ("put the nut on
-        left side", "pick nut on far right", "put nut to left of box"): the phrase with "the"
-        after its preposition, over the words as written. Without it, "on far right" was
-        "on" the rightmost object, and "pick front nut" any nut."""
-        if words[i] not in _DROPS_ITS_ARTICLE or i + 1 >= len(words) or words[i + 1] == "the":
-            return None
-        for length in range(min(self.max_len - 1, len(words) - i), 1, -1):
-            entry = self.function.get((words[i], "the", *words[i + 1:i + length]))
-            if entry is not None and entry[0] in ("side", "rowend", "rel", "fromside"):
-                return Tag(entry[0], entry[1], tuple(words[i:i + length]))
+        left side", "pick nut on far right", "put nut to left of box", "the nut farthest to
+        right"): the phrase with "the" after its preposition, over the words as written.
+        Without it, "on far right" was "on" the rightmost object, and "farthest to right"
+        the nut right of the robot and furthest from it."""
+        for at in range(i, min(i + 3, len(words) - 1)):  # "farthest to right": after "to"
+            if words[at] not in _DROPS_ITS_ARTICLE or words[at + 1] == "the":
+                continue
+            for length in range(min(self.max_len - 1, len(words) - i), at - i + 1, -1):
+                key = (*words[i:at + 1], "the", *words[at + 1:i + length])
+                entry = self.function.get(key)
+                if entry is not None and entry[0] in ("side", "rowend", "rel", "fromside",
+                                                      "extreme"):
+                    return Tag(entry[0], entry[1], tuple(words[i:i + length]))
         return None
 
     def tag(self, words: list[str], written: list[str] | None = None) -> list[Tag]:

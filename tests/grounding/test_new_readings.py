@@ -140,7 +140,11 @@ def test_a_side_said_without_its_article_is_the_same_side(
     for telegraphic, written in (("pick nut on far right", "pick the nut on the far right"),
                                  ("pick front nut", "pick the front nut"),
                                  ("pick back nut", "pick the back nut"),
-                                 ("pick nut on left", "pick the nut on the left")):
+                                 ("pick nut on left", "pick the nut on the left"),
+                                 ("pick nut farthest to right",
+                                  "pick the nut farthest to the right"),
+                                 ("pick second nut counting from right",
+                                  "pick the second nut counting from the right")):
         chosen = t.targets(telegraphic)
         assert len(chosen) == 1 and chosen == t.targets(written), telegraphic
     assert t.targets("pick nut on far right") == [t["Nut", "red"]]
