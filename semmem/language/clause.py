@@ -297,9 +297,9 @@ class ClauseReader:
     def _more_negated(self, cur: Cursor, target: NounPhrase) -> None:
         """ "except the red one and the blue one": a phrase with no head of its own after
         "and" is left out too (one with a head is the next object: "… and the screw")."""
-        while _is_and(cur.peek()):
+        while _is_and(cur.peek()) or (cur.kind() == "comma" and _is_and(cur.peek(1))):
             save = cur.i
-            cur.i += 1
+            cur.i += 2 if cur.kind() == "comma" else 1  # "except the red one, and the blue one"
             other = self._nps.read(cur) if cur.kind() in NP_START else None
             if other is not None and other.pronoun == "it" and other.type is None:
                 # "except the red one and it": left out too, or taken after all?

@@ -485,9 +485,10 @@ class NounPhraseReader:
                 cur.i = save
                 return None
             second = None
-            if relation == "between" and _is_and_tag(cur.peek()):
+            comma = cur.kind() == "comma" and _is_and_tag(cur.peek(1))  # "the box, and …"
+            if relation == "between" and (comma or _is_and_tag(cur.peek())):
                 keep = cur.i
-                cur.i += 1
+                cur.i += 2 if comma else 1
                 second = self.read(cur)
                 if second is None:
                     cur.i = keep

@@ -148,3 +148,13 @@ def test_a_side_said_without_its_article_is_the_same_side(
         chosen = t.targets(telegraphic)
         assert len(chosen) == 1 and chosen == t.targets(written), telegraphic
     assert t.targets("pick nut on far right") == [t["Nut", "red"]]
+
+
+def test_a_comma_before_and_keeps_what_is_left_out(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    # "except the red one, and the blue one" picked every nut but the red one, then the blue one
+    t = table(memory, validator, nut(0.30, 0.10, "red"), nut(0.40, 0.0, "blue"),
+              nut(0.50, -0.10, "green"))
+    plan = t.plan("pick all nuts except the red one, and the blue one")
+    assert plan.question is None
+    assert [s.target.name for s in plan.steps] == [t["Nut", "green"]]
