@@ -533,6 +533,8 @@ def function_phrases() -> dict[tuple[str, ...], Entry]:
         "save for",
         "with the exception of",
         "leave out",
+        "leaving out",
+        "not including",
         "but leave",
         "aside from",
     ):

@@ -1186,6 +1186,21 @@ WHOLE: list[tuple[str, dict[str, Any]]] = [
                 {'action': 'pick',
                  'object': {'type': 'Screw', 'quantity': 1},
                  'destination': None}]}),
+    # "leaving out", "not including" leave out (they were words not known, and asked about)
+    ('pick all nuts leaving out the red one',
+     {'ok': True,
+      'steps': [{'action': 'pick',
+                 'object': {'type': 'Nut', 'quantity': 'all', 'negated': {'color': 'red'}},
+                 'destination': None}]}),
+    ('pick the nuts, not including the one in the box',
+     {'ok': True,
+      'steps': [{'action': 'pick',
+                 'object': {'type': 'Nut',
+                            'quantity': 'all',
+                            'negated': {'relation': {'relation': 'in',
+                                                     'object': {'type': 'Box',
+                                                                'quantity': 1}}}},
+                 'destination': None}]}),
 ]
 
 
