@@ -281,6 +281,7 @@ class ClauseReader:
             else:
                 target.negated = {**(target.negated or {}), "relation": relation}
             return True, None
+        counted = _counted(cur)
         other = self._nps.read(cur)
         if other is None:
             return False, None
@@ -290,7 +291,8 @@ class ClauseReader:
                 cur.notes.append("I cannot tell what 'but …' says about the object after "
                                  "'not …': say it again as one phrase")
         else:
-            not_negated(cur, negate(target, other))
+            not_negated(cur, ["a number"] if counted and other.pronoun is None
+                        else negate(target, other))
             self._more_negated(cur, target)
         return True, moved
 
@@ -426,6 +428,14 @@ def _share_heads(objects: list[NounPhrase]) -> None:
         elif after:
             obj.type = after[0]
 
+
+
+def _counted(cur: Cursor) -> bool:
+    """ "one nut", "1 nut", "one of the nuts" at the cursor: a number, which leaves out one
+    object without saying which ("all but one nut" left out every nut)."""
+    tag = cur.peek()
+    return tag is not None and (tag.kind == "num" or (
+        tag.kind == "one" and cur.kind(1) in ("type", "of", "color", "size", "shape")))
 
 
 def _is_plural(np: NounPhrase) -> bool:

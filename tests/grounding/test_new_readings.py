@@ -158,3 +158,13 @@ def test_a_comma_before_and_keeps_what_is_left_out(
     plan = t.plan("pick all nuts except the red one, and the blue one")
     assert plan.question is None
     assert [s.target.name for s in plan.steps] == [t["Nut", "green"]]
+
+
+def test_all_but_one_nut_acts_on_nothing(memory: EmbeddedStore, validator: Validator) -> None:
+    # it was read as "everything that is not a nut": the screw, leaving both nuts
+    t = table(memory, validator, nut(0.30, 0.10, "red"), nut(0.40, 0.0, "blue"),
+              thing("Screw", 0.25, 0.25, 0.005, SCREW, "blue"))
+    for text in ("pick all but one nut", "pick everything but one nut", "pick all except 1 nut"):
+        frame = parse(text, t.store.lexicon())
+        assert (frame.ok, frame.steps) == (False, []), text
+        assert frame.error is not None and "by a number" in frame.error, text

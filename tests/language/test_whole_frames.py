@@ -1201,6 +1201,24 @@ WHOLE: list[tuple[str, dict[str, Any]]] = [
                                                      'object': {'type': 'Box',
                                                                 'quantity': 1}}}},
                  'destination': None}]}),
+    # leaving out a number of one (docs/language.md X33: "all but one nut" left out every nut)
+    ('pick all but one nut',
+     {'error': 'I cannot leave out an object by a number: say which ones to take instead '
+               "('the nuts on the tray')"}),
+    ('pick all but 1 nut',
+     {'error': 'I cannot leave out an object by a number: say which ones to take instead '
+               "('the nuts on the tray')"}),
+    ('pick everything but one nut',
+     {'error': 'I cannot leave out an object by a number: say which ones to take instead '
+               "('the nuts on the tray')"}),
+    ('pick all except one nut',
+     {'error': 'I cannot leave out an object by a number: say which ones to take instead '
+               "('the nuts on the tray')"}),
+    ('pick all but the nut',
+     {'ok': True,
+      'steps': [{'action': 'pick',
+                 'object': {'type': None, 'quantity': 'all', 'negated': {'type': 'Nut'}},
+                 'destination': None}]}),
 ]
 
 
