@@ -72,6 +72,9 @@ class Result:
     tests: int
     key: str
     """The mutant's fingerprint and its tests' (a result is reused while it matches)."""
+    code: str | None = None
+    """The mutant's fingerprint alone (its code, its function's, its file's); None in results
+    kept before 2026-12-25, which ``--unfinished`` takes as unchanged."""
 
 
 # ---------------------------------------------------------------------- results kept
@@ -205,6 +208,9 @@ def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
                 return False
             if name not in before:
                 return unfinished
+            kept_code = before[name].code
+            if unfinished and kept_code is not None and kept_code != mutants[name].fingerprint:
+                return True  # another mutant now: its file changed since it was killed
             return before[name].status not in KILLED
 
         names = [n for n in names if chosen(n)]
@@ -224,7 +230,7 @@ def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
             continue
         tests = killer_first(tests, kept.get(name))
         if not tests:
-            keep(Result(name, "no tests", None, 0.0, 0, key))
+            keep(Result(name, "no tests", None, 0.0, 0, key, mutant.fingerprint))
             continue
         limit = LIMIT_FACTOR * sum(coverage.durations.get(t, 1.0) for t in tests) \
             + LIMIT_CONSTANT
@@ -248,7 +254,7 @@ def run_package(package: str, sample_size: int, jobs: int, rerun: bool,
         def done(outcome: Outcome) -> None:
             counts[outcome.status] += 1
             keep(Result(outcome.mutant, outcome.status, outcome.killed_by, outcome.seconds,
-                        outcome.tests, keys[outcome.mutant]))
+                        outcome.tests, keys[outcome.mutant], mutants[outcome.mutant].fingerprint))
             finished = sum(counts.values())
             if finished % 50 == 0 or finished == len(todo):
                 print(f"  {finished}/{len(todo)} {dict(counts)} "
