@@ -305,6 +305,21 @@ def _in_context(tags: list[Tag], placing: Collection[str] = ()) -> list[Tag]:
             out.append(Tag("extreme", _ROW_WORDS[tag.words[0]], tag.words))
             i += 1
             continue
+        if (len(tag.words) == 1 and tag.words[0] in _SHADES and tag.kind in ("color", "unknown")
+                and nxt is not None and nxt.kind == "color"):
+            # "dark red" is red (it was black or red), "light blue" blue: a shade of a colour
+            out.append(Tag("color", nxt.value, (*tag.words, *nxt.words)))
+            i += 2
+            continue
+        after = tags[i + 2] if i + 2 < len(tags) else None
+        if (tag.kind == "rel" and tag.words == ("in",) and nxt is not None
+                and nxt.kind == "color" and out and out[-1].kind in ("type", "one", "ones")
+                and (after is None or after.kind not in _NOUN_CONTINUES)):
+            # "the nut in red" is red (it was a nut inside a red object): "in" and a colour
+            # with no noun after it say what colour the object is
+            out.append(Tag("relpron", None, tag.words))
+            i += 1
+            continue
         if tag.kind == "action" and out and out[-1].words[-1] in _BEFORE_NOUNS:
             # "my hand", "the lift": a verb of the lexicon used as a noun is not understood
             out.append(Tag("unknown", tag.words[-1], tag.words))
@@ -344,6 +359,9 @@ def _in_context(tags: list[Tag], placing: Collection[str] = ()) -> list[Tag]:
 
 
 _UNIT_KINDS = ("num", "one")
+
+#: Words for a shade of the colour after them ("dark" alone is the colour black).
+_SHADES = frozenset({"dark", "light", "bright", "pale", "deep"})
 
 #: Prepositions whose "the" telegraphic instructions leave out before a side or an end of a
 #: row ("on left", "at back", "to left of"); not "in": "in front" is not "in the front".

@@ -168,3 +168,13 @@ def test_all_but_one_nut_acts_on_nothing(memory: EmbeddedStore, validator: Valid
         frame = parse(text, t.store.lexicon())
         assert (frame.ok, frame.steps) == (False, []), text
         assert frame.error is not None and "by a number" in frame.error, text
+
+
+def test_a_shade_and_in_a_colour_name_the_colour(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    # "the dark red nut" was a black or red one; "the nut in red" one inside a red object
+    t = table(memory, validator, nut(0.30, 0.10, "red"), nut(0.40, 0.0, "black"),
+              nut(0.50, -0.10, "blue"))
+    assert t.targets("pick the dark red nut") == [t["Nut", "red"]]
+    assert t.targets("pick the nut in red") == [t["Nut", "red"]]
+    assert t.targets("pick the light blue nut") == [t["Nut", "blue"]]
