@@ -138,6 +138,8 @@ _REFUSED = {
     "away": "'{}' says where it must not be, not where it goes: say where to put it ('next "
             "to the box', 'in the tray')",
     "amount": "'{}': a distance I cannot measure; say where it goes ('left of the box')",
+    "nextwhich": "'next' between two objects: a place ('next to the box') or another object "
+                 "(', then the box')? say which",
 }
 _CACHE_SIZE = 8
 

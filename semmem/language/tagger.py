@@ -311,6 +311,14 @@ def _in_context(tags: list[Tag], placing: Collection[str] = ()) -> list[Tag]:
             out.append(Tag("color", nxt.value, (*tag.words, *nxt.words)))
             i += 2
             continue
+        if (tag.kind == "conj" and tag.words == ("next",) and out
+                and out[-1].kind in ("type", "one", "ones") and nxt is not None
+                and nxt.kind in ("det", "num", "type", "color", "size", "shape")):
+            # "pick the nut next the box": "next to the box", or "then the box"? (it picked
+            # the box too)
+            out.append(Tag("nextwhich", None, tag.words))
+            i += 1
+            continue
         after = tags[i + 2] if i + 2 < len(tags) else None
         if (tag.kind == "rel" and tag.words == ("in",) and nxt is not None
                 and nxt.kind == "color" and out and out[-1].kind in ("type", "one", "ones")

@@ -1261,6 +1261,22 @@ WHOLE: list[tuple[str, dict[str, Any]]] = [
       'steps': [{'action': 'pick',
                  'object': {'type': None, 'color': 'red', 'quantity': 1},
                  'destination': None}]}),
+    # "next" right between two objects: a place or another object? (docs/language.md X34: it
+    # picked the box as well); after a comma it is "then"
+    ('pick the nut next the box',
+     {'error': "'next' between two objects: a place ('next to the box') or another object (', "
+               "then the box')? say which"}),
+    ('pick the red nut next the blue screw',
+     {'error': "'next' between two objects: a place ('next to the box') or another object (', "
+               "then the box')? say which"}),
+    ('pick the nut, next the box',
+     {'ok': True,
+      'steps': [{'action': 'pick',
+                 'object': {'type': 'Nut', 'quantity': 1},
+                 'destination': None},
+                {'action': 'pick',
+                 'object': {'type': 'Box', 'quantity': 1},
+                 'destination': None}]}),
 ]
 
 
