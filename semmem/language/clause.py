@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import copy
 from dataclasses import dataclass
+from typing import Any
 
 from semmem.language.frames import NounPhrase, Relation, Step
 from semmem.language.nounphrase import (
@@ -368,6 +369,7 @@ class ClauseReader:
             for obj in objects:
                 if obj.type is None and obj.noun is None and obj.pronoun is None:
                     obj.type = head
+        _share_plural_clause(cur, objects)
         _share_heads(objects)
         return objects, listed_at
 
@@ -428,6 +430,35 @@ def _share_heads(objects: list[NounPhrase]) -> None:
         elif after:
             obj.type = after[0]
 
+
+
+def _share_plural_clause(cur: Cursor, objects: list[NounPhrase]) -> None:
+    """ "the nut and the screw that are red": a plural relative clause after singular phrases
+    is said of each (it was the red screw and any nut); refused when one of them says
+    otherwise ("the blue nut and the screw that are red")."""
+    said = cur.plural_clause.get(id(objects[-1])) if len(objects) > 1 else None
+    if not said or any(o.quantity != 1 or o.pronoun is not None for o in objects):
+        return
+    for obj in objects[:-1]:
+        for field, value in said.items():
+            mine = getattr(obj, field)
+            if mine is None or mine == [] or mine == {}:
+                setattr(obj, field, _copy_marked(cur, value))
+            elif mine != value:
+                cur.notes.append("'that are …' after two objects, one of which says otherwise: "
+                                 "say it of each ('the red nut and the red screw')")
+                return
+
+
+def _copy_marked(cur: Cursor, value: Any) -> Any:
+    """A deep copy of ``value`` whose relations keep the marks the cursor holds by id: fixed
+    to their phrase (a relative clause's "in the box" is no destination), said by a
+    comparative, or a defaulted anchor."""
+    memo: dict[int, Any] = {}
+    out = copy.deepcopy(value, memo)
+    for marks in (cur.fixed, cur.comparative, cur.defaulted):
+        marks.update(id(memo[i]) for i in list(memo) if i in marks)
+    return out
 
 
 def _counted(cur: Cursor) -> bool:

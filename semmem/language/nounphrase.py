@@ -39,6 +39,10 @@ _COMPARATIVES = frozenset({"closer", "nearer", "further", "farther"})
 #: Possessives, fillers of the grammar: "my box" is the box (as "the box").
 POSSESSIVES = frozenset({"my", "your", "our", "his", "her", "their", "its"})
 VIEW_RELATIONS = frozenset({"left_of", "right_of", "behind", "in_front_of"})
+#: What a relative clause can say of its phrase.
+_CLAUSE_FIELDS = ("color", "size", "shape", "colors", "relation", "relations", "negated",
+                  "superlative", "ordinal", "proximity")
+
 NP_START = frozenset(
     {
         "det",
@@ -97,6 +101,9 @@ class Cursor:
         #: ids of the proximities said by a comparative ("closer to the box"): after a
         #: placing verb with no destination they say where it goes, which no relation says
         self.comparative: set[int] = set()
+        #: what a plural relative clause ("… that are red") said of a singular phrase, by the
+        #: phrase's id: after "the nut and the screw" it is said of both
+        self.plural_clause: dict[int, dict[str, Any]] = {}
 
     def peek(self, ahead: int = 0) -> Tag | None:
         """The tag ``ahead`` places after the cursor, or None past the end."""
@@ -465,11 +472,18 @@ class NounPhraseReader:
             elif tag.kind in ("relpron", "dem") and (tag.kind == "relpron" or cur.kind(1) == "cop"):
                 save = cur.i
                 cur.i += 1
+                verb = cur.peek()  # "which are", "that are": said of several
+                plural = "are" in tag.words or (verb is not None and verb.kind == "cop"
+                                                and verb.words[0] == "are")
                 if tag.kind == "dem" or cur.kind() == "cop":
                     cur.skip(frozenset({"cop"}))
+                before = {f: copy.deepcopy(getattr(np, f)) for f in _CLAUSE_FIELDS}
                 if not self.predicate(cur, np):
                     cur.i = save
                     break
+                if plural and np.quantity == 1 and np.pronoun is None:
+                    cur.plural_clause[id(np)] = {
+                        f: getattr(np, f) for f in _CLAUSE_FIELDS if getattr(np, f) != before[f]}
             else:
                 break
         return np

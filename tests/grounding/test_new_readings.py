@@ -178,3 +178,13 @@ def test_a_shade_and_in_a_colour_name_the_colour(
     assert t.targets("pick the dark red nut") == [t["Nut", "red"]]
     assert t.targets("pick the nut in red") == [t["Nut", "red"]]
     assert t.targets("pick the light blue nut") == [t["Nut", "blue"]]
+
+
+def test_a_plural_relative_clause_is_said_of_each_object(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    # "the nut and the screw that are red" picked any nut (here the blue one) and the red screw
+    t = table(memory, validator, nut(0.30, 0.10, "blue"), nut(0.40, 0.0, "red"),
+              thing("Screw", 0.25, 0.25, 0.005, SCREW, "red"))
+    plan = t.plan("pick the nut and the screw that are red")
+    assert plan.question is None
+    assert [s.target.name for s in plan.steps] == [t["Nut", "red"], t["Screw", "red"]]
