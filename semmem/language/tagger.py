@@ -121,6 +121,9 @@ class Vocabulary:
             gerunds.update(w for w in gerund.split()[:1] if w not in plain_words)
         self.domain = domain
         self.function = function_phrases()
+        self._dropped = _without_article(self.function, domain)
+        self._dropped_first = frozenset(k[0] for k in self._dropped)
+        self._dropped_longest = max((len(k) for k in self._dropped), default=0)
         self.max_len = max(len(k) for k in (*domain, *self.function))
         domain_words = {w for key in domain for w in key} - gerunds
         function_words = {w for key in self.function for w in key}
@@ -186,15 +189,12 @@ class Vocabulary:
         right"): the phrase with "the" after its preposition, over the words as written.
         Without it, "on far right" was "on" the rightmost object, and "farthest to right"
         the nut right of the robot and furthest from it."""
-        for at in range(i, min(i + 3, len(words) - 1)):  # "farthest to right": after "to"
-            if words[at] not in _DROPS_ITS_ARTICLE or words[at + 1] == "the":
-                continue
-            for length in range(min(self.max_len - 1, len(words) - i), at - i + 1, -1):
-                key = (*words[i:at + 1], "the", *words[at + 1:i + length])
-                entry = self.function.get(key)
-                if entry is not None and entry[0] in ("side", "rowend", "rel", "fromside",
-                                                      "extreme"):
-                    return Tag(entry[0], entry[1], tuple(words[i:i + length]))
+        if words[i] not in self._dropped_first:
+            return None
+        for length in range(min(self._dropped_longest, len(words) - i), 1, -1):
+            entry = self._dropped.get(tuple(words[i:i + length]))
+            if entry is not None:
+                return Tag(entry[0], entry[1], tuple(words[i:i + length]))
         return None
 
     def tag(self, words: list[str], written: list[str] | None = None) -> list[Tag]:
@@ -374,6 +374,24 @@ _SHADES = frozenset({"dark", "light", "bright", "pale", "deep"})
 #: Prepositions whose "the" telegraphic instructions leave out before a side or an end of a
 #: row ("on left", "at back", "to left of"); not "in": "in front" is not "in the front".
 _DROPS_ITS_ARTICLE = frozenset({"on", "at", "to", "from"})
+_DROPPED_KINDS = frozenset({"side", "rowend", "rel", "fromside", "extreme"})
+
+
+def _without_article(function: dict[tuple[str, ...], Any],
+                     domain: dict[tuple[str, ...], Any]) -> dict[tuple[str, ...], Any]:
+    """The phrases of sides, row ends and relations with the "the" after a preposition left
+    out ("on far right" for "on the far right"), to their entries; a phrase that is a phrase
+    of its own without it is not among them."""
+    out: dict[tuple[str, ...], Any] = {}
+    for key, entry in function.items():
+        if entry[0] not in _DROPPED_KINDS:
+            continue
+        for at in range(min(3, len(key) - 1)):
+            if key[at] in _DROPS_ITS_ARTICLE and key[at + 1] == "the":
+                short = (*key[:at + 1], *key[at + 2:])
+                if len(short) > 1 and short not in function and short not in domain:
+                    out.setdefault(short, entry)
+    return out
 
 
 def _number_in_words(tags: list[Tag], i: int) -> tuple[int, int] | None:
