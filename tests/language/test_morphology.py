@@ -18,6 +18,10 @@ from semmem.language import morphology
         ("assembly", "assemblies"),
         ("tray", "trays"),
         ("brush", "brushes"),
+        ("waltz", "waltzes"),
+        ("match", "matches"),
+        ("toy", "toys"),
+        ("day", "days"),
         ("hex nut", "hex nuts"),
         ("glass", "glasses"),
         ("piece", "pieces"),
@@ -68,6 +72,8 @@ def test_singular(word: str, singular: str | None) -> None:
         ("long", "longest", "longer"),
         ("huge", "hugest", "huger"),
         ("thin", "thinnest", "thinner"),
+        ("dry", "driest", "drier"),
+        ("coy", "coyest", "coyer"),
     ],
 )
 def test_graded(adjective: str, superlative: str, comparative: str) -> None:
@@ -89,6 +95,13 @@ def test_graded(adjective: str, superlative: str, comparative: str) -> None:
         ("get", "getting"),
         ("insert", "inserting"),
         ("tie", "tying"),
+        # two syllables: no consonant doubled; "ee" keeps its "e"; "be", "use" lose none / theirs
+        ("visit", "visiting"),
+        ("open", "opening"),
+        ("see", "seeing"),
+        ("free", "freeing"),
+        ("be", "being"),
+        ("use", "using"),
         # two letters: no consonant doubled
         ("go", "going"),
         ("do", "doing"),
