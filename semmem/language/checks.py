@@ -35,7 +35,7 @@ def problems(frame: Frame) -> list[str]:
             out.append(f"the correction in {where} says nothing about what is meant")
         elif step.object is None:
             out.append(f"'{step.action}' in {where} has no object: say what to "
-                       f"{step.action or 'do'} ('{step.action or 'pick'} the nut')")
+                       f"{step.action} ('{step.action} the nut')")
         else:
             out.extend(_phrase_problems(step.object, where, role="object"))
         if step.destination is not None:

@@ -256,3 +256,17 @@ def test_a_local_name_is_what_follows_the_last_hash_or_slash() -> None:
     assert local_name("http://example.org/onto#parts/Nut") == "Nut"
     assert local_name("http://example.org/a/b/c/Hex Nut") == "Hex Nut"
     assert local_name("Nut") == "Nut"
+
+
+def test_a_clash_of_two_word_labels_is_named_as_written_once() -> None:
+    # "Hex  Nut" and "hex nut" are one word of the lexicon, named with single spaces
+    assert word_clashes([("type", "Nut", "Hex  Nut"), ("color", "red", "hex nut"),
+                         ("type", "Bolt", "bolt")]) == {
+        "hex nut": [("color", "red"), ("type", "Nut")]}
+
+
+def test_extending_reads_every_row_after_a_placing_one() -> None:
+    lex = Lexicon.from_rows([("type", "Nut", "nut"), ("action", "place", "put")])
+    extended = lex.extended([("placing", "place", ""), ("type", "Gear", "gear")])
+    assert extended.types == {"nut": "Nut", "gear": "Gear"}
+    assert extended.placing == frozenset({"place"})

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from semmem.language.normalize import tokenize
+from semmem.language.normalize import tokenize, unspoken_characters
 
 
 @pytest.mark.parametrize(
@@ -24,3 +24,16 @@ from semmem.language.normalize import tokenize
 )
 def test_tokenize(text: str, tokens: list[str]) -> None:
     assert tokenize(text) == tokens
+
+
+_EXPECTED = "expected words, numbers and the punctuation , . ; : ! ? - ' \" ( )"
+
+
+def test_unspoken_characters_are_named_control_and_code_together() -> None:
+    said = "the instruction contains characters that are not part of a spoken instruction: "
+    assert unspoken_characters("pick\x07 the {nut}", code=True) == (
+        f"{said}'\\x07' '{{' '}}'; {_EXPECTED}")
+    assert unspoken_characters("pick the {nut}", code=True) == f"{said}'{{' '}}'; {_EXPECTED}"
+    assert unspoken_characters("pick the {nut}") is None  # code characters only when asked
+    assert unspoken_characters("pick\x07 the nut") == f"{said}'\\x07'; {_EXPECTED}"
+    assert unspoken_characters("pick the nut, please!", code=True) is None

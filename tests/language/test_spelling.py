@@ -106,3 +106,11 @@ def test_known_only_words_are_kept_but_never_proposed() -> None:
     assert speller.is_known("setting")
     assert speller.correct("stting") == "sitting"
     assert speller.correct("settin") is None
+
+
+def test_two_letters_swapped_come_before_a_letter_left_out() -> None:
+    # "crae" is "care" with two letters swapped, and "crate" with one left out: the swap wins
+    speller = SpellingCorrector({"crate", "bolt", "farther"}, {"care", "lot", "rather"})
+    assert speller.correct("crae") == "care"
+    assert speller.correct("arther") == "rather"
+    assert speller.correct("olt") == "lot"
