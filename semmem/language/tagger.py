@@ -268,8 +268,12 @@ def _in_context(tags: list[Tag], placing: Collection[str] = ()) -> list[Tag]:
       after a placing verb, ``placing``: "put back nut" puts the nut back);
     - a verb of the lexicon after a possessive or an article is a noun nobody defined ("put
       it in my hand");
-    - "wait" opening an instruction before a comma is a correction marker ("wait, not the
-      nut, the washer");
+    - "wait" opening an instruction (after the robot's name too) before a comma is a
+      correction marker ("wait, not the nut, the washer");
+    - a shade before a colour is that colour ("dark red", "light blue"); "in" a colour with no
+      noun after it is the object's colour ("the nut in red");
+    - "next" right between two objects is asked about ("the nut next the box": "next to",
+      or "then"?);
     - "the same" before a noun or an adjective is ``same`` ("the same box"), else the pronoun
       "it" ("do the same", "pick the same");
     - "and next to …" is "and" and the relation "next to", not "and next" (then) and "to";
