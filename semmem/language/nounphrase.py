@@ -477,11 +477,13 @@ class NounPhraseReader:
                                                 and verb.words[0] == "are")
                 if tag.kind == "dem" or cur.kind() == "cop":
                     cur.skip(frozenset({"cop"}))
-                before = {f: copy.deepcopy(getattr(np, f)) for f in _CLAUSE_FIELDS}
+                shared = plural and np.quantity == 1 and np.pronoun is None
+                before = ({f: copy.deepcopy(getattr(np, f)) for f in _CLAUSE_FIELDS}
+                          if shared else {})
                 if not self.predicate(cur, np):
                     cur.i = save
                     break
-                if plural and np.quantity == 1 and np.pronoun is None:
+                if shared:
                     cur.plural_clause[id(np)] = {
                         f: getattr(np, f) for f in _CLAUSE_FIELDS if getattr(np, f) != before[f]}
             else:

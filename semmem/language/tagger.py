@@ -323,10 +323,9 @@ def _in_context(tags: list[Tag], placing: Collection[str] = ()) -> list[Tag]:
             out.append(Tag("nextwhich", None, tag.words))
             i += 1
             continue
-        after = tags[i + 2] if i + 2 < len(tags) else None
         if (tag.kind == "rel" and tag.words == ("in",) and nxt is not None
                 and nxt.kind == "color" and out and out[-1].kind in ("type", "one", "ones")
-                and (after is None or after.kind not in _NOUN_CONTINUES)):
+                and (i + 2 >= len(tags) or tags[i + 2].kind not in _NOUN_CONTINUES)):
             # "the nut in red" is red (it was a nut inside a red object): "in" and a colour
             # with no noun after it say what colour the object is
             out.append(Tag("relpron", None, tag.words))
