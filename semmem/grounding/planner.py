@@ -271,7 +271,8 @@ def _where_question(targets: Sequence[SceneObject], view: SceneView, vocab: Voca
         kind="ambiguous", step=step, subject=names,
         text=f"Where shall I put {names}? "
              + ("Name a container: " + ", ".join(o.name for o in containers) + "."
-                if containers else "I see no container to put it in."),
+                if containers else
+                f"I see no container to put {'it' if len(targets) == 1 else 'them'} in."),
         proposals=tuple(Proposal(answer=o.name, targets=(o.name,),
                                  reason=describe_object(o, vocab)) for o in containers),
         context={"role": "destination"})

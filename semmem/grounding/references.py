@@ -158,10 +158,12 @@ class ReferenceResolver:
         found = self._apply_negation(np, found, explanation, referents or others)
         negated_relation = (np.negated or {}).get("relation")
         if isinstance(negated_relation, Relation):
-            fitting = self._filter(negated_relation, found, referents, step, explanation)
-            if isinstance(fitting, Resolved):
-                return fitting
-            found = [o for o in found if o not in fitting]
+            related = self._related(negated_relation, found, referents, step, explanation)
+            if isinstance(related, Resolved):
+                return related
+            # an anchor is not in relation to itself, and is not what "not next to it" means
+            fitting, anchors = related
+            found = [o for o in found if o not in fitting and o not in anchors]
             explanation.append(f"not {negated_relation.relation.replace('_', ' ')}: "
                                f"{_names(found) or 'none'}")
         for relation in np.all_relations():
@@ -182,6 +184,14 @@ class ReferenceResolver:
                 step: int, explanation: list[str]) -> list[SceneObject] | Resolved:
         """The objects of ``found`` that stand in ``relation``; or a question/refusal when
         its anchor cannot be resolved."""
+        related = self._related(relation, found, referents, step, explanation)
+        return related if isinstance(related, Resolved) else related[0]
+
+    def _related(self, relation: Relation, found: list[SceneObject], referents: Sequence[str],
+                 step: int, explanation: list[str]
+                 ) -> tuple[list[SceneObject], list[SceneObject]] | Resolved:
+        """As ``_filter``, with the anchor objects the relation was taken to (none for the
+        table, the robot and the operator)."""
         words = relation.relation.replace("_", " ")
         anchor_np = relation.object
         if anchor_np.pronoun == "table":
@@ -193,7 +203,7 @@ class ReferenceResolver:
             boxes = self._containers() if found else []
             kept = [o for o in found if geometry.on_table(o, boxes)]
             explanation.append(f"on the table: {_names(kept) or 'none'}")
-            return kept
+            return kept, []
         if anchor_np.pronoun in ("me", "you") and relation.relation == "next_to":
             who = "me" if anchor_np.pronoun == "you" else "you"
             return Resolved(question=Question(
@@ -206,7 +216,7 @@ class ReferenceResolver:
             kept = [o for o in found if geometry.side_of_table(
                 relation.relation, o, anchor_np.pronoun)]
             explanation.append(f"{words} {anchor_np.pronoun}: {_names(kept) or 'none'}")
-            return kept
+            return kept, []
         if anchor_np.pronoun in ("me", "you"):
             return Resolved(question=Question(
                 kind=AMBIGUOUS, step=step, subject=anchor_np.pronoun, status="refused",
@@ -224,11 +234,13 @@ class ReferenceResolver:
             geometry.holds(relation.relation, o, a, relation.frame) for a in anchor.objects)]
         explanation.append(f"{words} {_names(anchor.objects)}: {_names(kept) or 'none'} of "
                            f"{_names(found) or 'none'}")
-        return kept
+        return kept, list(anchor.objects)
 
     def _between(self, relation: Relation, found: list[SceneObject],
                  first: list[SceneObject], referents: Sequence[str], step: int,
-                 explanation: list[str]) -> list[SceneObject] | Resolved:
+                 explanation: list[str]
+                 ) -> tuple[list[SceneObject], list[SceneObject]] | Resolved:
+        anchors = list(first)
         if relation.second is not None:
             other = self.resolve(relation.second, referents=referents, step=step,
                                  want_one=False, anchor=True)
@@ -236,12 +248,13 @@ class ReferenceResolver:
                 return _about_anchor(other)
             explanation.extend(other.explanation)
             pairs = [(b, c) for b in first for c in other.objects]
+            anchors += other.objects
         else:  # "between the two nuts"
             pairs = [(b, c) for i, b in enumerate(first) for c in first[i + 1:]]
         kept = [o for o in found if any(geometry.between(o, b, c) for b, c in pairs)]
         explanation.append(f"between {', '.join(f'{b.name} and {c.name}' for b, c in pairs)}: "
                            f"{_names(kept) or 'none'}")
-        return kept
+        return kept, anchors
 
     def _words(self, np: NounPhrase, phrase: str
                ) -> tuple[str, list[SceneObject], list[str]]:
@@ -692,7 +705,12 @@ def _about_anchor(resolved: Resolved) -> Resolved:
 
 
 def _ordinal_word(rank: int) -> str:
-    return _ORDINAL_WORDS[rank - 1] if 0 < rank <= len(_ORDINAL_WORDS) else f"#{rank}"
+    """ "third", "tenth", "11th", "22nd": words up to ten, then digits as people write them."""
+    if 0 < rank <= len(_ORDINAL_WORDS):
+        return _ORDINAL_WORDS[rank - 1]
+    suffix = "th" if rank % 100 in (11, 12, 13) else {1: "st", 2: "nd", 3: "rd"}.get(rank % 10,
+                                                                                   "th")
+    return f"{rank}{suffix}"
 
 
 def _differing(objects: Sequence[SceneObject]) -> list[str]:

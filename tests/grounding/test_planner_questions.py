@@ -186,6 +186,10 @@ def test_with_no_container_there_is_nowhere_to_propose(memory: EmbeddedStore,
         kind="ambiguous", subject="nut_1",
         text="Where shall I put nut_1? I see no container to put it in.",
         context={"role": "destination"})
+    assert asked(t, "place the nuts") == Question(
+        kind="ambiguous", subject="nut_1, nut_2",
+        text="Where shall I put nut_1, nut_2? I see no container to put them in.",
+        context={"role": "destination"})
 
 
 def test_an_ambiguous_destination_is_asked_as_the_destination(memory: EmbeddedStore,
@@ -228,6 +232,12 @@ def test_chosen_objects_the_scene_lost_are_asked_again_not_acted_on_in_part(
             Question(kind="ambiguous", status="no_match", subject="nut_9",
                      text="nut_9 is no longer in the scene (it changed after you chose); say "
                           "again what you mean.")
+    # two of them gone, at the second step: both named, the question at that step
+    assert asked(bench, "pick the screw and pick the nuts",
+                 PlanContext(chosen_objects={1: ["nut_8", "nut_1", "nut_9"]})) == \
+        Question(kind="ambiguous", status="no_match", step=1, subject="nut_8",
+                 text="nut_8, nut_9 are no longer in the scene (it changed after you chose); "
+                      "say again what you mean.")
 
 
 # ---------------------------------------------------------------------- what cannot be done

@@ -8,6 +8,8 @@ Each test asserts the objects chosen, or that nothing is planned and what is ask
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
 from semmem.memory.embedded import EmbeddedStore
@@ -37,6 +39,37 @@ def test_the_last_place_of_a_row_is_taken_and_one_past_it_is_asked(
     assert g.question.proposals == ()
     assert g.question.text == (f"There is no fourth nut from the left: only 3 fit "
                                f"({t['Nut', 'green']}, {t['Nut', 'blue']}, {t['Nut', 'red']}).")
+
+
+@pytest.mark.parametrize(("rank", "said"), [
+    ("tenth", "tenth"), ("11th", "11th"), ("12th", "12th"), ("13th", "13th"),
+    ("21st", "21st"), ("22nd", "22nd"), ("103rd", "103rd"), ("111th", "111th")])
+def test_a_place_far_past_the_end_is_named_as_it_was_said(
+        memory: EmbeddedStore, validator: Validator, rank: str, said: str) -> None:
+    t = _row(memory, validator)
+    g = t.plan(f"pick the {rank} nut from the left")
+    assert g.steps == [] and g.question is not None
+    assert g.question.text == (f"There is no {said} nut from the left: only 3 fit "
+                               f"({t['Nut', 'green']}, {t['Nut', 'blue']}, {t['Nut', 'red']}).")
+
+
+def test_too_few_anchors_for_between_are_counted_and_asked_about(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = _row(memory, validator)
+    g = t.plan("pick the nut between the two boxes")
+    assert g.steps == [] and g.question is not None
+    assert (g.question.kind, g.question.subject) == ("quantity", "box")
+    assert g.question.text == (f"You said 2 boxes, but I see only 1: {t['Box', 'gray']}. Say "
+                               "the instruction again naming the ones you mean.")
+    assert g.question.proposals == () and g.question.context == {"role": "anchor"}
+    assert g.explanation[-1] == "'box': 1 fit, not 2"
+    # more anchors than a question lists: ten by name and how many more
+    nuts = [nut(0.30 + 0.05 * (i % 4), -0.15 + 0.1 * (i // 4), "blue") for i in range(12)]
+    t = table(memory, validator, *nuts, thing("Screw", 0.25, 0.25, SCREW[2] / 2, SCREW, "red"))
+    g = t.plan("pick the screw between the two nuts")
+    assert g.question is not None and g.question.kind == "quantity"
+    named = ", ".join(f"nut_{i}" for i in range(1, 11))
+    assert g.question.text.startswith(f"You said 2 nuts, but I see 12: {named} and 2 more.")
 
 
 def test_the_last_place_of_a_ranking_by_distance_is_taken_and_one_past_it_is_asked(
@@ -163,6 +196,91 @@ def test_a_negated_list_of_types_excludes_each_of_them(
     kind, _, offered = t.asks("pick the object that is not a screw or a box")
     assert (kind, offered) == ("ambiguous", sorted(t["Nut", c] for c in ("green", "blue", "red")))
     assert t.targets("pick the objects that are neither nuts nor boxes") == [t["Screw", "red"]]
+
+
+def test_the_closest_match_of_a_negated_list_of_types_says_which_type_each_one_is(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """The red things are a nut and a screw: "not a nut or a screw" leaves none, and the
+    closest matches say which of the excluded types each one is."""
+    t = _row(memory, validator)
+    g = t.plan("pick the red object that is not a nut or a screw")
+    assert g.steps == [] and g.question is not None
+    assert g.question.kind == "closest_match"
+    box, red_nut, screw = t["Box", "gray"], t["Nut", "red"], t["Screw", "red"]
+    green, blue = t["Nut", "green"], t["Nut", "blue"]
+    assert g.question.text == (f"I see no red object that is not a nut or a screw. The closest "
+                               f"is {box}: {box} is a gray big box; is gray, not red. Do you "
+                               f"mean it?")
+    assert [p.reason for p in g.question.proposals] == [
+        f"{box} is a gray big box; is gray, not red",
+        f"{red_nut} is a red small nut; is a nut",
+        f"{screw} is a red small screw; is a screw",
+        f"{green} is a green small nut; is green, not red; is a nut",
+        f"{blue} is a blue small nut; is blue, not red; is a nut"]
+
+
+def test_a_negated_relation_never_leaves_its_own_anchor(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """Regression: the red nut is "not next to" itself, so "the nut not next to the red nut"
+    picked the red nut when the only other nut lay next to it. The anchor of a negated
+    relation is not one of the objects it leaves."""
+    t = table(memory, validator, nut(0.40, 0.10, "red"), nut(0.40, 0.14, "blue"),
+              thing("Box", 0.55, -0.20, 0.025, BOX, "red"),
+              thing("Box", 0.55, -0.05, 0.025, BOX, "blue"))
+    g = t.plan("pick the nut not next to the red nut")
+    assert g.steps == [] and g.question is not None
+    assert (g.question.kind, g.question.status) == ("closest_match", "no_match")
+    assert "not next to: none" in g.explanation
+    # with a third nut away from both, that one is meant
+    t = table(memory, validator, nut(0.40, 0.10, "red"), nut(0.40, 0.14, "blue"),
+              nut(0.30, -0.15, "green"))
+    assert t.targets("pick the nut not next to the red nut") == [t["Nut", "green"]]
+    assert t.targets("pick the nut that is not next to the blue nut") == [t["Nut", "green"]]
+    # the anchors of "between" are left out as well
+    t = _row(memory, validator)
+    assert t.targets("pick the nut not between the green nut and the red nut") == \
+        [t["Nut", "blue"]]
+    # a pronoun's referent as the anchor
+    kind, _, offered = t.asks("pick the object not in it", t["Nut", "green"])
+    assert kind == "ambiguous" and t["Nut", "green"] not in offered
+    assert sorted(offered) == sorted([t["Box", "gray"], t["Nut", "blue"], t["Nut", "red"],
+                                      t["Screw", "red"]])
+
+
+def test_the_explanation_says_each_negation_after_a_negated_relation(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """What a plan was chosen by names every negation, whatever comes before it."""
+    t = _row(memory, validator)
+    red = t["Nut", "red"]
+    g = t.plan("pick the nut that is not in the box and is not green or blue")
+    assert [s.target.name for s in g.steps] == [red]
+    assert f"not green or blue: {red}" in g.explanation
+    assert "not in: " + red in g.explanation
+    screw = t["Screw", "red"]
+    g = t.plan("pick the object that is not a nut or a box")
+    assert [s.target.name for s in g.steps] == [screw]
+    assert f"not a nut or a box: {screw}" in g.explanation
+    g = t.plan("pick the red thing not next to the red nut")
+    assert [s.target.name for s in g.steps] == [screw]
+    assert f"not next to: {screw}" in g.explanation
+
+
+def test_types_saved_without_labels_are_named_by_their_classes_in_negations(
+        memory: EmbeddedStore, validator: Validator, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A class Protégé saved without a label is named by its own name, in what a question
+    says was excluded and in why a closest match does not fit."""
+    t = _row(memory, validator)
+    vocab = memory.vocabulary()
+    bare = replace(vocab, labels={k: v for k, v in vocab.labels.items()
+                                  if k not in ("Nut", "Screw")})
+    monkeypatch.setattr(memory, "vocabulary", lambda: bare)
+    g = t.plan("pick the red object that is not a nut or a screw")
+    assert g.question is not None
+    assert g.question.text.startswith("I see no red object that is not a Nut or a Screw. ")
+    red_nut, screw = t["Nut", "red"], t["Screw", "red"]
+    reasons = [p.reason for p in g.question.proposals]
+    assert f"{red_nut} is a red small Nut; is a Nut" in reasons
+    assert f"{screw} is a red small Screw; is a Screw" in reasons
 
 
 def test_the_closest_match_of_a_negated_colour_says_the_colour_it_has(

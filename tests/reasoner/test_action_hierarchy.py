@@ -11,6 +11,7 @@ with Pick under a grouping class every pick action was gone ("No action lets YuM
 from __future__ import annotations
 
 from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -171,6 +172,24 @@ def test_a_verb_whose_actions_are_of_several_kinds_is_refused_not_guessed(
                                   "verb.")
     assert plan.question.context == {"object_type": "Nut", "kinds": ["Pick", "Place"]}
     assert grouped.scene_snapshot() == before
+    # the refusal names the step and the phrase it is about, and says why in the explanation
+    vocab = grouped.vocabulary()
+    choice = choose_action(grouped, vocab, term="manipulation", robot_type="YuMi",
+                           object_type="Nut", step=2, subject="the green nut")
+    assert choice.action is None and choice.question is not None
+    assert choice.explanation == "Manipulation Nut: actions of several kinds (Pick, Place)"
+    assert (choice.question.step, choice.question.subject) == (2, "the green nut")
+    unnamed = choose_action(grouped, vocab, term="manipulation", robot_type="YuMi",
+                            object_type="Nut")
+    assert unnamed.question is not None and unnamed.question.subject == "Nut"
+    # classes saved without labels are named by their own names
+    bare = replace(vocab, labels={})
+    choice = choose_action(grouped, bare, term="manipulation", robot_type="YuMi",
+                           object_type="Nut")
+    assert choice.question is not None
+    assert choice.question.text == ("'manipulation' names several kinds of action for a Nut "
+                                    "(Pick, Place), so I will not choose one. Say which, with "
+                                    "its own verb.")
     # a pick and a kind of pick are one line: "pick" still chooses between them
     washer = choose_action(grouped, grouped.vocabulary(), term="pick", robot_type="YuMi",
                            object_type="Washer")
