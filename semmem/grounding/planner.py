@@ -26,6 +26,7 @@ from semmem.grounding.references import (
     Resolved,
     SceneView,
     describe_object,
+    describe_phrase,
 )
 from semmem.language.checks import problems
 from semmem.language.frames import Frame, NounPhrase, Relation, Step
@@ -210,6 +211,15 @@ def check_frame(frame: Frame, view: SceneView, vocab: Vocabulary) -> Question | 
                 kind=AMBIGUOUS, step=index, subject=dest.relation, status="refused",
                 text=f"I cannot put things {dest.relation.replace('_', ' ')} objects; I can "
                      "put them in, on, next to, left or right of, behind or in front of one.")
+        if dest is not None and isinstance(dest.object.quantity, int) \
+                and dest.object.quantity > 1:
+            # "in the two boxes", "in both boxes": a place has one destination
+            said = describe_phrase(dest.object, vocab)
+            return Question(
+                kind=AMBIGUOUS, step=index, subject=said, status="refused",
+                text=f"I can put things {dest.relation.replace('_', ' ')} only one object at "
+                     f"a time, not {dest.object.quantity}: say which {said} you mean.",
+                context={"role": "destination"})
     return None
 
 

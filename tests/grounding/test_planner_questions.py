@@ -241,6 +241,48 @@ def test_chosen_objects_the_scene_lost_are_asked_again_not_acted_on_in_part(
 
 
 # ---------------------------------------------------------------------- what cannot be done
+@pytest.mark.parametrize(("text", "step", "words"), [
+    ("put the red nut in the two boxes", 0, "in only one object at a time, not 2: say which box"),
+    ("put the red nut in both boxes", 0, "in only one object at a time, not 2: say which box"),
+    ("pick the screw and put the red nut on the three nuts", 1,
+     "on only one object at a time, not 3: say which nut")])
+def test_a_place_into_several_destinations_is_refused_not_narrowed_to_one(
+        bench: Table, text: str, step: int, words: str) -> None:
+    """Regression: a destination's number was set to one before it was resolved, so "in the
+    two boxes" with one box in the cell put the nut in it, and with two would have asked
+    which as if one had been said."""
+    q = asked(bench, text)
+    assert (q.kind, q.status, q.step) == ("ambiguous", "refused", step)
+    assert q.text == f"I can put things {words} you mean."
+    assert q.context == {"role": "destination"}
+    # one of them, or the plural without a number, is still a destination to choose
+    assert steps(bench, "put the red nut in one of the boxes") == [
+        ("place", "nut_1", "box_1", "in", False)]
+
+
+def test_a_destination_named_by_a_pronoun_is_the_one_mentioned_before(bench: Table) -> None:
+    g = plan(bench, "put the red nut in it", PlanContext(last_referents=["tray_1"]))
+    assert [(s.target.name, s.destination.name if s.destination else None) for s in g.steps] \
+        == [("nut_1", "tray_1")]
+    assert all(s.actor == "yumi_1" for s in g.steps)
+
+
+def test_the_robot_itself_is_refused_with_the_verb_said(bench: Table) -> None:
+    assert asked(bench, "put yourself in the box") == Question(
+        kind="ambiguous", status="refused", subject="you",
+        text="I cannot place myself: I only handle the parts and containers on the table.")
+
+
+def test_an_ambiguous_destination_at_a_later_step_is_asked_at_that_step(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    t = Table(memory, validator, thing("Box", 0.45, -0.15, 0.025, BOX),
+              thing("Box", 0.45, 0.15, 0.025, BOX, "blue"), nut(0.30, 0.0, "red"),
+              thing("Screw", 0.38, 0.0, SCREW[2] / 2, SCREW, "blue"))
+    q = asked(t, "pick the screw and put the red nut in the box")
+    assert (q.kind, q.step, q.subject) == ("ambiguous", 1, "box")
+    assert q.context == {"role": "destination"}
+
+
 def test_an_object_cannot_be_put_in_or_on_itself(bench: Table) -> None:
     assert asked(bench, "put the box in the box") == Question(
         kind="ambiguous", status="refused", subject="box_1",
