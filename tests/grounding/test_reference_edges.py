@@ -263,6 +263,12 @@ def test_the_explanation_says_each_negation_after_a_negated_relation(
     g = t.plan("pick the red thing not next to the red nut")
     assert [s.target.name for s in g.steps] == [screw]
     assert f"not next to: {screw}" in g.explanation
+    g = t.plan("pick the object that is not red and not a nut")
+    assert f"not red, not a nut: {t['Box', 'gray']}" in g.explanation
+    # "not that one" is no part of what was not found: the screw was that one
+    g = t.plan("not that one, the screw", screw)
+    assert g.question is not None
+    assert g.question.text == "I see no screw, and nothing close to it."
 
 
 def test_types_saved_without_labels_are_named_by_their_classes_in_negations(
