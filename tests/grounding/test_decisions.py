@@ -268,6 +268,9 @@ def test_a_superlative_within_5_percent_of_volume_is_asked_about(
         assert t.targets("pick the nuts except the biggest") == sorted(
             [t["Nut", "green"], t["Nut", "blue"]])
     assert t.targets("pick the smallest nut") == [t["Nut", "blue"]]
+    # "except the smallest" leaves out the smallest, not the biggest
+    assert t.targets("pick all nuts except the smallest one") == sorted(
+        [t["Nut", "green"], t["Nut", "red"]])
 
 
 def test_a_superlative_over_an_object_of_unknown_size_is_asked_about(
