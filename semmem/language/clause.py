@@ -32,6 +32,7 @@ from semmem.language.nounphrase import (
     Cursor,
     NounPhraseReader,
     negate,
+    negate_relation,
     not_negated,
     operator_frame,
     operator_view,
@@ -280,7 +281,7 @@ class ClauseReader:
             if positive:
                 _locate(target, relation, cur.fixed)
             else:
-                target.negated = {**(target.negated or {}), "relation": relation}
+                negate_relation(cur, target, relation)
             return True, None
         counted = _counted(cur)
         other = self._nps.read(cur)

@@ -424,6 +424,11 @@ class NounPhraseReader:
                 np.relation = relation
                 if tag.value[1] == "src" or participle:
                     cur.fixed.add(id(np.relation))
+            elif tag.kind == "neg" and cur.depth > 0 and tag.words[0] in ("and", "but") \
+                    and cur.kind(1) in ("rel", "side"):
+                # "the nut left of the red nut and not left of the green nut": a relation
+                # joined after an anchor is said of the phrase the anchor belongs to
+                break
             elif tag.kind == "neg" and cur.kind(1) in ("rel", "side") and (
                 cur.kind(1) == "side" or cur.peek(1).value[1] in ("at", "src")  # type: ignore[union-attr]
             ):
@@ -436,7 +441,7 @@ class NounPhraseReader:
                 if relation is None:
                     cur.i = save
                     break
-                np.negated = {**(np.negated or {}), "relation": relation}
+                negate_relation(cur, np, relation)
                 if (cur.kind() == "but" and cur.kind(1) == "rel" and np.relation is None
                         and cur.peek(1).value[1] in ("at", "src")):  # type: ignore[union-attr]
                     # "the nut not in the box but in the tray": where it is, after all
@@ -711,7 +716,7 @@ class NounPhraseReader:
                     return said
                 cur.fixed.add(id(relation))
                 if fresh:
-                    np.negated = {**(np.negated or {}), "relation": relation}
+                    negate_relation(cur, np, relation)
                 elif np.relation is None:
                     np.relation = relation
                 else:  # "that is behind the clip and next to the washer"
@@ -814,7 +819,10 @@ def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
             getattr(other, a) for a in ATTRS):
         if other.relation is not None and other.pronoun in ("them", "that one"):
             # "except those in the box": what is in the box
-            target.negated = {**(target.negated or {}), "relation": other.relation}
+            if (target.negated or {}).get("relation") is not None:
+                lost.append("two places")
+            else:
+                target.negated = {**(target.negated or {}), "relation": other.relation}
         else:
             target.negated = {**(target.negated or {}), "pronoun": other.pronoun}
     for key in ATTRS:
@@ -828,7 +836,9 @@ def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
     if other.superlative is not None:
         target.negated = {**(target.negated or {}), "superlative": other.superlative}
     if other.relation is not None and other.pronoun is None:
-        if other.type in (None, target.type):  # "except the nut in the box"
+        if (target.negated or {}).get("relation") is not None:
+            lost.append("two places")
+        elif other.type in (None, target.type):  # "except the nut in the box"
             target.negated = {**(target.negated or {}), "relation": other.relation}
         else:
             lost.append("a type and a place together")
@@ -846,6 +856,15 @@ def not_negated(cur: Cursor, lost: list[str]) -> None:
     if lost:
         cur.notes.append(f"I cannot leave out an object by {lost[0]}: say which ones to take "
                          "instead ('the nuts on the tray')")
+
+
+def negate_relation(cur: Cursor, np: NounPhrase, relation: Relation) -> None:
+    """Leave out what stands in ``relation``; a second negated relation is refused (a frame's
+    negation holds one: "not in the box and not next to the screw" cannot be said)."""
+    if (np.negated or {}).get("relation") is not None:
+        not_negated(cur, ["two places"])
+        return
+    np.negated = {**(np.negated or {}), "relation": relation}
 
 
 def pronoun_with_relation(np: NounPhrase | None, fixed: set[int]) -> bool:

@@ -188,3 +188,34 @@ def test_a_plural_relative_clause_is_said_of_each_object(
     plan = t.plan("pick the nut and the screw that are red")
     assert plan.question is None
     assert [s.target.name for s in plan.steps] == [t["Nut", "red"], t["Screw", "red"]]
+
+
+def test_a_negated_relation_after_an_anchor_is_said_of_the_object(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """Regression: "and not left of the green nut" after "left of the red nut" was read as
+    said of the red nut, so the nut left of the red nut and not left of the green nut was
+    asked about between two, where only the blue one is both."""
+    t = table(memory, validator, nut(0.40, 0.10, "green"), nut(0.30, 0.0, "blue"),
+              nut(0.45, -0.10, "red"))
+    assert t.targets("pick the nut that is left of the red nut and not left of the green "
+                     "nut") == [t["Nut", "blue"]]
+    # only the blue nut is left of the red one and not left of the blue one, and it is the
+    # anchor of that negation, which never leaves its own anchor: asked, nothing picked
+    kind, _, _ = t.asks("pick the nut left of the red nut but not left of the blue nut")
+    assert kind == "closest_match"
+
+
+def test_two_negated_places_are_refused_not_one_of_them_dropped(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """One nut in the box, one next to the screw: "not in the box and not next to the screw"
+    fits neither. Read as "not in [the box that is not next to the screw]" it picked the nut
+    next to the screw; a frame's negation holds one relation, so the instruction is refused."""
+    t = table(memory, validator, thing("Box", 0.45, -0.15, 0.025, BOX),
+              nut(0.45, -0.15, "red"), nut(0.30, 0.20, "blue"),
+              thing("Screw", 0.30, 0.23, SCREW[2] / 2, SCREW, "blue"))
+    for text in ("pick the nut that is not in the box and not next to the screw",
+                 "pick the nuts except the one in the box and the one next to the screw"):
+        frame = parse(text, t.store.lexicon())
+        assert not frame.ok and frame.error is not None
+        assert "two places" in frame.error
+        assert ground(frame, t.store).steps == []
