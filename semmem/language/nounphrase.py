@@ -664,12 +664,19 @@ class NounPhraseReader:
         negate = False
         fresh = False  # a negation that has not yet applied to anything
         joined = False  # "… and": a further relation may follow
+        placed = False  # the last thing negated was a place
         while True:
             tag = cur.peek()
             if tag is None:
                 break
             if tag.kind in ("neg", "neither"):
                 negate = fresh = True
+            elif tag.kind in ("nor", "or") and negate and placed and cur.kind(1) == "det" \
+                    and cur.peek(1).words == ("the",):  # type: ignore[union-attr]
+                # "that is not next to the box or the tray": a second place left out ("or
+                # a screw" is a type left out, as after any negation)
+                not_negated(cur, ["two places"])
+                break
             elif tag.kind in ("nor", "or") and negate:
                 fresh = True
             elif tag.kind in ATTRS:
@@ -678,11 +685,11 @@ class NounPhraseReader:
                 else:
                     setattr(np, tag.kind, tag.value)
                 said = True
-                fresh = False
+                fresh = placed = False
             elif tag.kind == "type" and negate and fresh:
                 add_negated(np, "type", tag.value[0])
                 said = True
-                fresh = False
+                fresh = placed = False
             elif tag.kind == "super" and not negate:
                 np.superlative = tag.value
                 said = True
@@ -715,6 +722,7 @@ class NounPhraseReader:
                 if relation is None:
                     return said
                 cur.fixed.add(id(relation))
+                placed = fresh
                 if fresh:
                     negate_relation(cur, np, relation)
                 elif np.relation is None:

@@ -1425,6 +1425,31 @@ WHOLE: list[tuple[str, dict[str, Any]]] = [
     ('pick the nuts except the one in the box and the one next to the screw',
      {'error': 'I cannot leave out an object by two places: say which ones to take instead '
                "('the nuts on the tray')"}),
+    # a second place after 'or'/'nor' and 'the'; 'or a screw' is a type left out
+    ('pick the nut that is not next to the box or the tray',
+     {'error': 'I cannot leave out an object by two places: say which ones to take instead '
+               "('the nuts on the tray')"}),
+    ('pick the nut that is neither next to the box nor the tray',
+     {'error': 'I cannot leave out an object by two places: say which ones to take instead '
+               "('the nuts on the tray')"}),
+    ('pick the nut that is not in the box or a screw',
+     {'ok': True,
+      'steps': [{'action': 'pick',
+                 'object': {'type': 'Nut',
+                            'quantity': 1,
+                            'negated': {'relation': {'relation': 'in',
+                                                     'object': {'type': 'Box', 'quantity': 1}},
+                                        'type': 'Screw'}},
+                 'destination': None}]}),
+    ('pick the nut that is not in the box or red',
+     {'ok': True,
+      'steps': [{'action': 'pick',
+                 'object': {'type': 'Nut',
+                            'quantity': 1,
+                            'negated': {'relation': {'relation': 'in',
+                                                     'object': {'type': 'Box', 'quantity': 1}},
+                                        'color': 'red'}},
+                 'destination': None}]}),
 ]
 
 
