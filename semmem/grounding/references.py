@@ -561,6 +561,16 @@ class ReferenceResolver:
             return Resolved(objects=found, explanation=explanation)
         if wanted == 1:
             return self._ambiguous(np, found, phrase, step, explanation)
+        if len(found) > wanted and np.definite:
+            # "the two nuts", "both nuts", "all three nuts": particular ones, not any
+            shown = found[:MAX_LISTED]
+            more = f" and {len(found) - len(shown)} more" if len(found) > len(shown) else ""
+            return Resolved(question=Question(
+                kind=QUANTITY, step=step, subject=phrase,
+                text=f"Which {wanted} {self._noun(np, plural=True)} do you mean? {len(found)} "
+                     f"fit: {_names(shown)}{more}. Say the instruction again naming the ones "
+                     "you mean."),
+                explanation=explanation)
         if len(found) > wanted:
             chosen = sorted(found, key=_distance_to_robot)[:wanted]
             explanation.append(

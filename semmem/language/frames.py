@@ -113,6 +113,10 @@ class NounPhrase:
             the tray": ``relation`` left of the nut, ``relations`` in the tray).
         proximity: the nearest or furthest of what fits, from an anchor ("the nut closest to
             you").
+        definite: a number said of particular objects ("the two nuts", "both nuts", "all
+            three nuts"): exactly those are meant, so grounding asks which when more fit (for
+            "two nuts" any two do). Not part of the JSON frame, whose ``quantity`` is the
+            same either way.
     """
 
     type: str | None = None
@@ -129,6 +133,7 @@ class NounPhrase:
     ordinal: Ordinal | None = None
     relations: list[Relation] | None = None
     proximity: Proximity | None = None
+    definite: bool = False
 
     def to_json(self) -> dict[str, Any]:
         """The JSON form of docs/interfaces.md: a pronoun phrase is ``{"pronoun": …}`` with

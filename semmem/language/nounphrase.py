@@ -190,6 +190,8 @@ class NounPhraseReader:
             return self.postmodifiers(cur, np)
         quantity: Any = None
         seen_det = False
+        the = False  # "the" before a number: those objects ("the two nuts")
+        definite = False
         both = False  # "both the nut and the washer": "both" opens a coordination
         while True:
             tag = cur.peek()
@@ -201,6 +203,7 @@ class NounPhraseReader:
                 cur.i += 1
             elif tag.kind == "det":
                 seen_det = True
+                the = the or tag.value == "def"
                 if tag.value == "indef" and quantity is None:
                     quantity = 1
                 cur.i += 1
@@ -215,6 +218,7 @@ class NounPhraseReader:
                     # "5 20 nuts", "two of the three nuts": which number, is not said
                     cur.notes.append(f"'{_said(cur, start)} {tag.text}': two numbers for one "
                                      "object; say one ('two nuts', 'all three nuts')")
+                definite = the or quantity == "all" or tag.words == ("both",)  # "all three"
                 quantity = tag.value
                 both = tag.words == ("both",)
                 cur.i += 1
@@ -287,6 +291,7 @@ class NounPhraseReader:
                              "the left')")
         if both and not plural and np.pronoun is None and _is_and_tag(cur.peek()):
             np.quantity = 1  # "both the nut and the washer": one of each
+        np.definite = definite and isinstance(np.quantity, int) and np.quantity > 1
         if (np.ordinal is not None and np.ordinal.side is None and np.ordinal.frame is None
                 and np.proximity is not None and np.proximity.rank == 1):
             # "the second nut closest to you": the second closest, one rank, not two

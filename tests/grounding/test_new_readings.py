@@ -219,3 +219,28 @@ def test_two_negated_places_are_refused_not_one_of_them_dropped(
         assert not frame.ok and frame.error is not None
         assert "two places" in frame.error
         assert ground(frame, t.store).steps == []
+
+
+def test_a_number_said_of_particular_objects_is_asked_about_when_more_fit(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """Regression: "the two nuts" and "both nuts" with three nuts in the cell took the two
+    nearest the robot, as for "two nuts": the operator means two particular nuts, so which is
+    asked. With exactly that many, they are taken."""
+    t = table(memory, validator, nut(0.40, 0.10, "green"), nut(0.30, 0.0, "blue"),
+              nut(0.45, -0.10, "red"))
+    nuts = ", ".join(sorted(t["Nut", c] for c in ("green", "blue", "red")))
+    for text in ("pick the two nuts", "pick both nuts", "put the 2 nuts in the box"):
+        g = t.plan(text)
+        assert g.steps == [] and g.question is not None, text
+        assert g.question.kind == "quantity" and g.question.proposals == ()
+        assert g.question.text == (f"Which 2 nuts do you mean? 3 fit: {nuts}. Say the "
+                                   "instruction again naming the ones you mean.")
+    # any two: the two nearest the robot
+    assert t.targets("pick two nuts") == sorted([t["Nut", "blue"], t["Nut", "green"]])
+    assert t.targets("pick all three nuts") == sorted(t["Nut", c]
+                                                      for c in ("green", "blue", "red"))
+    t = table(memory, validator, nut(0.40, 0.10, "green"), nut(0.30, 0.0, "blue"))
+    assert t.targets("pick both nuts") == sorted([t["Nut", "blue"], t["Nut", "green"]])
+    t = table(memory, validator, *(nut(0.30 + 0.05 * i, 0.0, "blue") for i in range(4)))
+    g = t.plan("pick all three nuts")
+    assert g.steps == [] and g.question is not None and g.question.kind == "quantity"
