@@ -9,7 +9,7 @@ the question lists them and how they differ. Nothing is chosen on a guess.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from operator import attrgetter
 from typing import Any
@@ -157,25 +157,28 @@ class ReferenceResolver:
         type_name, found, explanation = self._words(np, phrase)
         found = self._apply_negation(np, found, explanation, referents or others)
         negated_relation = (np.negated or {}).get("relation")
+        anchored: set[str] = set()  # the anchors of the phrase's relations: never its object
         if isinstance(negated_relation, Relation):
             related = self._related(negated_relation, found, referents, step, explanation)
             if isinstance(related, Resolved):
                 return related
             # an anchor is not in relation to itself, and is not what "not next to it" means
             fitting, anchors = related
+            anchored.update(a.name for a in anchors)
             found = [o for o in found if o not in fitting and o not in anchors]
             explanation.append(f"not {negated_relation.relation.replace('_', ' ')}: "
                                f"{_names(found) or 'none'}")
         for relation in np.all_relations():
-            kept = self._filter(relation, found, referents, step, explanation)
-            if isinstance(kept, Resolved):
-                return kept
-            found = kept
+            related = self._related(relation, found, referents, step, explanation)
+            if isinstance(related, Resolved):
+                return related
+            found, anchors = related
+            anchored.update(a.name for a in anchors)
         if found and np.proximity is not None:
             return self._proximity(np, np.proximity, found, referents, phrase, step,
                                    explanation)
         if not found:
-            return self._closest(np, type_name, phrase, step, explanation)
+            return self._closest(np, type_name, phrase, step, explanation, leave_out=anchored)
         if np.ordinal is not None:
             return self._ordinal(np, found, phrase, step, explanation)
         return self._choose(np, found, phrase, step, explanation, want_one)
@@ -612,8 +615,8 @@ class ReferenceResolver:
             proposals=proposals), explanation=explanation)
 
     def _closest(self, np: NounPhrase, type_name: str, phrase: str, step: int,
-                 explanation: list[str]) -> Resolved:
-        ranked = self.closest(np, type_name)
+                 explanation: list[str], leave_out: Collection[str] = ()) -> Resolved:
+        ranked = self.closest(np, type_name, leave_out=leave_out)
         in_full = self._in_full(np, phrase)
         if not ranked:
             explanation.append(f"nothing fits '{phrase}' and nothing comes close")
@@ -629,14 +632,20 @@ class ReferenceResolver:
                  "Do you mean it?",
             proposals=tuple(ranked), context={"type": type_name}), explanation=explanation)
 
-    def closest(self, np: NounPhrase, type_name: str) -> list[Proposal]:
+    def closest(self, np: NounPhrase, type_name: str,
+                leave_out: Collection[str] = ()) -> list[Proposal]:
         """Objects that come close to ``np``, ranked: each attribute that differs costs 1,
-        each step through the type tree costs 1; at most ``MAX_PROPOSAL_COST``."""
-        pool = self._query(_widest_below_root(self.vocab, type_name), NounPhrase())
+        each step through the type tree costs 1; at most ``MAX_PROPOSAL_COST``. The objects
+        named in ``leave_out`` (the anchors of the phrase's relations: "the nut next to the
+        green nut" is not the green nut) are never proposed."""
+        pool = [o for o in self._query(_widest_below_root(self.vocab, type_name), NounPhrase())
+                if o.name not in leave_out]
         ranked = []
         if type_name not in ("PhysicalObject", "NewObject"):
             # an object memory could not type may be what a (newly learned) word names
             for obj in self._query("NewObject", NounPhrase()):
+                if obj.name in leave_out:
+                    continue
                 clash = [a for a in ATTRIBUTES
                          if getattr(np, a) is not None and getattr(obj, a) not in (None,
                                                                                 getattr(np, a))]

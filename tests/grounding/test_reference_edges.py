@@ -247,6 +247,25 @@ def test_a_negated_relation_never_leaves_its_own_anchor(
                                       t["Screw", "red"]])
 
 
+def test_a_closest_match_never_proposes_the_anchor_of_the_phrase(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """Regression: no nut lies next to the green nut, and the closest match offered the green
+    nut itself ("The closest is nut_1 … Do you mean it?"): a yes would have picked the anchor
+    of "next to the green nut"."""
+    t = _row(memory, validator)
+    green = t["Nut", "green"]
+    for text in ("pick the nut next to the green nut", "pick the nut left of the green nut",
+                 "pick the nut that is behind the green nut and not in the box"):
+        g = t.plan(text)
+        assert g.steps == [] and g.question is not None, text
+        assert g.question.kind == "closest_match", text
+        offered = [p.answer for p in g.question.proposals]
+        assert offered and green not in offered, (text, offered)
+        assert f"The closest is {green}" not in g.question.text
+    g = t.plan("pick the nut next to the green nut")
+    assert g.question is not None and g.question.proposals[0].answer == t["Nut", "blue"]
+
+
 def test_the_explanation_says_each_negation_after_a_negated_relation(
         memory: EmbeddedStore, validator: Validator) -> None:
     """What a plan was chosen by names every negation, whatever comes before it."""
