@@ -150,8 +150,10 @@ TEST_PATHS: dict[str, tuple[str, ...]] = {
                          "tests/reasoner/test_action_hierarchy.py", *_END_TO_END),
     "semmem/language": ("tests/language", "tests/grounding", *_END_TO_END),
     "semmem/learning": ("tests/learning", "tests/dialogue", "tests/cli", *_END_TO_END),
+    # the scene's index of entailed types (a defined class's members) is read only where a
+    # phrase names a defined class: the reasoner's grounding tests
     "semmem/memory": ("tests/memory", "tests/remote", "tests/learning", "tests/grounding",
-                      *_END_TO_END),
+                      "tests/reasoner/test_owl_semantics.py", *_END_TO_END),
     "semmem/actions": ("tests/actions/test_faults.py", "tests/actions/test_tactile.py",
                        "tests/actions/test_skills.py"),
 }

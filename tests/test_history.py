@@ -10,12 +10,14 @@ import json
 from collections.abc import Mapping
 from pathlib import Path
 
+import pytest
 from click.testing import CliRunner
 
 from semmem import history
 from semmem.actions.base import SkillOutcome
 from semmem.cli import main
 from semmem.dialogue.channels import NoInput, Scripted
+from semmem.errors import BadInputError
 from semmem.grounding.model import PlannedStep
 from semmem.learning.learner import Learner
 from semmem.learning.teaching import Lesson, lesson_learning
@@ -129,6 +131,35 @@ def test_the_history_is_bounded_and_its_oldest_episodes_become_counts(
         store.close()
 
 
+def test_the_history_settings_are_refused_one_past_their_documented_limits(
+        open_store: StoreOpener) -> None:
+    """10 to 1,000,000 episodes and 0 to 10,000,000 s of keeping unseen objects
+    (docs/interfaces.md), each accepted at the limit and refused one past it, with nothing
+    changed."""
+    store = open_store()
+    try:
+        assert history.set_settings(store, max_episodes=10).max_episodes == 10
+        assert history.set_settings(store, max_episodes=1_000_000).max_episodes == 1_000_000
+        assert history.set_settings(store, unseen_seconds=10_000_000.0).unseen_seconds == \
+            10_000_000.0
+        assert history.set_settings(store, unseen_seconds=0.0).unseen_seconds == 0.0
+        for kwargs, message in (
+                ({"max_episodes": 9}, "the history keeps 10 to 1,000,000 episodes; got 9"),
+                ({"max_episodes": 1_000_001},
+                 "the history keeps 10 to 1,000,000 episodes; got 1000001"),
+                ({"unseen_seconds": 10_000_001.0}, "expected 0 to 10,000,000 seconds for "
+                 "keeping unseen objects; got 10000001.0"),
+                ({"unseen_seconds": -1.0}, "expected 0 to 10,000,000 seconds for keeping "
+                 "unseen objects; got -1.0")):
+            with pytest.raises(BadInputError) as err:
+                history.set_settings(store, **kwargs)
+            assert str(err.value).splitlines()[0] == message
+        assert history.settings(store) == history.HistorySettings(max_episodes=1_000_000,
+                                                                  unseen_seconds=0.0)
+    finally:
+        store.close()
+
+
 def _learn_gizmo(store: KnowledgeStore, validator: Validator) -> None:
     result = Session(store, validator, Scripted(["nut"])).run("pick the gizmo")
     assert result.status == "done", result.to_json()
@@ -150,6 +181,10 @@ def test_unused_learned_knowledge_is_listed_until_it_is_used(
         # 'doodad' was said by the instruction it was learned in
         assert unused == {("Shift", "task"), ("shift_nut_taught", "action"),
                           ("slide", "word for Shift"), ("Sprocket", "type")}
+        sprocket = next(u for u in history.unused(store) if u.term == "Sprocket")
+        assert sprocket.to_json() == {"term": "Sprocket", "kind": "type",
+                                      "learned": sprocket.learned.isoformat(),
+                                      "episode": sprocket.episode}
         Session(store, validator, NoInput()).run("pick the sprocket")  # refused: named
         Session(store, validator, NoInput()).run("shift the green nut")
         assert {(u.term, u.kind) for u in history.unused(store)} == {("slide", "word for Shift")}
