@@ -88,6 +88,10 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
     robot_name, robot_type = robot
     out.explanation.append(f"actor: {robot_name} ({robot_type})")
     previous: list[str] = list(context.last_referents)
+    # the objects of the steps since the verb last changed: "them" in "pick the red nut and
+    # the green nut and put them in the box" is both nuts, though each nut is a step
+    group: list[str] = list(context.last_referents)
+    group_action: str | None = None
     resolver.mentioned = list(context.last_referents)
     for index, step in enumerate(frame.steps):
         term = step.action or context.last_action or "pick"
@@ -98,7 +102,11 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
                                    "where the cell hands parts over")
             step = replace(step, action="pick", destination=None)
             term = "pick"
-        targets = _targets(step, index, frame, resolver, context, previous, out)
+        # "them" after a step of one object: the objects of the steps before it with that
+        # verb; after a step of several ("pick the screw, then the nuts and put them …"), those
+        them = step.object is not None and step.object.pronoun == "them" and len(previous) < 2
+        targets = _targets(step, index, frame, resolver, context, group if them else previous,
+                           out)
         if targets is None:
             return out
         destination = None
@@ -155,9 +163,12 @@ def ground(frame: Frame, store: KnowledgeStore, context: PlanContext | None = No
             ))
             _apply_effect(view, term, target, destination, relation, vocab)
         previous = [t.name for t in targets]
+        group = group + previous if term == group_action else list(previous)
+        group_action = term
         resolver.mentioned.extend(previous)
         if destination is not None:
             resolver.mentioned.append(destination.name)
+    out.steps = _pick_before_each_place(out.steps)
     _mark_holding(out.steps)
     return out
 
@@ -398,6 +409,35 @@ def _apply_effect(view: SceneView, term: str, target: SceneObject,
         view.removed.discard(target.name)
         view.moved[target.name] = replace(
             target, position=geometry.placed_position(target, destination, relation))
+
+
+def _pick_before_each_place(steps: list[PlannedStep]) -> list[PlannedStep]:
+    """Picks of several parts followed by their places ("pick the nuts and put them in the
+    box") in pairs, each pick just before its part's place: a pick that is not followed by its
+    place takes the part to the output bin, and the gripper holds one part at a time. Picks
+    whose part is not placed next keep their order, before the pairs."""
+    out: list[PlannedStep] = []
+    i = 0
+    while i < len(steps):
+        j = i
+        while j < len(steps) and steps[j].action == "pick":
+            j += 1
+        k = j
+        while k < len(steps) and steps[k].action != "pick":
+            k += 1
+        picks, rest = steps[i:j], steps[j:k]
+        by_target = {p.target.name: p for p in picks}
+        placed = [q.target.name for q in rest if q.target.name in by_target]
+        if len(by_target) == len(picks) and len(set(placed)) == len(placed):
+            out += [p for p in picks if p.target.name not in placed]
+            for step in rest:
+                if step.target.name in by_target:
+                    out.append(by_target[step.target.name])
+                out.append(step)
+        else:
+            out += picks + rest
+        i = k
+    return out
 
 
 def _mark_holding(steps: list[PlannedStep]) -> None:

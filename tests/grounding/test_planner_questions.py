@@ -398,3 +398,28 @@ def test_a_place_after_a_taught_pick_does_not_take_its_demonstration(
         assert "demonstration" not in placed.parameters
     finally:
         store.close()
+
+
+def test_them_after_picks_of_one_part_each_is_all_of_them_placed_one_at_a_time(
+        bench: Table) -> None:
+    """Regression: "pick the red nut and the green nut and put them in the box" placed only
+    the green nut ("them" was the last step's part), and the red nut, picked without being
+    kept, went to the output bin. Each part is now picked just before its place and held
+    for it."""
+    both = [("pick", "nut_1", None, None, True), ("place", "nut_1", "box_1", "in", False),
+            ("pick", "nut_2", None, None, True), ("place", "nut_2", "box_1", "in", False)]
+    assert steps(bench, "pick the red nut and the green nut and put them in the box") == both
+    assert steps(bench, "pick the red nut, pick the green nut and put them in the box") == both
+    assert steps(bench, "pick the nuts and put them in the box") == both
+    # after a step of several parts, "them" is those: the screw is only picked
+    assert steps(bench, "pick the screw and then pick the nuts and put them on the tray") == [
+        ("pick", "screw_1", None, None, False), ("pick", "nut_1", None, None, True),
+        ("place", "nut_1", "tray_1", "on", False), ("pick", "nut_2", None, None, True),
+        ("place", "nut_2", "tray_1", "on", False)]
+    # "it" is the last part; the first is only picked
+    assert steps(bench, "pick the red nut, pick the green nut and put it in the box") == [
+        ("pick", "nut_1", None, None, False), ("pick", "nut_2", None, None, True),
+        ("place", "nut_2", "box_1", "in", False)]
+    # a part placed twice keeps its order
+    assert steps(bench, "put the red nut in the box and then put it on the tray") == [
+        ("place", "nut_1", "box_1", "in", False), ("place", "nut_1", "tray_1", "on", False)]
