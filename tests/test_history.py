@@ -247,3 +247,24 @@ def test_history_command_lists_prints_json_and_answers_sparql(tmp_path: Path) ->
     assert bad.exit_code == 2 and "keeps 10 to" in bad.stderr
     assert json.loads(runner.invoke(main, ["history", "--json", "--memory", str(memory)]
                                     ).stdout)["settings"]["max_episodes"] == 1000
+
+
+def test_a_summary_counts_every_episode_it_replaces() -> None:
+    """Three refused instructions and a learning step in one summary: the counts are 3 and 1
+    (with summaries of one episode each, as a small limit made them before they were merged,
+    a count that was set instead of added would still read right)."""
+    when = dt.datetime(2026, 12, 25, 10, 0, tzinfo=dt.UTC)
+    old = [history.Episode(id=f"e{k}", kind="instruction", time=when + dt.timedelta(minutes=k),
+                           cell="cell_1", instruction="pick the gizmo", status="refused",
+                           words=("pick",))
+           for k in range(3)]
+    old.append(history.Episode(id="e3", kind="learning", time=when + dt.timedelta(minutes=3),
+                               cell="cell_1"))
+    change = history.summary_change(old)
+    by_node: dict[object, dict[str, object]] = {}
+    for subject, prop, value in change.add:
+        if getattr(prop, "local", "") in ("countKey", "count"):
+            by_node.setdefault(subject, {})[prop.local] = value
+    counts = {str(d["countKey"]): int(str(d["count"])) for d in by_node.values()}
+    assert counts == {"episodes|instruction|refused": 3, "episodes|learning|-": 1,
+                      "word|pick": 3}
