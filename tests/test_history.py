@@ -181,6 +181,8 @@ def test_unused_learned_knowledge_is_listed_until_it_is_used(
         # 'doodad' was said by the instruction it was learned in
         assert unused == {("Shift", "task"), ("shift_nut_taught", "action"),
                           ("slide", "word for Shift"), ("Sprocket", "type")}
+        for term in history.unused(store):  # each says when it was learned
+            assert dt.datetime.fromisoformat(term.to_json()["learned"]) == term.learned
         sprocket = next(u for u in history.unused(store) if u.term == "Sprocket")
         assert sprocket.to_json() == {"term": "Sprocket", "kind": "type",
                                       "learned": sprocket.learned.isoformat(),

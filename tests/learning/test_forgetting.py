@@ -14,6 +14,7 @@ from semmem.cli import main
 from semmem.dialogue.channels import NoInput, Scripted
 from semmem.errors import BadInputError
 from semmem.learning.forgetting import forget, plan_forgetting, plan_undoing
+from semmem.memory.embedded import EmbeddedStore
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.store import KnowledgeStore
@@ -59,9 +60,15 @@ def test_forgetting_a_type_restores_what_memory_answered_before(
         assert Session(store, validator, NoInput()).run("pick the sprocket").status == "done"
         with pytest.raises(BadInputError, match="later steps build on it"):
             forget(store, validator, "sprocket")
+        version = store.scene_version()
         done = forget(store, validator, "sprocket", cascade=True)
         assert len(done.steps) == 2
         assert "new_obj_1 is a NewObject again" in done.facts
+        # the scene changed (new_obj_1 re-typed): a new revision, so that a change planned on
+        # the old one is refused and cached snapshots are read again
+        assert store.scene_version() != version
+        if isinstance(store, EmbeddedStore):
+            assert int(str(store.scene_version())) == int(str(version)) + 1
         _same(before, _state(store, validator))
         store.close()
         store = open_store()  # and so it stays
