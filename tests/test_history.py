@@ -160,6 +160,21 @@ def test_the_history_settings_are_refused_one_past_their_documented_limits(
         store.close()
 
 
+def test_an_instruction_keeps_the_questions_asked_and_the_answers_given(
+        open_store: StoreOpener, validator: Validator) -> None:
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        _learn_gizmo(store, validator)
+        episode = next(e for e in history.episodes(store) if e.kind == "instruction")
+        assert episode.instruction == "pick the gizmo"
+        pairs = episode.to_json()["exchanges"]
+        assert [p["answer"] for p in pairs] == ["nut"]
+        assert pairs[0]["question"].startswith("I do not know what a 'gizmo' is. ")
+    finally:
+        store.close()
+
+
 def _learn_gizmo(store: KnowledgeStore, validator: Validator) -> None:
     result = Session(store, validator, Scripted(["nut"])).run("pick the gizmo")
     assert result.status == "done", result.to_json()
