@@ -271,3 +271,34 @@ def test_own_learning_is_not_checked_again_but_another_cells_is(
     assert {"thingamajig", "whatsit"} <= set(words) and len(checks) == 2
     for s in (a, b):
         s.close()
+
+
+@pytest.mark.parametrize("scene", ["experiment1.yaml", "workbench.yaml"])
+def test_a_loaded_scene_exports_the_same_graph_as_on_the_embedded_store(
+        server: SparqlServer, validator: Validator, tmp_path: Path, scene: str) -> None:
+    """The same scene, loaded into both stores, is the same scene graph: its objects, their
+    qualities and poses, and the robot with its pose (x, y, z, roll, pitch, yaw)."""
+    remote = _remote(server)
+    embedded = EmbeddedStore(tmp_path / "m.sqlite3", skill_names=SKILLS)
+    try:
+        for store in (remote, embedded):
+            load_scene(store, read_scene_file(SCENES / scene), validator)
+        there, here = (_by_value(s.export("scene")) for s in (remote, embedded))
+        assert isomorphic(there, here), sorted(set(there) ^ set(here))[:6]
+    finally:
+        remote.close()
+        embedded.close()
+
+
+def _by_value(graph: rdflib.Graph) -> rdflib.Graph:
+    """The graph with every decimal or double literal as the double of its value. The remote
+    store writes poses and extents as xsd:double, the ontology's range; the embedded store's
+    export has them as xsd:decimal (owlready2 writes a float so), which this comparison
+    leaves aside."""
+    xsd = rdflib.namespace.XSD
+    out = rdflib.Graph()
+    for s, p, o in graph:
+        if isinstance(o, rdflib.Literal) and o.datatype in (xsd.decimal, xsd.double):
+            o = rdflib.Literal(float(o.toPython()), datatype=xsd.double)
+        out.add((s, p, o))
+    return out
