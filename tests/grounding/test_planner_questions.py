@@ -260,6 +260,18 @@ def test_a_place_into_several_destinations_is_refused_not_narrowed_to_one(
         ("place", "nut_1", "box_1", "in", False)]
 
 
+def test_a_plural_destination_with_several_that_fit_is_asked_about(
+        memory: EmbeddedStore, validator: Validator) -> None:
+    """"in the boxes" with two boxes: one destination, which is not said, so asked (the
+    phrase is taken as one box, never as the first of several)."""
+    t = Table(memory, validator, thing("Box", 0.45, -0.15, 0.025, BOX),
+              thing("Box", 0.45, 0.15, 0.025, BOX, "blue"), nut(0.30, 0.0, "red"))
+    q = asked(t, "put the red nut in the boxes")
+    assert (q.kind, q.subject) == ("ambiguous", "box")
+    assert sorted(p.answer for p in q.proposals) == ["box_1", "box_2"]
+    assert q.context == {"role": "destination"}
+
+
 def test_a_destination_named_by_a_pronoun_is_the_one_mentioned_before(bench: Table) -> None:
     g = plan(bench, "put the red nut in it", PlanContext(last_referents=["tray_1"]))
     assert [(s.target.name, s.destination.name if s.destination else None) for s in g.steps] \
