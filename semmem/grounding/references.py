@@ -183,18 +183,12 @@ class ReferenceResolver:
             return self._ordinal(np, found, phrase, step, explanation)
         return self._choose(np, found, phrase, step, explanation, want_one)
 
-    def _filter(self, relation: Relation, found: list[SceneObject], referents: Sequence[str],
-                step: int, explanation: list[str]) -> list[SceneObject] | Resolved:
-        """The objects of ``found`` that stand in ``relation``; or a question/refusal when
-        its anchor cannot be resolved."""
-        related = self._related(relation, found, referents, step, explanation)
-        return related if isinstance(related, Resolved) else related[0]
-
     def _related(self, relation: Relation, found: list[SceneObject], referents: Sequence[str],
                  step: int, explanation: list[str]
                  ) -> tuple[list[SceneObject], list[SceneObject]] | Resolved:
-        """As ``_filter``, with the anchor objects the relation was taken to (none for the
-        table, the robot and the operator)."""
+        """The objects of ``found`` that stand in ``relation``, and the anchor objects it was
+        taken to (none for the table, the robot and the operator); or a question/refusal
+        when its anchor cannot be resolved."""
         words = relation.relation.replace("_", " ")
         anchor_np = relation.object
         if anchor_np.pronoun == "table":
@@ -566,13 +560,11 @@ class ReferenceResolver:
             return self._ambiguous(np, found, phrase, step, explanation)
         if len(found) > wanted and np.definite:
             # "the two nuts", "both nuts", "all three nuts": particular ones, not any
-            shown = found[:MAX_LISTED]
-            more = f" and {len(found) - len(shown)} more" if len(found) > len(shown) else ""
             return Resolved(question=Question(
                 kind=QUANTITY, step=step, subject=phrase,
                 text=f"Which {wanted} {self._noun(np, plural=True)} do you mean? {len(found)} "
-                     f"fit: {_names(shown)}{more}. Say the instruction again naming the ones "
-                     "you mean."),
+                     f"fit: {_listed(found)}. Say the instruction again naming the ones you "
+                     "mean."),
                 explanation=explanation)
         if len(found) > wanted:
             chosen = sorted(found, key=_distance_to_robot)[:wanted]
@@ -592,14 +584,12 @@ class ReferenceResolver:
                       phrase: str, step: int, explanation: list[str]) -> Resolved:
         """ "between the two boxes" with three boxes (or one): which are meant is a guess, so
         it is asked (the caller makes it a question about the anchor)."""
-        shown = found[:MAX_LISTED]
-        more = f" and {len(found) - len(shown)} more" if len(found) > len(shown) else ""
         seen = "only " if len(found) < quantity else ""
         explanation.append(f"'{phrase}': {len(found)} fit, not {quantity}")
         return Resolved(question=Question(
             kind=QUANTITY, step=step, subject=phrase,
             text=f"You said {quantity} {self._noun(np, plural=True)}, but I see {seen}"
-                 f"{len(found)}: {_names(shown)}{more}."), explanation=explanation)
+                 f"{len(found)}: {_listed(found)}."), explanation=explanation)
 
     def _ambiguous(self, np: NounPhrase, found: list[SceneObject], phrase: str, step: int,
                    explanation: list[str]) -> Resolved:
@@ -723,13 +713,19 @@ def _about_anchor(resolved: Resolved) -> Resolved:
     return Resolved(question=question, explanation=resolved.explanation)
 
 
+def _listed(objects: Sequence[SceneObject]) -> str:
+    """ "nut_1, nut_2" — at most ``MAX_LISTED`` names, then how many more ("… and 2 more")."""
+    more = len(objects) - MAX_LISTED
+    return _names(objects[:MAX_LISTED]) + (f" and {more} more" if more > 0 else "")
+
+
 def _ordinal_word(rank: int) -> str:
     """ "third", "tenth", "11th", "22nd": words up to ten, then digits as people write them."""
     if 0 < rank <= len(_ORDINAL_WORDS):
         return _ORDINAL_WORDS[rank - 1]
-    suffix = "th" if rank % 100 in (11, 12, 13) else {1: "st", 2: "nd", 3: "rd"}.get(rank % 10,
-                                                                                   "th")
-    return f"{rank}{suffix}"
+    if rank % 100 in (11, 12, 13):
+        return f"{rank}th"
+    return f"{rank}" + {1: "st", 2: "nd", 3: "rd"}.get(rank % 10, "th")
 
 
 def _differing(objects: Sequence[SceneObject]) -> list[str]:

@@ -832,10 +832,7 @@ def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
             getattr(other, a) for a in ATTRS):
         if other.relation is not None and other.pronoun in ("them", "that one"):
             # "except those in the box": what is in the box
-            if (target.negated or {}).get("relation") is not None:
-                lost.append("two places")
-            else:
-                target.negated = {**(target.negated or {}), "relation": other.relation}
+            _leave_out_place(target, other.relation, lost)
         else:
             target.negated = {**(target.negated or {}), "pronoun": other.pronoun}
     for key in ATTRS:
@@ -849,10 +846,8 @@ def negate(target: NounPhrase, other: NounPhrase) -> list[str]:
     if other.superlative is not None:
         target.negated = {**(target.negated or {}), "superlative": other.superlative}
     if other.relation is not None and other.pronoun is None:
-        if (target.negated or {}).get("relation") is not None:
-            lost.append("two places")
-        elif other.type in (None, target.type):  # "except the nut in the box"
-            target.negated = {**(target.negated or {}), "relation": other.relation}
+        if other.type in (None, target.type) or (target.negated or {}).get("relation"):
+            _leave_out_place(target, other.relation, lost)  # "except the nut in the box"
         else:
             lost.append("a type and a place together")
     if other.ordinal is not None:
@@ -872,12 +867,20 @@ def not_negated(cur: Cursor, lost: list[str]) -> None:
 
 
 def negate_relation(cur: Cursor, np: NounPhrase, relation: Relation) -> None:
-    """Leave out what stands in ``relation``; a second negated relation is refused (a frame's
-    negation holds one: "not in the box and not next to the screw" cannot be said)."""
+    """Leave out what stands in ``relation``; a second negated relation is refused."""
+    lost: list[str] = []
+    _leave_out_place(np, relation, lost)
+    not_negated(cur, lost)
+
+
+def _leave_out_place(np: NounPhrase, relation: Relation, lost: list[str]) -> None:
+    """``relation`` as what ``np`` must not stand in, or "two places" in ``lost`` when it has
+    one already (a frame's negation holds one: "not in the box and not next to the screw"
+    cannot be said)."""
     if (np.negated or {}).get("relation") is not None:
-        not_negated(cur, ["two places"])
-        return
-    np.negated = {**(np.negated or {}), "relation": relation}
+        lost.append("two places")
+    else:
+        np.negated = {**(np.negated or {}), "relation": relation}
 
 
 def pronoun_with_relation(np: NounPhrase | None, fixed: set[int]) -> bool:
