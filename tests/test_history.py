@@ -220,10 +220,19 @@ def test_unseen_individuals_are_kept_for_the_set_time_then_dropped(
         without_screw = SceneSpec(objects=tuple(r for r in everything if r.type != "Screw"))
         load_observation(store, without_screw, validator, when=t0)
         assert "screw_1" in store.scene_snapshot() and "screw_1" in unseen_marks(store)
-        load_observation(store, without_screw, validator, when=t0 + dt.timedelta(seconds=59))
+        load_observation(store, without_screw, validator,
+                         when=t0 + dt.timedelta(seconds=59, milliseconds=500))
         assert "screw_1" in store.scene_snapshot()
-        load_observation(store, without_screw, validator, when=t0 + dt.timedelta(seconds=61))
+        load_observation(store, without_screw, validator, when=t0 + dt.timedelta(seconds=60))
         assert "screw_1" not in store.scene_snapshot() and unseen_marks(store) == {}
+        # two unseen at once: both kept, both marked
+        load_scene(store, SceneSpec(objects=tuple(everything)), validator)
+        only_box = SceneSpec(objects=tuple(r for r in everything if r.type == "Box"))
+        parts = {o.name for o in store.scene_objects() if o.type != "Box"}
+        assert len(parts) == 2
+        load_observation(store, only_box, validator, when=t0)
+        assert set(unseen_marks(store)) == parts and parts <= set(store.scene_snapshot())
+        load_scene(store, SceneSpec(objects=tuple(everything)), validator)
         # seen again: the mark goes; what the robot moved away goes at once
         without_nut = SceneSpec(objects=tuple(r for r in everything if r.type not in (
             "Nut", "Screw")))
@@ -246,6 +255,12 @@ def test_history_command_lists_prints_json_and_answers_sparql(tmp_path: Path) ->
                                            str(memory)]).stdout)
     assert [e["instruction"] for e in data["episodes"]] == ["pick the green nut",
                                                             "pick the blue screw"]
+    first = data["episodes"][0]
+    assert {k: first[k] for k in ("kind", "cell", "status", "steps", "candidates")} == {
+        "kind": "instruction", "cell": "default", "status": "done", "candidates": ["nut_1"],
+        "steps": [{"action": "pick_nut", "target": "nut_1", "type": "Nut",
+                   "destination": None, "executed": False, "success": None, "cause": None}]}
+    assert data["episodes"][1]["steps"][0]["type"] == "Screw"
     assert data["settings"] == {"max_episodes": 1000, "unseen_seconds": 0.0}
     query = tmp_path / "q.rq"
     query.write_text("PREFIX sm: <https://w3id.org/semmem/base#>\n"
@@ -285,3 +300,63 @@ def test_a_summary_counts_every_episode_it_replaces() -> None:
     counts = {str(d["countKey"]): int(str(d["count"])) for d in by_node.values()}
     assert counts == {"episodes|instruction|refused": 3, "episodes|learning|-": 1,
                       "word|pick": 3}
+
+
+def test_experience_is_described_with_every_cause_and_keeps_failing_at_two_failures() -> None:
+    """What ``semmem history --experience`` says of one action: each cause of its failures
+    with its count, most frequent first, and "keeps failing" from the second failure that
+    outnumbers its successes (not at one, not when it worked as often)."""
+    assert history.Experience().describe() == "never tried"
+    several = history.Experience(5, 1, causes=(("slipped", 3), ("no_grasp", 1)))
+    assert several.describe() == ("worked 1 of 5 times (slipped 3, no_grasp 1); "
+                                  "it keeps failing")
+    assert history.Experience(1, 0, causes=(("slipped", 1),)).describe() == \
+        "worked 0 of 1 times (slipped 1)"
+    assert history.Experience(4, 2).describe() == "worked 2 of 4 times"
+    assert history.Experience(5, 2).describe() == "worked 2 of 5 times; it keeps failing"
+
+
+def test_experience_counts_each_cause_per_action_and_type(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """Two failed picks of the nut and one of the screw: the causes are counted per action
+    and type, 2 and 1, not set or shared."""
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        cell = FakeCell(store, fails=frozenset({"pick_nut", "pick_screw"}))
+        for instruction in ("pick the green nut", "pick the blue screw", "pick the green nut"):
+            result = Session(store, validator, NoInput(), executor=cell).run(instruction)
+            assert result.steps[0].step.action_individual in ("pick_nut", "pick_screw")
+        found = experience(store)
+        nut, screw = found[("pick_nut", "Nut")], found[("pick_screw", "Screw")]
+        assert (nut.attempts, nut.successes, nut.causes) == (2, 0, (("slipped", 2),))
+        assert (screw.attempts, screw.successes, screw.causes) == (1, 0, (("slipped", 1),))
+        assert nut.describe() == "worked 0 of 2 times (slipped 2); it keeps failing"
+    finally:
+        store.close()
+
+
+def test_an_object_the_robot_moved_far_is_the_same_individual_with_unseen_kept(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """With unseen individuals kept, the nut the robot put 10 cm away is seen there as
+    nut_1 (moved), not as a new nut with nut_1 kept as unseen."""
+    from dataclasses import replace
+
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        history.set_settings(store, unseen_seconds=60.0)
+        records = []
+        for o in store.scene_objects():
+            record = o.to_perceived()
+            if o.name == "nut_1":
+                x, y, z = record.position
+                record = replace(record, position=(x, y - 0.10, z))
+            records.append(record)
+        load_observation(store, SceneSpec(objects=tuple(records)), validator,
+                         moved=frozenset({"nut_1"}))
+        nuts = [o for o in store.scene_objects() if o.type == "Nut"]
+        assert [o.name for o in nuts] == ["nut_1"] and unseen_marks(store) == {}
+        assert nuts[0].position[1] == pytest.approx(0.0)
+    finally:
+        store.close()

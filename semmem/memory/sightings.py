@@ -4,9 +4,10 @@ A camera misses objects for a moment (an arm in the way, a reflection, a part at
 the view). When the history's setting ``unseen_seconds`` is above 0, an observation of the
 cell (``load_observation``: the re-perception of ``semmem run``, ``semmem perceive`` and the
 API) keeps an individual that no record matches, and marks since when it is unseen (an
-``UnseenMark`` in the history graph); once it has been unseen longer than the setting, the
-next observation drops it from the scene graph. An individual the robot just moved and that
-is not seen (a part in the output bin) is dropped at once, as one seen again loses its mark.
+``UnseenMark`` in the history graph); once it has been unseen for the setting's seconds or
+longer, the next observation drops it from the scene graph. An individual the robot just
+moved and that is not seen (a part in the output bin) is dropped at once, as one seen again
+loses its mark.
 With the default of 0, an observation removes what it does not see at once, as a scene file
 load always does.
 """

@@ -280,7 +280,7 @@ class Validator:
             path = report.value(result, SH.resultPath)
             message = report.value(result, SH.resultMessage)
             value = report.value(result, SH.value)
-            field = _field_name(path, report)
+            field = _field_name(path, report, _shape_name(report, result, self._shapes))
             text = str(message) if message is not None else "does not conform"
             shown = _show(value)
             datatype = (_datatype_expected(report, result, self._shapes) if name_datatypes
@@ -386,7 +386,10 @@ def _record_where(nodes: dict[URIRef, int], node: object, origin: str) -> str:
     return _record_label(index, origin) if index is not None else str(node)
 
 
-def _field_name(path: object, report: rdflib.Graph) -> str:
+def _field_name(path: object, report: rdflib.Graph, shape_name: str | None = None) -> str:
+    """The field a result is about: a property's local name (a pose's as ``position[x]``), a
+    sequence path's first property; else the shape's ``sh:name`` (a path such as
+    ``subClassOf+``), else ``value`` (the node itself)."""
     if isinstance(path, URIRef):
         local = str(path).rsplit("#", 1)[-1]
         if local in _FIELD_PATHS:
@@ -395,12 +398,20 @@ def _field_name(path: object, report: rdflib.Graph) -> str:
         return local
     if isinstance(path, rdflib.BNode):
         # a sequence path (objectType / subClassOf*): name it by its first element
-        try:
-            first = next(iter(Collection(report, path)))
+        first = next(iter(Collection(report, path)), None)
+        if isinstance(first, URIRef):
             return _field_name(first, report)
-        except Exception:
-            return "value"
-    return "value"
+    return shape_name or "value"
+
+
+def _shape_name(report: rdflib.Graph, result: rdflib.term.Node,
+                shapes: rdflib.Graph) -> str | None:
+    """The ``sh:name`` of the property shape a result comes from, if it has one."""
+    shape = report.value(result, SH.sourceShape)
+    if shape is None:
+        return None
+    name = report.value(shape, SH.name) or shapes.value(shape, SH.name)
+    return str(name) if name is not None else None
 
 
 NUMBER_TYPES = frozenset({"xsd:double", "xsd:float", "xsd:decimal", "xsd:integer"})

@@ -40,5 +40,9 @@ def test_a_history_change_replaces_one_property_and_requires_what_it_says(
                                                   drop=(entry,), require=(entry,)))
         graph = store.history_graph()
         assert _values(graph, other) == {("count", "5")} and _values(graph, entry) == set()
+        # an empty change is written at once: nothing to write, nothing gone
+        before = len(store.history_graph())
+        assert store.update_history(HistoryChange()) is True
+        assert len(store.history_graph()) == before
     finally:
         store.close()

@@ -140,8 +140,11 @@ def test_changes_of_every_kind_keep_the_snapshot_equal_to_a_fresh_read(
     store = open_store()
     load_scene(store, frames(11, 1, 8)[0], validator)
     held = store.scene()
-    first = held.sorted_objects()[0]
+    first, second, third = held.sorted_objects()[:3]
     changes = [
+        # several objects in one change: one re-typed, one only moved
+        SceneChange(update=(replace(second, type="Clip", color="blue"),
+                            replace(third, position=(0.45, 0.0, 0.0), label="moved"))),
         SceneChange(update=(replace(first, type="Clip", color="blue", dimensions=(0.01,) * 3,
                                     orientation=(0, 0, 1), confidence=0.5, label="a clip"),)),
         SceneChange(update=(replace(first, type="Clip", dimensions=None, label=None,

@@ -137,3 +137,97 @@ def test_a_shapes_file_that_does_not_parse_is_named(tmp_path: Path) -> None:
     bad.write_text("@prefix sh: <http://www.w3.org/ns/shacl#> .\nthis is not turtle\n")
     with pytest.raises(OntologyError, match=f"shapes file '{bad}' does not parse"):
         Validator(bad)
+
+
+def test_a_load_time_datatype_violation_names_the_type_expected_and_an_iri_without_a_hash(
+        validator: Validator) -> None:
+    """A signature's size written as text is refused with the datatype its shape asks for;
+    an action individual of another namespace, with a slash and no ``#`` (as Protégé names
+    individuals of an ontology IRI without a fragment), is named by its whole IRI."""
+    import rdflib
+
+    from semmem.memory.files import packaged_ontology
+
+    graph = rdflib.Graph()
+    graph.parse(str(packaged_ontology()), format="xml")
+    base = rdflib.Namespace("https://w3id.org/semmem/base#")
+    graph.set((base.signature_nut, base.longSide, rdflib.Literal("0.02")))
+    problems = validator.check_action_graph(graph)
+    (problem,) = [p for p in problems if p.field == "longSide"]
+    assert problem.where == "signature 'signature_nut'"
+    assert problem.message.endswith(", as a number of type xsd:double"), problem.message
+    assert problem.value == "'0.02', a plain string", problem.value
+    graph.set((base.signature_nut, base.longSide, rdflib.Literal(0.02)))
+    other = rdflib.URIRef("http://example.org/cell/pick_bolt")
+    for p, o in graph.predicate_objects(base.pick_nut):
+        graph.add((other, p, o))
+    graph.set((other, base.skillName, rdflib.Literal("semmem.actions:run")))
+    (problem,) = validator.check_action_graph(graph)
+    assert problem.where == "action 'http://example.org/cell/pick_bolt'"
+
+
+def test_load_time_problems_name_the_field_of_a_path_and_show_the_value_by_its_local_name(
+        validator: Validator) -> None:
+    """The field of a sequence path (``objectType / subClassOf*``) is its first property; an
+    IRI value is shown by its local name, or whole when it has no ``#``; a problem of the
+    node itself (a signature's name) is of the field ``value``."""
+    import rdflib
+
+    from semmem.memory.files import packaged_ontology
+
+    graph = rdflib.Graph()
+    graph.parse(str(packaged_ontology()), format="xml")
+    base = rdflib.Namespace("https://w3id.org/semmem/base#")
+    graph.set((base.pick_nut, base.objectType, base.Green))
+    graph.set((base.signature_nut, base.seenColor, base.Nut))
+    graph.set((base.signature_nut, base.seenShape,
+               rdflib.URIRef("http://example.org/shapes/round")))
+    bad = base["Signature-Of-Bolt"]
+    for p, o in list(graph.predicate_objects(base.signature_screw)):
+        graph.add((bad, p, o))
+    found = {(p.where, p.field): (p.message, p.value)
+             for p in validator.check_action_graph(graph)}
+    assert found == {
+        ("action 'pick_nut'", "objectType"): (
+            "an action's object type must be a kind of PhysicalObject", None),
+        ("signature 'signature_nut'", "seenColor"): (
+            "seenColor must be one of the ontology's colours", "Nut"),
+        ("signature 'signature_nut'", "seenShape"): (
+            "seenShape must be one of the ontology's shapes", "http://example.org/shapes/round"),
+        ("signature 'Signature-Of-Bolt'", "value"): (
+            "a recognition signature's name is 'signature_' and lowercase letters, digits or "
+            "'_'", "Signature-Of-Bolt")}
+
+
+def test_a_learning_step_is_checked_and_each_problem_names_its_field(
+        validator: Validator, store: EmbeddedStore) -> None:
+    """What a dialogue or lesson would learn is refused with the field each shape is about:
+    a type whose parent is no kind of PhysicalObject (a path ``subClassOf+``, named by its
+    shape: ``parent``), a bad name and label, an action whose opening is out of range (a
+    number: its datatype named)."""
+    from semmem.memory.changes import Learning, NewAction, NewClass
+
+    vocab = store.vocabulary()
+    assert validator.check_learning(Learning(classes=(
+        NewClass(name="Sprocket", label="sprocket", parent="Part"),)), vocab) == []
+    (robot,) = validator.check_learning(Learning(classes=(
+        NewClass(name="Sprocket", label="sprocket", parent="Robot"),)), vocab)
+    assert (robot.where, robot.field, robot.message) == (
+        "learned term 'Sprocket'", "parent", "a learned type must be a kind of PhysicalObject")
+    named = {(p.field, p.value) for p in validator.check_learning(Learning(classes=(
+        NewClass(name="sprocket", label="Sprocket", parent="Part"),)), vocab)}
+    assert named == {("label", "'Sprocket'"), ("value", "sprocket")}
+    def action(width: float | str) -> Learning:
+        return Learning(actions=(NewAction(
+            name="pick_nut_wide", action_class="Pick", actor_type="YuMi", object_type="Nut",
+            skill="pick", parameters={"openWidth": width}),))
+
+    assert validator.check_learning(action(0.05), vocab) == []
+    (wide,) = validator.check_learning(action(0.2), vocab)
+    assert (wide.where, wide.field, wide.message, wide.value) == (
+        "learned term 'pick_nut_wide'", "openWidth",
+        "openWidth is the gripper opening in metres, 0 to 0.05", "'0.2'")
+    (text,) = validator.check_learning(action("wide"), vocab)
+    assert (text.message, text.value) == (
+        "openWidth is the gripper opening in metres, 0 to 0.05, as a number of type "
+        "xsd:double", "'wide', of type xsd:string")

@@ -363,16 +363,18 @@ def test_a_restriction_on_an_equivalent_property(tmp_path: Path) -> None:
 
 
 def test_the_entailed_types_follow_the_snapshot_kept_in_place(tmp_path: Path) -> None:
-    # gold, written before the run: nut_1 taken away and part_2 repainted red leave the red
-    # parts bolt_1, clip_1, part_1 and part_2 as hazards (WarningPart ≡ Part ⊓ hasColor red)
-    gold = {"bolt_1", "clip_1", "part_1", "part_2"}
+    # gold, written before the run: nut_1 taken away, part_2 repainted red and clip_1
+    # repainted green leave the red parts bolt_1, part_1 and part_2 as hazards
+    # (WarningPart ≡ Part ⊓ hasColor red): an object leaves a defined class it no longer fits
+    gold = {"bolt_1", "part_1", "part_2"}
     store = _store_on(tmp_path, "memory.owl", with_fragment(DEFINED_RDFXML))
     try:
         load_scene(store, workshop_scene(), Validator(packaged_shapes()))
         assert targets(store, "pick all the hazards") == GOLD["hazard"]  # index built
         snapshot = store.scene()
-        repainted = replace(snapshot.objects["part_2"], color="red")
-        store.apply_scene_change(SceneChange(update=(repainted,), remove=("nut_1",),
+        repainted = (replace(snapshot.objects["part_2"], color="red"),
+                     replace(snapshot.objects["clip_1"], color="green"))
+        store.apply_scene_change(SceneChange(update=repainted, remove=("nut_1",),
                                              basis=snapshot.version))
         assert store.scene() is snapshot  # kept in place, not read again
         assert targets(store, "pick all the hazards") == gold

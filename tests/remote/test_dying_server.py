@@ -8,6 +8,7 @@ server (SIGKILL) during a large update and starting it again on the same data.
 
 from __future__ import annotations
 
+import datetime as dt
 import json
 import logging
 import signal
@@ -75,8 +76,12 @@ def test_a_server_gone_mid_update_is_reported_unknown_and_settled_at_the_next_ca
     with pytest.raises(OutcomeUnknownError, match="may or may not have been applied") as info:
         load_scene(store, _scene(4), validator)
     assert "next call" in str(info.value)
-    assert [json.loads(line)["what"] for line in journal.read_text().splitlines()] == [
-        "scene change of cell 'default'"]
+    (noted,) = [json.loads(line) for line in journal.read_text().splitlines()]
+    assert noted["what"] == "scene change of cell 'default'"
+    assert (noted["cell"], noted["server"]) == ("default", proxy.url_for(server.update_url))
+    sent = dt.datetime.fromisoformat(noted["sent"])  # UTC, to the second
+    assert sent.utcoffset() == dt.timedelta(0) and sent.microsecond == 0
+    assert abs((dt.datetime.now(dt.UTC) - sent).total_seconds()) < 120
     proxy.down = False
     with caplog.at_level(logging.WARNING, logger="semmem"):
         later = _open(server, proxy, journal)  # the next command
@@ -160,3 +165,27 @@ def test_an_oxigraph_server_killed_during_a_large_update(tmp_path: Path,
         srv.update("DROP ALL")
         srv.stop()
         assert elapsed < 60
+
+
+def test_a_lost_answer_does_not_make_a_stale_snapshot_current(
+        server: SparqlServer, proxy: DyingProxy, validator: Validator, tmp_path: Path) -> None:
+    """Another process removed an object since this store read the scene; this store then
+    sends a change with no basis and its answer is lost. The change was applied, but
+    whether the scene was still as read is not known: the next read is a fresh one, and
+    sees the other process's removal."""
+    from dataclasses import replace
+
+    from semmem.memory.changes import SceneChange
+
+    store = _open(server, proxy, tmp_path / "outcomes.jsonl")
+    other = RemoteStore(server.query_url, update_url=server.update_url, skill_names=SKILLS)
+    load_scene(store, _scene(3), validator)
+    first, second, third = sorted(store.scene_objects(), key=lambda o: o.name)
+    other.apply_scene_change(SceneChange(remove=(third.name,)))
+    proxy.sabotage = Sabotage.DROP_ANSWER
+    store.apply_scene_change(SceneChange(update=(replace(first, color="blue"),)))
+    assert not (tmp_path / "outcomes.jsonl").exists()  # the marker says it was applied
+    seen = {o.name: o.color for o in store.scene_objects()}
+    assert seen == {first.name: "blue", second.name: "green"}
+    other.close()
+    store.close()

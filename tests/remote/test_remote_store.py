@@ -291,14 +291,45 @@ def test_a_loaded_scene_exports_the_same_graph_as_on_the_embedded_store(
 
 
 def _by_value(graph: rdflib.Graph) -> rdflib.Graph:
-    """The graph with every decimal or double literal as the double of its value. The remote
-    store writes poses and extents as xsd:double, the ontology's range; the embedded store's
-    export has them as xsd:decimal (owlready2 writes a float so), which this comparison
-    leaves aside."""
+    """The graph with every decimal or double literal as the double of its value, to a
+    nanometre (a moved pose read back from a server came as 0.026 where the embedded store
+    kept the sum it computed, 0.026000000000000002). The remote store writes poses
+    and extents as xsd:double, the ontology's range; the embedded store's export has them as
+    xsd:decimal (owlready2 writes a float so), which this comparison leaves aside."""
     xsd = rdflib.namespace.XSD
     out = rdflib.Graph()
     for s, p, o in graph:
         if isinstance(o, rdflib.Literal) and o.datatype in (xsd.decimal, xsd.double):
-            o = rdflib.Literal(float(o.toPython()), datatype=xsd.double)
+            o = rdflib.Literal(round(float(o.toPython()), 9), datatype=xsd.double)
         out.add((s, p, o))
     return out
+
+
+def test_a_scene_seen_again_with_every_pose_value_changed_exports_the_same_graph(
+        server: SparqlServer, validator: Validator, tmp_path: Path) -> None:
+    """The scene seen again with each object a few millimetres away and turned about every
+    axis: both stores update the same individuals to the same six pose values each (a
+    change of roll or pitch alone is written, not only of position and yaw)."""
+    from dataclasses import replace
+
+    remote = _remote(server)
+    embedded = EmbeddedStore(tmp_path / "m.sqlite3", skill_names=SKILLS)
+    first = read_scene_file(SCENES / "experiment1.yaml")
+    moved = replace(first, objects=tuple(
+        replace(o, position=(o.position[0] + 0.004, o.position[1] - 0.003,
+                             o.position[2] + 0.001),
+                orientation=(o.orientation[0] + 0.05, o.orientation[1] - 0.04,
+                             o.orientation[2] + 0.2))
+        for o in first.objects))
+    try:
+        for store in (remote, embedded):
+            load_scene(store, first, validator)
+            load_scene(store, moved, validator)
+        assert sorted(o.name for o in remote.scene_objects()) == ["box_1", "nut_1", "screw_1"]
+        nut = next(o for o in remote.scene_objects() if o.name == "nut_1")
+        assert nut.orientation == pytest.approx((0.05, -0.04, 0.5))
+        there, here = (_by_value(s.export("scene")) for s in (remote, embedded))
+        assert isomorphic(there, here), sorted(set(there) ^ set(here))[:6]
+    finally:
+        remote.close()
+        embedded.close()
