@@ -332,6 +332,15 @@ def test_experience_counts_each_cause_per_action_and_type(
         assert (nut.attempts, nut.successes, nut.causes) == (2, 0, (("slipped", 2),))
         assert (screw.attempts, screw.successes, screw.causes) == (1, 0, (("slipped", 1),))
         assert nut.describe() == "worked 0 of 2 times (slipped 2); it keeps failing"
+        kept = [s for e in history.episodes(store) for s in e.steps]
+        assert [(s.action, s.success, s.cause) for s in kept] == [
+            (a, False, "slipped") for a in ("pick_nut", "pick_screw", "pick_nut")]
+        result = Session(store, validator, NoInput(), executor=FakeCell(store)).run(
+            "put the blue screw in the box")
+        assert result.status == "done", result.to_json()
+        last = history.episodes(store)[-1]
+        assert [(s.action, s.target, s.destination, s.success, s.cause)
+                for s in last.steps] == [("place_in_container", "screw_1", "box_1", True, None)]
     finally:
         store.close()
 

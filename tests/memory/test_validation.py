@@ -26,6 +26,8 @@ def load_text(store: EmbeddedStore, validator: Validator, text: str) -> None:
      ["record 2", "position[0]", "inside the workspace"]),
     ("objects:\n  - {type: Sprokett, position: [0.4, 0, 0]}",
      ["record 1", "'type'", "type of physical object"]),
+    ("objects:\n  - {type: Scerw, position: [0.4, 0, 0]}",
+     ["record 1", "'type'", "type of physical object", "; did you mean 'screw'? (got 'Scerw')"]),
     ("objects:\n  - {type: Color, position: [0.4, 0, 0]}", ["'type'"]),
     ("objects:\n  - {type: Nut, position: [0.4, 0, 0], confidence: 1.5}",
      ["'confidence'", "from 0 to 1"]),

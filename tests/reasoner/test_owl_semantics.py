@@ -244,6 +244,40 @@ def test_a_defined_class_in_attributes_and_negation(workshop: EmbeddedStore) -> 
     assert targets(workshop, "pick the nut that is not a hazard") == {"nut_2"}
 
 
+@pytest.mark.parametrize(("instruction", "gold"), [
+    # gold, written from the definitions and the scene before the run: a defined class's
+    # members narrowed by colour, size and shape (the scene's parts are all small)
+    ("pick all the red gadgets", {"nut_1", "bolt_1", "clip_1", "part_1"}),
+    ("pick all the green gadgets", {"nut_2", "part_2"}),
+    ("pick the yellow ember", {"washer_1"}),
+    ("pick all the cylindrical gadgets", {"screw_1", "bolt_1"}),
+    ("pick all the hexagonal gadgets", {"nut_1", "nut_2"}),
+    ("pick all the small hazards", {"nut_1", "bolt_1", "clip_1", "part_1"}),
+    ("pick all the cylindrical fasteners", {"screw_1", "bolt_1"}),
+    ("pick the blue fastener", {"screw_1"}),
+])
+def test_a_defined_class_narrowed_by_colour_size_and_shape(
+        workshop: EmbeddedStore, instruction: str, gold: set[str]) -> None:
+    assert targets(workshop, instruction) == gold
+
+
+def test_a_defined_class_nothing_fits_is_asked_about(workshop: EmbeddedStore) -> None:
+    """No gadget is big: nothing is picked, a small one is offered. No hazard is blue, and
+    a hazard is red by definition: nothing is close."""
+    for instruction, status, start in (
+            ("pick the big gadget", "needs_answer",
+             "I see no big gadget. The closest is bolt_1: bolt_1 is a red small bolt; is "
+             "small, not big."),
+            ("pick the blue hazard", "no_match", "I see no blue hazard, and nothing close")):
+        frame = parse(instruction, workshop.lexicon())
+        resolver = ReferenceResolver(workshop, workshop.vocabulary(),
+                                     SceneView(objects=workshop.scene_snapshot()))
+        resolved = resolver.resolve(frame.steps[0].object)
+        assert resolved.objects == [] and resolved.question is not None, instruction
+        assert resolved.question.status == status
+        assert resolved.question.text.startswith(start), resolved.question.text
+
+
 def test_an_action_for_a_defined_class_applies_to_what_it_defines(
         workshop: EmbeddedStore) -> None:
     # part_1 is a plain Part (no pick action of its own); it is red, so a WarningPart

@@ -21,7 +21,7 @@ from semmem.memory.scene_update import load_scene, plan_scene_load
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.terms import BASE_ONTOLOGY, IRI, base
 from semmem.memory.validation import Validator
-from semmem.records import SceneObject
+from semmem.records import PerceivedObject, SceneObject
 from tests.conftest import SCENES, SERVER_KINDS, SKILLS
 from tests.remote.server import SparqlServer, free_port
 from tests.remote.stubs import stub_server
@@ -308,26 +308,37 @@ def _by_value(graph: rdflib.Graph) -> rdflib.Graph:
 def test_a_scene_seen_again_with_every_pose_value_changed_exports_the_same_graph(
         server: SparqlServer, validator: Validator, tmp_path: Path) -> None:
     """The scene seen again with each object a few millimetres away and turned about every
-    axis: both stores update the same individuals to the same six pose values each (a
-    change of roll or pitch alone is written, not only of position and yaw)."""
+    axis, the nut's extents larger and the screw's not known: both stores update the same
+    individuals to the same six pose values each (a change of roll or pitch alone is
+    written, not only of position and yaw) and the same extents."""
     from dataclasses import replace
 
     remote = _remote(server)
     embedded = EmbeddedStore(tmp_path / "m.sqlite3", skill_names=SKILLS)
     first = read_scene_file(SCENES / "experiment1.yaml")
+
+    def extents(o: PerceivedObject) -> tuple[float, float, float] | None:
+        if o.type == "Screw" or o.dimensions is None:
+            return None
+        return (o.dimensions[0] * 1.1, o.dimensions[1] * 1.1, o.dimensions[2]) \
+            if o.type == "Nut" else o.dimensions
+
     moved = replace(first, objects=tuple(
         replace(o, position=(o.position[0] + 0.004, o.position[1] - 0.003,
                              o.position[2] + 0.001),
                 orientation=(o.orientation[0] + 0.05, o.orientation[1] - 0.04,
-                             o.orientation[2] + 0.2))
+                             o.orientation[2] + 0.2), dimensions=extents(o))
         for o in first.objects))
     try:
         for store in (remote, embedded):
             load_scene(store, first, validator)
             load_scene(store, moved, validator)
         assert sorted(o.name for o in remote.scene_objects()) == ["box_1", "nut_1", "screw_1"]
-        nut = next(o for o in remote.scene_objects() if o.name == "nut_1")
+        nut, screw = (next(o for o in remote.scene_objects() if o.name == name)
+                      for name in ("nut_1", "screw_1"))
         assert nut.orientation == pytest.approx((0.05, -0.04, 0.5))
+        assert nut.dimensions == pytest.approx((0.0165, 0.0143, 0.0065))
+        assert screw.dimensions is None
         there, here = (_by_value(s.export("scene")) for s in (remote, embedded))
         assert isomorphic(there, here), sorted(set(there) ^ set(here))[:6]
     finally:
