@@ -369,3 +369,52 @@ def test_an_object_the_robot_moved_far_is_the_same_individual_with_unseen_kept(
         assert nuts[0].position[1] == pytest.approx(0.0)
     finally:
         store.close()
+
+
+def test_use_is_counted_per_word_type_and_action(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """``history.usage``: how often each word, type and action was used (not only whether),
+    counted from instruction episodes alone."""
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        for instruction in ("pick the green nut", "pick the green nut", "pick the blue screw"):
+            Session(store, validator, NoInput(), executor=FakeCell(store)).run(instruction)
+        used = history.usage(history.episodes(store))
+        assert {k: used[k] for k in ("action|pick_nut", "action|pick_screw", "type|Nut",
+                                     "type|Screw", "word|nut", "word|screw")} == {
+            "action|pick_nut": 2, "action|pick_screw": 1, "type|Nut": 2, "type|Screw": 1,
+            "word|nut": 2, "word|screw": 1}
+    finally:
+        store.close()
+
+
+def test_an_unused_word_of_either_kind_is_listed_and_a_forgotten_one_is_not(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """A learning step with a new type and its word and a new word for a known type, and a
+    second step with a word for the nut: every word is unused until said; once the first
+    step is forgotten, nothing of it is listed (its words neither)."""
+    from semmem.learning.forgetting import forget
+    from semmem.memory.changes import Learning, NewClass
+
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        learner = Learner(store, validator)
+        learner.commit(Learning(
+            classes=(NewClass(name="Sprocket", label="sprocket", parent="Part",
+                              synonyms=("sprock",)),),
+            synonyms=(("Screw", "thingamajig"),)))
+        learner.commit(Learning(synonyms=(("Nut", "doohickey"),)))
+        assert {(u.term, u.kind) for u in history.unused(store)} == {
+            ("Sprocket", "type"), ("sprock", "word for Sprocket"),
+            ("thingamajig", "word for Screw"), ("doohickey", "word for Nut")}
+        Session(store, validator, NoInput(), executor=FakeCell(store)).run(
+            "pick the doohickey")
+        assert {(u.term, u.kind) for u in history.unused(store)} == {
+            ("Sprocket", "type"), ("sprock", "word for Sprocket"),
+            ("thingamajig", "word for Screw")}
+        forget(store, validator, "sprocket")
+        assert history.unused(store) == []
+    finally:
+        store.close()
