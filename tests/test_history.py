@@ -39,13 +39,15 @@ class FakeCell:
 
     description = "a fake cell"
 
-    def __init__(self, store: KnowledgeStore, fails: frozenset[str] = frozenset()) -> None:
+    def __init__(self, store: KnowledgeStore, fails: frozenset[str] = frozenset(),
+                 cause: str | None = "slipped") -> None:
         self.store = store
         self.fails = fails
+        self.cause = cause
 
     def execute(self, step: PlannedStep) -> SkillOutcome:
         ok = step.action_individual not in self.fails
-        return SkillOutcome(success=ok, message="fake", cause=None if ok else "slipped")
+        return SkillOutcome(success=ok, message="fake", cause=None if ok else self.cause)
 
     def observe(self, expected: Mapping[str, PerceivedObject] | None = None) -> SceneSpec:
         return SceneSpec(objects=tuple(o.to_perceived() for o in self.store.scene_objects()))
@@ -327,14 +329,18 @@ def test_experience_counts_each_cause_per_action_and_type(
         for instruction in ("pick the green nut", "pick the blue screw", "pick the green nut"):
             result = Session(store, validator, NoInput(), executor=cell).run(instruction)
             assert result.steps[0].step.action_individual in ("pick_nut", "pick_screw")
+        # a failure no cause was found for: counted as an attempt, with no cause
+        Session(store, validator, NoInput(), executor=FakeCell(
+            store, fails=frozenset({"pick_screw"}), cause=None)).run("pick the blue screw")
         found = experience(store)
         nut, screw = found[("pick_nut", "Nut")], found[("pick_screw", "Screw")]
         assert (nut.attempts, nut.successes, nut.causes) == (2, 0, (("slipped", 2),))
-        assert (screw.attempts, screw.successes, screw.causes) == (1, 0, (("slipped", 1),))
+        assert (screw.attempts, screw.successes, screw.causes) == (2, 0, (("slipped", 1),))
         assert nut.describe() == "worked 0 of 2 times (slipped 2); it keeps failing"
         kept = [s for e in history.episodes(store) for s in e.steps]
         assert [(s.action, s.success, s.cause) for s in kept] == [
-            (a, False, "slipped") for a in ("pick_nut", "pick_screw", "pick_nut")]
+            (a, False, "slipped") for a in ("pick_nut", "pick_screw", "pick_nut")] + [
+            ("pick_screw", False, None)]
         result = Session(store, validator, NoInput(), executor=FakeCell(store)).run(
             "put the blue screw in the box")
         assert result.status == "done", result.to_json()

@@ -216,6 +216,8 @@ def test_a_learning_step_is_checked_and_each_problem_names_its_field(
         NewClass(name="Sprocket", label="sprocket", parent="Robot"),)), vocab)
     assert (robot.where, robot.field, robot.message) == (
         "learned term 'Sprocket'", "parent", "a learned type must be a kind of PhysicalObject")
+    assert str(robot) == ("learned term 'Sprocket', field 'parent': a learned type must be a "
+                          "kind of PhysicalObject")  # no value: none said
     named = {(p.field, p.value) for p in validator.check_learning(Learning(classes=(
         NewClass(name="sprocket", label="Sprocket", parent="Part"),)), vocab)}
     assert named == {("label", "'Sprocket'"), ("value", "sprocket")}
