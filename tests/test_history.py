@@ -22,6 +22,7 @@ from semmem.grounding.model import PlannedStep
 from semmem.learning.learner import Learner
 from semmem.learning.teaching import Lesson, lesson_learning
 from semmem.memory.experience import experience
+from semmem.memory.history_changes import HistoryChange
 from semmem.memory.scene_update import load_scene
 from semmem.memory.scenefile import read_scene_file
 from semmem.memory.sightings import load_observation, unseen_marks
@@ -424,3 +425,49 @@ def test_an_unused_word_of_either_kind_is_listed_and_a_forgotten_one_is_not(
         assert history.unused(store) == []
     finally:
         store.close()
+
+
+def test_the_oldest_summaries_are_merged_into_one_with_their_counts_added(
+        store: KnowledgeStore) -> None:
+    """Ten summaries held, one more to come: the two oldest are chosen (no more), read with
+    their times, and merged into one whose counts, successes and episodes are the sums,
+    from the first start to the last end; the merge requires both (another process that
+    merged them first makes it write nothing)."""
+    when = dt.datetime(2026, 12, 25, 10, 0, tzinfo=dt.UTC)
+    for k in range(history.MAX_SUMMARIES):
+        step = history.StepRecord(index=0, action="pick_nut", target="nut_1", type="Nut",
+                                  executed=True, success=k % 2 == 0)
+        episodes = [history.Episode(id=f"e{k}_{j}", kind="instruction",
+                                    time=when + dt.timedelta(minutes=10 * k + j),
+                                    cell="default", instruction="pick the nut",
+                                    status="done", words=("pick", "nut"), steps=(step,))
+                    for j in range(2)]
+        for episode in episodes:  # kept, then summarised as a full history would
+            assert store.update_history(HistoryChange(add=tuple(episode.triples())))
+        assert store.update_history(history.summary_change(episodes))
+    chosen = history._summaries_to_merge(store)
+    assert [(m.episodes, m.start, m.until) for m in chosen] == [
+        (2, when, when + dt.timedelta(minutes=1)),
+        (2, when + dt.timedelta(minutes=10), when + dt.timedelta(minutes=11))]
+    assert sorted(m.counts for m in chosen)[0] == (
+        ("action|pick_nut", 2, 0), ("episodes|instruction|done", 2, 0),
+        ("experience|pick_nut|Nut", 2, 0), ("type|Nut", 2, 0), ("word|nut", 2, 0),
+        ("word|pick", 2, 0))
+    change = history.merge_change(chosen)
+    assert set(change.require) == {m.node for m in chosen}
+    assert {m.node for m in chosen} <= set(change.drop)
+    values: dict[str, object] = {}
+    counted: dict[object, dict[str, object]] = {}
+    for subject, prop, value in change.add:
+        name = getattr(prop, "local", str(prop))
+        if name in ("countKey", "count", "successes"):
+            counted.setdefault(subject, {})[name] = value
+        else:
+            values[name] = value
+    assert (values["summarisedEpisodes"], values["fromTime"], values["untilTime"]) == (
+        4, when, when + dt.timedelta(minutes=11))
+    experience = next(d for d in counted.values()
+                      if d["countKey"] == "experience|pick_nut|Nut")
+    assert (experience["count"], experience["successes"]) == (4, 2)
+    assert store.update_history(change)
+    assert not store.update_history(history.merge_change(chosen))  # merged already
