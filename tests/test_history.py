@@ -114,6 +114,7 @@ def test_the_history_is_bounded_and_its_oldest_episodes_become_counts(
     try:
         load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
         history.set_settings(store, max_episodes=10)
+        started = history.now()
         _learn_gizmo(store, validator)
         cell = FakeCell(store)
         for k in range(24):
@@ -124,6 +125,9 @@ def test_the_history_is_bounded_and_its_oldest_episodes_become_counts(
         assert len(instructions) <= 10
         assert any(e.kind == "learning" for e in kept)  # learning steps are never summarised
         held = history.summarised(store)
+        start, until = (dt.datetime.fromisoformat(held[k]) for k in ("from", "until"))
+        # the summaries reach from the first instruction to just before the oldest kept
+        assert started <= start < until < min(e.time for e in instructions)
         total = held["episodes"] + len(instructions)
         assert total == 25  # nothing lost: the one of the learning and 24 more
         assert held["by_kind_and_status"]["instruction|refused"] + sum(
@@ -342,6 +346,13 @@ def test_experience_counts_each_cause_per_action_and_type(
         assert [(s.action, s.success, s.cause) for s in kept] == [
             (a, False, "slipped") for a in ("pick_nut", "pick_screw", "pick_nut")] + [
             ("pick_screw", False, None)]
+        # another cause: the most frequent first, then by name
+        other = FakeCell(store, fails=frozenset({"pick_nut", "pick_screw"}), cause="no_grasp")
+        for instruction in ("pick the green nut", "pick the blue screw"):
+            Session(store, validator, NoInput(), executor=other).run(instruction)
+        found = experience(store)
+        assert found[("pick_nut", "Nut")].causes == (("slipped", 2), ("no_grasp", 1))
+        assert found[("pick_screw", "Screw")].causes == (("no_grasp", 1), ("slipped", 1))
         result = Session(store, validator, NoInput(), executor=FakeCell(store)).run(
             "put the blue screw in the box")
         assert result.status == "done", result.to_json()
