@@ -280,3 +280,30 @@ def test_a_memory_reopened_recognises_nothing_and_plans_the_same(
                                      second.vocabulary())
             assert decisions(load_scene(second, scenes[2], validator)) == decisions(expected)
         assert kept.seen is not None
+
+
+AT = (0.3605, -0.0295, 0.0305)  # 0.5 mm from the index's cell boundaries 0.36, -0.03, 0.03
+
+
+@pytest.mark.parametrize(("at", "step"), [
+    (AT, (0.002, 0, 0)), (AT, (-0.002, 0, 0)), (AT, (0, 0.002, 0)), (AT, (0, -0.002, 0)),
+    (AT, (0, 0, 0.002)), (AT, (0, 0, -0.002)), (AT, (0.02, -0.02, 0.002)),
+    ((0.3605, -0.0295, -0.0005), (0, 0, -0.001))],
+    ids=["x+", "x-", "y+", "y-", "z+", "z-", "diagonal", "below the table top"])
+def test_an_object_seen_again_across_a_cell_of_the_index_is_the_same_individual(
+        store: EmbeddedStore, validator: Validator, at: tuple[float, float, float],
+        step: tuple[float, float, float]) -> None:
+    """The spatial index's cells are 3 cm: a screw seen again 2 mm away, across a cell's
+    boundary in one axis, either way (or 2.8 cm away, in all three), or in a cell below
+    z = 0, is the same individual."""
+    again = tuple(a + s for a, s in zip(at, step, strict=True))
+
+    def frame(position: tuple[float, ...]) -> SceneSpec:
+        return SceneSpec(objects=(PerceivedObject(position=position, type="Screw"),
+                                  PerceivedObject(position=(0.30, 0.10, 0.005), type="Nut")))
+
+    load_scene(store, frame(at), validator)
+    change = load_scene(store, frame(again), validator)
+    assert (change.add, change.remove) == ((), ())
+    (screw,) = [o for o in store.scene_objects() if o.type == "Screw"]
+    assert screw.name == "screw_1" and screw.position == pytest.approx(again)
