@@ -455,6 +455,7 @@ def test_the_oldest_summaries_are_merged_into_one_with_their_counts_added(
                     for j in range(2)]
         for episode in episodes:  # kept, then summarised as a full history would
             assert store.update_history(HistoryChange(add=tuple(episode.triples())))
+        assert history._summaries_to_merge(store) == []  # room for one more
         assert store.update_history(history.summary_change(episodes))
     chosen = history._summaries_to_merge(store)
     assert [(m.episodes, m.start, m.until) for m in chosen] == [

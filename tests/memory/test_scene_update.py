@@ -288,8 +288,9 @@ AT = (0.3605, -0.0295, 0.0305)  # 0.5 mm from the index's cell boundaries 0.36, 
 @pytest.mark.parametrize(("at", "step"), [
     (AT, (0.002, 0, 0)), (AT, (-0.002, 0, 0)), (AT, (0, 0.002, 0)), (AT, (0, -0.002, 0)),
     (AT, (0, 0, 0.002)), (AT, (0, 0, -0.002)), (AT, (0.02, -0.02, 0.002)),
-    ((0.3605, -0.0295, -0.0005), (0, 0, -0.001))],
-    ids=["x+", "x-", "y+", "y-", "z+", "z-", "diagonal", "below the table top"])
+    ((0.3605, -0.0295, -0.0005), (0, 0, -0.001)), ((-0.0005, -0.0295, 0.0305), (-0.001, 0, 0))],
+    ids=["x+", "x-", "y+", "y-", "z+", "z-", "diagonal", "below the table top",
+         "behind the robot's base"])
 def test_an_object_seen_again_across_a_cell_of_the_index_is_the_same_individual(
         store: EmbeddedStore, validator: Validator, at: tuple[float, float, float],
         step: tuple[float, float, float]) -> None:
