@@ -483,3 +483,10 @@ def test_the_oldest_summaries_are_merged_into_one_with_their_counts_added(
     assert (experience["count"], experience["successes"]) == (4, 2)
     assert store.update_history(change)
     assert not store.update_history(history.merge_change(chosen))  # merged already
+    # the merged summary is the newest node but the oldest summary: it is merged first
+    late = history.Episode(id="late", kind="instruction", time=when + dt.timedelta(hours=5),
+                           cell="default", instruction="pick the nut", status="done")
+    assert store.update_history(HistoryChange(add=tuple(late.triples())))
+    assert store.update_history(history.summary_change([late]))
+    assert [(m.episodes, m.start) for m in history._summaries_to_merge(store)] == [
+        (4, when), (2, when + dt.timedelta(minutes=20))]
