@@ -74,6 +74,27 @@ def test_a_forget_stays_undone_when_the_history_summarises_its_episode(
         store.close()
 
 
+def test_a_forgotten_step_stays_beside_its_forgetting_while_the_history_keeps_that(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """The history summarises its oldest instructions while the forgetting is still kept:
+    the step it undid stays too (undone, by that forgetting), not summarised apart from it."""
+    store = _small_memory(open_store, validator)
+    try:
+        _learn_capscrew(store, validator)
+        _instructions(store, validator, 9)
+        forget(store, validator, "capscrew")
+        _instructions(store, validator, 1)  # one past the limit: the oldest are summarised
+        assert history.summarised(store)["episodes"] > 0
+        kept = history.episodes(store)
+        (forgetting,) = [e for e in kept if e.kind == "forgetting"]
+        (learning,) = [e for e in kept if e.kind == "learning"]
+        assert learning.undone_by == forgetting.id
+        with pytest.raises(BadInputError, match="'capscrew' is nothing this memory learned"):
+            forget(store, validator, "capscrew")
+    finally:
+        store.close()
+
+
 def test_a_word_learned_again_after_a_forget_is_forgotten_alone(
         open_store: StoreOpener, validator: Validator) -> None:
     store = _small_memory(open_store, validator)
