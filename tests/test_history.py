@@ -490,3 +490,31 @@ def test_the_oldest_summaries_are_merged_into_one_with_their_counts_added(
     assert store.update_history(history.summary_change([late]))
     assert [(m.episodes, m.start) for m in history._summaries_to_merge(store)] == [
         (4, when), (2, when + dt.timedelta(minutes=20))]
+
+
+def test_learning_and_forgetting_episodes_print_as_documented(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """``semmem history --json`` (docs/interfaces.md): a learning step with its facts, terms,
+    source and the forgetting that undid it; the forgetting with what it undid; an
+    instruction with neither."""
+    from semmem.learning.forgetting import forget
+
+    store = open_store()
+    try:
+        load_scene(store, read_scene_file(SCENES / "experiment1.yaml"), validator)
+        _learn_gizmo(store, validator)
+        forget(store, validator, "gizmo")
+        printed = {e["kind"]: e for e in (x.to_json() for x in history.episodes(store))}
+        learning, forgetting = printed["learning"], printed["forgetting"]
+        assert set(learning) == {"id", "kind", "time", "cell", "facts", "terms", "undone_by",
+                                 "source"}
+        assert (learning["facts"], learning["source"], learning["undone_by"]) == (
+            ["'gizmo' now means Nut"], "dialogue", forgetting["id"])
+        assert set(forgetting) == {"id", "kind", "time", "cell", "facts", "terms", "undoes"}
+        assert (forgetting["facts"], forgetting["undoes"]) == (
+            ["'gizmo' no longer means Nut"], [learning["id"]])
+        assert "undone_by" not in printed["instruction"] and printed["instruction"][
+            "instruction"] == "pick the gizmo"
+        assert learning["cell"] == "default" and dt.datetime.fromisoformat(learning["time"])
+    finally:
+        store.close()
