@@ -308,3 +308,28 @@ def test_an_object_seen_again_across_a_cell_of_the_index_is_the_same_individual(
     assert (change.add, change.remove) == ((), ())
     (screw,) = [o for o in store.scene_objects() if o.type == "Screw"]
     assert screw.name == "screw_1" and screw.position == pytest.approx(again)
+
+
+def test_a_name_or_number_another_process_gave_meanwhile_is_refused(
+        open_store: StoreOpener, validator: Validator) -> None:
+    """Two processes add an object of the same name and counter number without a basis
+    (planned on no revision): the second is refused whole (the embedded store names what
+    was taken)."""
+    a, b = open_store(), open_store()
+    try:
+        load_scene(a, frames(8, 1, 3)[0], validator)
+        first = a.scene_objects()[0]
+        new = replace(first, name="washer_9", type="Washer", color=None,
+                      position=(0.55, 0.2, 0.005))
+        a.apply_scene_change(SceneChange(add=(new,), counters={"Washer": 9}))
+        before = fresh_state(b)
+        with pytest.raises(SceneConflictError) as info:
+            b.apply_scene_change(SceneChange(add=(replace(new, position=(0.5, 0.25, 0.005)),),
+                                             counters={"Washer": 9}))
+        assert "changed by another process while this change was planned" in str(info.value)
+        if isinstance(b, EmbeddedStore):  # a server's guard says only that one was taken
+            assert "(washer_9, number 9 of Washer taken)" in str(info.value)
+        assert fresh_state(b) == before
+    finally:
+        a.close()
+        b.close()
