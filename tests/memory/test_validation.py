@@ -160,6 +160,11 @@ def test_a_load_time_datatype_violation_names_the_type_expected_and_an_iri_witho
     assert problem.message.endswith(", as a number of type xsd:double"), problem.message
     assert problem.value == "'0.02', a plain string", problem.value
     graph.set((base.signature_nut, base.longSide, rdflib.Literal(0.02)))
+    graph.set((base.pick_nut, base.skillName, rdflib.Literal(7)))  # no number is asked for
+    (problem,) = validator.check_action_graph(graph)
+    assert problem.message.endswith("never a code path, as a value of type xsd:string")
+    assert problem.value == "'7', of type xsd:integer"
+    graph.set((base.pick_nut, base.skillName, rdflib.Literal("pick")))
     other = rdflib.URIRef("http://example.org/cell/pick_bolt")
     for p, o in graph.predicate_objects(base.pick_nut):
         graph.add((other, p, o))
