@@ -888,7 +888,10 @@ class EmbeddedStore(KnowledgeStore):
         for onto in sources:
             buffer = io.BytesIO()
             onto.save(file=buffer, format="ntriples")
-            out.parse(data=buffer.getvalue().decode("utf-8"), format="nt")
+            text = buffer.getvalue().decode("utf-8")
+            if onto is self.scene_onto:
+                text = _scene_doubles(text)
+            out.parse(data=text, format="nt")
         return out
 
     def close(self) -> None:
@@ -905,6 +908,18 @@ def _sources_record(imported: Sequence[Path], folder: Path) -> str:
     """What the memory records of the files an ontology file imports (JSON: their names,
     relative to the ontology's folder, where imports must lie)."""
     return json.dumps({"imports": [str(p.relative_to(folder.resolve())) for p in imported]})
+
+
+_DECIMAL = "^^<http://www.w3.org/2001/XMLSchema#decimal>"
+_DOUBLE = "^^<http://www.w3.org/2001/XMLSchema#double>"
+
+
+def _scene_doubles(ntriples: str) -> str:
+    """The scene graph's numbers as the ontology types them. owlready2 writes a Python float
+    as ``xsd:decimal``; every number the scene graph holds (pose, extents, confidence) has
+    the range ``xsd:double``, whose value space OWL 2 keeps apart from decimal's, and the
+    remote store writes doubles. A decimal's lexical form is a double's too."""
+    return ntriples.replace(_DECIMAL, _DOUBLE)
 
 
 def _value(v: Any) -> Any:

@@ -291,15 +291,14 @@ def test_a_loaded_scene_exports_the_same_graph_as_on_the_embedded_store(
 
 
 def _by_value(graph: rdflib.Graph) -> rdflib.Graph:
-    """The graph with every decimal or double literal as the double of its value, to a
-    nanometre (a moved pose read back from a server came as 0.026 where the embedded store
-    kept the sum it computed, 0.026000000000000002). The remote store writes poses
-    and extents as xsd:double, the ontology's range; the embedded store's export has them as
-    xsd:decimal (owlready2 writes a float so), which this comparison leaves aside."""
+    """The graph with every double literal to a nanometre (a moved pose read back from a
+    server came as 0.026 where the embedded store kept the sum it computed,
+    0.026000000000000002). Both stores type them xsd:double, the ontology's range."""
     xsd = rdflib.namespace.XSD
     out = rdflib.Graph()
     for s, p, o in graph:
-        if isinstance(o, rdflib.Literal) and o.datatype in (xsd.decimal, xsd.double):
+        assert not (isinstance(o, rdflib.Literal) and o.datatype == xsd.decimal), (s, p, o)
+        if isinstance(o, rdflib.Literal) and o.datatype == xsd.double:
             o = rdflib.Literal(round(float(o.toPython()), 9), datatype=xsd.double)
         out.add((s, p, o))
     return out
