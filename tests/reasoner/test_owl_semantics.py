@@ -245,9 +245,9 @@ def test_a_defined_class_in_attributes_and_negation(workshop: EmbeddedStore) -> 
 
 
 @pytest.mark.parametrize(("instruction", "gold"), [
-    # gold, written from the definitions and the scene (the first five before the code ran
-    # on them): a defined class's members narrowed by colour, size and shape (the scene's
-    # parts are all small)
+    # gold, written from the definitions and the scene (all but the hexagonal gadgets and the
+    # small hazards before the code ran on them): a defined class's members narrowed by
+    # colour, size and shape (the scene's parts are all small)
     ("pick all the red gadgets", {"nut_1", "bolt_1", "clip_1", "part_1"}),
     ("pick all the green gadgets", {"nut_2", "part_2"}),
     ("pick the yellow ember", {"washer_1"}),
