@@ -407,11 +407,17 @@ def _field_name(path: object, report: rdflib.Graph, shape_name: str | None = Non
 def _shape_name(report: rdflib.Graph, result: rdflib.term.Node,
                 shapes: rdflib.Graph) -> str | None:
     """The ``sh:name`` of the property shape a result comes from, if it has one."""
+    name = _of_shape(report, result, shapes, SH.name)
+    return str(name) if name is not None else None
+
+
+def _of_shape(report: rdflib.Graph, result: rdflib.term.Node, shapes: rdflib.Graph,
+              prop: URIRef) -> rdflib.term.Node | None:
+    """A value of the shape a result comes from (in the report, else in the shapes)."""
     shape = report.value(result, SH.sourceShape)
     if shape is None:
         return None
-    name = report.value(shape, SH.name) or shapes.value(shape, SH.name)
-    return str(name) if name is not None else None
+    return report.value(shape, prop) or shapes.value(shape, prop)
 
 
 NUMBER_TYPES = frozenset({"xsd:double", "xsd:float", "xsd:decimal", "xsd:integer"})
@@ -423,10 +429,7 @@ def _datatype_expected(report: rdflib.Graph, result: rdflib.term.Node,
     (``sh:DatatypeConstraintComponent``), as ``xsd:double``; else None."""
     if report.value(result, SH.sourceConstraintComponent) != SH.DatatypeConstraintComponent:
         return None
-    shape = report.value(result, SH.sourceShape)
-    expected = None
-    if shape is not None:
-        expected = report.value(shape, SH.datatype) or shapes.value(shape, SH.datatype)
+    expected = _of_shape(report, result, shapes, SH.datatype)
     if expected is None:
         return "the one the shapes give"
     return _xsd(expected)
